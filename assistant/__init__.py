@@ -1,0 +1,1 @@
+"""Arbor assistant package."""

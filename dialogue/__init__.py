@@ -1,0 +1,1 @@
+"""Arbor dialogue package."""
