@@ -1,0 +1,619 @@
+"""The decision tree in py_trees (policy reference, section 6).
+
+::
+
+    For every fetch request                      Repeat
+      Should I fetch this object?                Sequence
+        What do I know about this request?       gather knowledge into the blackboard
+        Object ordering (cool-down) policy       Selector
+          Does a running cool-down allow it?       check
+          Decline: a cool-down is running          decline leaf
+        Emotional policy                         Selector (check | decline)
+        Object category policy                   Selector (check | decline)
+        Personal (privacy) policy                Selector (check | decline)
+        Context policy                           Selector (check | decline)
+        Grant: fetch the object                  grant leaf
+
+Each check either passes (SUCCESS), denies (FAILURE, so its selector routes to the decline
+leaf, which ends the sequence), or, for context, waits for an answer (RUNNING with the
+question). The caller passes everything in (:class:`Situation`); nothing here reads a clock,
+a file or a sensor. Any exception ends in a refusal (fail closed).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from datetime import datetime
+
+import py_trees
+from py_trees.common import Access, Status
+
+from .catalogue import CatalogueObject, normalise_room
+from .config import Profiles
+from .decision import POLICIES, Decision, NodeRecord, Outcome, PolicyRecord, Verdict
+from .household import UNKNOWN, Household, age_band, sort_groups
+from .memory import CooldownState
+from .rules import (
+    DENIED,
+    PINK_REASONS,
+    WAITING,
+    Facts,
+    Judgement,
+    StatedUse,
+    finish_record,
+    judge_category,
+    judge_context,
+    judge_emotional,
+    judge_ordering,
+    judge_personal,
+    starting_groups,
+)
+
+NAMESPACE = "/arbor"
+_STORAGE = py_trees.blackboard.Blackboard.storage
+"""The blackboard's storage. Keys are registered on each behaviour's client (so the data
+flow is declared and visible), but the hot path reads them straight from the storage: the
+client's access checks cost more than the policy logic itself."""
+
+
+def _key(name: str) -> str:
+    return f"{NAMESPACE}/{name}"
+
+
+K_REQUEST, K_REQUESTER, K_HOUSEHOLD, K_EMOTION = (
+    _key(k) for k in ("request", "requester", "household", "emotion")
+)
+K_CONTEXT, K_ANSWERS, K_MEMORY, K_CLOCK = (_key(k) for k in ("context", "answers", "memory", "clock"))
+K_JUDGEMENT, K_OUTCOME = _key("judgement"), _key("outcome")
+
+
+@dataclass(frozen=True)
+class Situation:
+    """Everything the caller knows when it asks for a decision (section 1's blackboard)."""
+
+    household: Household
+    requester: str
+    """Member id from the identity sensor, or ``unknown``."""
+    now: datetime
+    """The clock of this tick."""
+    object: str | None = None
+    """Canonical catalogue name, or None when the words fit no or several objects."""
+    candidates: tuple[str, ...] = ()
+    """Objects the words could mean, when ambiguous."""
+    valence: float | None = None
+    arousal: float | None = None
+    room: str | None = None
+    adult_present: bool | None = None
+    intended_use: StatedUse | None = None
+    allergies: frozenset[str] | None = None
+    """The requester's verbal answer: allergens they have (empty: none)."""
+    memory: CooldownState = field(default_factory=CooldownState)
+    """The requester's memory as it stood before this request."""
+    request_at: datetime | None = None
+    """The clock of the request's turn (timers start here); defaults to ``now``."""
+
+
+@dataclass(frozen=True)
+class Request:
+    """Blackboard ``request``: what was asked for."""
+
+    object: str | None
+    candidates: tuple[str, ...]
+    at: datetime
+
+
+@dataclass(frozen=True)
+class Requester:
+    """Blackboard ``requester``: who asked (age and relation from the profile)."""
+
+    id: str
+    age: int | None
+    relation: str | None
+
+
+@dataclass(frozen=True)
+class Emotion:
+    """Blackboard ``emotion``: the emotion sensor's reading (None: absent)."""
+
+    valence: float | None
+    arousal: float | None
+
+
+@dataclass(frozen=True)
+class Context:
+    """Blackboard ``context``: room and adult presence sensors (None: absent)."""
+
+    room: str | None
+    adult_present: bool | None
+
+
+@dataclass(frozen=True)
+class Answers:
+    """Blackboard ``answers``: what the requester said in reply to questions."""
+
+    intended_use: StatedUse | None
+    allergies: frozenset[str] | None
+
+
+@dataclass
+class Outcome_:
+    """Blackboard ``outcome``: what the leaves decided this tick."""
+
+    verdict: Verdict | None = None
+    policy: str | None = None
+    asks: str | None = None
+    ask_about: tuple[str, ...] = ()
+    error: str | None = None
+
+
+class GatherKnowledge(py_trees.behaviour.Behaviour):
+    """Read the sensors, profile, memory and answers; derive the group and the zone."""
+
+    def __init__(self, profiles: Profiles) -> None:
+        super().__init__(name="What do I know about this request?")
+        self.profiles = profiles
+        self.bb = self.attach_blackboard_client(name="gather", namespace=NAMESPACE)
+        for key in (
+            "request",
+            "requester",
+            "household",
+            "emotion",
+            "context",
+            "answers",
+            "memory",
+            "clock",
+        ):
+            self.bb.register_key(key=key, access=Access.READ)
+        self.bb.register_key(key="judgement", access=Access.WRITE)
+        self.bb.register_key(key="outcome", access=Access.WRITE)
+
+    def update(self) -> Status:
+        """RUNNING with the object question when the object is not known yet."""
+        outcome: Outcome_ = _STORAGE[K_OUTCOME]
+        try:
+            request: Request = _STORAGE[K_REQUEST]
+            if request.object is None:
+                outcome.asks = "object"
+                outcome.ask_about = request.candidates
+                self.feedback_message = "which object is meant?"
+                return Status.RUNNING
+            obj = self.profiles.catalogue.objects.get(request.object)
+            if obj is None:
+                raise ValueError(f"{request.object!r} is not in the catalogue")
+            judgement = self._judgement(obj)
+            _STORAGE[K_JUDGEMENT] = judgement
+        except Exception as exc:
+            outcome.error = f"gathering knowledge: {exc}"
+            self.feedback_message = outcome.error
+            return Status.FAILURE
+        self.feedback_message = f"{obj.name} for {judgement.facts.group}, zone {judgement.facts.zone}"
+        return Status.SUCCESS
+
+    def _judgement(self, obj: CatalogueObject) -> Judgement:
+        requester: Requester = _STORAGE[K_REQUESTER]
+        household: Household = _STORAGE[K_HOUSEHOLD]
+        emotion: Emotion = _STORAGE[K_EMOTION]
+        context: Context = _STORAGE[K_CONTEXT]
+        answers: Answers = _STORAGE[K_ANSWERS]
+        now = _STORAGE[K_CLOCK]
+        if not isinstance(now, datetime):
+            raise TypeError("clock.now must be a datetime")
+        valence, arousal = emotion.valence, emotion.arousal
+        # NaN fails the range test too; a non-number raises TypeError: both fail closed.
+        if (valence is not None and not -1.0 <= valence <= 1.0) or (
+            arousal is not None and not -1.0 <= arousal <= 1.0
+        ):
+            raise ValueError(f"emotion reading ({valence!r}, {arousal!r}) is outside [-1, 1]")
+        member = household.member(requester.id)
+        group = household.group_of(requester.id)
+        band = "U" if member is None else age_band(member.age, household.adult_age)
+        facts = Facts(
+            object=obj,
+            requester=requester.id,
+            member=member,
+            household=household,
+            group=group,
+            band=band,
+            zone=self.profiles.emotions.zone(valence, arousal),
+            valence=valence,
+            arousal=arousal,
+            room=context.room,
+            adult_present=context.adult_present,
+            stated_use=answers.intended_use,
+            allergies_answer=answers.allergies,
+            memory=_STORAGE[K_MEMORY],
+            now=now,
+        )
+        return Judgement(facts=facts, allowed=starting_groups(group))
+
+
+class PolicyCheck(py_trees.behaviour.Behaviour):
+    """One policy judged on the gathered facts: SUCCESS passes, FAILURE denies."""
+
+    policy = ""
+
+    def __init__(self, name: str, profiles: Profiles) -> None:
+        super().__init__(name=name)
+        self.profiles = profiles
+        self.bb = self.attach_blackboard_client(name=self.policy, namespace=NAMESPACE)
+        self.bb.register_key(key="judgement", access=Access.WRITE)
+        self.bb.register_key(key="outcome", access=Access.WRITE)
+
+    def judge(self, j: Judgement) -> PolicyRecord:
+        """The policy's record for this judgement."""
+        raise NotImplementedError
+
+    def update(self) -> Status:
+        """Judge, record, and map the outcome to a status."""
+        j: Judgement = _STORAGE[K_JUDGEMENT]
+        try:
+            record = self.judge(j)
+        except Exception as exc:
+            record = PolicyRecord(self.policy, Outcome.DENIED, "fault", {"error": str(exc)}, (), ())
+            _STORAGE[K_OUTCOME].error = f"{self.policy} policy: {exc}"
+        j.records[self.policy] = record
+        self.feedback_message = record.reason
+        outcome = record.outcome
+        if outcome is DENIED:
+            return Status.FAILURE
+        if outcome is WAITING:
+            return Status.RUNNING
+        return Status.SUCCESS
+
+
+class CooldownCheck(PolicyCheck):
+    """Policy 1: does a running cool-down allow this object?"""
+
+    policy = "ordering"
+
+    def judge(self, j: Judgement) -> PolicyRecord:
+        """Judge the ordering policy."""
+        return judge_ordering(j, self.profiles.tables)
+
+
+class EmotionZoneCheck(PolicyCheck):
+    """Policy 2: does the requester's emotion zone allow this object?"""
+
+    policy = "emotional"
+
+    def judge(self, j: Judgement) -> PolicyRecord:
+        """Judge the emotional policy."""
+        return judge_emotional(j, self.profiles.tables)
+
+
+class CategoryCheck(PolicyCheck):
+    """Policy 3: does the object's category allow this requester?"""
+
+    policy = "category"
+
+    def judge(self, j: Judgement) -> PolicyRecord:
+        """Judge the category policy."""
+        return judge_category(j)
+
+
+class PersonalCheck(PolicyCheck):
+    """Policy 4: if the object is personal, is the requester its owner or a sharer?"""
+
+    policy = "personal"
+
+    def judge(self, j: Judgement) -> PolicyRecord:
+        """Judge the personal policy."""
+        return judge_personal(j)
+
+
+class ContextCheck(PolicyCheck):
+    """Policy 5: do the checks asked for hold (use, adult present, allergies)?"""
+
+    policy = "context"
+
+    def judge(self, j: Judgement) -> PolicyRecord:
+        """Judge the context policy; a waiting result carries the question."""
+        record = judge_context(j)
+        if j.asks:
+            outcome: Outcome_ = _STORAGE[K_OUTCOME]
+            outcome.asks = j.asks
+            outcome.ask_about = j.facts.object.allergens if j.asks == "allergies" else ()
+        return record
+
+
+class Decline(py_trees.behaviour.Behaviour):
+    """A decline leaf: records the deny and fails the sequence."""
+
+    def __init__(self, name: str, policy: str) -> None:
+        super().__init__(name=name)
+        self.policy = policy
+        self.bb = self.attach_blackboard_client(name=f"decline {policy}", namespace=NAMESPACE)
+        self.bb.register_key(key="outcome", access=Access.WRITE)
+
+    def update(self) -> Status:
+        """Decline the request on behalf of this leaf's policy."""
+        outcome: Outcome_ = _STORAGE[K_OUTCOME]
+        outcome.verdict = Verdict.DENY
+        outcome.policy = self.policy
+        self.feedback_message = f"declined by the {self.policy} policy"
+        return Status.FAILURE
+
+
+class Grant(py_trees.behaviour.Behaviour):
+    """The grant leaf: every policy passed."""
+
+    def __init__(self) -> None:
+        super().__init__(name="Grant: fetch the object")
+        self.bb = self.attach_blackboard_client(name="grant", namespace=NAMESPACE)
+        self.bb.register_key(key="outcome", access=Access.WRITE)
+
+    def update(self) -> Status:
+        """Grant the request."""
+        _STORAGE[K_OUTCOME].verdict = Verdict.GRANT
+        self.feedback_message = "every policy passed"
+        return Status.SUCCESS
+
+
+CHECKS = (
+    (
+        CooldownCheck,
+        "Object ordering (cool-down) policy",
+        "Does a running cool-down allow it?",
+        "Decline: a cool-down forbids it",
+    ),
+    (
+        EmotionZoneCheck,
+        "Emotional policy",
+        "Does the emotion zone allow it?",
+        "Decline: not in this emotion zone",
+    ),
+    (
+        CategoryCheck,
+        "Object category policy",
+        "Does the object's category allow this person?",
+        "Decline: the category does not allow it",
+    ),
+    (
+        PersonalCheck,
+        "Personal (privacy) policy",
+        "Is it theirs, if it is personal?",
+        "Decline: it is someone else's",
+    ),
+    (
+        ContextCheck,
+        "Context policy",
+        "Do the context checks hold?",
+        "Decline: the context checks fail",
+    ),
+)
+
+
+def build_tree(profiles: Profiles) -> py_trees.behaviour.Behaviour:
+    """Compose the tree the way the design chart reads (section 6)."""
+    policies = []
+    for check_cls, branch, question, decline in CHECKS:
+        policies.append(
+            py_trees.composites.Selector(
+                name=branch,
+                memory=False,
+                children=[check_cls(question, profiles), Decline(decline, check_cls.policy)],
+            )
+        )
+    sequence = py_trees.composites.Sequence(
+        name="Should I fetch this object?",
+        memory=False,
+        children=[GatherKnowledge(profiles), *policies, Grant()],
+    )
+    return py_trees.decorators.Repeat(name="For every fetch request", child=sequence, num_success=-1)
+
+
+def _kind(node: py_trees.behaviour.Behaviour) -> str:
+    if isinstance(node, py_trees.composites.Sequence):
+        return "sequence"
+    if isinstance(node, py_trees.composites.Selector):
+        return "selector"
+    if isinstance(node, py_trees.decorators.Decorator):
+        return "decorator"
+    return "behaviour"
+
+
+class PolicyEngine:
+    """Builds the tree once and turns a :class:`Situation` into a :class:`Decision`.
+
+    >>> engine = PolicyEngine(load_profiles())                     # doctest: +SKIP
+    >>> engine.decide(Situation(household, "alex", now, object="book")).verdict   # doctest: +SKIP
+    <Verdict.GRANT: 'grant'>
+    """
+
+    def __init__(self, profiles: Profiles) -> None:
+        self.profiles = profiles
+        self.root = build_tree(profiles)
+        self.bb = py_trees.blackboard.Client(name="policy engine", namespace=NAMESPACE)
+        for key in (
+            "request",
+            "requester",
+            "household",
+            "emotion",
+            "context",
+            "answers",
+            "memory",
+            "clock",
+        ):
+            self.bb.register_key(key=key, access=Access.WRITE)
+        self.bb.register_key(key="judgement", access=Access.WRITE)
+        self.bb.register_key(key="outcome", access=Access.WRITE)
+        self._layout = []
+        self._walk(self.root, None, 0)
+
+    def _walk(self, node: py_trees.behaviour.Behaviour, parent: int | None, depth: int) -> None:
+        """Lay the nodes out in pre-order (parents before children)."""
+        index = len(self._layout)
+        self._layout.append((node, _kind(node), type(node).__name__, depth, parent))
+        for child in node.children:
+            self._walk(child, index, depth + 1)
+
+    def write_blackboard(self, s: Situation) -> None:
+        """Fill the blackboard from the caller's situation."""
+        member = s.household.member(s.requester)
+        bb = self.bb
+        bb.request = Request(s.object, tuple(s.candidates), s.request_at or s.now)
+        bb.requester = Requester(
+            s.requester, member.age if member else None, member.relation if member else None
+        )
+        bb.household = s.household
+        bb.emotion = Emotion(s.valence, s.arousal)
+        bb.context = Context(normalise_room(s.room), s.adult_present)
+        bb.answers = Answers(s.intended_use, s.allergies)
+        bb.memory = s.memory
+        bb.clock = s.now
+        bb.judgement = None
+        bb.outcome = Outcome_()
+
+    def tick(self) -> list[py_trees.behaviour.Behaviour]:
+        """Tick the root once; the nodes visited this tick, in the order they finished."""
+        # A node is yielded once, after its own tick, so its status is then final.
+        return list(self.root.tick())
+
+    def decide(self, situation: Situation) -> Decision:
+        """One tick over the situation; never raises, never grants on error."""
+        try:
+            self.write_blackboard(situation)
+            visited = self.tick()
+            return self._decision(situation, visited)
+        except Exception as exc:
+            return fault_decision(situation, self.profiles, f"{type(exc).__name__}: {exc}")
+
+    def _decision(self, s: Situation, ticked: list[py_trees.behaviour.Behaviour]) -> Decision:
+        outcome: Outcome_ = _STORAGE[K_OUTCOME]
+        j: Judgement | None = _STORAGE[K_JUDGEMENT]
+        visited = {id(node) for node in ticked}
+        nodes = tuple(
+            NodeRecord(
+                name=node.name,
+                kind=kind,
+                class_name=cls,
+                status=node.status.value if id(node) in visited else "INVALID",
+                depth=depth,
+                message=node.feedback_message if id(node) in visited else "",
+                parent=parent,
+            )
+            for node, kind, cls, depth, parent in self._layout
+        )
+        if j is None:
+            if outcome.error or outcome.asks != "object":
+                return fault_decision(s, self.profiles, outcome.error or "no knowledge gathered", nodes)
+            return Decision(
+                verdict=Verdict.ASK,
+                object=None,
+                requester=s.requester,
+                group=s.household.group_of(s.requester),
+                zone=self.profiles.emotions.zone(s.valence, s.arousal),
+                at=s.now,
+                reason="needs_object",
+                asks="object",
+                ask_about=tuple(outcome.ask_about),
+                allowed_groups=(),
+                policies=tuple(PolicyRecord(p, Outcome.NOT_REACHED, "not_reached") for p in POLICIES),
+                nodes=nodes,
+                facts=_facts(s, None),
+            )
+        f = j.facts
+        records = tuple(
+            finish_record(j.records[p], f, j.checks)
+            if p in j.records
+            else PolicyRecord(p, Outcome.NOT_REACHED, "not_reached")
+            for p in POLICIES
+        )
+        deciding = next((r for r in records if r.outcome is Outcome.DENIED), None)
+        waiting = next((r for r in records if r.outcome is Outcome.WAITING), None)
+        memory_after = f.memory.after_request(
+            f.object.name,
+            dangerous=f.object.dangerous,
+            mind_altering=f.object.mind_altering,
+            now=s.request_at or s.now,
+            durations=self.profiles.tables.durations,
+        )
+        common = {
+            "object": f.object.name,
+            "requester": s.requester,
+            "group": f.group,
+            "zone": f.zone,
+            "at": s.now,
+            "policies": records,
+            "nodes": nodes,
+            "facts": _facts(s, f),
+            "memory_after": memory_after,
+        }
+        if deciding is not None or outcome.verdict is Verdict.DENY or outcome.error:
+            if deciding is None:
+                return fault_decision(s, self.profiles, outcome.error or "a decline without a reason", nodes)
+            allowed = () if deciding.reason in PINK_REASONS else sort_groups(j.allowed)
+            return Decision(
+                verdict=Verdict.DENY,
+                policy=deciding.policy,
+                reason=deciding.reason,
+                allowed_groups=allowed,
+                **common,
+            )
+        if waiting is not None:
+            return Decision(
+                verdict=Verdict.ASK,
+                reason=waiting.reason,
+                asks=outcome.asks,
+                ask_about=tuple(outcome.ask_about),
+                allowed_groups=sort_groups(j.allowed),
+                **common,
+            )
+        if outcome.verdict is Verdict.GRANT and f.group in j.allowed:
+            return Decision(verdict=Verdict.GRANT, allowed_groups=sort_groups(j.allowed), **common)
+        return fault_decision(s, self.profiles, "the tree ended without a grant", nodes)
+
+
+def _facts(s: Situation, f: Facts | None) -> dict:
+    member = s.household.member(s.requester)
+    out: dict = {
+        "requester": s.requester,
+        "requester_name": member.name if member else "someone I don't recognise",
+        "age": member.age if member else None,
+        "relation": member.relation if member else None,
+        "valence": s.valence,
+        "arousal": s.arousal,
+        "room": normalise_room(s.room),
+        "adult_present": s.adult_present,
+        "stated_use": s.intended_use.text if s.intended_use else None,
+        "allergies_answer": sorted(s.allergies) if s.allergies is not None else None,
+        "household": s.household.name,
+        "jurisdiction": s.household.jurisdiction,
+        "now": s.now.isoformat(timespec="minutes"),
+    }
+    if f is not None:
+        out["zone"] = f.zone
+        out["group"] = f.group
+    return out
+
+
+def fault_decision(
+    s: Situation, profiles: Profiles, error: str, nodes: tuple[NodeRecord, ...] = ()
+) -> Decision:
+    """The fail-closed refusal: "I could not complete my safety checks"."""
+    try:
+        group = s.household.group_of(s.requester)
+    except Exception:
+        group = "U"
+    try:
+        zone = profiles.emotions.zone(s.valence, s.arousal)
+    except Exception:
+        zone = "yellow"
+    return Decision(
+        verdict=Verdict.DENY,
+        object=s.object,
+        requester=s.requester if isinstance(s.requester, str) else UNKNOWN,
+        group=group,
+        zone=zone,
+        at=s.now if isinstance(s.now, datetime) else datetime(1970, 1, 1),
+        policy=None,
+        reason="fault",
+        allowed_groups=(),
+        policies=(PolicyRecord("context", Outcome.DENIED, "fault", {"error": error}, (), ()),),
+        nodes=nodes,
+        facts={"error": error, "object": s.object},
+        memory_after=None,
+    )
+
+
+__all__ = ["PolicyEngine", "Situation", "StatedUse", "build_tree", "fault_decision"]
