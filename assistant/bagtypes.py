@@ -654,9 +654,7 @@ def behaviour_tree_msg(
         tick_interval_variance=0.0,
     )
     key_value_cls = ts.types[DIAGNOSTIC_KEY_VALUE_TYPE]
-    visited = [
-        key_value_cls(key=str(key), value=str(value)) for key, value in (blackboard or {}).items()
-    ]
+    visited = [key_value_cls(key=str(key), value=str(value)) for key, value in (blackboard or {}).items()]
     return ts.types[BEHAVIOUR_TREE_TYPE](
         behaviours=behaviours,
         changed=bool(changed),

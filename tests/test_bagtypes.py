@@ -172,9 +172,7 @@ def test_typestore_is_cached_and_has_every_type() -> None:
     assert bt.typestore() is ts
     for name in (*bt.MSG_DEFINITIONS, bt.TIME_TYPE, bt.UUID_TYPE, bt.DIAGNOSTIC_KEY_VALUE_TYPE):
         assert name in ts.types, name
-    assert set(bt.TOPIC_TYPES) == {"/arbor/utterance", "/arbor/sensors", "/arbor/decision"} | {
-        "/arbor/tree"
-    }
+    assert set(bt.TOPIC_TYPES) == {"/arbor/utterance", "/arbor/sensors", "/arbor/decision"} | {"/arbor/tree"}
     assert set(bt.MSG_DEFINITIONS) == set(bt.PY_TREES_TYPES) | set(bt.ARBOR_TYPES)
 
 
@@ -366,9 +364,7 @@ def test_behaviour_tree_msg_maps_like_conversions() -> None:
     assert msg.__msgtype__ == bt.BEHAVIOUR_TREE_TYPE
     assert msg.changed is True
     assert (msg.statistics.count, msg.statistics.stamp) == (12, bt.stamp(WHEN))
-    assert [(kv.key, kv.value) for kv in msg.blackboard_on_visited_path] == [
-        ("/object", "scissors")
-    ]
+    assert [(kv.key, kv.value) for kv in msg.blackboard_on_visited_path] == [("/object", "scissors")]
     assert msg.blackboard_activity == []
 
     by_id = {str(uuid.UUID(bytes=uuid_bytes(b.own_id))): b for b in msg.behaviours}
