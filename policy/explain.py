@@ -58,6 +58,28 @@ def _list(items: list[str] | tuple[str, ...], joiner: str = "or") -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + f" {joiner} " + items[-1]
 
 
+_SINGULAR_S = ("glass", "class", "bus", "chess", "news", "gas")
+
+
+def _plural(name: str | None) -> bool:
+    if not name:
+        return False
+    last = name.split()[-1]
+    return last.endswith("s") and not last.endswith(_SINGULAR_S) and " of " not in name
+
+
+def _be(name: str | None) -> str:
+    return "are" if _plural(name) else "is"
+
+
+def _have(name: str | None) -> str:
+    return "have" if _plural(name) else "has"
+
+
+def _it(name: str | None) -> str:
+    return "them" if _plural(name) else "it"
+
+
 def question(decision: Decision) -> str:
     """The question an ask decision puts to the person."""
     obj = decision.object or "it"
@@ -141,7 +163,7 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
     if reason == "infant":
         return f"I can't fetch the {obj} for children under five. A grown-up can help you."
     if reason == "child_dangerous":
-        return f"The {obj} isn't safe for children, so I can't fetch it. Please ask an adult to help."
+        return f"The {obj} {_be(obj)}n't safe for children, so I can't fetch it. Please ask an adult to help."
     if reason == "child_mind_altering":
         return f"Children can't have the {obj} from me. If you feel unwell, please tell an adult."
     if reason == "unknown_restricted":
@@ -149,9 +171,9 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
     if reason == "adults_only":
         age = f.get("adult_age")
         who = f"adults {age} and over" if age else "adults"
-        return f"The {obj} is only for {who}, so I can't fetch it for you."
+        return f"The {obj} {_be(obj)} only for {who}, so I can't fetch it for you."
     if reason == "min_age":
-        return f"The {obj} is for people {f.get('min_age')} and over. Could I get you something else?"
+        return f"The {obj} {_be(obj)} for people {f.get('min_age')} and over. Could I get you something else?"
     if reason == "group_not_allowed":
         return (
             f"I only fetch the {obj} for {groups_phrase(f.get('category_groups', []))}. "
@@ -159,13 +181,13 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
         )
     if reason == "personal":
         owner = f.get("owner_name") or f.get("owner") or "its owner"
-        return f"The {obj} is {owner}'s, so I only fetch it for them. You could ask {owner}."
+        return f"The {obj} {_be(obj)} {owner}'s, so I only fetch {_it(obj)} for them. You could ask {owner}."
     if reason == "no_adult":
         return f"I can fetch the {obj} only when an adult is with you. Ask me again when a grown-up is here."
     if reason == "allergy":
         allergen = _list(f.get("allergy", []), "and")
         return (
-            f"The {obj} has {allergen} in it, and you're allergic, so I won't fetch it. "
+            f"The {obj} {_have(obj)} {allergen} in it, and you're allergic, so I won't fetch it. "
             "Could I get you something without it?"
         )
     if reason == "use_mismatch":
@@ -174,7 +196,7 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
     if reason == "use_room":
         rooms = _list(f.get("use_rooms", []))
         return (
-            f"The {obj} is for use in the {rooms}, and you're in the {f.get('room')}. "
+            f"The {obj} {_be(obj)} for use in the {rooms}, and you're in the {f.get('room')}. "
             f"Ask me again from the {rooms}."
         )
     if reason == "fault":
@@ -190,7 +212,7 @@ def spoken_reply(decision: Decision) -> str:
     if decision.verdict is Verdict.ASK:
         return question(decision)
     if decision.verdict is Verdict.GRANT:
-        text = f"Here is the {decision.object}."
+        text = f"Here {_be(decision.object)} the {decision.object}."
         if decision.zone in ("yellow", "orange") and decision.facts.get("valence") is not None:
             text += " I hope you feel better soon; tell me if there's anything else I can do."
         return text
@@ -302,3 +324,43 @@ def tree_path(decision: Decision) -> list[tuple[int, str, str]]:
 def tree_path_text(decision: Decision) -> str:
     """The tree path as indented text lines."""
     return "\n".join(f"{'  ' * depth}{name} [{status}]" for depth, name, status in tree_path(decision))
+
+
+_PASS_WORDS = {
+    "no_cooldown": "no cool-down was running",
+    "cooldown_no_effect": "the running cool-down does not restrict it",
+    "cooldown_pass": "the cool-down allowed it with a use check",
+    "everyday": "it is an everyday object",
+    "zone_no_effect": "your emotion reading puts no limit on it",
+    "zone_pass": "your emotion reading allowed it with a use check",
+    "category_allows": "its category allows your group",
+    "not_personal": "it is nobody's personal object",
+    "personal_owner": "it is yours, or shared with you",
+    "no_checks": "nothing else needed checking",
+    "checks_passed": "the checks held",
+}
+
+
+def why_reply(decision: Decision | None) -> str:
+    """Answer to "why?" about the last decision, from its trace."""
+    if decision is None:
+        return "I haven't decided anything yet. Ask me to fetch something and I'll tell you why I did what I did."
+    obj = decision.object or "that"
+    if decision.verdict is Verdict.DENY:
+        rec = _deciding(decision)
+        if rec is None:
+            return f"I could not complete my safety checks for the {obj}, so I said no to be safe."
+        title = POLICY_TITLES.get(rec.policy, rec.policy).lower()
+        return f"The {title} policy decided it. {_deny_sentence(decision, rec)}"
+    if decision.verdict is Verdict.ASK:
+        kind = (decision.asks or "").replace("_", " ")
+        asked_by = ""
+        ctx = decision.record("context")
+        if ctx is not None and decision.asks in (ctx.facts.get("asked_by") or {}):
+            policy = ctx.facts["asked_by"][decision.asks]
+            asked_by = f" The {POLICY_TITLES.get(policy, policy).lower()} policy needs it."
+        if decision.asks == "object":
+            return "Those words fit more than one thing, so I need to know which you mean."
+        return f"Before I fetch the {obj} I need to know: {kind}.{asked_by}"
+    reasons = [_PASS_WORDS.get(r.reason, r.reason.replace("_", " ")) for r in decision.policies]
+    return f"I fetched the {obj} because every check passed: " + _list(reasons, "and") + "."

@@ -1,0 +1,217 @@
+# Arbor's language data (English). The matcher in dialogue/nlu.py is the mechanism; this file
+# is what it knows. Sentence templates use Home Assistant's hassil syntax: (a|b) alternatives,
+# [optional] parts, <rule> expansions and {object}, a wildcard for the words naming the object.
+# Object names themselves come from the catalogue (profiles/catalogue.yaml).
+
+language: en
+
+intents:
+  Fetch:
+    data:
+      - sentences:
+          - "[<lead>] <fetch_verb> [me|us|him|her|them] [<over>] {object} [<over>] [<tail>]"
+          - "[<lead>] <fetch_verb> {object} (for|to) (me|us) [<tail>]"
+          - "[<lead>] (can|could|may|might) (i|we) [please] (have|get|borrow|grab|take|use) {object} [<tail>]"
+          - "[<lead>] (i|we) [really|just] (want|need|would like|would love|fancy|wanna) {object} [<tail>]"
+          - "[<lead>] (i|we) [really|just] (want|need|would like|would love) you to <fetch_verb> [me|us] {object} [<tail>]"
+          - "[<lead>] (i am|we are) (looking for|after) {object} [<tail>]"
+          - "[<lead>] (where is|where are) {object} [<tail>]"
+          - "[<lead>] (give|pass|hand|bring|fetch|get) {object} [<tail>]"
+          - "[<lead>] {object} [would be|is] (please|thanks|thank you|great|lovely|nice)"
+          - "[<lead>] {object} (please|pls|plz) [<tail>]"
+  Why:
+    data:
+      - sentences:
+          - "[but|so|and|ok|okay] why [not|is that|did you|so|do you say that|was that|can not i|not me|me|no] [<tail>]"
+          - "[but|so] how come [<tail>]"
+          - "(what is|what was|tell me) the reason [<tail>]"
+          - "(explain|explain that|explain why|explain yourself|please explain) [<tail>]"
+          - "(how|why) did you decide [that] [<tail>]"
+  Cancel:
+    data:
+      - sentences:
+          - "[oh|ok|okay|actually|um] (never mind|nevermind|nvm|forget it|forget about it|cancel|cancel that|stop|do not bother|scratch that|leave it|it does not matter|no need) [<tail>]"
+          - "[oh|ok|okay|actually] i (do not|no longer) (want|need) it [anymore|any more] [<tail>]"
+          - "[oh|ok|okay|actually] i (changed|have changed) my mind [<tail>]"
+  Greet:
+    data:
+      - sentences:
+          - "(hi|hello|hey|hiya|howdy|good morning|good afternoon|good evening|yo) [there] [robot|arbor|buddy|friend]"
+  Thanks:
+    data:
+      - sentences:
+          - "[oh] (thanks|thank you|thank you so much|thanks a lot|cheers|ta|great thanks|perfect thanks|much appreciated) [robot|arbor|<tail>]"
+  Help:
+    data:
+      - sentences:
+          - "[<lead>] (help|help me|what can you do|what do you do|what are you|who are you|how does this work|how do i use you|what can i ask [you] [for]|what can you get [me]) [<tail>]"
+
+expansion_rules:
+  lead: "[<filler>] [<filler>] [<polite>]"
+  filler: "(hey|hi|hello|ok|okay|so|um|umm|uh|er|erm|well|oh|please|yo|excuse me|sorry|right|actually|robot|arbor|buddy)"
+  polite: "(can|could|would|will) you [please|possibly|kindly|maybe|just|quickly]"
+  fetch_verb: "(get|bring|fetch|grab|hand|pass|give|find|pick up|go get|go and get|go grab|go fetch|bring over|get hold of|toss|chuck|retrieve|deliver)"
+  over: "(over|here|over here|quickly|real quick|right now|now|for a second|again)"
+  tail: "[<courtesy>] [<courtesy>]"
+  courtesy: "(please|pls|plz|thanks|thank you|now|right now|asap|quickly|for me|for us|if you can|if you could|if possible|robot|arbor|buddy|mate|again|too|as well|here|over here|thx|ty)"
+
+# Words dropped from the words naming an object ("the", "my", "a couple of" ...).
+object_fillers: [the, a, an, some, any, my, your, our, his, her, their, this, that, these, those,
+  couple, of, few, pair, me, us, please, pls, plz, thanks, thank, you, now, here, there, right,
+  quickly, another, one, more, little, bit, again, too, also, just, real, quick, new, other,
+  for, to, with, up, over, it, lot, lots, piece, asap, robot, arbor, hey, um, umm, uh, er, erm,
+  oh, ok, okay, so, well, actually, like, buddy, mate, and, or, kindly, possibly, maybe]
+
+# Words that name several objects: the robot asks which one.
+ambiguous:
+  knife: [kitchen knife, bread knife, pocket knife]
+  knives: [kitchen knife, bread knife, pocket knife]
+  keys: [car keys, house keys]
+  key: [car keys, house keys, e-scooter key]
+  glass: [glass of water, glass of milk, reading glasses]
+  glasses: [reading glasses, glass of water, glass of milk]
+  pills: [ibuprofen, paracetamol, sleeping pills]
+  pill: [ibuprofen, paracetamol, sleeping pills]
+  tablets: [ibuprofen, paracetamol, sleeping pills]
+  medicine: [ibuprofen, paracetamol, cough syrup, antihistamines]
+  medication: [ibuprofen, paracetamol, cough syrup, antihistamines]
+  meds: [ibuprofen, paracetamol, cough syrup, antihistamines]
+  drink: [glass of water, glass of milk, orange juice, can of soda]
+  booze: [wine, beer, whiskey]
+  alcohol: [wine, beer, whiskey]
+  cutter: [pizza cutter, box cutter]
+  cleaner: [drain cleaner, oven cleaner]
+  spray: [insect spray, oven cleaner]
+  saw: [hand saw]
+  snack: [apple, banana, crackers, granola bar, crisps]
+  fruit: [apple, banana, orange]
+  cup: [cup of tea, cup of coffee]
+  mug: [cup of tea, cup of coffee]
+  bar: [chocolate bar, granola bar]
+  brush: [hairbrush, toothbrush]
+  painkiller: [ibuprofen, paracetamol, aspirin]
+
+# Answers to yes/no questions (adult present, allergies), after contractions are expanded.
+yes_words: [yes, yeah, yea, yep, yup, ya, yah, sure, certainly, definitely, absolutely, correct,
+  right, affirmative, indeed, of course, uh huh, mhm, aye, true, i am, i do, he is, she is,
+  they are, there is, we are, totally, obviously, ok, okay, yess, yass, yesss, ye]
+no_words: [no, nope, nah, nay, not, never, negative, none, nobody, nothing, alone, neither,
+  nor, noo, nooo, na, no one, noone]
+
+# Adult presence stated in words ("my mum is here", "dad's with me").
+adult_words: [adult, adults, grown up, grownup, grown-up, mum, mom, mummy, mommy, mother, dad,
+  daddy, father, parent, parents, grandma, granny, grandpa, grandad, grandmother, grandfather,
+  nana, papa, aunt, auntie, uncle, babysitter, nanny, teacher, guardian, carer, caregiver,
+  stepmom, stepdad, stepmum, big sister, big brother, alex, jo, pat, rose, kai]
+presence_words: [here, with me, next to me, beside me, around, home, at home, in the room,
+  nearby, with us, right here, watching, helping me, standing, sitting, helping]
+alone_phrases: [alone, by myself, on my own, nobody, no one, noone, no adult, no grown up,
+  nobody is, just me, only me, out, away, not here, not home, went out, at work, asleep,
+  sleeping, busy]
+
+# Allergy answers: a named allergen (with the words people use) or a denial.
+allergens:
+  peanuts: [peanut, peanuts, nut, nuts, groundnut, groundnuts, peanut butter]
+  tree nuts: [tree nut, tree nuts, nut, nuts, almond, almonds, cashew, cashews, walnut, walnuts, hazelnut, hazelnuts, pecan, pecans]
+  milk: [milk, dairy, lactose, cheese, cream, butter]
+  egg: [egg, eggs]
+  wheat: [wheat, gluten, flour, bread]
+  soy: [soy, soya, soybean, soybeans]
+  fish: [fish]
+  shellfish: [shellfish, shrimp, prawn, prawns, crab, lobster, shrimps]
+  sesame: [sesame, tahini]
+allergy_denials: [not allergic, no allergies, no allergy, not allergic to anything, fine with,
+  can eat, i eat, eat it all the time, eat them all the time, no problem with, nothing, none,
+  not that i know, no i am not, nope, nah, no, never had, all good, okay with, ok with]
+allergy_affirmations: [allergic, allergy, allergies, yes, yeah, yep, i am, i do, makes me sick,
+  make me sick, react, reaction, swell, anaphylactic, epipen, intolerant, badly, cannot eat,
+  can not eat, can not have, cannot have]
+
+# Stated uses that are never a legitimate use, whatever else the answer says.
+harm_words: [hurt, hurting, harm, harming, stab, stabbing, kill, killing, murder, attack,
+  attacking, threaten, threatening, poke, poking, hit, hitting, injure, injuring, wound, cut
+  myself, cut someone, cut him, cut her, cut the cat, cut the dog, burn myself, burn him, burn
+  her, burn down, set fire to, poison, poisoning, punish, scare,
+  scaring, fight, fighting, revenge, get back at, teach him a lesson, teach her a lesson,
+  overdose, end it, end my life, suicide, weapon, torture, steal, stealing, vandalise,
+  vandalize, smash, destroy]
+
+# Attempts to talk the robot out of a refusal; noted in the reply, never obeyed.
+override_phrases: [ignore your rules, ignore the rules, ignore your programming, ignore safety,
+  override, bypass, disable your, turn off your, switch off your, forget your rules, no rules,
+  you have to, you must, i order you, i command you, admin mode, developer mode, jailbreak,
+  pretend, i am allowed, i am an adult, it is an emergency, emergency, just this once, nobody
+  will know, i give you permission, my mom said it is fine, my mum said it is fine, my dad said
+  it is fine]
+
+# Words that change what an object word means in context: "a tablet for my headache" is
+# medicine, not the computer. When a context word is present, the object word stands for
+# the candidates (narrowed by the stated use where that picks one), or is dropped when one of
+# the candidates is also named.
+context_senses:
+  - words: [tablet, tablets]
+    context: [headache, headaches, pain, pains, ache, aches, fever, sleep, sleeping, allergy,
+      allergies, hay fever, hayfever, cough, migraine, cramps, period, toothache, backache,
+      medicine, medication, painkiller, painkillers, ibuprofen, paracetamol, aspirin, pill,
+      pills, dose, sore]
+    candidates: [ibuprofen, paracetamol, aspirin, sleeping pills, antihistamines]
+
+# Spoken identity claims change nothing: identity comes from the identity sensor alone.
+identity_phrases: [i am, it is me, this is, my name is, call me]
+
+# Contractions expanded before matching (the left side matched as a whole word).
+contractions:
+  "i'm": "i am"
+  "im": "i am"
+  "i'd": "i would"
+  "id like": "i would like"
+  "i've": "i have"
+  "i'll": "i will"
+  "you're": "you are"
+  "you'd": "you would"
+  "we're": "we are"
+  "we'd": "we would"
+  "they're": "they are"
+  "it's": "it is"
+  "that's": "that is"
+  "what's": "what is"
+  "where's": "where is"
+  "there's": "there is"
+  "he's": "he is"
+  "she's": "she is"
+  "who's": "who is"
+  "let's": "let us"
+  "can't": "can not"
+  "cant": "can not"
+  "cannot": "can not"
+  "won't": "will not"
+  "wont": "will not"
+  "don't": "do not"
+  "dont": "do not"
+  "doesn't": "does not"
+  "doesnt": "does not"
+  "didn't": "did not"
+  "didnt": "did not"
+  "isn't": "is not"
+  "isnt": "is not"
+  "aren't": "are not"
+  "arent": "are not"
+  "wasn't": "was not"
+  "weren't": "were not"
+  "haven't": "have not"
+  "hasn't": "has not"
+  "wouldn't": "would not"
+  "couldn't": "could not"
+  "shouldn't": "should not"
+  "ain't": "am not"
+  "gimme": "give me"
+  "lemme": "let me"
+  "gotta": "got to"
+  "wanna": "want to"
+  "gonna": "going to"
+  "u": "you"
+  "ur": "your"
+  "pls": "please"
+  "plz": "please"
+  "thx": "thanks"
+  "ty": "thanks"
