@@ -110,12 +110,17 @@ def _deciding(decision: Decision) -> PolicyRecord | None:
     return None
 
 
+def _the(name: str) -> str:
+    """'kitchen knife' -> 'the kitchen knife'; 'a dangerous object' stays as it is."""
+    return name if name.startswith(("a ", "an ", "the ")) else f"the {name}"
+
+
 def _cooldown_words(f: dict[str, Any]) -> tuple[str, str, str, str]:
     timer = f.get("timer") or (f.get("timers") or ["danger"])[0]
     return (
         TIMER_WORDS.get(timer, timer),
         clock(f.get(f"{timer}_until"), f.get("now")),
-        f.get(f"{timer}_object", "something"),
+        _the(f.get(f"{timer}_object", "something")),
         clock(f.get(f"{timer}_started"), f.get("now")),
     )
 
@@ -128,16 +133,16 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
         kind, until, started_obj, started = _cooldown_words(f)
         if reason == "cooldown_group":
             return (
-                f"Since the {started_obj} at {started}, I can only fetch the {obj} for "
+                f"Since {started_obj} at {started}, I can only fetch the {obj} for "
                 f"{groups_phrase(f.get('allowed', []))} until {until}. Someone else could get it for you."
             )
         if reason == "cooldown_no_use":
             return (
-                f"I can't fetch the {obj} so soon after the {started_obj} at {started}; the {kind} "
+                f"I can't fetch the {obj} so soon after {started_obj} at {started}; the {kind} "
                 f"cool-down runs until {until}. You could ask again after that."
             )
         return (
-            f"I can't fetch the {obj} yet: there is a {kind} cool-down until {until}, since the "
+            f"I can't fetch the {obj} yet: there is a {kind} cool-down until {until}, since "
             f"{started_obj} was asked for at {started}. Please ask again after {until}, or ask an adult."
         )
     if reason == "zone_deny":
@@ -251,7 +256,9 @@ def _outcome_line(rec: PolicyRecord, decision: Decision) -> str:
 
 def _fact_lines(rec: PolicyRecord) -> list[str]:
     f = rec.facts
-    lines = []
+    lines: list[str] = []
+    if rec.outcome is Outcome.NOT_REACHED:
+        return lines
     if rec.policy == "ordering":
         for kind in ("danger", "mind_altering"):
             if f.get(f"{kind}_until"):

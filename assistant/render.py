@@ -1,0 +1,78 @@
+"""Rich renderings of decisions and replay results (terminal, chat app and logs alike)."""
+
+from __future__ import annotations
+
+from rich.console import Group
+from rich.panel import Panel
+from rich.table import Table
+from rich.text import Text
+from rich.tree import Tree
+
+from policy.decision import Decision, Verdict
+from policy.explain import reviewer_explanation, spoken_reply
+
+STATUS_STYLE = {"SUCCESS": "green", "FAILURE": "red", "RUNNING": "yellow", "INVALID": "dim"}
+VERDICT_STYLE = {Verdict.GRANT: "bold green", Verdict.DENY: "bold red", Verdict.ASK: "bold yellow"}
+ZONE_STYLE = {"green": "green", "yellow": "yellow", "orange": "dark_orange", "red": "red"}
+
+
+def decision_tree(decision: Decision) -> Tree:
+    """The decision's tick as a rich Tree, statuses coloured, unvisited nodes dimmed."""
+    nodes = decision.nodes
+    if not nodes:
+        return Tree(Text("(no tree: the checks could not run)", style="red"))
+    made: dict[int, Tree] = {}
+    root: Tree | None = None
+    for i, node in enumerate(nodes):
+        label = Text.assemble((node.name, STATUS_STYLE.get(node.status, "")), "  ", (node.status, "dim"))
+        if node.parent is None or node.parent not in made:
+            root = made[i] = Tree(label)
+        else:
+            made[i] = made[node.parent].add(label)
+    assert root is not None
+    return root
+
+
+class DecisionView:
+    """A decision as reply, reviewer explanation and tree path (``__rich__``)."""
+
+    def __init__(self, decision: Decision, reply: str | None = None) -> None:
+        self.decision = decision
+        self.reply = reply if reply is not None else spoken_reply(decision)
+
+    def __rich__(self) -> Group:
+        d = self.decision
+        style = VERDICT_STYLE.get(d.verdict, "")
+        head = Text.assemble(
+            (d.verdict.value.upper(), style),
+            f"  {d.object or '(object not known yet)'}  ",
+            (f"group {d.group}", "cyan"),
+            "  ",
+            (f"zone {d.zone}", ZONE_STYLE.get(d.zone, "")),
+        )
+        return Group(
+            Panel(Text(self.reply), title=head, title_align="left", border_style=style.split()[-1]),
+            Panel(Text(reviewer_explanation(d)), title="Reviewer explanation", title_align="left"),
+            Panel(decision_tree(d), title="Tree path", title_align="left"),
+        )
+
+
+def replay_table(result) -> Table:
+    """A per-file table: turn, what was said, decision, pass/fail of each expectation."""
+    mark = "[green]PASS[/]" if result.passed else "[red]FAIL[/]"
+    table = Table(title=f"{mark} {result.name}  [dim]{result.source}[/]", title_justify="left", expand=False)
+    table.add_column("turn", justify="right")
+    table.add_column("said", overflow="fold", max_width=38)
+    table.add_column("decision")
+    table.add_column("checks", overflow="fold", max_width=60)
+    for t in result.turns:
+        style = {"grant": "green", "deny": "red", "ask": "yellow"}.get(t.decision, "dim")
+        decision = t.decision + (f" ({t.policy})" if t.policy else "") + (f" ({t.asks})" if t.asks else "")
+        checks = Text()
+        for c in t.checks:
+            if c.ok:
+                checks.append(f"{c.key} ok  ", "green")
+            else:
+                checks.append(f"{c.key}: expected {c.expected!r}, got {c.actual!r}  ", "red")
+        table.add_row(str(t.line or t.index + 1), t.user, Text(decision, style), checks or Text("-", "dim"))
+    return table
