@@ -1,0 +1,206 @@
+"""Session commands: chat, sessions, show, export, audit, bag, explain.
+
+Each is a thin layer over :mod:`assistant.store` and friends; ``register()`` adds them to the
+``arbor`` parser. Output files are written whole or not at all (a temporary file renamed into
+place), and an existing file is never overwritten without ``--force``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
+
+
+def _store(args: argparse.Namespace):
+    from .store import Store
+
+    return Store.open(args.data)
+
+
+def _console(stderr: bool = False):
+    from rich.console import Console
+
+    return Console(stderr=stderr, highlight=False)
+
+
+def write_output(path: str | Path, text: str, *, force: bool = False) -> Path:
+    """Write ``text`` to ``path`` atomically; refuse to overwrite unless ``force``."""
+    from .store import StoreError
+
+    path = Path(path)
+    if path.exists() and not force:
+        raise StoreError(f"{path} already exists; choose another name or pass --force")
+    if path.parent and not path.parent.exists():
+        raise StoreError(f"the folder {path.parent} does not exist")
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except OSError as exc:
+        Path(tmp).unlink(missing_ok=True)
+        raise StoreError(f"could not write {path}: {exc.strerror or exc}") from exc
+    return path
+
+
+def _guard(fn):
+    """Turn StoreError into a clear message and exit code 2."""
+
+    def run(args: argparse.Namespace) -> int:
+        from .store import StoreError
+
+        try:
+            return fn(args)
+        except StoreError as exc:
+            _console(stderr=True).print(f"arbor {args.command}: {exc}", style="red", markup=False)
+            return EXIT_INVALID
+
+    run.__doc__ = fn.__doc__
+    return run
+
+
+@_guard
+def cmd_sessions(args: argparse.Namespace) -> int:
+    """arbor sessions: a table of the stored sessions."""
+    from rich.table import Table
+
+    store = _store(args)
+    rows = store.sessions()
+    table = Table(title=f"Sessions in {store.path}", title_justify="left")
+    for col in ("id", "household", "start", "turns", "grants", "denials", "asks"):
+        table.add_column(col, justify="right" if col in ("turns", "grants", "denials", "asks") else "left")
+    for s in rows:
+        table.add_row(
+            s.id, s.household, s.started_at, str(s.turns), str(s.grants), str(s.denials), str(s.asks)
+        )
+    _console().print(table if rows else "No sessions yet. Start one with `arbor chat`.")
+    return EXIT_OK
+
+
+@_guard
+def cmd_show(args: argparse.Namespace) -> int:
+    """arbor show SESSION: every turn with its decision."""
+    from rich.table import Table
+
+    record = _store(args).session(args.session)
+    table = Table(title=f"Session {record.id} · {record.household} · {record.app}", title_justify="left")
+    for col in ("#", "clock", "speaker", "said", "reply", "decision"):
+        table.add_column(col, overflow="fold")
+    for t in record.turns:
+        d = t.decision
+        verdict = f"{d.verdict.value}" + (f" ({d.policy})" if d and d.policy else "") if d else "-"
+        table.add_row(str(t.seq), t.clock.strftime("%H:%M"), t.speaker, t.text, t.reply, verdict)
+    _console().print(table)
+    return EXIT_OK
+
+
+@_guard
+def cmd_export(args: argparse.Namespace) -> int:
+    """arbor export SESSION -o FILE: the session as a replayable transcript."""
+    from policy.config import load_profiles
+
+    from .export import session_transcript
+    from .transcript import dump_transcript
+
+    record = _store(args).session(args.session)
+    transcript = session_transcript(record, load_profiles(args.profiles))
+    path = write_output(args.output, dump_transcript(transcript), force=args.force)
+    _console().print(
+        f"wrote {path} ({len(record.turns)} turns); check it with `arbor replay {path}`", markup=False
+    )
+    return EXIT_OK
+
+
+@_guard
+def cmd_audit(args: argparse.Namespace) -> int:
+    """arbor audit verify: check the decision hash chain."""
+    report = _store(args).verify()
+    out = _console()
+    if report.ok:
+        out.print(f"ok: {report.checked} decisions, the chain is intact", markup=False)
+        return EXIT_OK
+    err = _console(stderr=True)
+    for p in report.problems:
+        where = f"decision {p.decision_id}" if p.decision_id is not None else "chain"
+        err.print(f"{where}: {p.problem}", style="red", markup=False)
+    err.print(f"{len(report.problems)} problems in {report.checked} decisions", style="red", markup=False)
+    return EXIT_FAILED
+
+
+def _has(module: str) -> bool:
+    return importlib.util.find_spec(module) is not None
+
+
+def register(sub: Any) -> None:
+    """Add the session commands to the ``arbor`` parser."""
+
+    def data_arg(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--data", metavar="DIR", help="data directory (default: the user data dir; env ARBOR_DATA)"
+        )
+
+    if _has("assistant.chat"):
+        from .chat import cmd_chat
+
+        p = sub.add_parser("chat", help="chat with the robot in the terminal (Textual app)")
+        p.add_argument(
+            "--household", default="demo", metavar="NAME|PATH", help="household profile (default: demo)"
+        )
+        data_arg(p)
+        p.add_argument("--voice", action="store_true", help="speak every reply (espeak-ng)")
+        p.add_argument("--start", metavar="TIME", help="the simulated clock's start (ISO time; default now)")
+        p.set_defaults(func=_guard(cmd_chat))
+
+    p = sub.add_parser("sessions", help="list the stored sessions")
+    data_arg(p)
+    p.set_defaults(func=cmd_sessions)
+
+    p = sub.add_parser("show", help="show one stored session turn by turn")
+    p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
+    data_arg(p)
+    p.set_defaults(func=cmd_show)
+
+    p = sub.add_parser("export", help="write a stored session as a replayable transcript")
+    p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
+    p.add_argument("-o", "--output", required=True, metavar="FILE", help="transcript file to write")
+    p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
+    data_arg(p)
+    p.set_defaults(func=cmd_export)
+
+    p = sub.add_parser("audit", help="check the decision record's hash chain")
+    p.add_argument("action", choices=["verify"], help="verify: report changed, removed or re-ordered rows")
+    data_arg(p)
+    p.set_defaults(func=cmd_audit)
+
+    if _has("assistant.bag"):
+        from .bag import cmd_bag
+
+        p = sub.add_parser("bag", help="build a ROS 2 bag of a stored session")
+        p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
+        p.add_argument(
+            "-o", "--output", required=True, metavar="DIR", help="bag directory to create (must not exist)"
+        )
+        p.add_argument(
+            "--storage", choices=["mcap", "sqlite3"], default="mcap", help="storage plugin (default mcap)"
+        )
+        data_arg(p)
+        p.set_defaults(func=_guard(cmd_bag))
+
+    if _has("assistant.report"):
+        from .report import cmd_explain
+
+        p = sub.add_parser("explain", help="a report of a session a family can read and a reviewer can check")
+        p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
+        p.add_argument("--format", choices=["md", "html"], default="md", help="markdown (default) or html")
+        p.add_argument("-o", "--output", metavar="FILE", help="file to write (default: print)")
+        p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
+        data_arg(p)
+        p.set_defaults(func=_guard(cmd_explain))
