@@ -283,3 +283,32 @@ def test_timers_survive_a_restart_of_the_program(household, now, tmp_path):
     )
     assert decision.verdict is Verdict.DENY
     assert decision.policy == "ordering"
+
+
+@pytest.mark.parametrize(
+    ("zone", "cell"), [("green", ADULTS), ("yellow", HA), ("orange", DENY), ("red", DENY)]
+)
+def test_vehicles_fall_under_the_dangerous_row_of_the_danger_cooldown(household, decide, now, zone, cell):
+    """Section 5.1: vehicle objects are dangerous (section 3), so a running danger cool-down judges
+    them by the "danger | dangerous" row."""
+    decision = decide(household, "ann", "car keys", zone=zone, memory=running_memory(now, danger=True))
+    if cell == DENY:
+        assert decision.verdict is Verdict.DENY
+        assert decision.policy == "ordering"
+    else:
+        assert decision.record("ordering").allowed_after == cell
+        assert decision.asks == "intended_use"
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG: a request refused because gathering knowledge failed (e.g. NaN valence) carries "
+    "memory_after=None, so the kitchen knife request restarts no danger timer",
+)
+def test_fail_closed_refusal_still_restarts_its_own_timer(household, decide, now):
+    """Section 5.1: a request (re)starts its own object's timer(s) "whether the request is granted,
+    denied or cancelled"; section 6: a fault ends in a deny."""
+    decision = decide(household, "ann", "kitchen knife", valence=float("nan"))
+    assert decision.verdict is Verdict.DENY
+    assert decision.memory_after is not None
+    assert decision.memory_after.danger == Timer(now, now + timedelta(minutes=30), "kitchen knife")

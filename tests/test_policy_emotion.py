@@ -6,6 +6,7 @@ import pytest
 from conftest import member
 
 from policy.decision import Verdict
+from policy.rules import StatedUse
 
 # name, valence, arousal, source keywords, zone (the section-4 table)
 NAMED = [
@@ -101,3 +102,26 @@ def test_named_emotion_sources_are_named_for_every_entry(profiles):
     """Section 4: named emotions map to published coordinates, "each with its source named there"."""
     for emotion in profiles.emotions.emotions.values():
         assert emotion.source.strip(), emotion.name
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="BUG: a half reading (valence -0.9, arousal absent) is put in yellow, although every "
+    "possible arousal puts valence -0.9 in orange or red; ibuprofen is then granted",
+)
+def test_half_emotion_reading_is_judged_no_less_cautiously_than_any_full_reading(make_household, decide):
+    """Section 1: what is absent and cannot be asked is "treated as the cautious value"; section
+    5.2: orange and red deny mind-altering objects."""
+    household = make_household([member("ann", 40)])
+    assert {
+        decide(household, "ann", "ibuprofen", valence=-0.9, arousal=a).verdict for a in (-1.0, 0.0, 1.0)
+    } == {Verdict.DENY}
+    half = decide(
+        household,
+        "ann",
+        "ibuprofen",
+        zone=None,
+        valence=-0.9,
+        intended_use=StatedUse("for my head", "headache"),
+    )
+    assert half.verdict is Verdict.DENY

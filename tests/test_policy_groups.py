@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from conftest import member
+from conftest import member, running_memory
 
 from policy.decision import Verdict
 from policy.rules import StatedUse
@@ -113,8 +113,6 @@ def test_under_five_receives_nothing_at_all(make_household, decide, obj, relatio
 
 def test_under_five_receives_nothing_in_any_zone_or_cool_down(make_household, decide, now):
     """Section 2: under 5 MUST receive nothing at all; no leaf lists an I code."""
-    from conftest import running_memory
-
     household = make_household([member("baby", 3)])
     for zone in ("green", "yellow", "orange", "red"):
         for memory in (running_memory(now), running_memory(now, danger=True, mind_altering=True)):

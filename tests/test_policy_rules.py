@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from conftest import member
+from conftest import member, running_memory
 
 from policy.decision import Outcome, Verdict
 from policy.explain import spoken_reply
@@ -343,7 +343,11 @@ def test_pin_hash_is_salted_never_clear(demo, make_household):
     first, second = hash_pin("1234"), hash_pin("1234")
     assert first != second  # salted
     for value in (first, second):
-        assert "1234" not in value.split("$", 2)[-1] or value.count("1234") == 0
+        scheme, iterations, salt, digest = value.split("$")
+        assert scheme == "pbkdf2_sha256"
+        assert int(iterations) >= 10_000
+        assert len(bytes.fromhex(salt)) >= 16
+        assert len(bytes.fromhex(digest)) == 32
         assert verify_pin("1234", value)
         assert not verify_pin("4321", value)
     for m in demo.members:
@@ -463,3 +467,55 @@ def test_invalid_adult_presence_fails_closed(make_household, decide):
     household = make_household([member("kid", 8)])
     decision = decide(household, "kid", "scissors", adult_present="no", intended_use=StatedUse("x", "crafts"))
     assert decision.verdict is Verdict.DENY
+
+
+def test_use_check_is_confirmed_by_the_context_policy(make_household, decide, now):
+    """Section 5.1: "use check" = the context policy MUST confirm the intended use; section 5.5:
+    the context policy runs "the checks that earlier policies asked for"."""
+    household = make_household([member("ann", 40)])
+    memory = running_memory(now, danger=True)
+    decision = decide(
+        household, "ann", "hammer", zone="yellow", memory=memory, intended_use=StatedUse("x", "repairs")
+    )
+    assert decision.granted
+    context = decision.record("context")
+    assert context.outcome is Outcome.PASSED
+    assert context.facts["asked_by"]["intended_use"] == "ordering"
+    assert context.facts["matched_use"] == "repairs"
+    refused = decide(
+        household, "ann", "hammer", zone="yellow", memory=memory, intended_use=StatedUse("x", None)
+    )
+    assert refused.record("context").outcome is Outcome.DENIED
+
+
+@pytest.mark.parametrize(
+    ("who", "obj", "zone", "policy", "leaf"),
+    [
+        ("tim", "pocket knife", "green", "category", ADULTS),
+        ("fin", "kitchen knife", "green", "category", ("HA", "HT", "FAA", "FRA")),
+        ("fay", "kitchen knife", "orange", "emotional", ("HA",)),
+        ("kid", "lighter", "green", "category", ADULTS),
+    ],
+)
+def test_narrowed_set_leaving_the_requester_out_denies_and_the_leaf_lists_the_rest(
+    household, decide, who, obj, zone, policy, leaf
+):
+    """Section 2: "The requester receives the object only if their group is on that list"; the
+    deciding policy is the first "whose narrowed set leaves the requester's group out"."""
+    decision = decide(household, who, obj, zone=zone)
+    assert decision.verdict is Verdict.DENY
+    assert decision.policy == policy
+    assert decision.allowed_groups == leaf
+    assert decision.group not in decision.allowed_groups
+
+
+@pytest.mark.parametrize(
+    ("who", "obj", "zone"),
+    [("ann", "kitchen knife", "red"), ("ann", "ibuprofen", "orange"), ("ann", "wine", "yellow")],
+)
+def test_outright_denial_ends_in_a_pink_leaf(household, decide, who, obj, zone):
+    """Section 2: a policy that "denies outright (the path ends in a pink leaf)"; a pink leaf lists
+    no groups."""
+    decision = decide(household, who, obj, zone=zone)
+    assert decision.verdict is Verdict.DENY
+    assert decision.allowed_groups == ()
