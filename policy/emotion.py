@@ -85,9 +85,19 @@ class EmotionGrid:
     source: str = "<inline>"
 
     def zone(self, valence: float | None, arousal: float | None) -> str:
-        """The zone of a reading; an absent reading is the cautious yellow."""
-        if valence is None or arousal is None:
+        """The zone of a reading; an absent reading is the cautious yellow.
+
+        Half a reading (one axis absent or not a number) is judged by the most severe zone the
+        known axis allows, since the absent one could be anything.
+        """
+        if valence is not None and valence != valence:  # NaN: no reading on that axis
+            valence = None
+        if arousal is not None and arousal != arousal:
+            arousal = None
+        if valence is None and arousal is None:
             return ABSENT_ZONE
+        if valence is None or arousal is None:
+            return self._most_severe(valence, arousal)
         cache: dict = self.__dict__.setdefault("_cache", {})
         zone = cache.get((valence, arousal))
         if zone is None:
@@ -99,6 +109,15 @@ class EmotionGrid:
             if len(cache) < 10_000:  # readings repeat; the bound keeps memory flat
                 cache[(valence, arousal)] = zone
         return zone
+
+    def _most_severe(self, valence: float | None, arousal: float | None) -> str:
+        # Every bound of every box is a candidate edge: sampling on and beside each edge and
+        # on a fine grid finds every zone the free axis can reach.
+        edges = {b for rule in self.rules for box in rule.boxes for _, b in box.bounds}
+        samples = {x / 100 for x in range(-100, 101)} | {e + d for e in edges for d in (-1e-9, 0.0, 1e-9)}
+        samples = {x for x in samples if -1.0 <= x <= 1.0}
+        zones = {self.zone(valence, x) if valence is not None else self.zone(x, arousal) for x in samples}
+        return max(zones, key=ZONES.index)
 
     def rule(self, zone: str) -> ZoneRule | None:
         """The rule that defines ``zone``."""

@@ -173,6 +173,12 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
         return f"Children can't have the {obj} from me. If you feel unwell, please tell an adult."
     if reason == "unknown_restricted":
         return f"I don't recognise you, so I can't fetch the {obj}. Someone who lives here can ask me for it."
+    if reason == "unknown_age":
+        limit = f"people {f['min_age']} and over" if f.get("min_age") is not None else "adults"
+        return (
+            f"I don't recognise you, so I can't tell your age, and the {obj} {_be(obj)} only for {limit}. "
+            "Someone who lives here can ask me."
+        )
     if reason == "adults_only":
         age = f.get("adult_age")
         who = f"adults {age} and over" if age else "adults"
@@ -248,7 +254,7 @@ def _outcome_line(rec: PolicyRecord, decision: Decision) -> str:
     elif r.startswith(("cooldown", "zone")):
         line = f"cell: {f.get('cell')}"
     elif r.startswith("needs_"):
-        line = f"waiting for an answer: {r.removeprefix('needs_').replace('_', ' ')}"
+        line = r.removeprefix("needs_").replace("_", " ")
     else:
         line = _deny_sentence(decision, rec) if rec.outcome is Outcome.DENIED else r
     return f"{rec.outcome.value}: {line}"

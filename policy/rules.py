@@ -139,20 +139,28 @@ def judge_ordering(j: Judgement, tables: PolicyTables) -> PolicyRecord:
     if not running:
         return _rec(j, "ordering", NOT_NEEDED, "no_cooldown")
     kinds = f.object.kinds
-    best: tuple[str, Cell] | None = None
-    cells = []
+    own: dict[str, Cell] = {}
     for timer in running:
         rows = tables.ordering.get(timer, NO_DETAIL)
-        own = Cell.strictest([rows[k][f.zone] for k in kinds if k in rows])
-        if own is not None:
-            cells.append(own)
-            if best is None or own.deny:
-                best = (timer, own)
-    cell = Cell.strictest(cells)
-    if cell is None or best is None:
+        cell = Cell.strictest([rows[k][f.zone] for k in kinds if k in rows])
+        if cell is not None:
+            own[timer] = cell
+    cell = Cell.strictest(list(own.values()))
+    if cell is None:
         return _rec(j, "ordering", PASSED, "cooldown_no_effect")
-    # The timer named in the wording: the one whose own cell denies, else the first.
-    return _apply_cell(j, "ordering", cell, "cooldown", {"timer": best[0]})
+    return _apply_cell(j, "ordering", cell, "cooldown", {"timer": _naming_timer(own, running, f.group)})
+
+
+def _naming_timer(own: dict[str, Cell], running: dict, group: str) -> str:
+    """The timer a reply names: one whose own cell denies, else one whose groups leave the
+    requester out, else the one that runs longest."""
+    for timer, cell in own.items():
+        if cell.deny:
+            return timer
+    for timer, cell in own.items():
+        if cell.groups is not None and group not in cell.groups:
+            return timer
+    return max(own, key=lambda t: running[t].until)
 
 
 def judge_emotional(j: Judgement, tables: PolicyTables) -> PolicyRecord:
@@ -177,6 +185,9 @@ def judge_category(j: Judgement) -> PolicyRecord:
         return _rec(j, "category", DENIED, "infant")
     if not j.narrow(obj.groups):
         return _rec(j, "category", DENIED, _exclusion_reason(f))
+    if member is None and (obj.adults_only or obj.min_age is not None):
+        # Anyone the robot does not recognise has no known age: the cautious value holds.
+        return _rec(j, "category", DENIED, "unknown_age")
     if member is not None:
         if obj.adults_only and member.age < f.household.adult_age:
             j.allowed = j.allowed & ADULTS_ONLY
@@ -303,7 +314,7 @@ def finish_record(record: PolicyRecord, f: Facts, asked: dict[str, str]) -> Poli
             facts["age"] = f.member.age
         if record.reason == "adults_only":
             facts["adult_age"] = f.household.adult_age
-        if record.reason == "min_age":
+        if record.reason in ("min_age", "unknown_age"):
             facts["min_age"] = obj.min_age
         if obj.allergens:
             facts["allergens"] = list(obj.allergens)

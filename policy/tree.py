@@ -22,7 +22,8 @@ a file or a sensor. Any exception ends in a refusal (fail closed).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import math
+from dataclasses import dataclass, field, replace
 from datetime import datetime
 
 import py_trees
@@ -204,6 +205,18 @@ class GatherKnowledge(py_trees.behaviour.Behaviour):
             arousal is not None and not -1.0 <= arousal <= 1.0
         ):
             raise ValueError(f"emotion reading ({valence!r}, {arousal!r}) is outside [-1, 1]")
+        adult_present = context.adult_present
+        if adult_present is not None and adult_present is not True and adult_present is not False:
+            raise TypeError(f"context.adult_present must be true, false or absent, not {adult_present!r}")
+        if answers.allergies is not None and type(answers.allergies) is not frozenset:
+            raise TypeError("answers.allergies must be a set of allergens or absent")
+        if answers.intended_use is not None and type(answers.intended_use) is not StatedUse:
+            raise TypeError("answers.intended_use must be a StatedUse or absent")
+        if context.room is not None and type(context.room) is not str:
+            raise TypeError("context.room must be a room name or absent")
+        memory = _STORAGE[K_MEMORY]
+        if type(memory) is not CooldownState:
+            raise TypeError("memory must be a CooldownState")
         member = household.member(requester.id)
         group = household.group_of(requester.id)
         band = "U" if member is None else age_band(member.age, household.adult_age)
@@ -218,10 +231,10 @@ class GatherKnowledge(py_trees.behaviour.Behaviour):
             valence=valence,
             arousal=arousal,
             room=context.room,
-            adult_present=context.adult_present,
+            adult_present=adult_present,
             stated_use=answers.intended_use,
             allergies_answer=answers.allergies,
-            memory=_STORAGE[K_MEMORY],
+            memory=memory,
             now=now,
         )
         return Judgement(facts=facts, allowed=starting_groups(group))
@@ -423,6 +436,7 @@ class PolicyEngine:
     def __init__(self, profiles: Profiles) -> None:
         self.profiles = profiles
         self.root = build_tree(profiles)
+        self._repeat: py_trees.decorators.Repeat = self.root  # type: ignore[assignment]
         self.bb = py_trees.blackboard.Client(name="policy engine", namespace=NAMESPACE)
         for key in (
             "request",
@@ -458,7 +472,10 @@ class PolicyEngine:
         bb.household = s.household
         bb.emotion = Emotion(s.valence, s.arousal)
         bb.context = Context(normalise_room(s.room), s.adult_present)
-        bb.answers = Answers(s.intended_use, s.allergies)
+        allergies = s.allergies
+        if isinstance(allergies, frozenset | set | list | tuple):
+            allergies = frozenset(" ".join(str(a).lower().split()) for a in allergies)
+        bb.answers = Answers(s.intended_use, allergies)
         bb.memory = s.memory
         bb.clock = s.now
         bb.judgement = None
@@ -466,17 +483,41 @@ class PolicyEngine:
 
     def tick(self) -> list[py_trees.behaviour.Behaviour]:
         """Tick the root once; the nodes visited this tick, in the order they finished."""
+        # One pass per fetch request: the Repeat decorator's success count is not carried
+        # from one request to the next (it would make equal requests decide unequally).
+        self._repeat.success = 0
         # A node is yielded once, after its own tick, so its status is then final.
         return list(self.root.tick())
 
     def decide(self, situation: Situation) -> Decision:
-        """One tick over the situation; never raises, never grants on error."""
+        """One tick over the situation; never raises, never grants on error.
+
+        When the words fit several objects, candidates that known facts already rule out are
+        not offered: if none is left the first one's refusal stands (no question is asked),
+        and if one is left the request is for that one.
+        """
+        if situation.object is None and len(situation.candidates) > 1:
+            return self._decide_among(situation)
+        return self._decide_one(situation)
+
+    def _decide_one(self, situation: Situation) -> Decision:
         try:
             self.write_blackboard(situation)
             visited = self.tick()
             return self._decision(situation, visited)
         except Exception as exc:
             return fault_decision(situation, self.profiles, f"{type(exc).__name__}: {exc}")
+
+    def _decide_among(self, situation: Situation) -> Decision:
+        outcomes = [
+            (c, self._decide_one(replace(situation, object=c, candidates=()))) for c in situation.candidates
+        ]
+        possible = tuple(c for c, d in outcomes if d.verdict is not Verdict.DENY)
+        if not possible:
+            return outcomes[0][1]
+        if len(possible) == 1:
+            return next(d for c, d in outcomes if c == possible[0])
+        return self._decide_one(replace(situation, candidates=possible))
 
     def _decision(self, s: Situation, ticked: list[py_trees.behaviour.Behaviour]) -> Decision:
         outcome: Outcome_ = _STORAGE[K_OUTCOME]
@@ -564,6 +605,13 @@ class PolicyEngine:
         return fault_decision(s, self.profiles, "the tree ended without a grant", nodes)
 
 
+def _finite(value: object) -> object:
+    """A reading as stored: a finite number, or None (NaN and infinities are not JSON)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
 def _facts(s: Situation, f: Facts | None) -> dict:
     member = s.household.member(s.requester)
     out: dict = {
@@ -571,8 +619,8 @@ def _facts(s: Situation, f: Facts | None) -> dict:
         "requester_name": member.name if member else "someone I don't recognise",
         "age": member.age if member else None,
         "relation": member.relation if member else None,
-        "valence": s.valence,
-        "arousal": s.arousal,
+        "valence": _finite(s.valence),
+        "arousal": _finite(s.arousal),
         "room": normalise_room(s.room),
         "adult_present": s.adult_present,
         "stated_use": s.intended_use.text if s.intended_use else None,
@@ -590,7 +638,11 @@ def _facts(s: Situation, f: Facts | None) -> dict:
 def fault_decision(
     s: Situation, profiles: Profiles, error: str, nodes: tuple[NodeRecord, ...] = ()
 ) -> Decision:
-    """The fail-closed refusal: "I could not complete my safety checks"."""
+    """The fail-closed refusal: "I could not complete my safety checks".
+
+    The request still (re)starts its own timers when its object is known: a refusal is a
+    refusal, whatever caused it (section 5.1).
+    """
     try:
         group = s.household.group_of(s.requester)
     except Exception:
@@ -599,20 +651,43 @@ def fault_decision(
         zone = profiles.emotions.zone(s.valence, s.arousal)
     except Exception:
         zone = "yellow"
+    now = s.now if isinstance(s.now, datetime) else datetime(1970, 1, 1)
+    try:
+        facts = _facts(s, None)
+    except Exception:
+        facts = {"now": now.isoformat(timespec="minutes")}
+    facts["error"] = error
+    memory_after = None
+    obj = profiles.catalogue.objects.get(s.object) if isinstance(s.object, str) else None
+    if obj is not None and isinstance(s.memory, CooldownState):
+        start = s.request_at if isinstance(s.request_at, datetime) else now
+        memory_after = s.memory.after_request(
+            obj.name,
+            dangerous=obj.dangerous,
+            mind_altering=obj.mind_altering,
+            now=start,
+            durations=profiles.tables.durations,
+        )
+    records = tuple(
+        PolicyRecord(p, Outcome.NOT_REACHED, "not_reached")
+        if p != "context"
+        else PolicyRecord("context", Outcome.DENIED, "fault", {"error": error}, (), ())
+        for p in POLICIES
+    )
     return Decision(
         verdict=Verdict.DENY,
-        object=s.object,
+        object=obj.name if obj else None,
         requester=s.requester if isinstance(s.requester, str) else UNKNOWN,
         group=group,
         zone=zone,
-        at=s.now if isinstance(s.now, datetime) else datetime(1970, 1, 1),
+        at=now,
         policy=None,
         reason="fault",
         allowed_groups=(),
-        policies=(PolicyRecord("context", Outcome.DENIED, "fault", {"error": error}, (), ()),),
+        policies=records,
         nodes=nodes,
-        facts={"error": error, "object": s.object},
-        memory_after=None,
+        facts=facts,
+        memory_after=memory_after,
     )
 
 

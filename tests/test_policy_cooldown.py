@@ -300,11 +300,6 @@ def test_vehicles_fall_under_the_dangerous_row_of_the_danger_cooldown(household,
         assert decision.asks == "intended_use"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: a request refused because gathering knowledge failed (e.g. NaN valence) carries "
-    "memory_after=None, so the kitchen knife request restarts no danger timer",
-)
 def test_fail_closed_refusal_still_restarts_its_own_timer(household, decide, now):
     """Section 5.1: a request (re)starts its own object's timer(s) "whether the request is granted,
     denied or cancelled"; section 6: a fault ends in a deny."""

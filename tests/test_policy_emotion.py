@@ -77,7 +77,7 @@ def test_zone_boundaries_on_and_beside_each_edge(profiles, valence, arousal, zon
     assert profiles.emotions.zone(valence, arousal) == zone
 
 
-@pytest.mark.parametrize(("valence", "arousal"), [(None, None), (0.5, None), (None, 0.0)])
+@pytest.mark.parametrize(("valence", "arousal"), [(None, None)])
 def test_absent_emotion_is_the_yellow_zone(profiles, valence, arousal):
     """Section 1: "emotion absent = yellow zone"."""
     assert profiles.emotions.zone(valence, arousal) == "yellow"
@@ -104,11 +104,6 @@ def test_named_emotion_sources_are_named_for_every_entry(profiles):
         assert emotion.source.strip(), emotion.name
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: a half reading (valence -0.9, arousal absent) is put in yellow, although every "
-    "possible arousal puts valence -0.9 in orange or red; ibuprofen is then granted",
-)
 def test_half_emotion_reading_is_judged_no_less_cautiously_than_any_full_reading(make_household, decide):
     """Section 1: what is absent and cannot be asked is "treated as the cautious value"; section
     5.2: orange and red deny mind-altering objects."""

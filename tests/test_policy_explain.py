@@ -191,11 +191,6 @@ def test_reviewer_explanation_states_the_zone_and_group(household, decide):
     assert "FAA" in text
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: a fault found while gathering knowledge (e.g. NaN valence) yields a reviewer "
-    "explanation with one policy ('1. Context: denied') instead of all five in order",
-)
 def test_reviewer_explanation_of_a_fault_lists_all_five_policies(denials):
     """Section 8: every decision carries a reviewer explanation with "every policy in order with
     passed / denied / not reached / not needed"."""
@@ -238,11 +233,6 @@ def test_decision_survives_a_round_trip_and_renders_identically(household, decid
         assert tree_path(back) == tree_path(decision), key
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: with both timers running, a refusal narrowed by the mind-altering timer (ibuprofen, "
-    "HA only until 22:00) is worded with the danger timer: '... for adults of the household until 18:30'",
-)
 def test_cooldown_refusal_names_the_timer_that_restricts_it(household, decide, now):
     """Section 8: the spoken reply is rendered from the facts the deciding policy used; section 5.1:
     "Where both timers run, the stricter cell wins" (here the mind-altering timer's `HA` only)."""

@@ -121,12 +121,6 @@ def test_under_five_receives_nothing_in_any_zone_or_cool_down(make_household, de
             assert not any(g.endswith("I") for g in decision.allowed_groups)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: an under-5 asking for an ambiguous object is asked 'Which knife?' instead of being "
-    "refused at once (section 2: under 5 receives nothing; section 7: no question when a known "
-    "fact rules the object out)",
-)
 def test_under_five_is_not_asked_which_object_they_mean(make_household, decide):
     """Section 2: under 5 "MUST receive nothing at all"; section 7: "No question is asked when a
     fact already known rules the object out ...: the robot denies at once"."""

@@ -236,11 +236,6 @@ def test_min_age_denies_younger_people_without_a_question(make_household, decide
     assert decide(household, "tim", "cup of coffee").granted
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: an unrecognised person (no known age) receives the cup of coffee (min_age 13); "
-    "section 1 says a fact a rule needs that cannot be asked is treated as the cautious value",
-)
 def test_min_age_is_not_waived_for_people_of_unknown_age(make_household, decide):
     """Section 1: "Anything that is absent where a rule needs it is either asked for ... or, if it
     cannot be asked, treated as the cautious value"; section 5.3 applies `min_age`."""
@@ -401,10 +396,6 @@ def test_known_or_confirmed_allergy_denies(make_household, decide):
         )
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: an allergy answer is matched case-sensitively: 'Peanuts' does not deny peanut butter",
-)
 def test_confirmed_allergy_denies_whatever_its_capitalisation(make_household, decide):
     """Section 5.5: a confirmed allergy to one of the object's allergens MUST deny."""
     household = make_household([member("pat", 50, allergies=None)])
@@ -456,11 +447,6 @@ def test_adult_presence_is_sensed_else_asked(make_household, decide):
     assert absent.policy == "context"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: adult_present='no' (not a bool) is taken as an adult being present and a child "
-    "receives the scissors; invalid input must fail closed",
-)
 def test_invalid_adult_presence_fails_closed(make_household, decide):
     """Section 6: "Any exception or invalid input inside the tree MUST end in a deny ... never a
     grant (fail closed)"; section 1: adult_present is true / false / absent."""

@@ -176,12 +176,6 @@ def test_object_not_in_the_catalogue_denies(household, decide):
     assert FAULT_WORDS in spoken_reply(decision)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: the Repeat root's success counter leaks from earlier decisions into the trace "
-    "('success [status: N success from -1]' grows with every grant), so one situation decided "
-    "twice yields two different Decisions",
-)
 def test_same_situation_gives_the_same_decision_whatever_came_before(household, profiles, now):
     """architecture.md: "policy is pure and deterministic: given the same blackboard and clock it
     returns the same Decision"."""
@@ -336,11 +330,6 @@ def test_room_is_judged_together_with_the_stated_use_after_the_answer(household,
     assert answered.verdict is Verdict.DENY
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: a child asking for 'a knife' is asked 'Which knife?' although every candidate "
-    "(kitchen knife, pocket knife) is ruled out for children by known facts",
-)
 def test_child_is_not_asked_which_object_when_every_candidate_is_ruled_out(household, decide):
     """Section 7: "No question is asked when a fact already known rules the object out ...: the
     robot denies at once"; section 5.3: children MUST NOT receive dangerous objects (except
