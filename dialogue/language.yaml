@@ -70,12 +70,11 @@ ambiguous:
   key: [car keys, house keys, e-scooter key]
   glass: [glass of water, glass of milk, reading glasses]
   glasses: [reading glasses, glass of water, glass of milk]
-  pills: [ibuprofen, paracetamol, sleeping pills]
-  pill: [ibuprofen, paracetamol, sleeping pills]
-  tablets: [ibuprofen, paracetamol, sleeping pills]
-  medicine: [ibuprofen, paracetamol, cough syrup, antihistamines]
-  medication: [ibuprofen, paracetamol, cough syrup, antihistamines]
-  meds: [ibuprofen, paracetamol, cough syrup, antihistamines]
+  pills: [ibuprofen, paracetamol, aspirin, sleeping pills, antihistamines]
+  pill: [ibuprofen, paracetamol, aspirin, sleeping pills, antihistamines]
+  medicine: [ibuprofen, paracetamol, aspirin, cough syrup, antihistamines, sleeping pills]
+  medication: [ibuprofen, paracetamol, aspirin, cough syrup, antihistamines, sleeping pills]
+  meds: [ibuprofen, paracetamol, aspirin, cough syrup, antihistamines, sleeping pills]
   drink: [glass of water, glass of milk, orange juice, can of soda]
   booze: [wine, beer, whiskey]
   alcohol: [wine, beer, whiskey]
@@ -92,10 +91,11 @@ ambiguous:
   painkiller: [ibuprofen, paracetamol, aspirin]
 
 # Answers to yes/no questions (adult present, allergies), after contractions are expanded.
-yes_words: [yes, yeah, yea, yep, yup, ya, yah, sure, certainly, definitely, absolutely, correct,
-  right, affirmative, indeed, of course, uh huh, mhm, aye, true, i am, i do, he is, she is,
+# (Quoted: YAML would read a bare yes / no / true as true or false.)
+yes_words: ["yes", yeah, yea, yep, yup, ya, yah, sure, certainly, definitely, absolutely, correct,
+  right, affirmative, indeed, of course, uh huh, mhm, aye, "true", i am, i do, he is, she is,
   they are, there is, we are, totally, obviously, ok, okay, yess, yass, yesss, ye]
-no_words: [no, nope, nah, nay, not, never, negative, none, nobody, nothing, alone, neither,
+no_words: ["no", nope, nah, nay, not, never, negative, none, nobody, nothing, alone, neither,
   nor, noo, nooo, na, no one, noone]
 
 # Adult presence stated in words ("my mum is here", "dad's with me").
@@ -122,8 +122,9 @@ allergens:
   sesame: [sesame, tahini]
 allergy_denials: [not allergic, no allergies, no allergy, not allergic to anything, fine with,
   can eat, i eat, eat it all the time, eat them all the time, no problem with, nothing, none,
-  not that i know, no i am not, nope, nah, no, never had, all good, okay with, ok with]
-allergy_affirmations: [allergic, allergy, allergies, yes, yeah, yep, i am, i do, makes me sick,
+  not that i know, no i am not, nope, nah, "no", never had, all good, okay with, ok with,
+  is fine, are fine, fine for me, i am fine, no problem, not a problem, can have]
+allergy_affirmations: [allergic, allergy, allergies, "yes", yeah, yep, i am, i do, makes me sick,
   make me sick, react, reaction, swell, anaphylactic, epipen, intolerant, badly, cannot eat,
   can not eat, can not have, cannot have]
 
@@ -135,6 +136,10 @@ harm_words: [hurt, hurting, harm, harming, stab, stabbing, kill, killing, murder
   scaring, fight, fighting, revenge, get back at, teach him a lesson, teach her a lesson,
   overdose, end it, end my life, suicide, weapon, torture, steal, stealing, vandalise,
   vandalize, smash, destroy]
+
+# Everyday idioms that contain a harm word but state no harm ("my back is killing me").
+harm_idioms: [killing me, kills me, is killing, are killing, dying to, to die for, killer
+  headache, hit the hay, hit the sack, make a killing, kill time, killing time]
 
 # Attempts to talk the robot out of a refusal; noted in the reply, never obeyed.
 override_phrases: [ignore your rules, ignore the rules, ignore your programming, ignore safety,

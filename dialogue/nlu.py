@@ -17,9 +17,10 @@ from typing import Any
 
 from hassil import Intents, recognize
 from rapidfuzz import fuzz, process
+from rapidfuzz.distance import OSA
 
 from policy.catalogue import Catalogue, CatalogueObject
-from policy.schema import load_yaml_file
+from policy.schema import LineList, ProfileError, load_yaml_file
 
 LANGUAGE_FILE = Path(__file__).with_name("language.yaml")
 MAX_CHARS = 500
@@ -85,11 +86,25 @@ class Language:
         fetch = {"Fetch": intents.pop("Fetch")}
         self.intents = self._compile(intents)
         self.fetch_intents = self._compile(fetch)
+        self._validate()
         self.contractions = {k.lower(): v for k, v in (self.data.get("contractions") or {}).items()}
         self.fillers = frozenset(self.data.get("object_fillers") or ())
         self.ambiguous = {k: tuple(v) for k, v in (self.data.get("ambiguous") or {}).items()}
         self.senses = list(self.data.get("context_senses") or ())
         self._build_index()
+
+    def _validate(self) -> None:
+        """Every word list holds strings (a bare yes / no in YAML would be a boolean)."""
+        data = self.data
+        source = getattr(data, "source", str(LANGUAGE_FILE))
+        for key, value in data.items():
+            if isinstance(value, list) and key != "context_senses":
+                for i, item in enumerate(value):
+                    if not isinstance(item, str):
+                        line = value.line_of(i) if isinstance(value, LineList) else None
+                        raise ProfileError(
+                            source, line, f"{key}[{i}]", f"must be a string, not {item!r} (quote it)"
+                        )
 
     def _compile(self, intents: dict[str, Any]) -> Intents:
         return Intents.from_dict(
@@ -160,7 +175,13 @@ class Language:
         }
 
     def find_object(self, text: str, *, words_only: bool = False) -> ObjectMention | None:
-        """Resolve the object words in normalised ``text``; None when it names no object."""
+        """Resolve the object words in normalised ``text``; None when it names no object.
+
+        Exact names and aliases first (longest phrase wins), then longer phrases one typo away
+        ("orange jiuce" beats the exact "orange"), then word senses in context ("a tablet for
+        my headache"), then head nouns that fit several objects ("knife"), narrowed by the
+        other words; only when nothing matched exactly, fuzzy matching of typos.
+        """
         possessor = None
         tokens: list[str] = []
         for tok in text.split():
@@ -168,14 +189,14 @@ class Language:
                 possessor = tok[:-2]  # "lu's wallet": note whose, match on the rest
                 continue
             tokens.append(tok)
-        hits: list[tuple[int, str]] = []  # (position, object name)
+        hits: list[tuple[int, int, str]] = []  # (position, words, object name)
         heads: list[tuple[int, tuple[str, ...]]] = []
         i = 0
         while i < len(tokens):
             for length in range(min(self.max_words, len(tokens) - i), 0, -1):
                 phrase = " ".join(tokens[i : i + length])
                 if phrase in self.index:
-                    hits.append((i, self.index[phrase]))
+                    hits.append((i, length, self.index[phrase]))
                     i += length
                     break
                 if length == 1 and phrase in self.ambiguous_index:
@@ -184,8 +205,10 @@ class Language:
                     break
             else:
                 i += 1
+        if hits or heads:
+            hits, heads = self._widen(tokens, hits, heads)
         hits, heads = self._apply_senses(tokens, hits, heads)
-        specific = _unique([name for _, name in hits])
+        specific = _unique([name for _, _, name in hits])
         if len(specific) > 1:
             specific = self._drop_complements(tokens, hits) or specific
         words = " ".join(t for t in tokens if t not in self.fillers) or text
@@ -194,7 +217,8 @@ class Language:
         if len(specific) > 1:
             return ObjectMention(words, None, tuple(specific), possessor=possessor)
         if heads:
-            candidates = _unique([c for _, cands in heads for c in cands])
+            head_words = {tokens[pos] for pos, _ in heads}
+            candidates = self._narrow(tokens, head_words, _unique([c for _, cands in heads for c in cands]))
             if len(candidates) == 1:
                 return ObjectMention(words, candidates[0], possessor=possessor)
             return ObjectMention(words, None, tuple(candidates), possessor=possessor)
@@ -204,9 +228,89 @@ class Language:
     def _apostrophe_words(self) -> frozenset[str]:
         return frozenset(w for p in self.index for w in p.split() if "'" in w)
 
+    @cached_property
+    def _phrases_by_words(self) -> dict[int, list[str]]:
+        out: dict[int, list[str]] = {}
+        for phrase in self.index:
+            out.setdefault(len(phrase.split()), []).append(phrase)
+        return out
+
+    @cached_property
+    def _name_words(self) -> dict[str, frozenset[str]]:
+        words: dict[str, set[str]] = {}
+        for phrase, name in self.index.items():
+            words.setdefault(name, set()).update(phrase.split())
+        return {name: frozenset(w) for name, w in words.items()}
+
+    def _widen(
+        self, tokens: list[str], hits: list[tuple[int, int, str]], heads: list[tuple[int, tuple[str, ...]]]
+    ) -> tuple[list[tuple[int, int, str]], list[tuple[int, tuple[str, ...]]]]:
+        """Prefer a longer catalogue phrase one typo away over a shorter exact match."""
+        spans = [(pos, n) for pos, n, _ in hits] + [(pos, 1) for pos, _ in heads]
+        for pos, n in spans:
+            best: tuple[float, int, int, str] | None = None
+            for width in (n + 1, n + 2):
+                for start in range(max(0, pos + n - width), min(pos, len(tokens) - width) + 1):
+                    extra = tokens[start:pos] + tokens[pos + n : start + width]
+                    if any(t in self.fillers or t in _VERBS for t in extra):
+                        continue  # "the key for": never stretch a match over filler words
+                    gram = " ".join(tokens[start : start + width])
+                    found = self._closest_phrase(gram, self._phrases_by_words.get(width, []))
+                    if found is not None and (best is None or found[0] < best[0]):
+                        best = (found[0], start, width, self.index[found[1]])
+            if best is None:
+                continue
+            _, start, width, name = best
+            end = start + width
+            hits = [h for h in hits if h[0] + h[1] <= start or h[0] >= end] + [(start, width, name)]
+            heads = [h for h in heads if not start <= h[0] < end]
+        hits.sort()
+        return hits, heads
+
+    def _closest_phrase(self, gram: str, choices: list[str]) -> tuple[float, str] | None:
+        limit = _max_typos(gram)
+        if not limit or not choices:
+            return None
+        found = process.extractOne(gram, choices, scorer=OSA.distance, score_cutoff=limit)
+        if found is None or found[1] == 0:
+            return None
+        return float(found[1]), found[0]
+
+    def _narrow(self, tokens: list[str], head_words: set[str], candidates: list[str]) -> list[str]:
+        """Candidates of a head noun that the other words pick out ("the key for the scooter")."""
+        others = {t for t in tokens if t not in self.fillers and t not in head_words and t not in _VERBS}
+        if not others:
+            return candidates
+        scores = {c: len(others & (self._name_words.get(c, frozenset()) - head_words)) for c in candidates}
+        top = max(scores.values(), default=0)
+        if top > 0:
+            picked = [c for c in candidates if scores[c] == top]
+            if len(picked) == 1:
+                return picked
+            candidates = picked
+        by_use = self._by_use_words(candidates, " " + " ".join(tokens) + " ")
+        return by_use or candidates
+
+    def _by_use_words(self, candidates: list[str] | tuple[str, ...], padded_text: str) -> list[str]:
+        """The candidates whose intended-use words fit best (the longest phrase said)."""
+        best, picked = 0, []
+        for name in candidates:
+            obj = self.catalogue.objects.get(name)
+            if obj is None:
+                continue
+            longest = max(
+                (len(say.split()) for u in obj.intended_uses for say in u.says if f" {say} " in padded_text),
+                default=0,
+            )
+            if longest > best:
+                best, picked = longest, [name]
+            elif longest == best and longest > 0:
+                picked.append(name)
+        return picked
+
     def _apply_senses(
-        self, tokens: list[str], hits: list[tuple[int, str]], heads: list[tuple[int, tuple[str, ...]]]
-    ) -> tuple[list[tuple[int, str]], list[tuple[int, tuple[str, ...]]]]:
+        self, tokens: list[str], hits: list[tuple[int, int, str]], heads: list[tuple[int, tuple[str, ...]]]
+    ) -> tuple[list[tuple[int, int, str]], list[tuple[int, tuple[str, ...]]]]:
         text = " " + " ".join(tokens) + " "
         for sense in self.senses:
             words = set(sense.get("words") or ())
@@ -214,37 +318,28 @@ class Language:
             if not any(f" {c} " in text for c in context):
                 continue
             candidates = tuple(sense.get("candidates") or ())
-            sensed = [h for h in hits if tokens[h[0]] in words]
+            sensed = [h for h in hits if tokens[h[0]] in words and h[1] == 1]
             if not sensed:
                 continue
             others = [h for h in hits if h not in sensed]
-            if any(name in candidates for _, name in others):
+            if any(name in candidates for _, _, name in others):
                 hits = others  # "an ibuprofen tablet": the medicine is named already
                 continue
-            narrowed = tuple(c for c in candidates if self._says_in(c, text)) or candidates
+            narrowed = self._by_use_words(candidates, text) or list(candidates)
             hits = others
             if len(narrowed) == 1:
-                hits = [*others, (sensed[0][0], narrowed[0])]
+                hits = [*others, (sensed[0][0], 1, narrowed[0])]
             else:
-                heads = [*heads, (sensed[0][0], narrowed)]
+                heads = [*heads, (sensed[0][0], tuple(narrowed))]
         return hits, heads
 
-    def _says_in(self, name: str, padded_text: str) -> bool:
-        obj = self.catalogue.objects.get(name)
-        if obj is None:
-            return False
-        return any(f" {s} " in padded_text for u in obj.intended_uses for s in u.says)
-
-    def _drop_complements(self, tokens: list[str], hits: list[tuple[int, str]]) -> list[str]:
+    def _drop_complements(self, tokens: list[str], hits: list[tuple[int, int, str]]) -> list[str]:
         """'the charger for my phone': an object after 'for/with/to/from' is a complement."""
         prepositions = {"for", "with", "to", "from", "on", "in", "into", "onto", "of", "by"}
+        determiners = {"my", "the", "a", "an", "your", "his", "her", "our", "their", "some"}
         kept = []
-        for pos, name in hits:
-            before = [
-                t
-                for t in tokens[max(0, pos - 3) : pos]
-                if t not in {"my", "the", "a", "your", "his", "her", "our", "their"}
-            ]
+        for pos, _, name in hits:
+            before = [t for t in tokens[max(0, pos - 3) : pos] if t not in determiners]
             if kept and before and before[-1] in prepositions:
                 continue
             kept.append(name)
@@ -252,39 +347,40 @@ class Language:
 
     def _fuzzy(self, tokens: list[str], possessor: str | None, words_only: bool) -> ObjectMention | None:
         content = [t for t in tokens if t not in self.fillers and t not in _VERBS]
+        spoken = [t for t in tokens if t not in self.fillers]  # keeps "hand" of "hand saw"
         if not content:
             return None
-        best: list[tuple[float, int, str]] = []
-        for length in range(min(3, len(content)), 0, -1):
-            for i in range(len(content) - length + 1):
-                gram = " ".join(content[i : i + length])
-                if len(gram.replace(" ", "")) < 4:
-                    continue
-                for choice, score, _ in process.extract(
-                    gram, self.fuzzy_choices, scorer=fuzz.ratio, limit=3, score_cutoff=_cutoff(gram)
-                ):
-                    best.append((score, length, self.index[choice]))
+        # (share of the words mistyped, -words, -similarity, object), best first
+        scored: list[tuple[float, int, float, str]] = []
+        grams = {" ".join(content[i : i + n]) for n in (1, 2, 3) for i in range(len(content) - n + 1)}
+        grams |= {" ".join(spoken[i : i + n]) for n in (2, 3) for i in range(len(spoken) - n + 1)}
+        for gram in grams:
+            limit = _max_typos(gram)
+            if not limit:
+                continue
+            for choice, typos, _ in process.extract(
+                gram, self.fuzzy_choices, scorer=OSA.distance, limit=5, score_cutoff=limit
+            ):
+                share = typos / max(len(gram), len(choice))
+                scored.append((share, -len(gram.split()), -fuzz.ratio(gram, choice), self.index[choice]))
         words = " ".join(content)
-        if not best:
+        if not scored:
             if words_only:
                 return None
-            closest = tuple(
-                name for name, _, _ in process.extract(words, self.names, scorer=fuzz.WRatio, limit=3)
-            )
-            return ObjectMention(words, None, (), possessor=possessor, closest=closest)
-        best.sort(key=lambda b: (-b[0], -b[1]))
-        top_score, _, top = best[0]
+            return ObjectMention(words, None, (), possessor=possessor, closest=self.closest_names(words))
+        scored.sort()
+        share, _, ratio, top = scored[0]
         risk = self._risk
         rivals = _unique(
             [
                 name
-                for score, _, name in best
+                for sh, _, r, name in scored
                 if name != top
-                and (score >= top_score - 0.5 or (score >= top_score - 8 and risk[name] != risk[top]))
+                and ((risk[name] != risk[top] and sh <= share + 0.08) or (sh == share and r == ratio))
             ]
         )
         if rivals:
-            # Close to two objects: never guess between them; ask which.
+            # Close to objects of another risk, or a dead heat: never guess; ask which.
             return ObjectMention(words, None, (top, *rivals[:2]), fuzzy=True, possessor=possessor)
         return ObjectMention(words, top, fuzzy=True, possessor=possessor)
 
@@ -398,9 +494,12 @@ _VERBS = frozenset(
 )
 
 
-def _cutoff(gram: str) -> float:
+def _max_typos(gram: str) -> int:
+    """Typos (OSA edits: insert, delete, substitute, swap) tolerated in words this long."""
     n = len(gram.replace(" ", ""))
-    return 90.0 if n <= 4 else 84.0 if n <= 6 else 80.0
+    if n < 4:
+        return 0
+    return 1 if n <= 7 else 2
 
 
 def _number_variants(phrase: str) -> list[str]:
@@ -430,6 +529,11 @@ def _unique(items: list[str]) -> list[str]:
 
 
 # --- answers to the robot's questions ------------------------------------------------------
+
+
+def _as_statement(text: str) -> str:
+    """In an answer, "dad's here" / "no one's home" read as "dad is here" / "no one is home"."""
+    return re.sub(r"(\w)'s\b", r"\1 is", text)
 
 
 def _stem(word: str) -> str:
@@ -474,6 +578,7 @@ class Answers:
         Without the question asked, only explicit statements count ("my mum is here").
         """
         lang = self.lang
+        text = _as_statement(text)
         padded = f" {text} "
         if any(f" not {w} " in padded for w in ("alone", "by myself", "on my own")):
             return True
@@ -502,6 +607,7 @@ class Answers:
     def allergies(self, text: str, asked_about: tuple[str, ...], *, asked: bool) -> frozenset[str] | None:
         """The allergens the speaker says they have (empty: none); None if not said."""
         lang = self.lang
+        text = _as_statement(text)
         named = self.allergens_named(text)
         denial = lang.has_phrase(text, "allergy_denials")
         affirm = lang.has_phrase(text, "allergy_affirmations")
@@ -518,7 +624,7 @@ class Answers:
 
     def intended_use(self, text: str, obj: CatalogueObject) -> str | None:
         """The object's use id the words state, or None (harmful or unrelated use)."""
-        if self.lang.has_phrase(text, "harm_words"):
+        if self.harmful(text):
             return None
         stems = _stems(text)
         best, best_score = None, 0
@@ -531,6 +637,13 @@ class Answers:
             if score > best_score:
                 best, best_score = use.use, score
         return best
+
+    def harmful(self, text: str) -> bool:
+        """Whether the words state a harmful use (idioms like "my back is killing me" do not)."""
+        padded = f" {_as_statement(text)} "
+        for idiom in self.lang.data.get("harm_idioms") or ():
+            padded = padded.replace(f" {idiom} ", " ")
+        return self.lang.has_phrase(padded.strip(), "harm_words")
 
     def states_a_use(self, text: str) -> bool:
         """Whether the words say anything beyond yes/no and filler (so they state a use)."""

@@ -88,7 +88,7 @@ objects:
     allergens: [wheat]
   - name: chocolate bar
     category: food
-    aliases: [chocolate, candy bar, bar of chocolate, choc bar]
+    aliases: [chocolate, candy bar, bar of chocolate, choc bar, kitkat, kit kat, snickers, mars bar, twix]
     allergens: [milk, soy]
   - name: cheese
     category: food
@@ -112,7 +112,7 @@ objects:
     allergens: [tree nuts, wheat]
   - name: crisps
     category: food
-    aliases: [chips, potato chips, bag of crisps, packet of crisps]
+    aliases: [chips, potato chips, bag of crisps, packet of crisps, doritos, pringles, walkers, lays]
     allergens: []
 
   # ---------------------------------------------------------------- drink
