@@ -139,6 +139,15 @@ def _has(module: str) -> bool:
     return importlib.util.find_spec(module) is not None
 
 
+def _lazy(module: str, name: str):
+    """A command that imports its module only when it runs (Textual is slow to import)."""
+
+    def run(args: argparse.Namespace) -> int:
+        return importlib.import_module(module).__dict__[name](args)
+
+    return run
+
+
 def register(sub: Any) -> None:
     """Add the session commands to the ``arbor`` parser."""
 
@@ -148,8 +157,6 @@ def register(sub: Any) -> None:
         )
 
     if _has("assistant.chat"):
-        from .chat import cmd_chat
-
         p = sub.add_parser("chat", help="chat with the robot in the terminal (Textual app)")
         p.add_argument(
             "--household", default="demo", metavar="NAME|PATH", help="household profile (default: demo)"
@@ -157,7 +164,7 @@ def register(sub: Any) -> None:
         data_arg(p)
         p.add_argument("--voice", action="store_true", help="speak every reply (espeak-ng)")
         p.add_argument("--start", metavar="TIME", help="the simulated clock's start (ISO time; default now)")
-        p.set_defaults(func=_guard(cmd_chat))
+        p.set_defaults(func=_guard(_lazy("assistant.chat", "cmd_chat")))
 
     p = sub.add_parser("sessions", help="list the stored sessions")
     data_arg(p)
@@ -181,8 +188,6 @@ def register(sub: Any) -> None:
     p.set_defaults(func=cmd_audit)
 
     if _has("assistant.bag"):
-        from .bag import cmd_bag
-
         p = sub.add_parser("bag", help="build a ROS 2 bag of a stored session")
         p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
         p.add_argument(
@@ -192,15 +197,13 @@ def register(sub: Any) -> None:
             "--storage", choices=["mcap", "sqlite3"], default="mcap", help="storage plugin (default mcap)"
         )
         data_arg(p)
-        p.set_defaults(func=_guard(cmd_bag))
+        p.set_defaults(func=_guard(_lazy("assistant.bag", "cmd_bag")))
 
     if _has("assistant.report"):
-        from .report import cmd_explain
-
         p = sub.add_parser("explain", help="a report of a session a family can read and a reviewer can check")
         p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
         p.add_argument("--format", choices=["md", "html"], default="md", help="markdown (default) or html")
         p.add_argument("-o", "--output", metavar="FILE", help="file to write (default: print)")
         p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
         data_arg(p)
-        p.set_defaults(func=_guard(cmd_explain))
+        p.set_defaults(func=_guard(_lazy("assistant.report", "cmd_explain")))

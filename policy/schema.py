@@ -55,7 +55,10 @@ class LineList(list):
         return self.item_lines[index] if index < len(self.item_lines) else self.line
 
 
-class _LineLoader(yaml.SafeLoader):
+_BaseLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's parser is ~10x faster
+
+
+class _LineLoader(_BaseLoader):  # type: ignore[valid-type, misc]
     """SafeLoader that builds LineDict / LineList with line numbers."""
 
     source = "<data>"

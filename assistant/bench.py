@@ -1,0 +1,345 @@
+"""``arbor bench``: how fast Arbor decides, measured against a baseline in the same process.
+
+- decision: one tick of the policy tree over a prepared blackboard, for a mix of requests
+  (grants, each kind of denial, questions). Baseline: a bare py_trees tree of the same node
+  count and shape whose leaves return the same statuses (so the same path is walked), ticked
+  the same number of times, interleaved with the real one. Reported: medians, p99s, ratios.
+- decide(): the whole call (blackboard write, tick, Decision with its trace).
+- text turn: utterance to reply through the dialogue manager, tree included.
+- replay: the scenario library's turns per second; cold start of ``arbor replay`` on one file.
+- voice (when the voice layer is installed): end of a 3 s utterance to the spoken reply.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import statistics
+import subprocess
+import sys
+import time
+from datetime import datetime, timedelta
+from pathlib import Path
+from typing import Any
+
+import py_trees
+
+from dialogue.manager import DialogueManager, Sensors
+from policy.config import Profiles
+from policy.decision import Decision
+from policy.memory import CooldownState, Timer
+from policy.rules import StatedUse
+from policy.tree import PolicyEngine, Situation
+
+ROOT = Path(__file__).resolve().parent.parent
+NOW = datetime(2026, 3, 1, 18, 0)
+
+
+def _percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
+
+
+def _summary(ns: list[int]) -> dict[str, float]:
+    us = [v / 1000 for v in ns]
+    return {
+        "median_us": round(statistics.median(us), 2),
+        "p99_us": round(_percentile(us, 0.99), 2),
+        "n": len(us),
+    }
+
+
+def situations(profiles: Profiles) -> list[Situation]:
+    """A mix of requests that walks every kind of path through the tree."""
+    h = profiles.household("demo")
+    danger = CooldownState(
+        "kitchen knife", Timer(NOW - timedelta(minutes=10), NOW + timedelta(minutes=20), "kitchen knife")
+    )
+    mind = CooldownState(
+        "ibuprofen", None, Timer(NOW - timedelta(hours=1), NOW + timedelta(hours=3), "ibuprofen")
+    )
+    cook = StatedUse("to chop onions", "cooking")
+    calm = {"valence": 0.47, "arousal": -0.83}
+    return [
+        Situation(h, "alex", NOW, object="kitchen knife", room="kitchen", intended_use=cook, **calm),  # grant
+        Situation(h, "alex", NOW, object="book", **calm),  # grant, everyday
+        Situation(h, "alex", NOW, object="kitchen knife", valence=-0.65, arousal=0.79),  # emotional deny
+        Situation(h, "lu", NOW, object="pocket knife", **calm),  # category deny
+        Situation(h, "kai", NOW, object="wallet", **calm),  # personal deny
+        Situation(h, "sam", NOW, object="peanut butter", **calm),  # context deny (allergy)
+        Situation(h, "alex", NOW, object="kitchen knife", **calm),  # ask (use)
+        Situation(h, "unknown", NOW, object="cookies", **calm),  # ask (allergies)
+        Situation(h, "alex", NOW, object="car keys", memory=mind, **calm),  # ordering deny
+        Situation(
+            h,
+            "alex",
+            NOW,
+            object="hammer",
+            memory=danger,
+            intended_use=StatedUse("repairs", "repairs"),
+            **calm,
+        ),
+    ]
+
+
+def bare_tree_like(decision: Decision) -> py_trees.behaviour.Behaviour:
+    """A bare py_trees tree of the same shape whose leaves return the real leaves' statuses."""
+    nodes = decision.nodes
+    children: dict[int, list[int]] = {i: [] for i in range(len(nodes))}
+    for i, n in enumerate(nodes):
+        if n.parent is not None:
+            children[n.parent].append(i)
+
+    def build(i: int) -> py_trees.behaviour.Behaviour:
+        n = nodes[i]
+        if n.kind == "decorator":
+            return py_trees.decorators.Repeat(name=n.name, child=build(children[i][0]), num_success=-1)
+        if n.kind == "sequence":
+            return py_trees.composites.Sequence(
+                name=n.name, memory=False, children=[build(c) for c in children[i]]
+            )
+        if n.kind == "selector":
+            return py_trees.composites.Selector(
+                name=n.name, memory=False, children=[build(c) for c in children[i]]
+            )
+        leaf = {"FAILURE": py_trees.behaviours.Failure, "RUNNING": py_trees.behaviours.Running}.get(
+            n.status, py_trees.behaviours.Success
+        )
+        return leaf(name=n.name)
+
+    return build(0)
+
+
+def bench_decisions(profiles: Profiles, rounds: int) -> dict[str, Any]:
+    """Tick the real tree and the bare tree, interleaved, over the same mix."""
+    engine = PolicyEngine(profiles)
+    mix = situations(profiles)
+    bares = [bare_tree_like(engine.decide(s)) for s in mix]
+    real_ns: list[int] = []
+    bare_ns: list[int] = []
+    decide_ns: list[int] = []
+    clock = time.perf_counter_ns
+    for _ in range(rounds):
+        for s, bare in zip(mix, bares, strict=True):
+            engine.write_blackboard(s)
+            t0 = clock()
+            engine.tick()
+            t1 = clock()
+            list(bare.tick())
+            t2 = clock()
+            real_ns.append(t1 - t0)
+            bare_ns.append(t2 - t1)
+    for _ in range(max(1, rounds // 4)):
+        for s in mix:
+            t0 = clock()
+            engine.decide(s)
+            decide_ns.append(clock() - t0)
+    real, bare = _summary(real_ns), _summary(bare_ns)
+    return {
+        "mix": len(mix),
+        "nodes": len(engine.decide(mix[0]).nodes),
+        "tick": real,
+        "bare_tick": bare,
+        "ratio_median": round(real["median_us"] / bare["median_us"], 3),
+        "ratio_p99": round(real["p99_us"] / bare["p99_us"], 3),
+        "decide": _summary(decide_ns),
+    }
+
+
+CONVERSATIONS: list[list[tuple[str, Sensors]]] = [
+    [
+        ("could you grab me the remote please", Sensors("alex", 0.47, -0.83, "living room", True)),
+        ("Can I have the kitchen knife?", Sensors("alex", 0.47, -0.83, "kitchen", True)),
+        ("to chop onions for dinner", Sensors("alex", 0.47, -0.83, "kitchen", True)),
+        ("why?", Sensors("alex", 0.47, -0.83, "kitchen", True)),
+    ],
+    [
+        ("can i have the scisors", Sensors("lu", 0.5, 0.0, "living room", None)),
+        ("yes my mum is here", Sensors("lu", 0.5, 0.0, "living room", None)),
+        ("for crafts", Sensors("lu", 0.5, 0.0, "living room", None)),
+        ("bring me a pocket knife", Sensors("lu", 0.5, 0.0, "living room", None)),
+    ],
+    [
+        ("some cookies please", Sensors("unknown")),
+        ("no allergies", Sensors("unknown")),
+        ("get me the car keys", Sensors("unknown")),
+        ("never mind", Sensors("unknown")),
+    ],
+]
+
+
+def bench_turns(profiles: Profiles, rounds: int) -> dict[str, Any]:
+    """Utterance to reply through the dialogue manager (understanding, tree and wording)."""
+    manager = DialogueManager(profiles, profiles.household("demo"))
+    times: list[int] = []
+    for r in range(rounds):
+        for conversation in CONVERSATIONS:
+            manager.memories.clear()
+            manager.open = None
+            clock = NOW + timedelta(days=r)
+            for text, sensors in conversation:
+                t0 = time.perf_counter_ns()
+                manager.handle(text, sensors, clock)
+                times.append(time.perf_counter_ns() - t0)
+    out = _summary(times)
+    return {
+        "median_ms": round(out["median_us"] / 1000, 3),
+        "p99_ms": round(out["p99_us"] / 1000, 3),
+        "n": out["n"],
+    }
+
+
+def bench_replay(profiles: Profiles, rounds: int) -> dict[str, Any]:
+    """Replay throughput of the scenario library, in turns per second."""
+    from policy.schema import ProfileError
+
+    from .replay import Replayer
+    from .transcript import load_transcript, transcript_files
+
+    files = transcript_files([ROOT / "transcripts"])
+    transcripts, invalid = [], 0
+    for f in files:
+        try:
+            transcripts.append(load_transcript(f, profiles))
+        except ProfileError:
+            invalid += 1  # `arbor check transcripts/` names the problem
+    replayer = Replayer(profiles)
+    turns = 0
+    t0 = time.perf_counter()
+    for _ in range(rounds):
+        for t in transcripts:
+            turns += len(replayer.replay(t).turns)
+    elapsed = time.perf_counter() - t0
+    return {
+        "files": len(transcripts),
+        "invalid_files": invalid,
+        "turns": turns,
+        "seconds": round(elapsed, 3),
+        "turns_per_second": round(turns / elapsed) if elapsed else 0,
+    }
+
+
+def bench_cold_start(repeats: int) -> dict[str, Any]:
+    """Wall time of ``arbor replay`` on one file in a new process, and of a bare interpreter."""
+    files = sorted((ROOT / "transcripts").glob("*.yaml"))
+    if not files:
+        return {"skipped": "no transcripts"}
+    target = str(files[0])
+
+    def run(cmd: list[str]) -> float:
+        t0 = time.perf_counter()
+        subprocess.run(cmd, cwd=ROOT, capture_output=True, check=False)
+        return time.perf_counter() - t0
+
+    replay = [run([sys.executable, "-m", "assistant.cli", "replay", "-q", target]) for _ in range(repeats)]
+    python = [run([sys.executable, "-c", "pass"]) for _ in range(repeats)]
+    return {
+        "file": Path(target).name,
+        "median_s": round(statistics.median(replay), 3),
+        "max_s": round(max(replay), 3),
+        "python_alone_median_s": round(statistics.median(python), 3),
+    }
+
+
+def run_benchmarks(profiles: Profiles, *, quick: bool = False, progress: Any = None) -> dict[str, Any]:
+    """Every benchmark; ``progress`` is a rich Console for status lines (or None)."""
+
+    def say(text: str) -> None:
+        if progress is not None:
+            progress.print(f"[dim]{text}[/]")
+
+    report: dict[str, Any] = {"machine": {"python": sys.version.split()[0], "platform": sys.platform}}
+    say("decisions: real tree vs a bare tree of the same shape ...")
+    report["decision"] = bench_decisions(profiles, 200 if quick else 2000)
+    say("text turns ...")
+    report["text_turn"] = bench_turns(profiles, 20 if quick else 200)
+    say("replay throughput ...")
+    report["replay"] = bench_replay(profiles, 2 if quick else 10)
+    say("cold start of arbor replay ...")
+    report["cold_start"] = bench_cold_start(3 if quick else 7)
+    if importlib.util.find_spec("assistant.voice_bench") is not None:
+        say("voice: end of a 3 s utterance to the spoken reply ...")
+        try:
+            from .voice_bench import bench_voice
+
+            report["voice"] = bench_voice(profiles)
+        except Exception as exc:
+            report["voice"] = {"skipped": f"{type(exc).__name__}: {exc}"}
+    report["targets"] = {
+        "decision_p99_ms_max": 2.0,
+        "ratio_max": 1.3,
+        "text_turn_p99_ms_max": 5.0,
+        "replay_turns_per_second_min": 1000,
+        "cold_start_s_max": 1.0,
+        "voice_median_ms_max": 300,
+    }
+    return report
+
+
+def report_table(report: dict[str, Any]):
+    """The figures as a rich table, each against its target."""
+    from rich.table import Table
+
+    d, t, r, c = report["decision"], report["text_turn"], report["replay"], report["cold_start"]
+
+    def mark(ok: bool) -> str:
+        return "[green]ok[/]" if ok else "[red]over[/]"
+
+    table = Table(title="arbor bench", title_justify="left")
+    for col in ("measure", "figure", "baseline / note", "target", ""):
+        table.add_column(col)
+    p99_ms = d["tick"]["p99_us"] / 1000
+    table.add_row(
+        "decision (tick)",
+        f"median {d['tick']['median_us']} µs, p99 {d['tick']['p99_us']} µs",
+        f"bare tree {d['bare_tick']['median_us']} / {d['bare_tick']['p99_us']} µs ({d['nodes']} nodes)",
+        "p99 ≤ 2 ms",
+        mark(p99_ms <= 2),
+    )
+    table.add_row(
+        "ratio to bare tree",
+        f"median {d['ratio_median']}×, p99 {d['ratio_p99']}×",
+        f"{d['mix']} request kinds, interleaved",
+        "≤ 1.3×",
+        mark(d["ratio_median"] <= 1.3),
+    )
+    table.add_row(
+        "decide() whole call",
+        f"median {d['decide']['median_us']} µs, p99 {d['decide']['p99_us']} µs",
+        "blackboard + tick + trace",
+        "",
+        "",
+    )
+    table.add_row(
+        "text turn",
+        f"median {t['median_ms']} ms, p99 {t['p99_ms']} ms",
+        f"{t['n']} turns",
+        "p99 ≤ 5 ms",
+        mark(t["p99_ms"] <= 5),
+    )
+    table.add_row(
+        "replay throughput",
+        f"{r['turns_per_second']} turns/s",
+        f"{r['files']} files, {r['turns']} turns",
+        "≥ 1000",
+        mark(r["turns_per_second"] >= 1000),
+    )
+    if "median_s" in c:
+        table.add_row(
+            "cold start (replay 1 file)",
+            f"median {c['median_s']} s (max {c['max_s']})",
+            f"python alone {c['python_alone_median_s']} s",
+            "< 1 s",
+            mark(c["median_s"] < 1),
+        )
+    v = report.get("voice")
+    if v and "median_ms" in v:
+        table.add_row(
+            "voice: end of speech to reply",
+            f"median {v['median_ms']} ms, p99 {v.get('p99_ms')} ms",
+            "",
+            "≤ 300 ms",
+            mark(v["median_ms"] <= 300),
+        )
+    elif v:
+        table.add_row("voice", "skipped", str(v.get("skipped", "")), "", "")
+    return table
