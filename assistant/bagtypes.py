@@ -446,8 +446,8 @@ def nanoseconds(dt: datetime) -> int:
     """Convert a datetime to integer nanoseconds since the Unix epoch.
 
     This is the unit rosbag2 uses for message timestamps (``Writer.write``). The result is
-    exact to the microsecond because no float is involved. A naive datetime is taken as
-    local time, the same as ``datetime.timestamp`` does.
+    exact to the microsecond because no float is involved. A naive datetime (Arbor's
+    simulated clock) is taken as UTC, so a bag rebuilt on another machine is the same bag.
 
     Args:
         dt: The moment to convert.
@@ -455,7 +455,7 @@ def nanoseconds(dt: datetime) -> int:
     Returns:
         Nanoseconds since 1970-01-01T00:00:00Z (negative before that).
     """
-    aware = dt if dt.tzinfo is not None else dt.astimezone()
+    aware = dt if dt.tzinfo is not None else dt.replace(tzinfo=UTC)
     delta = aware - datetime(1970, 1, 1, tzinfo=UTC)
     return ((delta.days * 86_400 + delta.seconds) * 1_000_000 + delta.microseconds) * 1_000
 
@@ -463,7 +463,7 @@ def nanoseconds(dt: datetime) -> int:
 def stamp(dt: datetime) -> Time:
     """Build a ``builtin_interfaces/msg/Time`` for a datetime.
 
-    A naive datetime is taken as local time. ``nanosec`` is always in ``[0, 1e9)``, so
+    A naive datetime is taken as UTC. ``nanosec`` is always in ``[0, 1e9)``, so
     times before 1970 get a negative ``sec``, as ROS does it.
 
     Args:

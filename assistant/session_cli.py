@@ -26,7 +26,7 @@ def _store(args: argparse.Namespace):
 def _console(stderr: bool = False):
     from rich.console import Console
 
-    return Console(stderr=stderr, highlight=False)
+    return Console(stderr=stderr, highlight=False, soft_wrap=True)
 
 
 def write_output(path: str | Path, text: str, *, force: bool = False) -> Path:

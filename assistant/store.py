@@ -179,12 +179,17 @@ class Store:
         if existed and tables and "arbor_meta" not in tables:
             raise StoreError(f"{self.path} is an SQLite database of another program; Arbor leaves it alone")
         if "arbor_meta" in tables:
-            row = db.execute("select value from arbor_meta where key = 'app'").fetchone()
+            try:
+                row = db.execute("select value from arbor_meta where key = 'app'").fetchone()
+                check = db.execute("PRAGMA quick_check").fetchone()
+            except sqlite3.DatabaseError as exc:
+                raise StoreError(f"{self.path} is damaged ({exc}); Arbor leaves it as it is") from exc
             if not row or row[0] != APP_ID:
                 raise StoreError(f"{self.path} is not an Arbor session record")
-            check = db.execute("PRAGMA quick_check").fetchone()
             if not check or check[0] != "ok":
-                raise StoreError(f"{self.path} is damaged (quick_check: {check and check[0]})")
+                raise StoreError(
+                    f"{self.path} is damaged (quick_check: {check and check[0]}); Arbor leaves it as it is"
+                )
         try:
             db.execute("PRAGMA journal_mode=WAL")
             db.execute("PRAGMA synchronous=FULL")

@@ -160,6 +160,7 @@ def _parse_sense(data: Any, where: str, source: str, profiles: Profiles, househo
     for key in list(data):
         if key not in SENSE_KEYS:
             raise f.error(key, f"unknown sensor; sensors are {', '.join(SENSE_KEYS)}")
+        f.has(key)
         value = data[key]
         if key == "speaker":
             speaker = f.get(key, str, required=True)

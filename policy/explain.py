@@ -289,7 +289,8 @@ def _fact_lines(rec: PolicyRecord) -> list[str]:
         if "adult_present" in f:
             lines.append(f"adult present: {_tri(f['adult_present'])}")
         if "known_allergies" in f:
-            lines.append(f"known allergies: {', '.join(f['known_allergies']) or 'none'}")
+            known = f["known_allergies"]
+            lines.append("known allergies: " + ("not known" if known is None else ", ".join(known) or "none"))
         if f.get("stated_use") is not None:
             matched = (f.get("matched_use") or "no intended use").replace("_", " ")
             lines.append(f"stated use '{f['stated_use']}' -> {matched}; room: {f.get('room') or 'unknown'}")

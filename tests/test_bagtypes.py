@@ -325,11 +325,11 @@ def test_stamp_is_exact() -> None:
     assert bt.nanoseconds(WHEN) == WHEN_NS
 
 
-def test_stamp_other_timezones_and_naive_local() -> None:
+def test_stamp_other_timezones_and_naive_utc() -> None:
     plus_two = WHEN.astimezone(timezone(timedelta(hours=2)))
     assert bt.stamp(plus_two) == bt.stamp(WHEN)
-    naive_local = WHEN.astimezone().replace(tzinfo=None)
-    assert bt.stamp(naive_local) == bt.stamp(WHEN)
+    naive = WHEN.astimezone(UTC).replace(tzinfo=None)  # the simulated clock: naive means UTC
+    assert bt.stamp(naive) == bt.stamp(WHEN)
 
 
 def test_stamp_before_epoch_and_out_of_range() -> None:

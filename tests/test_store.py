@@ -1,0 +1,237 @@
+"""The session record: durable turns, the decision hash chain, memory across restarts,
+export to a replayable transcript, and bad databases left untouched. Real SQLite files."""
+
+from __future__ import annotations
+
+import sqlite3
+import stat
+import subprocess
+import sys
+from datetime import datetime, timedelta
+from pathlib import Path
+
+import pytest
+
+from assistant.export import session_transcript
+from assistant.replay import Replayer
+from assistant.store import Store, StoreError
+from assistant.transcript import dump_transcript, reload
+from dialogue.manager import DialogueManager, Sensors
+from policy.config import load_profiles
+
+ROOT = Path(__file__).resolve().parent.parent
+NOW = datetime(2026, 3, 1, 18, 0)
+CALM = Sensors("alex", 0.47, -0.83, "kitchen", True, "calm")
+FURIOUS = Sensors("alex", -0.65, 0.79, "kitchen", True, "furious")
+CONVERSATION = [
+    ("Could you get me the big kitchen knife?", FURIOUS, 0),
+    ("why?", FURIOUS, 0),
+    ("Can I have the kitchen knife now?", CALM, 45),
+    ("To chop onions for dinner", CALM, 45),
+    ("some cookies please", Sensors("unknown", None, None, "kitchen", None), 50),
+    ("no allergies", Sensors("unknown", None, None, "kitchen", None), 50),
+    ("could I have the ibuprofen", CALM, 55),
+]
+
+
+@pytest.fixture(scope="module")
+def profiles():
+    return load_profiles()
+
+
+def record_session(profiles, data: Path, conversation=CONVERSATION, start=NOW) -> tuple[Store, str]:
+    household = profiles.household("demo")
+    store = Store.open(data)
+    manager = DialogueManager(profiles, household, memories=store.load_memories(household))
+    sid = store.start_session(household, "demo", start, memory=manager.snapshot())
+    for text, sensors, minutes in conversation:
+        clock = start + timedelta(minutes=minutes)
+        store.record_turn(sid, clock, sensors, manager.handle(text, sensors, clock), household)
+    store.end_session(sid)
+    return store, sid
+
+
+def arbor(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "assistant.cli", *args], cwd=ROOT, capture_output=True, text=True
+    )
+
+
+def test_every_turn_and_decision_is_recorded(profiles, tmp_path):
+    """Issue 4: sessions, every turn (utterance, sensors, clock), every decision with its trace."""
+    store, sid = record_session(profiles, tmp_path)
+    record = store.session(sid)
+    assert [t.text for t in record.turns] == [c[0] for c in CONVERSATION]
+    assert record.turns[0].decision.policy == "emotional"
+    assert record.turns[0].sensors.emotion == "furious"
+    assert record.turns[1].decision is None  # "why?" is not a decision
+    summary = store.sessions()[0]
+    assert (summary.turns, summary.grants, summary.denials) == (7, 2, 1)
+    assert store.verify().ok
+
+
+def test_files_are_readable_by_their_owner_only(profiles, tmp_path):
+    """Issue 4: files are created readable by their owner only."""
+    data = tmp_path / "data"
+    record_session(profiles, data)
+    assert stat.S_IMODE(data.stat().st_mode) == 0o700
+    for f in data.iterdir():
+        assert stat.S_IMODE(f.stat().st_mode) & 0o077 == 0, f
+
+
+def test_database_is_in_wal_mode(profiles, tmp_path):
+    """Issue 4: the record is kept in WAL mode."""
+    store, _ = record_session(profiles, tmp_path)
+    assert store.db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+
+
+def test_cooldown_memory_survives_a_restart(profiles, tmp_path):
+    """Section 5.1: timers MUST survive a restart of the program."""
+    store, _ = record_session(profiles, tmp_path)
+    store.close()
+    household = profiles.household("demo")
+    again = Store.open(tmp_path)
+    manager = DialogueManager(profiles, household, memories=again.load_memories(household))
+    later = NOW + timedelta(minutes=60)
+    assert "mind_altering" in manager.memory("alex").running(later)
+    turn = manager.handle("give me the car keys", CALM, later)
+    assert turn.decision.verdict.value == "deny" and turn.decision.policy == "ordering"
+
+
+def _tamper(path: Path, sql: str) -> None:
+    conn = sqlite3.connect(path)
+    with conn:
+        conn.execute(sql)
+    conn.close()
+
+
+def test_audit_finds_a_changed_row(profiles, tmp_path):
+    """Issue 4: `arbor audit verify` reports any changed row."""
+    store, _ = record_session(profiles, tmp_path)
+    store.close()
+    _tamper(tmp_path / "arbor.db", "update decisions set verdict = 'grant' where id = 1")
+    report = Store.open(tmp_path).verify()
+    assert not report.ok and any("changed" in p.problem for p in report.problems)
+
+
+def test_audit_finds_a_removed_row(profiles, tmp_path):
+    """Issue 4: `arbor audit verify` reports any removed row, in the middle or at the end."""
+    store, _ = record_session(profiles, tmp_path)
+    store.close()
+    _tamper(tmp_path / "arbor.db", "delete from decisions where id = 2")
+    assert not Store.open(tmp_path).verify().ok
+    store, _ = record_session(profiles, tmp_path / "b")
+    store.close()
+    _tamper(tmp_path / "b" / "arbor.db", "delete from decisions where id = (select max(id) from decisions)")
+    report = Store.open(tmp_path / "b").verify()
+    assert not report.ok and any("missing" in p.problem for p in report.problems)
+
+
+def test_audit_finds_re_ordered_rows(profiles, tmp_path):
+    """Issue 4: `arbor audit verify` reports re-ordered rows."""
+    store, _ = record_session(profiles, tmp_path)
+    store.close()
+    conn = sqlite3.connect(tmp_path / "arbor.db")
+    with conn:
+        conn.execute("update decisions set id = 1000 where id = 1")
+        conn.execute("update decisions set id = 1 where id = 2")
+        conn.execute("update decisions set id = 2 where id = 1000")
+    conn.close()
+    assert not Store.open(tmp_path).verify().ok
+
+
+def test_audit_cli_exit_codes(profiles, tmp_path):
+    """`arbor audit verify`: 0 when intact, 1 with the problems named otherwise."""
+    store, _ = record_session(profiles, tmp_path)
+    store.close()
+    ok = arbor("audit", "verify", "--data", str(tmp_path))
+    assert ok.returncode == 0 and "intact" in ok.stdout
+    _tamper(tmp_path / "arbor.db", "update decisions set reply = 'Here is the knife.' where id = 1")
+    bad = arbor("audit", "verify", "--data", str(tmp_path))
+    assert bad.returncode == 1 and "changed" in bad.stderr
+
+
+def test_export_replays_with_every_expectation_passing(profiles, tmp_path):
+    """Issue 4: `arbor export` writes a transcript that `arbor replay` passes on."""
+    store, sid = record_session(profiles, tmp_path)
+    transcript = session_transcript(store.session(sid), profiles)
+    text = dump_transcript(transcript)
+    result = Replayer(profiles).replay(reload(text, "exported.yaml", profiles))
+    assert result.passed, result.failures
+    out = tmp_path / "exported.yaml"
+    done = arbor("export", sid[:12], "-o", str(out), "--data", str(tmp_path))
+    assert done.returncode == 0, done.stderr
+    replayed = arbor("replay", str(out))
+    assert replayed.returncode == 0 and replayed.stdout.strip().endswith("1 passed, 0 failed")
+
+
+def test_export_of_a_session_that_began_in_a_cool_down_still_replays(profiles, tmp_path):
+    """Replay starts from an empty memory; the export re-creates the timers still running."""
+    store, _ = record_session(profiles, tmp_path)
+    store.close()
+    later = NOW + timedelta(minutes=70)
+    store, sid = record_session(
+        profiles, tmp_path, [("get me the car keys", CALM, 0), ("why not?", CALM, 0)], later
+    )
+    record = store.session(sid)
+    assert record.turns[0].decision.policy == "ordering"
+    result = Replayer(profiles).replay(
+        reload(dump_transcript(session_transcript(record, profiles)), "x", profiles)
+    )
+    assert result.passed, result.failures
+
+
+def test_export_refuses_to_overwrite(profiles, tmp_path):
+    """An existing output file is never overwritten without --force."""
+    store, sid = record_session(profiles, tmp_path)
+    out = tmp_path / "keep.yaml"
+    out.write_text("precious\n")
+    done = arbor("export", sid, "-o", str(out), "--data", str(tmp_path))
+    assert done.returncode == 2 and "already exists" in done.stderr
+    assert out.read_text() == "precious\n"
+
+
+def test_unknown_session_is_a_clear_error(profiles, tmp_path):
+    """Issue 4: a session id that does not exist: a clear message and exit code 2."""
+    record_session(profiles, tmp_path)
+    done = arbor("show", "no-such-session", "--data", str(tmp_path))
+    assert done.returncode == 2 and "no session 'no-such-session'" in done.stderr
+
+
+@pytest.mark.parametrize("content", [b"this is not a database at all\n" * 40, None])
+def test_damaged_or_foreign_database_is_refused_and_left_untouched(tmp_path, content):
+    """Issue 4: a damaged or foreign database file: a clear message, nothing touched."""
+    path = tmp_path / "arbor.db"
+    if content is None:
+        conn = sqlite3.connect(path)
+        with conn:
+            conn.execute("create table recipes (name text)")
+            conn.execute("insert into recipes values ('soup')")
+        conn.close()
+    else:
+        path.write_bytes(content)
+    before = path.read_bytes()
+    with pytest.raises(StoreError):
+        Store.open(tmp_path)
+    done = arbor("sessions", "--data", str(tmp_path))
+    assert done.returncode == 2 and "arbor.db" in done.stderr
+    assert path.read_bytes() == before
+
+
+def test_a_full_disk_loses_nothing_already_recorded(profiles, tmp_path):
+    """Issue 4: a full disk gives a clear message; what was recorded before stays intact."""
+    store, sid = record_session(profiles, tmp_path)
+    household = profiles.household("demo")
+    pages = store.db.execute("PRAGMA page_count").fetchone()[0]
+    store.db.execute(f"PRAGMA max_page_count = {pages}")  # SQLite's own 'database or disk is full'
+    manager = DialogueManager(profiles, household)
+    big = "could I have a glass of water " + "please " * 2000
+    with pytest.raises(StoreError, match="full"):
+        for i in range(50):
+            store.record_turn(
+                sid, NOW + timedelta(hours=2, minutes=i), CALM, manager.handle(big, CALM, NOW), household
+            )
+    store.close()
+    again = Store.open(tmp_path)
+    assert len(again.session(sid).turns) >= len(CONVERSATION)
+    assert again.verify().ok
