@@ -183,7 +183,7 @@ def test_export_of_a_session_that_began_in_a_cool_down_still_replays(profiles, t
 
 def test_export_refuses_to_overwrite(profiles, tmp_path):
     """An existing output file is never overwritten without --force."""
-    store, sid = record_session(profiles, tmp_path)
+    _store, sid = record_session(profiles, tmp_path)
     out = tmp_path / "keep.yaml"
     out.write_text("precious\n")
     done = arbor("export", sid, "-o", str(out), "--data", str(tmp_path))
