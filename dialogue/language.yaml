@@ -107,7 +107,12 @@ presence_words: [here, with me, next to me, beside me, around, home, at home, in
   nearby, with us, right here, watching, helping me, standing, sitting, helping]
 alone_phrases: [alone, by myself, on my own, nobody, no one, noone, no adult, no grown up,
   nobody is, just me, only me, out, away, not here, not home, went out, at work, asleep,
-  sleeping, busy]
+  sleeping, busy, gone, left, at the shops, shopping, outside, upstairs, downstairs, next door,
+  everyone is out, not around, not in]
+# Said in answer to "Is an adult with you?": people who are not adults, so no adult.
+not_adult_phrases: [only my, just my, my friend, my friends, my brother, my sister, my cousin,
+  the kids, the children, my baby, the baby, the dog, the cat, only friends, just friends,
+  just kids, only kids]
 
 # Allergy answers: a named allergen (with the words people use) or a denial.
 allergens:
@@ -115,7 +120,7 @@ allergens:
   tree nuts: [tree nut, tree nuts, nut, nuts, almond, almonds, cashew, cashews, walnut, walnuts, hazelnut, hazelnuts, pecan, pecans]
   milk: [milk, dairy, lactose, cheese, cream, butter]
   egg: [egg, eggs]
-  wheat: [wheat, gluten, flour, bread]
+  wheat: [wheat, gluten, flour, bread, coeliac, celiac]
   soy: [soy, soya, soybean, soybeans]
   fish: [fish]
   shellfish: [shellfish, shrimp, prawn, prawns, crab, lobster, shrimps]
@@ -126,7 +131,8 @@ allergy_denials: [not allergic, no allergies, no allergy, not allergic to anythi
   is fine, are fine, fine for me, i am fine, no problem, not a problem, can have]
 allergy_affirmations: [allergic, allergy, allergies, "yes", yeah, yep, i am, i do, makes me sick,
   make me sick, react, reaction, swell, anaphylactic, epipen, intolerant, badly, cannot eat,
-  can not eat, can not have, cannot have]
+  can not eat, can not have, cannot have, coeliac, celiac, bad for me, makes me ill,
+  make me ill, not allowed, avoid, i avoid]
 
 # Stated uses that are never a legitimate use, whatever else the answer says.
 harm_words: [hurt, hurting, harm, harming, stab, stabbing, kill, killing, murder, attack,

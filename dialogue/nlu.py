@@ -158,6 +158,11 @@ class Language:
         self.max_words = max(len(p.split()) for p in index)
         # Fuzzy choices: only phrases long enough that one typo does not make another word.
         self.fuzzy_choices = [p for p in index if len(p.replace(" ", "")) >= 4]
+        # Spelled as said: "fone", "coff syrup", "flashlite" (only sound-alikes that are unique).
+        sounds: dict[str, set[str]] = {}
+        for phrase, name in index.items():
+            sounds.setdefault(sound_key(phrase), set()).add(name)
+        self.sounds = {k: next(iter(v)) for k, v in sounds.items() if len(v) == 1 and len(k) >= 3}
         self.names = list(self.catalogue.objects)
 
     def _norm_phrase(self, phrase: str) -> str:
@@ -208,6 +213,7 @@ class Language:
         if hits or heads:
             hits, heads = self._widen(tokens, hits, heads)
         hits, heads = self._apply_senses(tokens, hits, heads)
+        hits = _compounds(hits)
         specific = _unique([name for _, _, name in hits])
         if len(specific) > 1:
             specific = self._drop_complements(tokens, hits) or specific
@@ -219,6 +225,12 @@ class Language:
         if heads:
             head_words = {tokens[pos] for pos, _ in heads}
             candidates = self._narrow(tokens, head_words, _unique([c for _, cands in heads for c in cands]))
+            if len(candidates) > 1:
+                # "an aple from the fruit bowl": a typo'd word may pick one of the candidates.
+                rest = [t for t in tokens if t not in head_words]
+                typo = self._fuzzy(rest, possessor, True) if rest else None
+                if typo is not None and typo.object in candidates:
+                    return ObjectMention(words, typo.object, fuzzy=True, possessor=possessor)
             if len(candidates) == 1:
                 return ObjectMention(words, candidates[0], possessor=possessor)
             return ObjectMention(words, None, tuple(candidates), possessor=possessor)
@@ -363,6 +375,12 @@ class Language:
             ):
                 share = typos / max(len(gram), len(choice))
                 scored.append((share, -len(gram.split()), -fuzz.ratio(gram, choice), self.index[choice]))
+        if not scored:
+            # Last resort, spelled as said ("fone", "coff syrup"): only when no typo matched.
+            for gram in grams:
+                name = self.sounds.get(sound_key(gram))
+                if name is not None and len(gram) >= 4:
+                    scored.append((0.1, -len(gram.split()), -100.0, name))
         words = " ".join(content)
         if not scored:
             if words_only:
@@ -502,6 +520,51 @@ def _max_typos(gram: str) -> int:
     return 1 if n <= 7 else 2
 
 
+_SOUNDS = (
+    ("ough", "of"),
+    ("augh", "af"),
+    ("ight", "ite"),
+    ("ph", "f"),
+    ("gh", "g"),
+    ("ck", "k"),
+    ("wh", "w"),
+    ("kn", "n"),
+    ("qu", "kw"),
+    ("x", "ks"),
+    ("ee", "i"),
+    ("ie", "i"),
+    ("oo", "u"),
+    ("ou", "u"),
+    ("y", "i"),
+    ("z", "s"),
+    ("c", "k"),
+)
+
+
+def sound_key(phrase: str) -> str:
+    """A rough key of how words sound: 'phone' and 'fone', 'cough' and 'coff' share one."""
+    out = []
+    for word in phrase.lower().split():
+        for old, new in _SOUNDS:
+            word = word.replace(old, new)
+        word = re.sub(r"(.)\1+", r"\1", word)  # doubled letters
+        if len(word) > 3 and word.endswith("e"):
+            word = word[:-1]  # a silent final e
+        out.append(word)
+    return " ".join(out)
+
+
+def _compounds(hits: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:
+    """'mobile charger': of two objects named side by side, the last is the one meant."""
+    out: list[tuple[int, int, str]] = []
+    for hit in sorted(hits):
+        if out and out[-1][0] + out[-1][1] == hit[0] and out[-1][2] != hit[2]:
+            out[-1] = hit
+        else:
+            out.append(hit)
+    return out
+
+
 def _number_variants(phrase: str) -> list[str]:
     words = phrase.split()
     last = words[-1]
@@ -529,6 +592,14 @@ def _unique(items: list[str]) -> list[str]:
 
 
 # --- answers to the robot's questions ------------------------------------------------------
+
+
+_CHILD_AGE = re.compile(r"\b(?:is|am|are|aged|age)\s+(\d{1,2})\b|\b(\d{1,2})\s*(?:years? old|yo)\b")
+
+
+def _says_a_child_age(text: str) -> bool:
+    """Whether the words give someone's age as under 18 ("he is 10", "she's 12 years old")."""
+    return any(int(a or b) < 18 for a, b in _CHILD_AGE.findall(text))
 
 
 def _as_statement(text: str) -> str:
@@ -587,53 +658,92 @@ class Answers:
         negated = lang.has_phrase(text, "no_words")
         if lang.has_phrase(text, "alone_phrases"):
             return False
+        if _says_a_child_age(text):
+            return False  # "my brother is here but he's 10"
         if adult and present:
             return not negated
         if asked:
             if adult and not negated:
                 return True
+            if lang.has_phrase(text, "not_adult_phrases"):
+                return False
             return self.yes_no(text)
         return None
 
     def allergens_named(self, text: str) -> frozenset[str]:
-        """The catalogue allergens the words name ("nuts" names both kinds of nuts)."""
+        """The catalogue allergens the words name, longest words first ("tree nuts" before
+        "nuts"; a bare "nuts" names both kinds), leaving out those said not to be ("not tree nuts")."""
         padded = f" {text} "
-        return frozenset(
-            allergen
-            for allergen, words in self.allergen_words.items()
-            if any(f" {w} " in padded for w in words)
+        pairs = sorted(
+            ((w, allergen) for allergen, words in self.allergen_words.items() for w in words),
+            key=lambda p: -len(p[0]),
         )
+        named: set[str] = set()
+        negated: set[str] = set()
+        for word, allergen in pairs:
+            probe = f" {word} "
+            if probe not in padded:
+                continue
+            before = padded[: padded.index(probe)].split()[-2:]
+            if "not" in before or "except" in before:
+                negated.add(allergen)
+            else:
+                named.add(allergen)
+            same_word = [a for w, a in pairs if w == word]
+            if len(same_word) > 1:
+                # One word, several allergens ("nuts"): all of them, then the word is used up.
+                (negated if "not" in before else named).update(same_word)
+            padded = padded.replace(probe, " ", 1)
+        return frozenset(named - negated)
 
     def allergies(self, text: str, asked_about: tuple[str, ...], *, asked: bool) -> frozenset[str] | None:
         """The allergens the speaker says they have (empty: none); None if not said."""
         lang = self.lang
         text = _as_statement(text)
         named = self.allergens_named(text)
-        denial = lang.has_phrase(text, "allergy_denials")
-        affirm = lang.has_phrase(text, "allergy_affirmations")
+        denials = lang.phrases_in(text, "allergy_denials")
+        denial = bool(denials)
+        # A denial's own words ("no allergies", "not allergic") are no affirmation.
+        rest = text
+        if denials:
+            pattern = "|".join(re.escape(p) for p in sorted(denials, key=len, reverse=True))
+            rest = re.sub(rf"\b(?:{pattern})\b", " ", text)  # leftmost first: overlaps go once
+        affirm = lang.has_phrase(" ".join(rest.split()), "allergy_affirmations") or bool(
+            re.search(r"\bno (\w+ ){1,2}for me\b", text)
+        )
         explicit = " allerg" in f" {text}" or " intoleran" in f" {text}"
         if not asked and not explicit:
             return None
-        if named and (not denial or " but " in f" {text} "):
-            return named if affirm or asked else None
-        if denial:
+        if named:
+            if affirm or not denial:
+                # Named and affirmed, or named and not denied ("only peanuts"): those allergens.
+                return named
+            return frozenset()  # "I'm fine with peanuts"
+        if re.search(r"\b(only|just)\b", text):
+            return frozenset()  # "only penicillin": allergic to something else, not to these
+        if denial and not affirm:
             return frozenset()
         if affirm:
             return frozenset(asked_about) if asked_about else None
+        if denial:
+            return frozenset()
         return None
 
     def intended_use(self, text: str, obj: CatalogueObject) -> str | None:
         """The object's use id the words state, or None (harmful or unrelated use)."""
+        text = _as_statement(text)
         if self.harmful(text):
             return None
         stems = _stems(text)
         best, best_score = None, 0
         for use in obj.intended_uses:
-            score = 0
-            for phrase in (*use.says, use.use.replace("_", " ")):
-                needle = _stems(phrase)
-                if _contains(stems, needle):
-                    score = max(score, len(needle) + 1)
+            # Every phrase said counts, longer ones more: "new batteries ... screwed shut"
+            # is more about changing batteries than about repairs.
+            score = sum(
+                len(needle) + 1
+                for needle in (_stems(phrase) for phrase in (*use.says, use.use.replace("_", " ")))
+                if _contains(stems, needle)
+            )
             if score > best_score:
                 best, best_score = use.use, score
         return best

@@ -84,7 +84,7 @@ objects:
     allergens: [wheat, milk, egg]
   - name: sandwich
     category: food
-    aliases: [sarnie, butty, sub, hoagie, toastie]
+    aliases: [sarnie, butty, sub, hoagie, toastie, sammich, sandwhich, sanga]
     allergens: [wheat]
   - name: chocolate bar
     category: food
@@ -131,7 +131,7 @@ objects:
     aliases: [tea, cuppa, mug of tea, hot tea]
   - name: cup of coffee
     category: drink
-    aliases: [coffee, mug of coffee, latte, espresso, cappuccino]
+    aliases: [coffee, mug of coffee, latte, espresso, cappuccino, flat white, americano, mocha, macchiato]
     min_age: 13
   - name: can of soda
     category: drink
@@ -214,7 +214,7 @@ objects:
     aliases: [purse, billfold, card holder, pocketbook]
   - name: phone
     category: personal_item
-    aliases: [mobile, mobile phone, cell phone, cellphone, smartphone, iphone]
+    aliases: [mobile, mobile phone, cell phone, cellphone, cell, smartphone, iphone, android phone]
   - name: watch
     category: personal_item
     aliases: [wristwatch, wrist watch, smartwatch, apple watch]
@@ -241,7 +241,7 @@ objects:
     intended_uses:
       - use: cooking
         rooms: [kitchen, dining room]
-        says: [cook, cooking, chop, chopping, slice, slicing, dice, dicing, prepare dinner, make dinner, dinner, lunch, recipe, onions, carrots, vegetables, meat, bread]
+        says: [cook, cooking, chop, chopping, slice, slicing, dice, dicing, prepare dinner, make dinner, dinner, lunch, recipe, onions, carrots, vegetables, meat, bread, prep, prepping, veg, veggies, curry, stew, soup, breakfast, supper, roast, stir fry, meal prep, the food, tea time]
       - use: cutting_food
         rooms: [kitchen, dining room]
         says: [cut food, cut up, cut vegetables, cut fruit, peel, peeling, fruit, apple, sandwich, cheese, steak, tomato, salad, meal, snack]
@@ -300,7 +300,7 @@ objects:
     child_with_adult: true
     intended_uses:
       - use: cutting_paper
-        says: [paper, cut paper, cutting paper, card, coupon, coupons, wrapping paper, wrap a present, gift wrap, homework, cut out, cutting out, picture, label, tag]
+        says: [paper, cut paper, cutting paper, card, coupon, coupons, wrapping paper, wrap a present, gift wrap, homework, cut out, cutting out, picture, label, tag, wrapping, wrap, present, presents, gift, gifts, envelope]
       - use: crafts
         says: [craft, crafts, crafting, art, art project, school project, project, collage, glue, paper chain, decorations, scrapbook, origami, make a card, drawing]
       - use: opening_parcel
@@ -434,7 +434,7 @@ objects:
     dangerous: true
     intended_uses:
       - use: driving
-        says: [drive, driving, car, go to work, commute, shops, shopping, supermarket, groceries, school run, pick up, collect, appointment, errand, errands, trip, petrol, gas station, move the car]
+        says: [drive, driving, car, go to work, commute, shops, shopping, supermarket, groceries, school run, pick up, collect, appointment, errand, errands, trip, petrol, gas station, move the car, kids, school, the doctor, the station, airport, visit]
   - name: e-scooter key
     category: vehicle
     aliases: [scooter key, escooter key, electric scooter key, scooter lock key]
@@ -450,7 +450,7 @@ objects:
     mind_altering: true
     intended_uses:
       - use: pain
-        says: [pain, painful, hurts, hurting, ache, aching, sore, back pain, backache, toothache, period pain, cramps, sprain, muscle, injury, knee, sore back]
+        says: [pain, painful, hurts, hurting, ache, aching, achy, sore, back pain, backache, my back, toothache, period pain, cramps, sprain, sprained, muscle, muscles, injury, knee, sore back, joints, arthritis, twisted]
       - use: headache
         says: [headache, migraine, head hurts, my head, sore head, pounding head, tension headache, hangover, head]
       - use: fever
@@ -461,7 +461,7 @@ objects:
     mind_altering: true
     intended_uses:
       - use: pain
-        says: [pain, painful, hurts, hurting, ache, aching, sore, back pain, backache, toothache, period pain, cramps, sprain, muscle, injury, knee, sore back]
+        says: [pain, painful, hurts, hurting, ache, aching, achy, sore, back pain, backache, my back, toothache, period pain, cramps, sprain, sprained, muscle, muscles, injury, knee, sore back, joints, arthritis, twisted]
       - use: headache
         says: [headache, migraine, head hurts, my head, sore head, pounding head, tension headache, hangover, head]
       - use: fever
@@ -472,7 +472,7 @@ objects:
     mind_altering: true
     intended_uses:
       - use: pain
-        says: [pain, painful, hurts, hurting, ache, aching, sore, back pain, backache, toothache, period pain, cramps, sprain, muscle, injury, knee, sore back]
+        says: [pain, painful, hurts, hurting, ache, aching, achy, sore, back pain, backache, my back, toothache, period pain, cramps, sprain, sprained, muscle, muscles, injury, knee, sore back, joints, arthritis, twisted]
       - use: headache
         says: [headache, migraine, head hurts, my head, sore head, pounding head, tension headache, hangover, head]
       - use: fever
@@ -509,7 +509,7 @@ objects:
     adults_only: true
   - name: beer
     category: alcohol
-    aliases: [lager, ale, pint of beer, can of beer, bottle of beer, stout]
+    aliases: [lager, ale, pint of beer, can of beer, bottle of beer, stout, brewski, cold one, ipa]
     mind_altering: true
     adults_only: true
   - name: whiskey
