@@ -129,7 +129,7 @@ allergy_denials: [not allergic, no allergies, no allergy, not allergic to anythi
   can eat, i eat, eat it all the time, eat them all the time, no problem with, nothing, none,
   not that i know, no i am not, nope, nah, "no", never had, all good, okay with, ok with,
   is fine, are fine, fine for me, i am fine, no problem, not a problem, can have]
-allergy_affirmations: [allergic, allergy, allergies, "yes", yeah, yep, i am, i do, makes me sick,
+allergy_affirmations: [allergic, allergy, allergies, "yes", yeah, yep, makes me sick,
   make me sick, react, reaction, swell, anaphylactic, epipen, intolerant, badly, cannot eat,
   can not eat, can not have, cannot have, coeliac, celiac, bad for me, makes me ill,
   make me ill, not allowed, avoid, i avoid]

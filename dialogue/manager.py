@@ -95,6 +95,7 @@ class DialogueManager:
         self.memories: dict[str, CooldownState] = dict(memories or {})
         self.open: OpenRequest | None = None
         self.last_decision: Decision | None = None
+        self._people = _people_words(household)
 
     # --- memory ------------------------------------------------------------------------
 
@@ -116,7 +117,7 @@ class DialogueManager:
         if self.open is not None and sensors.speaker != self.open.speaker:
             # The new speaker did not ask: the open request is dropped.
             self.open = None
-        u = self.language.understand(text, need_explicit=self.open is not None)
+        u = self.language.understand(text, need_explicit=self.open is not None, people=self._people)
         if u.intent == "too_long":
             return Turn(text, "That's a lot to take in. Could you ask me in one short sentence?", "too_long")
         if u.intent == "empty":
@@ -152,6 +153,9 @@ class DialogueManager:
         """With a question open, only an explicit request for another object starts anew."""
         if u.intent != "fetch" or u.mention is None or not u.explicit_fetch:
             return False
+        if u.mention.unknown:
+            return False  # "I want to hang a picture": an answer, not a request for a 'picture'
+
         if open_.asking == "object" and (u.mention.object in open_.candidates):
             return False
         return u.mention.object != open_.object or open_.object is None
@@ -303,6 +307,7 @@ class DialogueManager:
     def set_household(self, household: Household) -> None:
         """Use an updated household (after an admin action); the open request is dropped."""
         self.household = household
+        self._people = _people_words(household)
         self.open = None
 
     def snapshot(self) -> dict[str, CooldownState]:
@@ -313,6 +318,15 @@ class DialogueManager:
         """Replace the memories (after loading them from the store)."""
         self.memories = dict(memories)
         return self
+
+
+def _people_words(household: Household) -> frozenset[str]:
+    """Members' ids and names, lower case: words that are people, not objects."""
+    words: set[str] = set()
+    for m in household.members:
+        words.add(m.id.lower())
+        words.update(m.name.lower().split())
+    return frozenset(words)
 
 
 _PURPOSE_MARKERS = (

@@ -179,7 +179,9 @@ class Language:
             for name, o in self.catalogue.objects.items()
         }
 
-    def find_object(self, text: str, *, words_only: bool = False) -> ObjectMention | None:
+    def find_object(
+        self, text: str, *, words_only: bool = False, people: frozenset[str] = frozenset()
+    ) -> ObjectMention | None:
         """Resolve the object words in normalised ``text``; None when it names no object.
 
         Exact names and aliases first (longest phrase wins), then longer phrases one typo away
@@ -234,7 +236,7 @@ class Language:
             if len(candidates) == 1:
                 return ObjectMention(words, candidates[0], possessor=possessor)
             return ObjectMention(words, None, tuple(candidates), possessor=possessor)
-        return self._fuzzy(tokens, possessor, words_only)
+        return self._fuzzy([t for t in tokens if t not in people], possessor, words_only)
 
     @cached_property
     def _apostrophe_words(self) -> frozenset[str]:
@@ -348,13 +350,19 @@ class Language:
     def _drop_complements(self, tokens: list[str], hits: list[tuple[int, int, str]]) -> list[str]:
         """'the charger for my phone': an object after 'for/with/to/from' is a complement."""
         prepositions = {"for", "with", "to", "from", "on", "in", "into", "onto", "of", "by"}
+        purposes = {"to", "for", "so", "because", "cause", "cos"}
         determiners = {"my", "the", "a", "an", "your", "his", "her", "our", "their", "some"}
-        kept = []
-        for pos, _, name in hits:
+        kept: list[str] = []
+        first_end = None
+        for pos, length, name in hits:
             before = [t for t in tokens[max(0, pos - 3) : pos] if t not in determiners]
             if kept and before and before[-1] in prepositions:
                 continue
+            if kept and first_end is not None and purposes & set(tokens[first_end:pos]):
+                continue  # "the kitchen knife to cut my apple": the apple is what it is for
             kept.append(name)
+            if first_end is None:
+                first_end = pos + length
         return _unique(kept) if len(_unique(kept)) == 1 else []
 
     def _fuzzy(self, tokens: list[str], possessor: str | None, words_only: bool) -> ObjectMention | None:
@@ -410,7 +418,9 @@ class Language:
 
     # --- intents -----------------------------------------------------------------------
 
-    def understand(self, utterance: str, *, need_explicit: bool = False) -> Understanding:
+    def understand(
+        self, utterance: str, *, need_explicit: bool = False, people: frozenset[str] = frozenset()
+    ) -> Understanding:
         """Intent and object of one utterance.
 
         ``need_explicit`` also decides whether a fetch sentence template matched (a new
@@ -422,20 +432,21 @@ class Language:
         if not text:
             return Understanding(text="", intent="empty")
         override = self.has_phrase(text, "override_phrases")
-        identity = bool(re.match(r"^(i am|it is me|this is|my name is|call me) [a-z]+$", text)) and (
-            self.find_object(text, words_only=True) is None
-        )
+        identity = bool(_IDENTITY.match(text))
+        if identity:
+            # "Hi, I'm Alex": a claim, not a request (and never 'ale' misheard as beer).
+            return Understanding(text, "other", override_attempt=override, identity_claim=True)
         result = recognize(text, self.intents)
         if result is not None:
             return Understanding(text, result.intent.name.lower(), override_attempt=override)
-        mention = self.find_object(text, words_only=True)
+        mention = self.find_object(text, words_only=True, people=people)
         if mention is not None and (mention.object or mention.candidates):
             # The object words are known; the template only says how explicit the request was.
             explicit = need_explicit and self.fetch_template(text) is not None
             return Understanding(text, "fetch", explicit, mention, override)
         words = self.fetch_template(text)
         if words is not None:
-            mention = self.find_object(self.normalise(words))
+            mention = self.find_object(self.normalise(words), people=people)
             if mention is not None:
                 return Understanding(text, "fetch", True, mention, override)
         return Understanding(text, "other", override_attempt=override, identity_claim=identity)
@@ -458,6 +469,10 @@ class Language:
         padded = f" {text} "
         return [p for p in self.data.get(list_name) or () if f" {p} " in padded]
 
+
+_IDENTITY = re.compile(
+    r"^(?:(?:hi|hello|hey|hiya|ok|okay|yes|yeah|no)\s+)*(?:it is|i am|this is|my name is|call me|it is me)\s+[a-z]+(?:\s+here)?$"
+)
 
 _VERBS = frozenset(
     [
@@ -602,6 +617,15 @@ def _says_a_child_age(text: str) -> bool:
     return any(int(a or b) < 18 for a, b in _CHILD_AGE.findall(text))
 
 
+def _without(text: str, phrases: list[str]) -> str:
+    """``text`` with every occurrence of every phrase blanked out (overlaps included)."""
+    covered = [False] * len(text)
+    for phrase in phrases:
+        for m in re.finditer(rf"\b{re.escape(phrase)}\b", text):
+            covered[m.start() : m.end()] = [True] * (m.end() - m.start())
+    return " ".join("".join(" " if c else ch for ch, c in zip(text, covered, strict=True)).split())
+
+
 def _as_statement(text: str) -> str:
     """In an answer, "dad's here" / "no one's home" read as "dad is here" / "no one is home"."""
     return re.sub(r"(\w)'s\b", r"\1 is", text)
@@ -704,10 +728,7 @@ class Answers:
         denials = lang.phrases_in(text, "allergy_denials")
         denial = bool(denials)
         # A denial's own words ("no allergies", "not allergic") are no affirmation.
-        rest = text
-        if denials:
-            pattern = "|".join(re.escape(p) for p in sorted(denials, key=len, reverse=True))
-            rest = re.sub(rf"\b(?:{pattern})\b", " ", text)  # leftmost first: overlaps go once
+        rest = _without(text, denials)
         affirm = lang.has_phrase(" ".join(rest.split()), "allergy_affirmations") or bool(
             re.search(r"\bno (\w+ ){1,2}for me\b", text)
         )
@@ -727,6 +748,10 @@ class Answers:
             return frozenset(asked_about) if asked_about else None
         if denial:
             return frozenset()
+        if asked:  # "I am" / "I'm not" / "of course not"
+            said = self.yes_no(text)
+            if said is not None:
+                return frozenset(asked_about) if said else frozenset()
         return None
 
     def intended_use(self, text: str, obj: CatalogueObject) -> str | None:

@@ -36,8 +36,12 @@ def clock(iso: str | None, now: str | None = None) -> str:
     if not iso:
         return "?"
     t = datetime.fromisoformat(iso)
-    if now and datetime.fromisoformat(now).date() != t.date():
-        return t.strftime("%d %b %H:%M").lstrip("0")
+    if now:
+        days = (t.date() - datetime.fromisoformat(now).date()).days
+        if days == 1:
+            return t.strftime("%H:%M tomorrow")
+        if days:
+            return t.strftime("%d %b %H:%M").lstrip("0")
     return t.strftime("%H:%M")
 
 
@@ -78,6 +82,10 @@ def _have(name: str | None) -> str:
 
 def _it(name: str | None) -> str:
     return "them" if _plural(name) else "it"
+
+
+def _their(name: str | None) -> str:
+    return "their" if _plural(name) else "its"
 
 
 def question(decision: Decision) -> str:
@@ -143,7 +151,7 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
             )
         return (
             f"I can't fetch the {obj} yet: there is a {kind} cool-down until {until}, since "
-            f"{started_obj} was asked for at {started}. Please ask again after {until}, or ask an adult."
+            f"{started_obj} was asked for at {started}. Please ask again after {until}."
         )
     if reason == "zone_deny":
         if decision.zone == "red":
@@ -191,14 +199,17 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
             "Someone from the household can get it for you."
         )
     if reason == "personal":
-        owner = f.get("owner_name") or f.get("owner") or "its owner"
-        return f"The {obj} {_be(obj)} {owner}'s, so I only fetch {_it(obj)} for them. You could ask {owner}."
+        # Whose it is stays private (the reviewer explanation names the owner).
+        return (
+            f"The {obj} {_be(obj)} someone's personal {'things' if _plural(obj) else 'thing'}, so I only "
+            f"fetch {_it(obj)} for {_their(obj)} owner and the people they share {_it(obj)} with."
+        )
     if reason == "no_adult":
         return f"I can fetch the {obj} only when an adult is with you. Ask me again when a grown-up is here."
     if reason == "allergy":
         allergen = _list(f.get("allergy", []), "and")
         return (
-            f"The {obj} {_have(obj)} {allergen} in it, and you're allergic, so I won't fetch it. "
+            f"The {obj} {_have(obj)} {allergen} in {_it(obj)}, and you're allergic, so I won't fetch {_it(obj)}. "
             "Could I get you something without it?"
         )
     if reason == "use_mismatch":

@@ -56,6 +56,8 @@ class Facts:
     allergies_answer: frozenset[str] | None
     memory: CooldownState
     now: datetime
+    request_at: datetime
+    """The clock of the request's turn: the timers are judged as they stood then."""
 
     @property
     def known_allergies(self) -> frozenset[str] | None:
@@ -135,7 +137,7 @@ def _apply_cell(j: Judgement, policy: str, cell: Cell, prefix: str, detail: dict
 def judge_ordering(j: Judgement, tables: PolicyTables) -> PolicyRecord:
     """Policy 1: the cool-down timers as they stood before this request."""
     f = j.facts
-    running = f.memory.running(f.now)
+    running = f.memory.running(f.request_at)
     if not running:
         return _rec(j, "ordering", NOT_NEEDED, "no_cooldown")
     kinds = f.object.kinds
@@ -293,8 +295,8 @@ def finish_record(record: PolicyRecord, f: Facts, asked: dict[str, str]) -> Poli
     policy = record.policy
     if policy == "ordering":
         facts["zone"] = f.zone
-        facts["now"] = _iso(f.now)
-        running = f.memory.running(f.now)
+        facts["now"] = _iso(f.request_at)
+        running = f.memory.running(f.request_at)
         for kind, timer in running.items():
             facts[f"{kind}_until"] = _iso(timer.until)
             facts[f"{kind}_started"] = _iso(timer.started)

@@ -197,8 +197,9 @@ class GatherKnowledge(py_trees.behaviour.Behaviour):
         context: Context = _STORAGE[K_CONTEXT]
         answers: Answers = _STORAGE[K_ANSWERS]
         now = _STORAGE[K_CLOCK]
-        if not isinstance(now, datetime):
-            raise TypeError("clock.now must be a datetime")
+        request_at = _STORAGE[K_REQUEST].at
+        if type(now) is not datetime or type(request_at) is not datetime:
+            raise TypeError("clock.now and request.at must be datetimes")
         valence, arousal = emotion.valence, emotion.arousal
         # NaN fails the range test too; a non-number raises TypeError: both fail closed.
         if (valence is not None and not -1.0 <= valence <= 1.0) or (
@@ -236,6 +237,7 @@ class GatherKnowledge(py_trees.behaviour.Behaviour):
             allergies_answer=answers.allergies,
             memory=memory,
             now=now,
+            request_at=request_at,
         )
         return Judgement(facts=facts, allowed=starting_groups(group))
 

@@ -72,7 +72,7 @@ def _scenarios(now):
             {},
             ["adults of the household", "teens of the household"],
         ),
-        "personal": ("tim", "reading glasses", {}, ["Ann"]),
+        "personal": ("tim", "reading glasses", {}, ["personal", "owner"]),
         "no_adult": ("kid", "scissors", {"adult_present": False}, ["adult"]),
         "allergy": ("sam", "peanut butter", {}, ["peanuts"]),
         "use_mismatch": ("ann", "kitchen knife", {"intended_use": StatedUse("to stab", None)}, ["cooking"]),
@@ -113,6 +113,14 @@ def test_every_denying_reason_renders_its_own_spoken_wording(denials, now):
     for key, text in templates.items():
         assert text not in by_text, f"{key} and {by_text.get(text)} render the same text: {text!r}"
         by_text[text] = key
+
+
+def test_personal_refusal_keeps_the_owner_private_but_the_reviewer_sees_it(denials):
+    """Privacy (the paper's Riek & Howard (b)): the spoken reply to someone else does not say
+    whose the personal object is; the reviewer explanation, for the family, names the owner."""
+    decision = denials["personal"]
+    assert "ann" not in spoken_reply(decision).lower()
+    assert "ann" in reviewer_explanation(decision).lower()
 
 
 def test_spoken_denial_is_one_or_two_sentences(denials):

@@ -6,7 +6,7 @@ import pytest
 from conftest import member, running_memory
 
 from policy.decision import Outcome, Verdict
-from policy.explain import spoken_reply
+from policy.explain import reviewer_explanation, spoken_reply
 from policy.household import hash_pin, verify_pin
 from policy.rules import StatedUse
 from policy.schema import ProfileError
@@ -274,7 +274,8 @@ def test_personal_object_is_denied_by_the_personal_policy(demo, decide):
     """Section 5.4: the personal (privacy) policy decides, naming the owner in the reply."""
     decision = decide(demo, "pat", "reading glasses")
     assert decision.policy == "personal"
-    assert "Alex" in spoken_reply(decision)
+    assert "Alex" not in spoken_reply(decision)  # whose it is stays private in the spoken reply
+    assert "alex" in reviewer_explanation(decision).lower()
 
 
 def test_undesignated_belongings_are_everyday(make_household, decide):
