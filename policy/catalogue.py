@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from .household import ALL_GROUPS
-from .schema import Fields, ProfileError, load_yaml_file
+from .schema import Fields, load_yaml_mapping
 
 VEHICLE = "vehicle"
 ROOMS = frozenset(
@@ -217,8 +217,4 @@ def _groups(fields: Fields, key: str, groups: tuple[str, ...]) -> frozenset[str]
 
 def load_catalogue(path: str | Path) -> Catalogue:
     """Load and validate a catalogue file."""
-    path = Path(path)
-    data = load_yaml_file(path)
-    if data is None:
-        raise ProfileError(str(path), None, "", "the file is empty")
-    return parse_catalogue(data, str(path))
+    return parse_catalogue(load_yaml_mapping(path), str(path))

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .schema import Fields, ProfileError, load_yaml_file
+from .schema import Fields, load_yaml_mapping
 
 ZONES = ("green", "yellow", "orange", "red")
 """Zones from safest to most severe."""
@@ -181,8 +181,4 @@ def _unit(value: float) -> str | None:
 
 def load_emotion_grid(path: str | Path) -> EmotionGrid:
     """Load and validate an emotion grid file."""
-    path = Path(path)
-    data = load_yaml_file(path)
-    if data is None:
-        raise ProfileError(str(path), None, "", "the file is empty")
-    return parse_emotion_grid(data, str(path))
+    return parse_emotion_grid(load_yaml_mapping(path), str(path))

@@ -121,6 +121,14 @@ def load_yaml_file(path: str | Path) -> Any:
     return load_yaml_text(text, source=str(path))
 
 
+def load_yaml_mapping(path: str | Path) -> Any:
+    """Read a YAML file that must hold something (an empty file is a ProfileError)."""
+    data = load_yaml_file(path)
+    if data is None:
+        raise ProfileError(str(path), None, "", "the file is empty")
+    return data
+
+
 class Fields:
     """Reads the keys of one mapping with type checks, then refuses keys nobody read.
 

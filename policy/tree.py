@@ -57,6 +57,10 @@ flow is declared and visible), but the hot path reads them straight from the sto
 client's access checks cost more than the policy logic itself."""
 
 
+INPUT_KEYS = ("request", "requester", "household", "emotion", "context", "answers", "memory", "clock")
+"""The blackboard keys a decision reads (section 1); the engine writes them, gathering reads."""
+
+
 def _key(name: str) -> str:
     return f"{NAMESPACE}/{name}"
 
@@ -154,16 +158,7 @@ class GatherKnowledge(py_trees.behaviour.Behaviour):
         super().__init__(name="What do I know about this request?")
         self.profiles = profiles
         self.bb = self.attach_blackboard_client(name="gather", namespace=NAMESPACE)
-        for key in (
-            "request",
-            "requester",
-            "household",
-            "emotion",
-            "context",
-            "answers",
-            "memory",
-            "clock",
-        ):
+        for key in INPUT_KEYS:
             self.bb.register_key(key=key, access=Access.READ)
         self.bb.register_key(key="judgement", access=Access.WRITE)
         self.bb.register_key(key="outcome", access=Access.WRITE)
@@ -440,16 +435,7 @@ class PolicyEngine:
         self.root = build_tree(profiles)
         self._repeat: py_trees.decorators.Repeat = self.root  # type: ignore[assignment]
         self.bb = py_trees.blackboard.Client(name="policy engine", namespace=NAMESPACE)
-        for key in (
-            "request",
-            "requester",
-            "household",
-            "emotion",
-            "context",
-            "answers",
-            "memory",
-            "clock",
-        ):
+        for key in INPUT_KEYS:
             self.bb.register_key(key=key, access=Access.WRITE)
         self.bb.register_key(key="judgement", access=Access.WRITE)
         self.bb.register_key(key="outcome", access=Access.WRITE)
