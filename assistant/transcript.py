@@ -195,10 +195,8 @@ def _parse_sense(data: Any, where: str, source: str, profiles: Profiles, househo
             else:
                 changes.append((key, f.get(key, bool, required=True)))
     f.done()
-    keys = [k for k, _ in changes]
-    if ("valence" in keys) != ("arousal" in keys):
-        missing = "arousal" if "valence" in keys else "valence"
-        raise f.error(keys[0] if keys else "sense", f"valence and arousal go together: {missing} is missing")
+    # Each value stays until changed: valence alone keeps the arousal it had (a half reading,
+    # judged by the most severe zone the known axis allows, if there was none).
     return tuple(changes)
 
 
