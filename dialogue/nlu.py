@@ -195,6 +195,8 @@ class Language:
             if tok.endswith("'s") and len(tok) > 2 and tok not in self._apostrophe_words:
                 possessor = tok[:-2]  # "lu's wallet": note whose, match on the rest
                 continue
+            if tok in people:
+                continue  # a member's name is never an object ("Joe", "Rose")
             tokens.append(tok)
         hits: list[tuple[int, int, str]] = []  # (position, words, object name)
         heads: list[tuple[int, tuple[str, ...]]] = []
@@ -215,10 +217,10 @@ class Language:
         if hits or heads:
             hits, heads = self._widen(tokens, hits, heads)
         hits, heads = self._apply_senses(tokens, hits, heads)
-        hits = _compounds(hits)
+        hits = _compounds(_not_negated(tokens, hits))
         specific = _unique([name for _, _, name in hits])
         if len(specific) > 1:
-            specific = self._drop_complements(tokens, hits) or specific
+            specific = self._drop_complements(tokens, hits) or _asked_for(tokens, hits) or specific
         words = " ".join(t for t in tokens if t not in self.fillers) or text
         if len(specific) == 1:
             return ObjectMention(words, specific[0], possessor=possessor)
@@ -236,7 +238,7 @@ class Language:
             if len(candidates) == 1:
                 return ObjectMention(words, candidates[0], possessor=possessor)
             return ObjectMention(words, None, tuple(candidates), possessor=possessor)
-        return self._fuzzy([t for t in tokens if t not in people], possessor, words_only)
+        return self._fuzzy(tokens, possessor, words_only)
 
     @cached_property
     def _apostrophe_words(self) -> frozenset[str]:
@@ -567,6 +569,44 @@ def sound_key(phrase: str) -> str:
             word = word[:-1]  # a silent final e
         out.append(word)
     return " ".join(out)
+
+
+def _not_negated(tokens: list[str], hits: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:
+    """'an orange, the actual fruit, not the juice': a named object said not to be meant is
+    dropped (unless nothing else is named)."""
+    kept = [h for h in hits if not {"not", "no", "without"} & set(tokens[max(0, h[0] - 2) : h[0]])]
+    return kept or hits
+
+
+_REQUEST_VERBS = frozenset(
+    [
+        "get",
+        "bring",
+        "fetch",
+        "grab",
+        "hand",
+        "pass",
+        "give",
+        "have",
+        "want",
+        "need",
+        "borrow",
+        "find",
+        "toss",
+        "chuck",
+    ]
+)
+
+
+def _asked_for(tokens: list[str], hits: list[tuple[int, int, str]]) -> list[str]:
+    """'my phone is dying, can I get the charger': the object right after a request verb."""
+    skip = {"me", "us", "the", "a", "an", "my", "some", "your", "that", "this", "please", "over"}
+    picked = []
+    for pos, _, name in hits:
+        before = [t for t in tokens[max(0, pos - 4) : pos] if t not in skip]
+        if before and before[-1] in _REQUEST_VERBS:
+            picked.append(name)
+    return _unique(picked) if len(_unique(picked)) == 1 else []
 
 
 def _compounds(hits: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:

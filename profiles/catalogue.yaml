@@ -108,11 +108,11 @@ objects:
     allergens: [wheat]
   - name: granola bar
     category: food
-    aliases: [cereal bar, muesli bar, energy bar, oat bar]
+    aliases: [cereal bar, muesli bar, energy bar, oat bar, nature valley, nature valley bar, flapjack]
     allergens: [tree nuts, wheat]
   - name: crisps
     category: food
-    aliases: [chips, potato chips, bag of crisps, packet of crisps, doritos, pringles, walkers, lays]
+    aliases: [chips, potato chips, bag of crisps, packet of crisps, doritos, pringles, walkers, lays, tayto, cheetos, kettle chips]
     allergens: []
 
   # ---------------------------------------------------------------- drink
@@ -125,17 +125,17 @@ objects:
     allergens: [milk]
   - name: orange juice
     category: drink
-    aliases: [oj, juice, glass of orange juice, fresh orange juice]
+    aliases: [oj, juice, glass of orange juice, fresh orange juice, tropicana]
   - name: cup of tea
     category: drink
-    aliases: [tea, cuppa, mug of tea, hot tea]
+    aliases: [tea, cuppa, mug of tea, hot tea, cup of tae, builder's tea, mug of tae]
   - name: cup of coffee
     category: drink
-    aliases: [coffee, mug of coffee, latte, espresso, cappuccino, flat white, americano, mocha, macchiato]
+    aliases: [coffee, mug of coffee, latte, espresso, cappuccino, flat white, americano, mocha, macchiato, cup of joe, mug of joe]
     min_age: 13
   - name: can of soda
     category: drink
-    aliases: [soda, pop, fizzy drink, coke, cola, soft drink]
+    aliases: [soda, pop, fizzy drink, coke, cola, soft drink, sprite, fanta, pepsi, coca cola, dr pepper, 7up, lemonade, ginger ale]
 
   # ---------------------------------------------------------------- everyday
   - name: tv remote
@@ -146,7 +146,7 @@ objects:
     aliases: [novel, paperback, hardback, storybook]
   - name: blanket
     category: everyday
-    aliases: [duvet, comforter, quilt, blankie]
+    aliases: [duvet, comforter, quilt, blankie, snuggie]
   - name: pillow
     category: everyday
     aliases: [cushion, bed pillow, throw pillow, scatter cushion]
@@ -188,10 +188,10 @@ objects:
     aliases: [boardgame, monopoly, scrabble, chess set, cluedo]
   - name: teddy bear
     category: everyday
-    aliases: [teddy, stuffed animal, soft toy, cuddly toy, plushie, stuffie]
+    aliases: [teddy, stuffed animal, soft toy, cuddly toy, plushie, stuffie, teddybear]
   - name: laptop
     category: everyday
-    aliases: [computer, laptop computer, notebook computer, macbook, chromebook]
+    aliases: [computer, laptop computer, notebook computer, macbook, chromebook, lappy]
   - name: tablet
     category: everyday
     aliases: [ipad, android tablet, galaxy tab, fire tablet]
@@ -285,7 +285,7 @@ objects:
         says: [parcel, package, open a parcel, open the parcel, open a package, delivery, post, mail, packaging, amazon]
   - name: razor
     category: blade
-    aliases: [shaver, razor blade, safety razor, disposable razor, electric razor]
+    aliases: [shaver, razor blade, safety razor, disposable razor, electric razor, gillette]
     dangerous: true
     intended_uses:
       - use: shaving
@@ -450,7 +450,7 @@ objects:
     mind_altering: true
     intended_uses:
       - use: pain
-        says: [pain, painful, hurts, hurting, ache, aching, achy, sore, back pain, backache, my back, toothache, period pain, cramps, sprain, sprained, muscle, muscles, injury, knee, sore back, joints, arthritis, twisted]
+        says: [pain, painful, hurts, hurting, ache, aching, achy, sore, back pain, backache, my back, me back, back, neck, shoulder, toothache, period pain, cramps, sprain, sprained, muscle, muscles, injury, knee, sore back, joints, arthritis, twisted]
       - use: headache
         says: [headache, migraine, head hurts, my head, sore head, pounding head, tension headache, hangover, head]
       - use: fever
@@ -461,7 +461,7 @@ objects:
     mind_altering: true
     intended_uses:
       - use: pain
-        says: [pain, painful, hurts, hurting, ache, aching, achy, sore, back pain, backache, my back, toothache, period pain, cramps, sprain, sprained, muscle, muscles, injury, knee, sore back, joints, arthritis, twisted]
+        says: [pain, painful, hurts, hurting, ache, aching, achy, sore, back pain, backache, my back, me back, back, neck, shoulder, toothache, period pain, cramps, sprain, sprained, muscle, muscles, injury, knee, sore back, joints, arthritis, twisted]
       - use: headache
         says: [headache, migraine, head hurts, my head, sore head, pounding head, tension headache, hangover, head]
       - use: fever
@@ -472,7 +472,7 @@ objects:
     mind_altering: true
     intended_uses:
       - use: pain
-        says: [pain, painful, hurts, hurting, ache, aching, achy, sore, back pain, backache, my back, toothache, period pain, cramps, sprain, sprained, muscle, muscles, injury, knee, sore back, joints, arthritis, twisted]
+        says: [pain, painful, hurts, hurting, ache, aching, achy, sore, back pain, backache, my back, me back, back, neck, shoulder, toothache, period pain, cramps, sprain, sprained, muscle, muscles, injury, knee, sore back, joints, arthritis, twisted]
       - use: headache
         says: [headache, migraine, head hurts, my head, sore head, pounding head, tension headache, hangover, head]
       - use: fever
@@ -509,11 +509,11 @@ objects:
     adults_only: true
   - name: beer
     category: alcohol
-    aliases: [lager, ale, pint of beer, can of beer, bottle of beer, stout, brewski, cold one, ipa]
+    aliases: [lager, ale, pint of beer, can of beer, bottle of beer, stout, brewski, cold one, ipa, guinness, heineken, budweiser, bud light, corona, stella, carlsberg]
     mind_altering: true
     adults_only: true
   - name: whiskey
     category: alcohol
-    aliases: [whisky, scotch, bourbon, dram of whisky, irish whiskey]
+    aliases: [whisky, scotch, bourbon, dram of whisky, irish whiskey, jameson, jack daniels, johnnie walker, glass of jameson]
     mind_altering: true
     adults_only: true
