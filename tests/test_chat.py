@@ -1,0 +1,577 @@
+"""`arbor chat`, driven headlessly through Textual's Pilot over a real session record.
+
+Each test runs the real app on a real SQLite store in ``tmp_path``; the last one runs the real
+command in a pseudo-terminal and kills it with SIGKILL mid-session (policy reference, section
+5.1: timers MUST survive a restart; architecture: every turn is committed before its reply).
+"""
+
+from __future__ import annotations
+
+import fcntl
+import importlib.machinery
+import os
+import re
+import signal
+import sqlite3
+import struct
+import subprocess
+import sys
+import termios
+import threading
+import time
+import types
+from collections.abc import Iterator
+from datetime import datetime, timedelta
+from pathlib import Path
+
+import pytest
+from textual.pilot import Pilot
+from textual.widgets import Input, RadioButton, Select, Tree
+
+from assistant import chat
+from assistant.chat import ChatApp, ChatLine, HelpScreen, ZoneGrid
+from assistant.cli import main
+from assistant.replay import Replayer
+from assistant.store import DB_NAME, Store, StoreError
+from assistant.transcript import load_transcript
+from dialogue.manager import DialogueManager
+from policy.config import Profiles
+
+START = datetime(2026, 3, 1, 18, 0)
+SIZE = (160, 50)
+REPO = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture
+def store(tmp_path: Path) -> Iterator[Store]:
+    """A real session record in a fresh data directory."""
+    s = Store.open(tmp_path / "data")
+    yield s
+    s.close()
+
+
+@pytest.fixture
+def app(profiles: Profiles, store: Store) -> ChatApp:
+    """The chat app for the demo household, its clock at 18:00."""
+    return ChatApp(profiles, profiles.household("demo"), "demo", store, START)
+
+
+async def type_line(pilot: Pilot, text: str) -> None:
+    """Type a line into the input, key by key, and press enter."""
+    pilot.app.query_one("#say", Input).focus()
+    await pilot.press(*text, "enter")
+    await pilot.pause()
+
+
+async def enter(pilot: Pilot, text: str) -> None:
+    """Put a line into the input and press enter (faster than typing it)."""
+    box = pilot.app.query_one("#say", Input)
+    box.focus()
+    box.value = text
+    await pilot.press("enter")
+    await pilot.pause()
+
+
+def robot_lines(app: ChatApp) -> list[ChatLine]:
+    return app.conversation.lines("robot")
+
+
+def notes(app: ChatApp) -> list[str]:
+    return [line.text for line in app.conversation.lines("note")]
+
+
+def tree_nodes(app: ChatApp) -> list:
+    """Every node of the decision tree widget, in order."""
+    out, stack = [], [app.query_one("#tree", Tree).root]
+    while stack:
+        node = stack.pop()
+        out.append(node)
+        stack.extend(reversed(node.children))
+    return out
+
+
+async def test_a_typed_request_gets_its_reply_in_the_conversation(app: ChatApp, store: Store) -> None:
+    """Typing a request and pressing enter shows the robot's reply, styled by its verdict."""
+    async with app.run_test(size=SIZE) as pilot:
+        await type_line(pilot, "could you bring me a glass of water?")
+        replies = robot_lines(app)
+        assert len(replies) == 1
+        assert "glass of water" in replies[0].text.lower()
+        assert replies[0].has_class("-grant")
+        said = app.conversation.lines("said")
+        assert said[-1].text.endswith("could you bring me a glass of water?")
+    assert [t.text for t in store.session(app.session_id).turns] == ["could you bring me a glass of water?"]
+
+
+async def test_each_turn_is_committed_before_its_reply_is_shown(app: ChatApp, store: Store) -> None:
+    """Architecture: the SQLite record holds every turn before its reply appears."""
+    seen_at_commit: list[int] = []
+    record = store.record_turn
+
+    def spy(*args, **kwargs):
+        seen_at_commit.append(len(robot_lines(app)))
+        return record(*args, **kwargs)
+
+    store.record_turn = spy  # type: ignore[method-assign]
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "hello")
+        await enter(pilot, "bring me the tv remote")
+        assert seen_at_commit == [0, 1]
+        assert len(robot_lines(app)) == 2
+
+
+async def test_a_turn_the_record_cannot_store_shows_no_reply(app: ChatApp, store: Store) -> None:
+    """Nothing is shown that the record does not hold: a failed commit withholds the reply."""
+
+    def broken(*args, **kwargs):
+        raise StoreError("disk full")
+
+    store.record_turn = broken  # type: ignore[method-assign]
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "bring me the tv remote")
+        assert robot_lines(app) == []
+        assert any("could not store this turn" in n and "disk full" in n for n in notes(app))
+
+
+async def test_a_furious_request_for_the_kitchen_knife_is_denied_and_the_tree_shows_why(app: ChatApp) -> None:
+    """Policy 2: in the red zone dangerous objects are denied to everyone; the tree follows."""
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "/as alex")
+        await enter(pilot, "/feel calm")
+        await enter(pilot, "could you bring me a glass of water")
+        assert robot_lines(app)[-1].has_class("-grant")
+        assert not any(n.data.status == "FAILURE" for n in tree_nodes(app) if n.data)
+        assert app.query_one("#verdict").has_class("-grant")
+
+        await enter(pilot, "/feel furious")
+        await enter(pilot, "can I have the kitchen knife")
+        reply = robot_lines(app)[-1]
+        assert reply.has_class("-deny")
+        assert "kitchen knife" in reply.text
+        failures = [n for n in tree_nodes(app) if n.data and n.data.status == "FAILURE"]
+        names = [n.data.name for n in failures]
+        assert "Decline: not in this emotion zone" in names
+        for node in failures:  # the path taken is expanded down to the deciding leaf
+            parent = node.parent
+            while parent is not None:
+                assert parent.is_expanded
+                parent = parent.parent
+        assert app.query_one("#verdict").has_class("-deny")
+        explanation = str(app.query_one("#explanation").content)
+        assert "Deciding policy: Emotional" in explanation
+
+        await enter(pilot, "/why")
+        assert notes(app)[-1].startswith("The emotional policy decided it.")
+        assert "Deciding policy: Emotional" in notes(app)[-1]
+
+
+async def test_the_speaker_changes_through_the_panel_and_through_as(app: ChatApp) -> None:
+    """Identity comes from the identity sensor: the panel's Select and /as set the same reading."""
+    async with app.run_test(size=SIZE) as pilot:
+        speaker = app.query_one("#speaker", Select)
+        assert speaker.value == "unknown"
+        await pilot.click("#speaker")
+        await pilot.pause()
+        await pilot.press("home", "down", "enter")  # the second member: jo
+        await pilot.pause()
+        assert app.sensors.speaker == "jo"
+        assert "Now speaking: Jo (HA)" in notes(app)
+
+        await enter(pilot, "/as sam")
+        assert app.sensors.speaker == "sam"
+        assert speaker.value == "sam"
+        assert "Cool-downs for Sam" in str(app.query_one("#cooldown-title").content)
+
+        await enter(pilot, "/as Grandma Rose")
+        assert app.sensors.speaker == "rose"
+
+        await enter(pilot, "/as zed")
+        assert app.sensors.speaker == "rose"
+        assert any(n.startswith("/as zed: no member 'zed' (members: alex, jo, sam") for n in notes(app))
+
+
+async def test_the_zone_grid_moves_with_arrow_keys_and_clicks(app: ChatApp) -> None:
+    """The emotion sensor as a point on the grid; the zone follows the grid's rules (section 4)."""
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("f2")
+        grid = app.query_one(ZoneGrid)
+        assert app.focused is grid
+        await pilot.press("right", "up")
+        await pilot.pause()
+        assert (app.sensors.valence, app.sensors.arousal) == (0.05, 0.05)
+        assert app.zone() == "green"
+        assert grid.reading == (0.05, 0.05)
+
+        await pilot.click(ZoneGrid, offset=(1, 1))  # top left: very negative, very aroused
+        await pilot.pause()
+        assert app.sensors.valence <= -0.9 and app.sensors.arousal >= 0.8
+        assert app.sensors.emotion is None
+        assert app.zone() == "red"
+        assert "red" in str(app.query_one("#reading").content)
+
+        await enter(pilot, "/feel sad")
+        assert (app.sensors.valence, app.sensors.arousal, app.sensors.emotion) == (-0.63, -0.27, "sad")
+        assert app.query_one("#emotion", Select).value == "sad"
+        assert grid.reading == (-0.63, -0.27)
+
+        await enter(pilot, "/feel -0.3 0.3")
+        assert app.zone() == "yellow"
+        assert app.query_one("#emotion", Select).value is Select.NULL
+
+        await enter(pilot, "/feel none")
+        assert app.sensors.valence is None and grid.reading is None
+
+
+async def test_room_and_adult_presence_follow_the_panel_and_the_commands(app: ChatApp) -> None:
+    """The room and presence sensors: widgets and /room, /adult change the same readings."""
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.click("#adult-no")
+        await pilot.pause()
+        assert app.sensors.adult_present is False
+        await enter(pilot, "/adult yes")
+        assert app.sensors.adult_present is True
+        assert app.query_one("#adult-yes", RadioButton).value
+        assert not app.query_one("#adult-no", RadioButton).value
+
+        await enter(pilot, "/room dining room")
+        assert app.sensors.room == "dining room"
+        assert app.query_one("#room", Select).value == "dining room"
+        await enter(pilot, "/room none")
+        assert app.sensors.room is None
+
+
+async def test_wait_moves_the_clock_and_the_cool_down_counts_down(app: ChatApp) -> None:
+    """Policy 1: a request for a dangerous object starts a 30-minute danger cool-down."""
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "/as alex")
+        await enter(pilot, "can I have the kitchen knife")
+        cooldowns = app.query_one("#cooldowns")
+        assert "danger" in str(cooldowns.content) and "30m left" in str(cooldowns.content)
+        await enter(pilot, "/wait 10m")
+        assert app.clock == START + timedelta(minutes=10)
+        assert "20m left" in str(cooldowns.content)
+        await enter(pilot, "/wait 45m")
+        assert app.clock == START + timedelta(minutes=55)
+        assert "18:55" in str(app.query_one("#clock").content)
+        assert "No cool-down is running for Alex" in str(cooldowns.content)
+        await pilot.press("f3")
+        assert app.clock == START + timedelta(minutes=60)
+
+
+async def test_save_writes_a_transcript_that_replays_with_every_expectation_passing(
+    app: ChatApp, profiles: Profiles, tmp_path: Path
+) -> None:
+    """/save FILE: the session so far as a transcript that `arbor replay` passes on."""
+    out = tmp_path / "session.yaml"
+    async with app.run_test(size=SIZE) as pilot:
+        for line in (
+            "/as alex",
+            "/room kitchen",
+            "/feel furious",
+            "can I have the kitchen knife",
+            "/wait 45m",
+            "/feel 0.4 -0.2",
+            "could I get the kitchen knife",
+            "to chop onions",
+            "/as lu",
+            "/adult no",
+            "can I have the scissors",
+            "why?",
+            f"/save {out}",
+        ):
+            await enter(pilot, line)
+        assert any(n.startswith(f"Saved 5 turns to {out}") for n in notes(app))
+        await enter(pilot, f"/save {out}")
+        assert any("already exists" in n for n in notes(app))
+    transcript = load_transcript(out, profiles)
+    result = Replayer(profiles).replay(transcript)
+    assert result.passed, result.failures
+    decisions = [t.decision for t in result.turns]
+    assert decisions == ["deny", "ask", "grant", "deny", "none"]
+    assert all(t.checks for t in result.turns)
+
+
+async def test_the_help_screen_opens_and_closes(app: ChatApp) -> None:
+    """F1 and /help open the help screen; escape closes it."""
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.press("f1")
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)
+        assert "/feel NAME" in app.screen.text
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not isinstance(app.screen, HelpScreen)
+        await enter(pilot, "/help")
+        assert isinstance(app.screen, HelpScreen)
+        await pilot.click("#help-close")
+        await pilot.pause()
+        assert not isinstance(app.screen, HelpScreen)
+
+
+async def test_unknown_commands_and_bad_arguments_say_what_is_wrong(app: ChatApp) -> None:
+    """A command the app cannot carry out changes nothing and says why."""
+    async with app.run_test(size=SIZE) as pilot:
+        before = app.sensors
+        for line in (
+            "/fel calm",
+            "/feel glad",
+            "/feel 2 0",
+            "/room attic",
+            "/adult maybe",
+            "/wait soon",
+            "/as",
+        ):
+            await enter(pilot, line)
+        said = notes(app)[-7:]
+        assert said[0].startswith("/fel: no such command. Did you mean /feel?")
+        assert said[1].startswith("/feel glad: no named emotion 'glad' (named emotions: angry, anxious")
+        assert said[2] == "/feel 2 0: valence and arousal must be between -1 and 1"
+        assert said[3].startswith("/room attic: no room 'attic' (rooms: basement, bathroom")
+        assert said[4] == "/adult maybe: say yes, no or unknown"
+        assert said[5].startswith("/wait soon: 'soon' is not a duration")
+        assert said[6].startswith("/as: say who is speaking")
+        assert app.sensors == before
+        assert all(line.has_class("-error") for line in app.conversation.lines("note")[-7:])
+
+
+async def test_quit_ends_the_session_and_a_bag_failure_keeps_the_record(
+    app: ChatApp, store: Store, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A chat session writes its bag when it ends; a bag failure is reported, the record stays whole."""
+    calls: list[str] = []
+
+    def bag_after_session(s, session_id, data_dir, **options):
+        calls.append(session_id)
+        raise RuntimeError("no space for the bag")
+
+    fake = types.ModuleType("assistant.bag")
+    fake.__spec__ = importlib.machinery.ModuleSpec("assistant.bag", None)
+    fake.bag_after_session = bag_after_session  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "assistant.bag", fake)
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "bring me the tv remote")
+        await enter(pilot, "/quit")
+        await pilot.pause()
+    assert not app.is_running
+    assert calls == [app.session_id]
+    assert any("bag could not be written" in n and "no space for the bag" in n for n in app.exit_notes)
+    record = store.session(app.session_id)
+    assert record.ended_at is not None
+    assert [t.text for t in record.turns] == ["bring me the tv remote"]
+
+
+async def test_ending_the_session_writes_its_bag(app: ChatApp, store: Store) -> None:
+    """A chat session writes its bag (built from the record) when it ends."""
+    pytest.importorskip("assistant.bag")
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "bring me the tv remote")
+        await pilot.press("ctrl+q")
+        await pilot.pause()
+    bag_dir = store.path.parent / "bags" / app.session_id
+    assert app.exit_notes == [f"Bag written: {bag_dir}"]
+    assert bag_dir.is_dir() and any(bag_dir.iterdir())
+
+
+async def test_voice_speaks_replies_and_push_to_talk_says_when_there_is_no_microphone(
+    profiles: Profiles, store: Store, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """--voice speaks every reply through assistant.voice; push-to-talk without a microphone says so."""
+    spoken: list[str] = []
+
+    class Speaker:
+        def say(self, text: str) -> None:
+            spoken.append(text)
+
+    def record_from_microphone():
+        raise OSError("no default input device")
+
+    fake = types.ModuleType("assistant.voice")
+    fake.__spec__ = importlib.machinery.ModuleSpec("assistant.voice", None)
+    fake.Speaker = Speaker  # type: ignore[attr-defined]
+    fake.record_from_microphone = record_from_microphone  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "assistant.voice", fake)
+    chat._voice_module.cache_clear()
+    try:
+        app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice=True)
+        async with app.run_test(size=SIZE) as pilot:
+            await enter(pilot, "bring me the tv remote")
+            assert spoken == [robot_lines(app)[-1].text]
+            await pilot.press("ctrl+t")
+            await app.workers.wait_for_complete()
+            await pilot.pause()
+            assert notes(app)[-1] == "Push-to-talk: No microphone could be used: no default input device"
+    finally:
+        chat._voice_module.cache_clear()
+
+
+async def test_the_app_fits_a_small_terminal(app: ChatApp) -> None:
+    """At 80x24 the side panels shrink and a request still gets its reply."""
+    async with app.run_test(size=(80, 24)) as pilot:
+        assert app.screen.has_class("-narrow")
+        await enter(pilot, "bring me the tv remote")
+        assert robot_lines(app)[-1].has_class("-grant")
+        assert app.conversation.size.width >= 16
+
+
+def test_a_bad_start_time_is_a_usage_error(tmp_path: Path) -> None:
+    """`arbor chat --start` takes an ISO time; anything else exits 2 before the app starts."""
+    assert main(["chat", "--data", str(tmp_path / "data"), "--start", "teatime"]) == 2
+
+
+async def test_the_screenshot_shows_sensors_conversation_and_decision(app: ChatApp, tmp_path: Path) -> None:
+    """The three panels, the clock bar and the footer's bindings are all on screen."""
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "/as alex")
+        await enter(pilot, "/feel furious")
+        await enter(pilot, "can I have the kitchen knife")
+        await pilot.pause(0.1)
+        svg = Path(app.save_screenshot("chat.svg", path=str(tmp_path))).read_text()
+    text = svg.replace("&#160;", " ")
+    for part in ("Sensors", "Conversation", "Decision", "Reviewer", "Cool-downs", "Help", "Clock"):
+        assert part in text
+
+
+# --- a real process, a real terminal, SIGKILL ---------------------------------------------
+
+ANSI = re.compile(rb"\x1b\[[0-9;?<>=$]*[ -/]*[@-~]|\x1b[()][0-9A-Za-z]|\x1b[=>78]|\x1b\][^\x07]*\x07")
+
+
+class Terminal:
+    """A child process on a pseudo-terminal, its screen output collected by a thread."""
+
+    def __init__(self, argv: list[str], *, cols: int = 160, rows: int = 50, cwd: Path) -> None:
+        master, slave = os.openpty()
+        fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", rows, cols, 0, 0))
+        env = {**os.environ, "TERM": "xterm-256color", "COLUMNS": str(cols), "LINES": str(rows)}
+        env["PYTHONPATH"] = str(REPO) + os.pathsep + env.get("PYTHONPATH", "")
+        env.pop("TEXTUAL", None)
+        self.proc = subprocess.Popen(
+            argv,
+            stdin=slave,
+            stdout=slave,
+            stderr=slave,
+            cwd=cwd,
+            env=env,
+            start_new_session=True,
+            close_fds=True,
+        )
+        os.close(slave)
+        self.master = master
+        self.output = bytearray()
+        self._lock = threading.Lock()
+        self._reader = threading.Thread(target=self._read, daemon=True)
+        self._reader.start()
+
+    def _read(self) -> None:
+        while True:
+            try:
+                chunk = os.read(self.master, 65536)
+            except OSError:
+                return
+            if not chunk:
+                return
+            with self._lock:
+                self.output.extend(chunk)
+
+    def screen_text(self) -> str:
+        """Everything written so far, escape sequences removed."""
+        with self._lock:
+            raw = bytes(self.output)
+        return ANSI.sub(b"", raw).decode("utf-8", "replace")
+
+    def wait_for_text(self, text: str, timeout: float) -> None:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if text in self.screen_text():
+                return
+            if self.proc.poll() is not None:
+                break
+            time.sleep(0.05)
+        raise AssertionError(
+            f"{text!r} never appeared on screen; last output: {self.screen_text()[-2000:]!r}"
+        )
+
+    def type(self, text: str) -> None:
+        os.write(self.master, text.encode())
+
+    def close(self) -> None:
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        self.proc.wait(timeout=10)
+        os.close(self.master)
+
+
+def _turns(db: Path) -> list[tuple[str, str, str, str]]:
+    """(speaker, text, reply, kind) of every stored turn, read-only."""
+    if not db.exists():
+        return []
+    conn = sqlite3.connect(f"file:{db}?mode=ro", uri=True, timeout=5)
+    try:
+        return conn.execute("select speaker, text, reply, kind from turns order by id").fetchall()
+    except sqlite3.OperationalError:  # the schema is not there yet
+        return []
+    finally:
+        conn.close()
+
+
+def _wait_for_turns(db: Path, count: int, timeout: float) -> list[tuple[str, str, str, str]]:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        rows = _turns(db)
+        if len(rows) >= count:
+            return rows
+        time.sleep(0.05)
+    raise AssertionError(f"the database never showed {count} turns (it has {len(_turns(db))})")
+
+
+def test_a_killed_chat_keeps_every_answered_turn_and_its_cool_down(
+    tmp_path: Path, profiles: Profiles
+) -> None:
+    """SIGKILL mid-session: every answered turn is in the record and the cool-down holds after a restart."""
+    data = tmp_path / "data"
+    db = data / DB_NAME
+    argv = [
+        sys.executable,
+        "-m",
+        "assistant.cli",
+        "chat",
+        "--data",
+        str(data),
+        "--start",
+        "2026-03-01T18:00:00",
+    ]
+    term = Terminal(argv, cwd=tmp_path)
+    try:
+        term.wait_for_text("something to the robot", timeout=30)
+        term.type("/as alex\r")
+        term.wait_for_text("Now speaking: Alex", timeout=15)
+        term.type("can I have the kitchen knife\r")
+        _wait_for_turns(db, 1, timeout=15)
+        term.wait_for_text("What do you need the kitchen knife for?", timeout=15)
+        term.type("to chop onions\r")
+        _wait_for_turns(db, 2, timeout=15)
+        term.wait_for_text("Here is the kitchen knife", timeout=15)
+        os.kill(term.proc.pid, signal.SIGKILL)
+        assert term.proc.wait(timeout=10) == -signal.SIGKILL
+    finally:
+        term.close()
+
+    rows = _turns(db)
+    assert [(r[0], r[1], r[3]) for r in rows] == [
+        ("alex", "can I have the kitchen knife", "request"),
+        ("alex", "to chop onions", "answer"),
+    ]
+    assert rows[0][2] == "What do you need the kitchen knife for?"
+    assert rows[1][2].startswith("Here is the kitchen knife")
+
+    restarted = Store.open(data)  # WAL recovery and a quick_check, as a restart does
+    try:
+        household = profiles.household("demo")
+        assert restarted.session("last").ended_at is None  # killed, not ended
+        manager = DialogueManager(profiles, household, memories=restarted.load_memories(household))
+        running = manager.memory("alex").running(datetime(2026, 3, 1, 18, 10))
+        assert "danger" in running
+        assert running["danger"].object == "kitchen knife"
+        assert restarted.verify().ok
+    finally:
+        restarted.close()
