@@ -22,7 +22,7 @@ import yaml
 from policy.config import Profiles
 from policy.decision import POLICIES, QUESTIONS
 from policy.household import ALL_GROUPS, Household
-from policy.memory import format_duration, parse_duration
+from policy.memory import exact_duration, parse_duration
 from policy.schema import Fields, LineDict, ProfileError, load_yaml_file, load_yaml_text
 
 DEFAULT_START = datetime(2026, 1, 1, 12, 0, 0)
@@ -289,7 +289,7 @@ def transcript_to_dict(t: Transcript) -> dict[str, Any]:
         if isinstance(turn, SenseTurn):
             turns.append({"sense": dict(turn.changes)})
         elif isinstance(turn, WaitTurn):
-            turns.append({"wait": format_duration(turn.duration).replace(" ", "")})
+            turns.append({"wait": exact_duration(turn.duration)})
         else:
             item: dict[str, Any] = {"user": turn.text}
             if turn.expect is not None and turn.expect.to_dict():

@@ -44,6 +44,16 @@ def format_duration(delta: timedelta) -> str:
     return f"{hours}h" if hours else f"{minutes}m"
 
 
+def exact_duration(delta: timedelta) -> str:
+    """timedelta -> '1h30m15s', exact to the second (parse_duration reads it back)."""
+    seconds = int(delta.total_seconds())
+    days, seconds = divmod(seconds, 86_400)
+    hours, seconds = divmod(seconds, 3600)
+    minutes, seconds = divmod(seconds, 60)
+    parts = [(days, "d"), (hours, "h"), (minutes, "m"), (seconds, "s")]
+    return "".join(f"{n}{u}" for n, u in parts if n) or "0s"
+
+
 @dataclass(frozen=True)
 class Timer:
     """One running (or expired) cool-down: which object started it, and when."""

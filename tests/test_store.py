@@ -235,3 +235,15 @@ def test_a_full_disk_loses_nothing_already_recorded(profiles, tmp_path):
     again = Store.open(tmp_path)
     assert len(again.session(sid).turns) >= len(CONVERSATION)
     assert again.verify().ok
+
+
+def test_saved_waits_are_exact_to_the_second(profiles, tmp_path):
+    """A /wait 90s must save as 1m30s, so the replayed clock does not drift."""
+    conversation = [("some cookies please", CALM, 0)]
+    store, sid = record_session(profiles, tmp_path, conversation)
+    household = profiles.household("demo")
+    manager = DialogueManager(profiles, household)
+    clock = NOW + timedelta(seconds=90)
+    store.record_turn(sid, clock, CALM, manager.handle("a glass of water please", CALM, clock), household)
+    text = dump_transcript(session_transcript(store.session(sid), profiles))
+    assert "wait: 1m30s" in text
