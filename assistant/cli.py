@@ -20,7 +20,7 @@ from policy.schema import ProfileError
 
 EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
 
-COMMAND_MODULES = ("assistant.session_cli", "assistant.voice_cli")
+COMMAND_MODULES = ("assistant.session_cli", "assistant.admin", "assistant.voice_cli")
 """Modules that add their own commands with ``register(subparsers)`` (when present)."""
 
 
