@@ -43,6 +43,7 @@ def _round_trip():
     yaml = YAML()  # round-trip: comments, order and flow style are kept
     yaml.preserve_quotes = True
     yaml.width = 100
+    yaml.indent(mapping=2, sequence=4, offset=2)  # "  - item", as the shipped files are written
     return yaml
 
 
