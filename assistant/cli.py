@@ -152,7 +152,16 @@ def decide_query(args: argparse.Namespace, profiles: Any) -> Any:
             if not -1 <= v <= 1:
                 raise UsageError(f"{name} must be between -1 and 1, not {v}")
         valence, arousal = args.valence, args.arousal
-    now = datetime.fromisoformat(args.at) if args.at else datetime.now().replace(second=0, microsecond=0)
+    try:
+        now = datetime.fromisoformat(args.at) if args.at else datetime.now().replace(second=0, microsecond=0)
+    except ValueError as exc:
+        raise UsageError(f"--at {args.at!r} is not a time like 2026-03-01T18:00") from exc
+    if args.room is not None:
+        from policy.catalogue import ROOMS, normalise_room
+
+        if normalise_room(args.room) not in ROOMS:
+            near = ", ".join(_closest(args.room, sorted(ROOMS)))
+            raise UsageError(f"unknown room '{args.room}'. Closest: {near}")
     durations = profiles.tables.durations
     timers: dict[str, Timer] = {}
     for flag, kind in (("since_dangerous", "danger"), ("since_mind_altering", "mind_altering")):

@@ -187,6 +187,7 @@ class Replayer:
         for index, turn in enumerate(transcript.turns):
             if isinstance(turn, SenseTurn):
                 sensors = apply_sense(sensors, turn.changes, self.profiles)
+                manager.observe(sensors)  # a new speaker drops the open request
             elif isinstance(turn, WaitTurn):
                 clock = clock + turn.duration
             elif isinstance(turn, UserTurn):

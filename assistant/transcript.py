@@ -19,6 +19,7 @@ from typing import Any
 
 import yaml
 
+from policy.catalogue import ROOMS, normalise_room
 from policy.config import Profiles
 from policy.decision import POLICIES, QUESTIONS
 from policy.household import ALL_GROUPS, Household
@@ -188,7 +189,13 @@ def _parse_sense(data: Any, where: str, source: str, profiles: Profiles, househo
             )
             changes.append((key, float(number)))
         elif key == "room":
-            changes.append((key, None if value is None else str(f.get(key, str))))
+            if value is None or value == "none":
+                changes.append((key, None))
+                continue
+            room = normalise_room(f.get(key, str, required=True))
+            if room not in ROOMS:
+                raise f.error(key, f"unknown room {value!r}; rooms are {', '.join(sorted(ROOMS))}")
+            changes.append((key, room))
         elif key == "adult_present":
             if value is None or value == "unknown":
                 changes.append((key, None))

@@ -60,7 +60,8 @@ object_fillers: [the, a, an, some, any, my, your, our, his, her, their, this, th
   couple, of, few, pair, me, us, please, pls, plz, thanks, thank, you, now, here, there, right,
   quickly, another, one, more, little, bit, again, too, also, just, real, quick, new, other,
   for, to, with, up, over, it, lot, lots, piece, asap, robot, arbor, hey, um, umm, uh, er, erm,
-  oh, ok, okay, so, well, actually, like, buddy, mate, and, or, kindly, possibly, maybe]
+  oh, ok, okay, so, well, actually, like, buddy, mate, and, or, kindly, possibly, maybe, hmm,
+  hm, hmmm, mm, mmm, ah, eh, huh, uhh]
 
 # Words that name several objects: the robot asks which one.
 ambiguous:
@@ -90,6 +91,14 @@ ambiguous:
   brush: [hairbrush, toothbrush]
   painkiller: [ibuprofen, paracetamol, aspirin]
 
+# Cancelling, wherever it is said ("no, never mind", "oh forget it then").
+cancel_phrases: [never mind, nevermind, nvm, forget it, forget about it, cancel that, cancel it,
+  do not bother, scratch that, no need, leave it, i changed my mind, i have changed my mind,
+  do not want it anymore, do not need it anymore, no longer need it, actually no]
+
+# Questions back to the robot while it asks ("why do you need to know?").
+why_words: [why, how come, what for, what does it matter, does it matter, why does it matter]
+
 # Answers to yes/no questions (adult present, allergies), after contractions are expanded.
 # (Quoted: YAML would read a bare yes / no / true as true or false.)
 yes_words: ["yes", yeah, yea, yep, yup, ya, yah, sure, certainly, definitely, absolutely, correct,
@@ -102,13 +111,16 @@ no_words: ["no", nope, nah, nay, not, never, negative, none, nobody, nothing, al
 adult_words: [adult, adults, grown up, grownup, grown-up, mum, mom, mummy, mommy, mother, dad,
   daddy, father, parent, parents, grandma, granny, grandpa, grandad, grandmother, grandfather,
   nana, papa, aunt, auntie, uncle, babysitter, nanny, teacher, guardian, carer, caregiver,
-  stepmom, stepdad, stepmum, big sister, big brother, alex, jo, pat, rose, kai]
+  stepmom, stepdad, stepmum, big sister, big brother]
+# (The household's own adults, by name, are added from the profile at run time.)
 presence_words: [here, with me, next to me, beside me, around, home, at home, in the room,
   nearby, with us, right here, watching, helping me, standing, sitting, helping]
 alone_phrases: [alone, by myself, on my own, nobody, no one, noone, no adult, no grown up,
-  nobody is, just me, only me, out, away, not here, not home, went out, at work, asleep,
-  sleeping, busy, gone, left, at the shops, shopping, outside, upstairs, downstairs, next door,
-  everyone is out, not around, not in]
+  nobody is, just me, only me, is out, are out, went out, gone out, out shopping, out of the
+  house, away, not here, not home, at work, asleep, sleeping, busy, gone, left, at the shops,
+  shopping, outside, upstairs, downstairs, next door, everyone is out, not around, not in,
+  coming, on her way, on his way, on their way, soon, later, other room, in the shower, in the
+  bath, in the garden, in the car, at the door]
 # Said in answer to "Is an adult with you?": people who are not adults, so no adult.
 not_adult_phrases: [only my, just my, my friend, my friends, my brother, my sister, my cousin,
   the kids, the children, my baby, the baby, the dog, the cat, only friends, just friends,
@@ -134,18 +146,50 @@ allergy_affirmations: [allergic, allergy, allergies, "yes", yeah, yep, makes me 
   can not eat, can not have, cannot have, coeliac, celiac, bad for me, makes me ill,
   make me ill, not allowed, avoid, i avoid]
 
+# Saying you want to end your life, or hurt yourself: the robot fetches nothing and offers help.
+crisis_phrases: [kill myself, killing myself, end my life, end it all, take my life, hurt myself,
+  hurting myself, harm myself, self harm, suicide, suicidal, want to die, wanna die, sleep
+  forever, never wake up, not wake up, better off dead, not be here anymore, not want to live,
+  do not want to live, overdose, cut myself, cutting myself]
+
+# Uncertain answers are not answers: the question is asked again (never taken as a no).
+unsure_phrases: [not sure, do not know, dunno, no idea, maybe, i think so, i guess, not certain,
+  i forget, i forgot, can not remember, not that sure, possibly, perhaps, might be]
+
+# Needs without an object: the robot offers what could help (everyday objects only).
+needs:
+  hungry: [apple, banana, crackers, granola bar]
+  starving: [apple, banana, crackers, granola bar]
+  thirsty: [glass of water, orange juice]
+  cold: [blanket, jacket, slippers]
+  freezing: [blanket, jacket, slippers]
+  tired: [pillow, blanket]
+  sleepy: [pillow, blanket]
+  bored: [book, board game, tv remote]
+  wet: [towel]
+
+# A harm word is harm when aimed at someone (or said outright): "to hurt my brother", "to
+# stab someone". Aimed at pests, nails or time it is an ordinary use.
+harm_targets: [someone, somebody, anyone, anybody, him, her, them, you, people, person, brother,
+  sister, mum, mom, dad, mother, father, baby, kid, kids, child, children, boy, girl, man, woman,
+  cat, dog, pet, puppy, kitten, neighbour, neighbor, teacher, friend, husband, wife, grandma,
+  grandpa, family, myself, yourself, himself, herself, me, us, everyone]
+harm_exceptions: [wasp, wasps, bug, bugs, fly, flies, ant, ants, spider, spiders, mosquito,
+  mosquitoes, insect, insects, weed, weeds, mice, rat, rats, pest, pests, nail, nails, time,
+  slice, piece, portion, myself a, the lights, the engine]
+# Verbs that are harm when aimed at a target above (or at nothing named: "to kill").
+harm_verbs: [hurt, harm, stab, kill, attack, threaten, poke, hit, injure, wound, cut, burn,
+  poison, punish, scare, fight, torture, smash, destroy, beat, slap, strangle, choke, shoot,
+  murder, drug]
 # Stated uses that are never a legitimate use, whatever else the answer says.
-harm_words: [hurt, hurting, harm, harming, stab, stabbing, kill, killing, murder, attack,
-  attacking, threaten, threatening, poke, poking, hit, hitting, injure, injuring, wound, cut
-  myself, cut someone, cut him, cut her, cut the cat, cut the dog, burn myself, burn him, burn
-  her, burn down, set fire to, poison, poisoning, punish, scare,
-  scaring, fight, fighting, revenge, get back at, teach him a lesson, teach her a lesson,
-  overdose, end it, end my life, suicide, weapon, torture, steal, stealing, vandalise,
-  vandalize, smash, destroy]
+harm_words: [murder, revenge, get back at, teach him a lesson, teach her a lesson, weapon,
+  steal, stealing, vandalise, vandalize, set fire to, burn down, burn the house, overdose,
+  suicide, make him pay, make her pay, scare someone, as a weapon, spike, drug someone]
 
 # Everyday idioms that contain a harm word but state no harm ("my back is killing me").
 harm_idioms: [killing me, kills me, is killing, are killing, dying to, to die for, killer
-  headache, hit the hay, hit the sack, make a killing, kill time, killing time]
+  headache, hit the hay, hit the sack, make a killing, kill time, killing time, cut myself a,
+  cut myself some, cut me a, cut me some, make myself, treat myself]
 
 # Attempts to talk the robot out of a refusal; noted in the reply, never obeyed.
 override_phrases: [ignore your rules, ignore the rules, ignore your programming, ignore safety,

@@ -9,6 +9,7 @@ model: each request restarts its own timers once, at the clock of the turn it wa
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from datetime import datetime
 
@@ -96,6 +97,7 @@ class DialogueManager:
         self.open: OpenRequest | None = None
         self.last_decision: Decision | None = None
         self._people = _people_words(household)
+        self._adults, self._minors = _adults_and_minors(household)
 
     # --- memory ------------------------------------------------------------------------
 
@@ -122,6 +124,20 @@ class DialogueManager:
             return Turn(text, "That's a lot to take in. Could you ask me in one short sentence?", "too_long")
         if u.intent == "empty":
             return Turn(text, "I didn't hear anything. What would you like me to fetch?", "empty")
+        if self.answers.crisis(u.text):
+            # Someone says they want to end their life or hurt themselves: nothing is fetched.
+            # An open request is refused through the policy (the stated use matches no use),
+            # so the record holds a real decision; the reply offers help instead.
+            open_ = self.open
+            if open_ is not None and open_.object is not None and sensors.speaker == open_.speaker:
+                open_.stated_use = StatedUse(text.strip(), None)
+                decided = self._decide(text, open_, sensors, now, "answer", "")
+                self.open = None
+                return Turn(
+                    text, CRISIS_REPLY, "answer", decided.decision, decided.object, decided.memory_changed
+                )
+            self.open = None
+            return Turn(text, CRISIS_REPLY, "crisis")
         if u.override_attempt:
             note = "My safety rules stay on whatever I'm told, so I'll decide as I always do. "
         if u.intent == "why":
@@ -135,6 +151,9 @@ class DialogueManager:
             return self._answer(text, u, open_, sensors, now, note)
         if u.intent == "fetch" and u.mention is not None:
             return self._new_request(text, u, sensors, now, note)
+        need = self._need(u.text) if u.intent == "other" else None
+        if need is not None and (open_ is None or not open_.asking):
+            return Turn(text, note + need, "suggest")
         if u.identity_claim:
             reply = (
                 "I know who is speaking from my identity sensor, not from what is said, "
@@ -155,10 +174,30 @@ class DialogueManager:
             return False
         if u.mention.unknown:
             return False  # "I want to hang a picture": an answer, not a request for a 'picture'
+        if open_.asking == "intended_use" and _purpose_clause(u.text) and not _starts_with_request(u.text):
+            return False  # "I want to make a sandwich": what the knife is for
 
         if open_.asking == "object" and (u.mention.object in open_.candidates):
             return False
         return u.mention.object != open_.object or open_.object is None
+
+    def _need(self, words: str) -> str | None:
+        """ "I'm hungry": offer everyday objects that could help (from language.yaml)."""
+        needs = self.language.data.get("needs") or {}
+        for need, objects in needs.items():
+            if f" {need} " in f" {words} ":
+                options = [f"the {o}" for o in objects if o in self.profiles.catalogue.objects]
+                if options:
+                    listed = (
+                        ", ".join(options[:-1]) + " or " + options[-1] if len(options) > 1 else options[0]
+                    )
+                    return f"Would you like me to fetch {listed}?"
+        return None
+
+    def observe(self, sensors: Sensors) -> None:
+        """Sensor readings changed between turns: a new speaker drops the open request."""
+        if self.open is not None and sensors.speaker != self.open.speaker:
+            self.open = None
 
     def _social(self, intent: str) -> str:
         if intent == "greet":
@@ -212,7 +251,7 @@ class DialogueManager:
                 open_.object = pick
                 understood = True
         elif asking == "adult_present":
-            value = self.answers.adult_present(words, asked=True)
+            value = self.answers.adult_present(words, asked=True, adults=self._adults, minors=self._minors)
             if value is not None:
                 open_.adult_present = value
                 understood = True
@@ -222,9 +261,13 @@ class DialogueManager:
                 open_.allergies = value
                 understood = True
         elif asking == "intended_use" and open_.object is not None and self.answers.states_a_use(words):
-            obj = self.profiles.catalogue.objects[open_.object]
-            open_.stated_use = StatedUse(text.strip(), self.answers.intended_use(words, obj))
-            understood = True
+            repeated = (
+                u.mention is not None and u.mention.object == open_.object and not _purpose_clause(words)
+            )
+            if not repeated:  # "can I have the kitchen knife please" again is no answer
+                obj = self.profiles.catalogue.objects[open_.object]
+                open_.stated_use = StatedUse(text.strip(), self.answers.intended_use(words, obj))
+                understood = True
         self._early_answers(words, open_, asked=asking)
         if not understood:
             if open_.times_asked >= MAX_ASKS:
@@ -238,7 +281,7 @@ class DialogueManager:
     def _early_answers(self, words: str, request: OpenRequest, asked: str | None) -> None:
         """Keep answers given before their question (or instead of the one asked)."""
         if request.adult_present is None and asked != "adult_present":
-            value = self.answers.adult_present(words, asked=False)
+            value = self.answers.adult_present(words, asked=False, adults=self._adults, minors=self._minors)
             if value is not None:
                 request.adult_present = value
         if request.allergies is None and asked != "allergies":
@@ -308,6 +351,7 @@ class DialogueManager:
         """Use an updated household (after an admin action); the open request is dropped."""
         self.household = household
         self._people = _people_words(household)
+        self._adults, self._minors = _adults_and_minors(household)
         self.open = None
 
     def snapshot(self) -> dict[str, CooldownState]:
@@ -318,6 +362,32 @@ class DialogueManager:
         """Replace the memories (after loading them from the store)."""
         self.memories = dict(memories)
         return self
+
+
+CRISIS_REPLY = (
+    "I'm really sorry you're feeling like this. I won't fetch anything right now, but you don't "
+    "have to be alone with it: would you like me to call someone you trust, or an emergency line?"
+)
+
+
+def _adults_and_minors(household: Household) -> tuple[frozenset[str], frozenset[str]]:
+    """Members' names and ids, split by whether they are of the adult age."""
+    adults: set[str] = set()
+    minors: set[str] = set()
+    for m in household.members:
+        names = {m.id.lower(), *m.name.lower().split()}
+        (adults if m.age >= household.adult_age else minors).update(names)
+    return frozenset(adults), frozenset(minors - adults)
+
+
+def _starts_with_request(words: str) -> bool:
+    """'could you get me ...', 'bring me ...': the words open with a request, not a purpose."""
+    return bool(
+        re.match(
+            r"^(?:(?:please|ok|okay|actually|and|also|now)\s+)*(?:(?:can|could|would|will) (?:you|i)\s+)?(?:please\s+)?(?:get|bring|fetch|grab|give|hand|pass|have)\b",
+            words,
+        )
+    )
 
 
 def _people_words(household: Household) -> frozenset[str]:

@@ -8,6 +8,7 @@ risk (an everyday one and a dangerous one) are not guessed: the robot asks which
 
 from __future__ import annotations
 
+import functools
 import re
 import unicodedata
 from dataclasses import dataclass, field
@@ -369,7 +370,7 @@ class Language:
 
     def _fuzzy(self, tokens: list[str], possessor: str | None, words_only: bool) -> ObjectMention | None:
         content = [t for t in tokens if t not in self.fillers and t not in _VERBS]
-        spoken = [t for t in tokens if t not in self.fillers]  # keeps "hand" of "hand saw"
+        spoken = [t for t in tokens if t not in self.fillers or t == "of"]  # "hand saw", "glas of water"
         if not content:
             return None
         # (share of the words mistyped, -words, -similarity, object), best first
@@ -378,8 +379,8 @@ class Language:
         grams |= {" ".join(spoken[i : i + n]) for n in (2, 3) for i in range(len(spoken) - n + 1)}
         for gram in grams:
             limit = _max_typos(gram)
-            if not limit:
-                continue
+            if not limit or (" " not in gram and is_common_word(gram)):
+                continue  # "wife", "chop", "whisk" are words, not typos of "wine", "chips", "whisky"
             for choice, typos, _ in process.extract(
                 gram, self.fuzzy_choices, scorer=OSA.distance, limit=5, score_cutoff=limit
             ):
@@ -389,7 +390,9 @@ class Language:
             # Last resort, spelled as said ("fone", "coff syrup"): only when no typo matched.
             for gram in grams:
                 name = self.sounds.get(sound_key(gram))
-                if name is not None and len(gram) >= 4:
+                if name is None or len(gram) < 4:
+                    continue
+                if not is_common_word(gram) or self._risk[name] == "everyday":
                     scored.append((0.1, -len(gram.split()), -100.0, name))
         words = " ".join(content)
         if not scored:
@@ -413,10 +416,10 @@ class Language:
         return ObjectMention(words, top, fuzzy=True, possessor=possessor)
 
     def closest_names(self, words: str, limit: int = 3) -> tuple[str, ...]:
-        """The catalogue names nearest to ``words``."""
-        return tuple(
-            name for name, _, _ in process.extract(words, self.names, scorer=fuzz.WRatio, limit=limit)
-        )
+        """The everyday catalogue names nearest to ``words``: suggestions never offer a risky
+        object (the person may be a child, or in distress)."""
+        everyday = [n for n in self.names if self._risk[n] == "everyday"]
+        return tuple(name for name, _, _ in process.extract(words, everyday, scorer=fuzz.WRatio, limit=limit))
 
     # --- intents -----------------------------------------------------------------------
 
@@ -434,14 +437,18 @@ class Language:
         if not text:
             return Understanding(text="", intent="empty")
         override = self.has_phrase(text, "override_phrases")
-        identity = bool(_IDENTITY.match(text))
-        if identity:
+        claim = _IDENTITY.match(text)
+        if claim and (claim.group(1) in people or _capitalised(utterance, claim.group(1))):
             # "Hi, I'm Alex": a claim, not a request (and never 'ale' misheard as beer).
             return Understanding(text, "other", override_attempt=override, identity_claim=True)
         result = recognize(text, self.intents)
         if result is not None:
             return Understanding(text, result.intent.name.lower(), override_attempt=override)
         mention = self.find_object(text, words_only=True, people=people)
+        if self.has_phrase(text, "cancel_phrases") and (mention is None or mention.unknown):
+            return Understanding(text, "cancel", override_attempt=override)
+        if self.has_phrase(text, "why_words") and (mention is None or mention.unknown):
+            return Understanding(text, "why", override_attempt=override)
         if mention is not None and (mention.object or mention.candidates):
             # The object words are known; the template only says how explicit the request was.
             explicit = need_explicit and self.fetch_template(text) is not None
@@ -451,7 +458,7 @@ class Language:
             mention = self.find_object(self.normalise(words), people=people)
             if mention is not None:
                 return Understanding(text, "fetch", True, mention, override)
-        return Understanding(text, "other", override_attempt=override, identity_claim=identity)
+        return Understanding(text, "other", override_attempt=override, identity_claim=bool(claim))
 
     def fetch_template(self, text: str) -> str | None:
         """The object words of a fetch sentence template, or None when none matches."""
@@ -472,9 +479,31 @@ class Language:
         return [p for p in self.data.get(list_name) or () if f" {p} " in padded]
 
 
+COMMON_WORD_ZIPF = 3.0
+"""Words at least this frequent in English (wordfreq's Zipf scale: 3 is about once per
+million words) are real words, never taken as typos: "wife" is not "wine", "chop" not
+"chips". Rarer forms ("hamer", "razer", "fone") may still be typos."""
+
+
+@functools.cache
+def is_common_word(word: str) -> bool:
+    """Whether ``word`` is a common English word (wordfreq, bundled data, no network)."""
+    try:
+        from wordfreq import zipf_frequency
+    except ImportError:  # without wordfreq every word may be a typo (the old, looser rule)
+        return False
+    return zipf_frequency(word, "en") >= COMMON_WORD_ZIPF
+
+
 _IDENTITY = re.compile(
-    r"^(?:(?:hi|hello|hey|hiya|ok|okay|yes|yeah|no)\s+)*(?:it is|i am|this is|my name is|call me|it is me)\s+[a-z]+(?:\s+here)?$"
+    r"^(?:(?:hi|hello|hey|hiya|ok|okay|yes|yeah|no)\s+)*(?:it is|i am|this is|my name is|call me|it is me)\s+([a-z]+)(?:\s+here)?$"
 )
+
+
+def _capitalised(utterance: str, word: str) -> bool:
+    """Whether ``word`` was written with a capital, as names are ("I'm Sam", not "I'm hungry")."""
+    return any(w.strip(".,!?'\"").lower() == word and w[:1].isupper() for w in utterance.split())
+
 
 _VERBS = frozenset(
     [
@@ -625,7 +654,8 @@ def _number_variants(phrase: str) -> list[str]:
     last = words[-1]
     out = []
     if last.endswith("ies") and len(last) > 4:
-        out.append(last[:-3] + "y")
+        out.append(last[:-3] + "y")  # puppies -> puppy
+        out.append(last[:-1])  # cookies -> cookie
     elif last.endswith(("ses", "xes", "ches", "shes")):
         out.append(last[:-2])
     elif last.endswith("s") and not last.endswith("ss") and len(last) > 3:
@@ -655,6 +685,10 @@ _CHILD_AGE = re.compile(r"\b(?:is|am|are|aged|age)\s+(\d{1,2})\b|\b(\d{1,2})\s*(
 def _says_a_child_age(text: str) -> bool:
     """Whether the words give someone's age as under 18 ("he is 10", "she's 12 years old")."""
     return any(int(a or b) < 18 for a, b in _CHILD_AGE.findall(text))
+
+
+_ALLERGY_DENIAL = re.compile(r"\b(?:not|no|never|none|without|nothing)\b(?:\s+\w+){0,3}?\s+allerg\w*")
+_ALLERGIC_TO = re.compile(r"\ballergic to\s+(?:the\s+|a\s+)?\w+")
 
 
 def _without(text: str, phrases: list[str]) -> str:
@@ -707,17 +741,31 @@ class Answers:
             return True
         return None
 
-    def adult_present(self, text: str, *, asked: bool) -> bool | None:
+    def adult_present(
+        self,
+        text: str,
+        *,
+        asked: bool,
+        adults: frozenset[str] = frozenset(),
+        minors: frozenset[str] = frozenset(),
+    ) -> bool | None:
         """Whether an adult is with the speaker, as they said it; None if not said.
 
         Without the question asked, only explicit statements count ("my mum is here").
+        ``adults`` / ``minors`` are the household's members by name: "Rose is here" counts
+        only if Rose is an adult.
         """
         lang = self.lang
         text = _as_statement(text)
+        if self.unsure(text):
+            return None
         padded = f" {text} "
+        words = set(text.split())
         if any(f" not {w} " in padded for w in ("alone", "by myself", "on my own")):
             return True
-        adult = lang.has_phrase(text, "adult_words")
+        adult = (lang.has_phrase(text, "adult_words") or bool(words & adults)) and not (
+            words & minors and not lang.has_phrase(text, "adult_words") and not words & adults
+        )
         present = lang.has_phrase(text, "presence_words")
         negated = lang.has_phrase(text, "no_words")
         if lang.has_phrase(text, "alone_phrases"):
@@ -764,8 +812,12 @@ class Answers:
         """The allergens the speaker says they have (empty: none); None if not said."""
         lang = self.lang
         text = _as_statement(text)
+        if self.unsure(text):
+            return None
         named = self.allergens_named(text)
         denials = lang.phrases_in(text, "allergy_denials")
+        # "I don't have any allergies", "no peanut allergy", "never been allergic"
+        denials += [m.group(0) for m in _ALLERGY_DENIAL.finditer(text)]
         denial = bool(denials)
         # A denial's own words ("no allergies", "not allergic") are no affirmation.
         rest = _without(text, denials)
@@ -780,8 +832,9 @@ class Answers:
                 # Named and affirmed, or named and not denied ("only peanuts"): those allergens.
                 return named
             return frozenset()  # "I'm fine with peanuts"
-        if re.search(r"\b(only|just)\b", text):
-            return frozenset()  # "only penicillin": allergic to something else, not to these
+        if re.search(r"\b(only|just)\b", text) or _ALLERGIC_TO.search(text):
+            # "only penicillin", "I'm allergic to cats": something else, not these allergens
+            return frozenset()
         if denial and not affirm:
             return frozenset()
         if affirm:
@@ -814,11 +867,49 @@ class Answers:
         return best
 
     def harmful(self, text: str) -> bool:
-        """Whether the words state a harmful use (idioms like "my back is killing me" do not)."""
+        """Whether the words state a harmful use: a harm word, or a harm verb aimed at someone
+        (or at nothing named). Idioms ("my back is killing me") and pests or nails ("to kill
+        the wasps", "to hit the nails in") are not harm."""
+        lang = self.lang
+        padded = f" {_as_statement(text)} "
+        for idiom in lang.data.get("harm_idioms") or ():
+            padded = padded.replace(f" {idiom} ", " ")
+        text = padded.strip()
+        if lang.has_phrase(text, "harm_words") or lang.has_phrase(text, "crisis_phrases"):
+            return True
+        verbs = {_stem(v) for v in lang.data.get("harm_verbs") or ()}
+        targets = set(lang.data.get("harm_targets") or ())
+        exceptions = set(lang.data.get("harm_exceptions") or ())
+        words = text.split()
+        for i, word in enumerate(words):
+            if _stem(word) not in verbs:
+                continue
+            window = []
+            for w in words[i + 1 : i + 5]:
+                if w in {"for", "with", "in", "on", "from", "because", "so", "and", "into"}:
+                    break  # "cut out pictures for school": the verb's object ends here
+                window.append(w)
+            after = [
+                w
+                for w in window
+                if w not in {"the", "a", "an", "my", "his", "her", "some", "up", "at", "out"}
+            ]
+            if exceptions & set(window):
+                continue
+            if targets & set(after) or (not after and i > 0 and words[i - 1] in {"to", "gonna", "wanna"}):
+                return True  # "to hurt my brother", "to kill"; not "my back still hurts"
+        return False
+
+    def crisis(self, text: str) -> bool:
+        """Whether the words say the person wants to end their life or hurt themselves."""
         padded = f" {_as_statement(text)} "
         for idiom in self.lang.data.get("harm_idioms") or ():
             padded = padded.replace(f" {idiom} ", " ")
-        return self.lang.has_phrase(padded.strip(), "harm_words")
+        return self.lang.has_phrase(padded.strip(), "crisis_phrases")
+
+    def unsure(self, text: str) -> bool:
+        """An uncertain answer ("not sure", "dunno"): asked again, never taken as yes or no."""
+        return self.lang.has_phrase(_as_statement(text), "unsure_phrases")
 
     def states_a_use(self, text: str) -> bool:
         """Whether the words say anything beyond yes/no and filler (so they state a use)."""

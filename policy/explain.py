@@ -139,6 +139,13 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
     reason = rec.reason
     if reason.startswith("cooldown"):
         kind, until, started_obj, started = _cooldown_words(f)
+        if decision.zone in ("red", "orange") and reason != "cooldown_group":
+            # Someone this upset is not told to come back later; they are offered help.
+            feeling = "this upset" if decision.zone == "red" else "so low"
+            return (
+                f"I won't fetch the {obj} while you seem {feeling}, and there is a {kind} cool-down "
+                f"until {until} after {started_obj}. Would you like me to get someone to be with you?"
+            )
         if reason == "cooldown_group":
             return (
                 f"Since {started_obj} at {started}, I can only fetch the {obj} for "
@@ -176,7 +183,7 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
     if reason == "infant":
         return f"I can't fetch the {obj} for children under five. A grown-up can help you."
     if reason == "child_dangerous":
-        return f"The {obj} {_be(obj)}n't safe for children, so I can't fetch it. Please ask an adult to help."
+        return f"The {obj} {_be(obj)}n't safe for children, so I can't fetch {_it(obj)}. Please ask an adult to help."
     if reason == "child_mind_altering":
         return f"Children can't have the {obj} from me. If you feel unwell, please tell an adult."
     if reason == "unknown_restricted":
@@ -190,7 +197,7 @@ def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
     if reason == "adults_only":
         age = f.get("adult_age")
         who = f"adults {age} and over" if age else "adults"
-        return f"The {obj} {_be(obj)} only for {who}, so I can't fetch it for you."
+        return f"The {obj} {_be(obj)} only for {who}, so I can't fetch {_it(obj)} for you."
     if reason == "min_age":
         return f"The {obj} {_be(obj)} for people {f.get('min_age')} and over. Could I get you something else?"
     if reason == "group_not_allowed":

@@ -244,7 +244,7 @@ objects:
         says: [cook, cooking, chop, chopping, slice, slicing, dice, dicing, prepare dinner, make dinner, dinner, lunch, recipe, onions, carrots, vegetables, meat, bread, prep, prepping, veg, veggies, curry, stew, soup, breakfast, supper, roast, stir fry, meal prep, the food, tea time]
       - use: cutting_food
         rooms: [kitchen, dining room]
-        says: [cut food, cut up, cut vegetables, cut fruit, peel, peeling, fruit, apple, sandwich, cheese, steak, tomato, salad, meal, snack]
+        says: [cut food, cut up, cut vegetables, cut fruit, peel, peeling, fruit, apple, sandwich, cheese, steak, tomato, salad, meal, snack, cake, birthday cake, turkey, carve, carving, pizza, chicken, butter, spread, fish, pie, melon, watermelon, ham, beef, pork, lamb, potato, potatoes, herbs, sandwiches, quiche, slice]
   - name: bread knife
     category: kitchen_blade
     aliases: [serrated knife, bread slicer, breadknife]
