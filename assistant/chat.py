@@ -724,6 +724,7 @@ class ChatApp(App[None]):
                 log.note(
                     f"The open question for {self.speaker_name(old.speaker)} is dropped: the new speaker did not ask."
                 )
+            self.manager.observe(new)  # the new speaker did not ask: the open request is dropped
             log.note(
                 f"Now speaking: {self.speaker_name()} ({self.household.group_of(new.speaker)})", key="speaker"
             )
