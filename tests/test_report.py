@@ -255,6 +255,8 @@ def _chromium() -> str | None:
 def _run_chromium(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
     browser = _chromium()
     if browser is None:
+        if os.environ.get("CI"):  # CI installs it (.ci/run): missing there is a failure, not a skip
+            pytest.fail("headless Chromium is not installed; .ci/run should have installed it")
         pytest.skip("headless Chromium is not installed (Debian: apt-get install chromium)")
     profile = tmp_path / "chromium-profile"
     cmd = [
