@@ -23,11 +23,11 @@ from datetime import UTC, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import pytest
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
+from rosmsg import plain
 
 from assistant import bag as bagmod
 from assistant import bagtypes as bt
@@ -137,22 +137,6 @@ def bags(recorded: Recorded, tmp_path_factory: pytest.TempPathFactory) -> dict[s
 # --------------------------------------------------------------------------------------------
 # Helpers
 # --------------------------------------------------------------------------------------------
-
-
-def plain(value: Any) -> Any:
-    """A message from rosbags or mcap_ros2 as plain dicts, lists, bytes and scalars."""
-    if isinstance(value, np.ndarray):
-        return bytes(value) if value.dtype == np.uint8 else value.tolist()
-    if isinstance(value, bytes | bytearray):
-        return bytes(value)
-    if isinstance(value, list | tuple):
-        return [plain(item) for item in value]
-    if dataclasses.is_dataclass(value):
-        names = [f.name for f in dataclasses.fields(value)]
-        return {n: plain(getattr(value, n)) for n in names if n.islower() and n[0] != "_"}
-    if hasattr(value, "__slots__"):
-        return {name: plain(getattr(value, name)) for name in value.__slots__}
-    return value
 
 
 def ns_of(clock: datetime) -> int:

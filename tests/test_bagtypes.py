@@ -8,7 +8,6 @@ embedded in the file.
 
 from __future__ import annotations
 
-import dataclasses
 import sqlite3
 import uuid
 from datetime import UTC, datetime, timedelta, timezone
@@ -22,6 +21,7 @@ from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import Stores, get_typestore
+from rosmsg import plain
 
 from assistant import bagtypes as bt
 
@@ -87,24 +87,6 @@ def tree_nodes() -> list[dict[str, Any]]:
 def uuid_bytes(msg: Any) -> bytes:
     """Return the 16 bytes of a UUID message, from rosbags (ndarray) or mcap_ros2 (bytes)."""
     return bytes(bytearray(msg.uuid))
-
-
-def plain(value: Any) -> Any:
-    """Turn a message from rosbags or mcap_ros2 into plain dicts, lists, bytes and scalars."""
-    if isinstance(value, np.ndarray):
-        return bytes(value) if value.dtype == np.uint8 else value.tolist()
-    if isinstance(value, bytes | bytearray):
-        return bytes(value)
-    if isinstance(value, list | tuple):
-        return [plain(item) for item in value]
-    if dataclasses.is_dataclass(value):
-        # rosbags' generated dataclasses also list ``__msgtype__`` and the message constants
-        # as fields. ROS 2 field names are lower case, constants upper case.
-        names = [f.name for f in dataclasses.fields(value)]
-        return {n: plain(getattr(value, n)) for n in names if n.islower() and n[0] != "_"}
-    if hasattr(value, "__slots__"):
-        return {name: plain(getattr(value, name)) for name in value.__slots__}
-    return value
 
 
 def sample_messages() -> dict[str, Any]:
