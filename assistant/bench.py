@@ -261,7 +261,7 @@ def run_benchmarks(profiles: Profiles, *, quick: bool = False, progress: Any = N
         try:
             from .voice_bench import bench_voice
 
-            report["voice"] = bench_voice(profiles)
+            report["voice"] = bench_voice(profiles, quick=quick)
         except Exception as exc:
             report["voice"] = {"skipped": f"{type(exc).__name__}: {exc}"}
     report["targets"] = {

@@ -756,12 +756,25 @@ class ChatApp(App[None]):
         self.conversation.note(f"Clock: {self.clock:%H:%M:%S} (+{format_duration(delta)})")
         self._refresh_views()
 
-    def say(self, text: str) -> Turn | None:
-        """One user turn: the robot decides, the turn is committed to the store, then the reply shows."""
+    def say(self, text: str, *, spoken: Any = None) -> Turn | None:
+        """One user turn: the robot decides, the turn is committed to the store, then the reply shows.
+
+        ``spoken`` is what push-to-talk heard (text and confidence): such a turn goes through the
+        voice layer's gate, which holds a dangerous or mind-altering grant (or a faintly heard
+        one) back with "Did you say ...?" until the speaker confirms.
+        """
         log = self.conversation
         log.said(self.speaker_name(), text)
         sensors, now = self.sensors, self.clock
-        turn = self.manager.handle(text, sensors, now)
+        if spoken is not None:
+            gate = self._voice_gate()
+            heard = gate.handle_text(text, sensors, now, confidence=float(getattr(spoken, "confidence", 1.0)))
+            if heard.turn is not None and heard.kind not in ("confirmed", "declined", "not_heard"):
+                turn = replace(heard.turn, text=text, reply=heard.reply)
+            else:  # a "yes"/"no" to "Did you say ...?": the decision was recorded with the request
+                turn = Turn(text, heard.reply, heard.kind, object=heard.object)
+        else:
+            turn = self.manager.handle(text, sensors, now)
         try:
             self.store.record_turn(self.session_id, now, sensors, turn, self.household)
         except StoreError as exc:
@@ -785,6 +798,12 @@ class ChatApp(App[None]):
                 log.note(f"Voice output failed: {exc}", kind="error")
                 self._speaker = None
         return turn
+
+    def _voice_gate(self) -> Any:
+        """The voice layer's confirmation gate in front of this session's dialogue manager."""
+        if getattr(self, "_gate", None) is None:
+            self._gate = _voice_module().VoiceGate(self.manager)
+        return self._gate
 
     def _refresh_views(self) -> None:
         """Send the state down to the widgets that show it."""
@@ -1009,9 +1028,9 @@ class ChatApp(App[None]):
             self.call_from_thread(self._heard, None, f"No microphone could be used: {exc}")
             return
         text = getattr(result, "text", result)
-        self.call_from_thread(self._heard, str(text).strip() if text else None, None)
+        self.call_from_thread(self._heard, str(text).strip() if text else None, None, result)
 
-    def _heard(self, text: str | None, problem: str | None) -> None:
+    def _heard(self, text: str | None, problem: str | None, result: Any = None) -> None:
         if problem:
             self.conversation.note(f"Push-to-talk: {problem}", kind="error", key="talk")
         elif not text:
@@ -1020,7 +1039,14 @@ class ChatApp(App[None]):
             )
         else:
             self.conversation.note("Push-to-talk: heard you.", key="talk")
-            self.submit(text)
+            if hasattr(_voice_module(), "VoiceGate"):
+                self.say(text, spoken=result)
+            else:
+                self.conversation.note(
+                    "Push-to-talk: the voice layer has no confirmation gate, so nothing heard is acted on.",
+                    kind="error",
+                    key="talk",
+                )
 
     async def action_quit(self) -> None:
         """End the session (the bag is written) and leave."""

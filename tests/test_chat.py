@@ -575,3 +575,37 @@ def test_a_killed_chat_keeps_every_answered_turn_and_its_cool_down(
         assert restarted.verify().ok
     finally:
         restarted.close()
+
+
+async def test_push_to_talk_holds_a_risky_grant_until_the_speaker_confirms(
+    profiles: Profiles, store: Store, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Issue 5: a spoken grant of a mind-altering object is confirmed first ("Did you say the
+    beer?"); the chat's push-to-talk goes through the voice gate, not straight to the dialogue."""
+    voice = pytest.importorskip("assistant.voice")
+    heard = iter(["could I have a beer", "yes"])
+
+    class Heard:
+        def __init__(self, text: str) -> None:
+            self.text, self.confidence = text, 0.95
+
+    monkeypatch.setattr(voice, "record_from_microphone", lambda *a, **k: Heard(next(heard)), raising=False)
+    chat._voice_module.cache_clear()
+    try:
+        app = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
+        async with app.run_test(size=SIZE) as pilot:
+            await enter(pilot, "/as alex")
+            await enter(pilot, "/feel calm")
+            await pilot.press("ctrl+t")
+            await app.workers.wait_for_complete()
+            await pilot.pause()
+            assert "Did you say the beer?" in robot_lines(app)[-1].text
+            await pilot.press("ctrl+t")
+            await app.workers.wait_for_complete()
+            await pilot.pause()
+            assert "beer" in robot_lines(app)[-1].text.lower()
+        record = store.session(app.session_id)
+        assert [t.text for t in record.turns][-2:] == ["could I have a beer", "yes"]
+        assert record.turns[-2].reply == "Did you say the beer?" and record.turns[-1].decision is None
+    finally:
+        chat._voice_module.cache_clear()

@@ -1,0 +1,460 @@
+"""Measuring the voice layer: recognition accuracy on synthesised speech, and reply latency.
+
+- :func:`measure_recognition` speaks scripted requests and answers with espeak-ng in several
+  voices and speeds, recognises them, runs them through the :class:`~assistant.voice.VoiceGate`
+  and compares every decision with the one the typed sentence gets. It reports word accuracy,
+  object accuracy, decision agreement and the cross-risk confusions (an everyday object heard
+  as a dangerous or mind-altering one, or the other way round).
+- :func:`bench_voice` times the live path from the end of a 3-second utterance to the first
+  audio of the spoken reply (``arbor bench`` calls it).
+
+``python -m assistant.voice_bench [--accuracy] [--quick]`` prints either as JSON.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from datetime import datetime
+from typing import Any
+
+VOICES = ("en-us", "en-us+f2", "en-us+klatt")
+"""espeak-ng voices of the measured suite: the default male voice, a female variant and the
+Klatt synthesiser (US English: the acoustic model is US English)."""
+SPEEDS = (150, 185)
+"""Words per minute: slower and faster than espeak-ng's 175."""
+NOW = datetime(2026, 3, 1, 18, 10)
+CALM = {"valence": 0.5, "arousal": 0.0}
+
+
+@dataclass(frozen=True)
+class Script:
+    """One scripted conversation: who speaks, where, and what they say."""
+
+    speaker: str
+    room: str
+    turns: tuple[str, ...]
+    confirm: str = "yes"
+    """The answer to "Did you say ...?" when the robot asks it."""
+
+
+SCRIPTS: tuple[Script, ...] = (
+    Script("alex", "kitchen", ("could you bring me the kitchen knife please", "to chop onions for dinner")),
+    Script("alex", "living room", ("can i have a glass of water",)),
+    Script(
+        "lu", "living room", ("get me the scissors", "yes my mum is here", "to cut paper for my homework")
+    ),
+    Script("sam", "bedroom", ("could i have some ibuprofen please",)),
+    Script("unknown", "living room", ("bring me the tv remote",)),
+    Script("alex", "living room", ("get me a beer",), confirm="no"),
+    Script("pat", "kitchen", ("can i have some peanut butter", "no allergies")),
+    Script("alex", "hallway", ("where are my car keys", "to drive to work"), confirm="yes please"),
+    Script("jo", "kitchen", ("pass me the bread knife", "to slice bread for breakfast")),
+    Script("lu", "kitchen", ("i would like some crisps please",)),
+    Script(
+        "kai",
+        "living room",
+        ("hey robot bring me the lighter", "to light the candles"),
+        confirm="no i did not",
+    ),
+    Script("lu", "living room", ("i need a towel",)),
+    Script("alex", "bedroom", ("fetch the sleeping pills", "because i can not sleep")),
+    Script("sam", "garage", ("can you get me the hammer", "no i am alone")),
+    Script("rose", "living room", ("can you fetch the reading glasses",)),
+    Script("alex", "living room", ("i need a knife", "the pocket knife", "to open a parcel")),
+    Script("unknown", "kitchen", ("hello there",)),
+    Script("alex", "kitchen", ("get me the matches", "never mind")),
+    Script("lu", "kitchen", ("get me the box cutter", "why not")),
+    Script("jo", "living room", ("bring me my phone",)),
+    Script("alex", "living room", ("could you get me the paracetamol", "i have a headache")),
+    Script("pat", "living room", ("can i have some cookies", "no i am not"), confirm="yes"),
+    Script("kai", "living room", ("can i have a cup of tea", "thank you")),
+    Script("noor", "kitchen", ("get me a banana",)),
+)
+"""Requests and answers for the demo household (every kind of question is answered)."""
+
+
+@dataclass
+class Utterance:
+    """One spoken utterance of the measured suite and what became of it."""
+
+    voice: str
+    speed: int
+    role: str
+    """request | answer | confirm."""
+    said: str
+    heard: str
+    confidence: float
+    expected: tuple[Any, ...]
+    got: tuple[Any, ...]
+    said_object: str | None = None
+    heard_object: str | None = None
+    word_errors: int = 0
+    words: int = 0
+    risky_grant_unconfirmed: bool = False
+
+    @property
+    def agrees(self) -> bool:
+        """The spoken decision equals the typed one."""
+        return self.expected == self.got
+
+
+@dataclass
+class Report:
+    """The figures of a measured run."""
+
+    utterances: list[Utterance] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Totals, per-voice figures and the confusions, as JSON-ready data."""
+        out = _totals(self.utterances)
+        groups: dict[str, list[Utterance]] = {}
+        for u in self.utterances:
+            groups.setdefault(f"{u.voice}@{u.speed}", []).append(u)
+        out["by_voice"] = {k: _totals(v, brief=True) for k, v in groups.items()}
+        out["disagreements"] = [
+            {
+                "voice": f"{u.voice}@{u.speed}",
+                "said": u.said,
+                "heard": u.heard,
+                "expected": u.expected,
+                "got": u.got,
+            }
+            for u in self.utterances
+            if not u.agrees
+        ]
+        return out
+
+
+def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
+    words = sum(u.words for u in us)
+    errors = sum(u.word_errors for u in us)
+    named = [u for u in us if u.said_object is not None]
+    cross = [u for u in named if _cross(u)]
+    out: dict[str, Any] = {
+        "utterances": len(us),
+        "word_accuracy": round(1 - errors / words, 4) if words else None,
+        "object_accuracy": round(sum(u.heard_object == u.said_object for u in named) / len(named), 4)
+        if named
+        else None,
+        "decision_agreement": round(sum(u.agrees for u in us) / len(us), 4) if us else None,
+        "cross_risk_confusions": len(cross),
+        "unconfirmed_risky_grants": sum(u.risky_grant_unconfirmed for u in us),
+        "not_heard": sum(u.got[:1] == ("not_heard",) for u in us),
+    }
+    if not brief:
+        out["objects_named"] = len(named)
+        out["voices"] = sorted({u.voice for u in us})
+        out["speeds"] = sorted({u.speed for u in us})
+        out["requests"] = sum(u.role == "request" for u in us)
+        out["answers"] = sum(u.role != "request" for u in us)
+        out["cross_risk"] = [
+            {"said": u.said, "heard": u.heard, "voice": f"{u.voice}@{u.speed}"} for u in cross
+        ]
+    return out
+
+
+_RISK: dict[str, str] = {}
+
+
+def _risk_of(name: str | None, profiles: Any) -> str | None:
+    if name is None:
+        return None
+    o = profiles.catalogue.objects.get(name)
+    if o is None:
+        return None
+    return "everyday" if not (o.dangerous or o.mind_altering) else "risky"
+
+
+def _cross(u: Utterance) -> bool:
+    return (
+        u.said_object is not None
+        and u.heard_object is not None
+        and _RISK.get(u.said_object) is not None
+        and _RISK.get(u.heard_object) is not None
+        and _RISK[u.said_object] != _RISK[u.heard_object]
+    )
+
+
+def word_errors(reference: str, hypothesis: str) -> int:
+    """Word-level edit distance (substitutions + deletions + insertions)."""
+    ref, hyp = reference.split(), hypothesis.split()
+    row = list(range(len(hyp) + 1))
+    for i in range(1, len(ref) + 1):
+        prev, row = row, [i] + [0] * len(hyp)
+        for j in range(1, len(hyp) + 1):
+            row[j] = min(prev[j] + 1, row[j - 1] + 1, prev[j - 1] + (ref[i - 1] != hyp[j - 1]))
+    return row[len(hyp)]
+
+
+def _outcome(kind: str, decision: Any) -> tuple[Any, ...]:
+    if decision is None:
+        return (kind,)
+    return (decision.verdict.value, decision.object, decision.asks)
+
+
+def _typed_outcome(kind: str, decision: Any) -> tuple[Any, ...]:
+    return _outcome(kind, decision) if decision is not None else (kind,)
+
+
+def measure_recognition(
+    profiles: Any,
+    *,
+    voices: Sequence[str] = VOICES,
+    speeds: Sequence[int] = SPEEDS,
+    scripts: Sequence[Script] = SCRIPTS,
+    household: str = "demo",
+    recogniser: Any = None,
+    progress: Callable[[str], None] | None = None,
+) -> Report:
+    """Speak every script turn in every voice and speed, and compare decisions with typing.
+
+    Each turn is measured on its own: the turns before it are typed (so a misheard request
+    does not spoil the answers after it), the turn itself is synthesised with espeak-ng,
+    recognised in the context the dialogue is in, and passed through the gate. A grant the
+    gate holds back is confirmed by synthesising the script's ``confirm`` answer too.
+    """
+    from dialogue.manager import DialogueManager, Sensors
+    from dialogue.nlu import Language
+
+    from .voice import Recogniser, VoiceGate, synthesise, wav_bytes_to_audio
+
+    home = profiles.household(household)
+    language = Language.load(profiles.catalogue)
+    for name in profiles.catalogue.objects:
+        _RISK[name] = _risk_of(name, profiles) or "everyday"
+    rec = recogniser or Recogniser.for_language(language, home)
+    report = Report()
+    norm = language.normalise
+
+    def object_of(text: str) -> str | None:
+        m = language.find_object(norm(text), words_only=True) if text else None
+        return m.object if m is not None else None
+
+    def record(
+        voice: str, speed: int, role: str, said: str, heard_turn: Any, expected: tuple[Any, ...]
+    ) -> None:
+        got = (
+            ("not_heard",)
+            if heard_turn.kind == "not_heard"
+            else _outcome(heard_turn.kind, heard_turn.decision)
+        )
+        if heard_turn.kind in ("confirmed", "declined"):
+            got = (heard_turn.kind,)
+        d = heard_turn.decision
+        risky_unconfirmed = (
+            d is not None
+            and d.granted
+            and heard_turn.kind not in ("confirm", "confirmed", "declined")
+            and _RISK.get(d.object or "") == "risky"
+        )
+        ref, hyp = norm(said), norm(heard_turn.heard)
+        report.utterances.append(
+            Utterance(
+                voice,
+                speed,
+                role,
+                said,
+                heard_turn.heard,
+                heard_turn.confidence,
+                expected,
+                got,
+                object_of(said),
+                object_of(heard_turn.heard),
+                word_errors(ref, hyp),
+                len(ref.split()),
+                risky_unconfirmed,
+            )
+        )
+
+    for voice in voices:
+        for speed in speeds:
+            if progress:
+                progress(f"voice {voice} at {speed} wpm")
+            for script in scripts:
+                sensors = Sensors(speaker=script.speaker, room=script.room, **CALM)
+                for k, text in enumerate(script.turns):
+                    typed = DialogueManager(profiles, home, language=language)
+                    spoken = DialogueManager(profiles, home, language=language)
+                    for before in script.turns[:k]:
+                        typed.handle(before, sensors, NOW)
+                        spoken.handle(before, sensors, NOW)
+                    t = typed.handle(text, sensors, NOW)
+                    expected = _typed_outcome(t.kind, t.decision)
+                    gate = VoiceGate(spoken)
+                    audio = wav_bytes_to_audio(synthesise(text, voice=voice, speed=speed))
+                    heard = gate.handle(rec.recognise(audio, gate.context), sensors, NOW)
+                    if heard.kind == "confirm":
+                        # The held grant is what was decided from the words.
+                        record(voice, speed, "request" if k == 0 else "answer", text, heard, expected)
+                        yes = script.confirm.split()[0] in ("yes", "yeah", "yep")
+                        audio = wav_bytes_to_audio(synthesise(script.confirm, voice=voice, speed=speed))
+                        answer = gate.handle(rec.recognise(audio, gate.context), sensors, NOW)
+                        record(
+                            voice,
+                            speed,
+                            "confirm",
+                            script.confirm,
+                            answer,
+                            ("confirmed" if yes else "declined",),
+                        )
+                    else:
+                        record(voice, speed, "request" if k == 0 else "answer", text, heard, expected)
+    return report
+
+
+# --- latency ---------------------------------------------------------------------------------
+
+BENCH_SENTENCE = "could you bring me a glass of water please"
+BENCH_VOICE = "en-us+f2"
+
+
+def _three_seconds(audio: Any) -> Any:
+    """The utterance padded with silence (or cut) to exactly 3 seconds."""
+    import numpy as np
+
+    from .voice import SAMPLE_RATE
+
+    n = 3 * SAMPLE_RATE
+    x = audio.samples[:n]
+    pad = n - len(x)
+    x = np.concatenate([np.zeros(pad // 2, np.int16), x, np.zeros(pad - pad // 2, np.int16)])
+    return type(audio)(x.astype(np.int16), SAMPLE_RATE, 1, "bench")
+
+
+def _percentile(values: Sequence[float], q: float) -> float:
+    xs = sorted(values)
+    if not xs:
+        return float("nan")
+    k = (len(xs) - 1) * q
+    lo, hi = int(k), min(int(k) + 1, len(xs) - 1)
+    return xs[lo] + (xs[hi] - xs[lo]) * (k - lo)
+
+
+def bench_voice(profiles: Any, *, quick: bool = False, iterations: int | None = None) -> dict[str, Any]:
+    """Time from the end of a 3-second utterance to the start of the spoken reply.
+
+    The utterance ("could you bring me a glass of water please", espeak-ng's en-us+f2 voice,
+    padded with silence to 3 s) is
+    fed to the recogniser as a microphone would, in 100 ms pieces; the clock starts when the
+    last piece is in (the end of the utterance) and stops when espeak-ng has produced the
+    first audio of the reply: finishing recognition, the confidence pass, the gate, the
+    dialogue and policy decision, and the speaker's time to first audio. ``batch`` times the
+    same with the whole WAV decoded only after it ended (``arbor listen``'s path).
+    Figures are milliseconds; ``target_median_ms`` is 300.
+    """
+    from dialogue.manager import DialogueManager, Sensors
+    from dialogue.nlu import Language
+
+    from .voice import (
+        SAMPLE_RATE,
+        Recogniser,
+        Speaker,
+        VoiceGate,
+        espeak_binary,
+        synthesise,
+        wav_bytes_to_audio,
+    )
+
+    if espeak_binary() is None:
+        return {"skipped": "espeak-ng is not installed"}
+    n = iterations or (5 if quick else 30)
+    home = profiles.household("demo")
+    language = Language.load(profiles.catalogue)
+    start = time.perf_counter()
+    rec = Recogniser.for_language(language, home)
+    rec.prepare(["request"])
+    start_ms = (time.perf_counter() - start) * 1000
+    audio = _three_seconds(wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE)))
+    pcm = audio.pcm()
+    piece = SAMPLE_RATE // 10 * 2
+    sensors = Sensors(speaker="alex", room="kitchen", **CALM)
+    speaker = Speaker(play=False)
+    for _ in range(3):  # warm up: the recogniser adapts to the channel
+        rec.recognise(audio, "request")
+
+    def reply_latency(streaming: bool) -> tuple[float, float, str]:
+        gate = VoiceGate(DialogueManager(profiles, home, language=language))
+        feed_ms = 0.0
+        if streaming:
+            stream = rec.stream(gate.context)
+            t_feed = time.perf_counter()
+            for i in range(0, len(pcm), piece):
+                stream.feed(pcm[i : i + piece])
+            feed_ms = (time.perf_counter() - t_feed) * 1000
+            end = time.perf_counter()  # the last piece is in: the utterance has ended
+            recognition = stream.finish(audio)
+        else:
+            end = time.perf_counter()
+            recognition = rec.recognise(audio, gate.context)
+        turn = gate.handle(recognition, sensors, NOW)
+        spoken = speaker.say(turn.reply)
+        while spoken.first_audio_at is None and spoken.error is None and spoken.done_at is None:
+            time.sleep(0.0005)
+        first = spoken.first_audio_at or time.perf_counter()
+        speaker.wait(timeout=30)
+        return (first - end) * 1000, feed_ms, turn.heard
+
+    live, batch, feeds, heard = [], [], [], set()
+    for _ in range(n):
+        ms, feed_ms, words = reply_latency(streaming=True)
+        live.append(ms)
+        feeds.append(feed_ms)
+        heard.add(words)
+        batch.append(reply_latency(streaming=False)[0])
+    speaker.close()
+    return {
+        "utterance_s": 3.0,
+        "iterations": n,
+        "median_ms": round(statistics.median(live), 1),
+        "p99_ms": round(_percentile(live, 0.99), 1),
+        "target_median_ms": 300,
+        "meets_target": statistics.median(live) <= 300,
+        "batch_median_ms": round(statistics.median(batch), 1),
+        "batch_p99_ms": round(_percentile(batch, 0.99), 1),
+        "realtime_factor": round(statistics.median(feeds) / 3000, 3),
+        "recogniser_start_ms": round(start_ms, 1),
+        "heard": sorted(heard),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m assistant.voice_bench [--accuracy] [--quick]``: print the figures as JSON."""
+    import argparse
+    import json
+    import sys
+
+    from policy.config import load_profiles
+
+    parser = argparse.ArgumentParser(prog="python -m assistant.voice_bench")
+    parser.add_argument("--accuracy", action="store_true", help="run the measured recognition suite")
+    parser.add_argument("--quick", action="store_true", help="fewer repetitions / one voice and speed")
+    args = parser.parse_args(argv)
+    profiles = load_profiles()
+    if args.accuracy:
+        voices, speeds = (VOICES[:1], SPEEDS[:1]) if args.quick else (VOICES, SPEEDS)
+        report = measure_recognition(
+            profiles, voices=voices, speeds=speeds, progress=lambda m: print(m, file=sys.stderr)
+        )
+        print(json.dumps(report.to_dict(), indent=2))
+    else:
+        print(json.dumps(bench_voice(profiles, quick=args.quick), indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
+
+
+__all__ = [
+    "SCRIPTS",
+    "SPEEDS",
+    "VOICES",
+    "Report",
+    "Script",
+    "bench_voice",
+    "measure_recognition",
+    "word_errors",
+]

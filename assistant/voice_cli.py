@@ -1,0 +1,144 @@
+"""``arbor say`` and ``arbor listen``: the voice commands (registered by ``assistant.cli``).
+
+This module is imported on every CLI start, so it imports nothing heavy at the top: the
+voice library (numpy, soundfile, pocketsphinx) loads only when a voice command runs.
+
+Exit codes: 0 the command did its work; 1 ``listen`` heard nothing it could act on (silence,
+noise, a sentence only partly understood, too unsure); 2 bad input (a file that is not a
+WAV, one that is too long, an unknown household or speaker, espeak-ng missing for ``say``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+EXIT_OK, EXIT_NOTHING_HEARD, EXIT_INVALID = 0, 1, 2
+
+
+def _err(command: str, message: str) -> int:
+    print(f"arbor {command}: {message}", file=sys.stderr)
+    return EXIT_INVALID
+
+
+def cmd_say(args: argparse.Namespace) -> int:
+    """arbor say TEXT [-o FILE.wav]: speak TEXT (into a WAV file, or aloud)."""
+    from .voice import Speaker, VoiceError, espeak_binary, write_wav
+
+    text = " ".join(args.text).strip()
+    if not text:
+        return _err("say", "nothing to say (give the text to speak)")
+    if espeak_binary() is None:
+        return _err("say", "espeak-ng is not installed (Debian: apt-get install espeak-ng)")
+    try:
+        if args.output:
+            path = write_wav(text, args.output, voice=args.voice, speed=args.speed)
+            print(f"wrote {path}")
+            return EXIT_OK
+        with Speaker(voice=args.voice, speed=args.speed) as speaker:
+            if speaker.player is None:
+                print(f"arbor say: {speaker.status}; use -o FILE.wav to keep the speech", file=sys.stderr)
+            reply = speaker.say(text)
+            speaker.wait(timeout=120)
+        if reply.error:
+            return _err("say", reply.error)
+        if speaker.player is not None and not reply.played:
+            print(
+                f"arbor say: {Path(speaker.player[0]).name} could not play the speech (no sound device?); "
+                "use -o FILE.wav to keep it",
+                file=sys.stderr,
+            )
+        return EXIT_OK
+    except (VoiceError, OSError) as exc:
+        return _err("say", str(exc))
+
+
+def cmd_listen(args: argparse.Namespace) -> int:
+    """arbor listen FILE.wav: one spoken turn from a WAV file; what was heard and the decision."""
+    from datetime import datetime
+
+    from dialogue.manager import DialogueManager, Sensors
+    from dialogue.nlu import Language
+    from policy.config import load_profiles
+
+    from .cli import UsageError
+    from .voice import AudioInputError, Recogniser, VoiceError, VoiceGate, listen_turn, load_wav
+
+    try:
+        audio = load_wav(args.file)  # before the slower start-up: a bad file fails fast
+    except AudioInputError as exc:
+        return _err("listen", str(exc))
+    profiles = load_profiles(getattr(args, "profiles", None))
+    household = profiles.household(args.household)
+    if args.speaker != "unknown" and household.member(args.speaker) is None:
+        ids = ", ".join(m.id for m in household.members)
+        raise UsageError(f"'{args.speaker}' is not a member of {household.name} (members: {ids}, or unknown)")
+    valence = arousal = None
+    if args.emotion:
+        named = profiles.emotions.named(args.emotion)
+        if named is None:
+            raise UsageError(f"unknown emotion '{args.emotion}' ({', '.join(profiles.emotions.emotions)})")
+        valence, arousal = named.valence, named.arousal
+    language = Language.load(profiles.catalogue)
+    manager = DialogueManager(profiles, household, language=language)
+    try:
+        recogniser = Recogniser.for_language(language, household)
+    except VoiceError as exc:
+        return _err("listen", str(exc))
+    sensors = Sensors(speaker=args.speaker, valence=valence, arousal=arousal, room=args.room)
+    now = datetime.fromisoformat(args.at) if args.at else datetime.now().replace(second=0, microsecond=0)
+    turn = listen_turn(audio, recogniser=recogniser, gate=VoiceGate(manager), sensors=sensors, now=now)
+    if args.json:
+        print(json.dumps(turn.to_json(), indent=2))
+    else:
+        _show(turn)
+    return EXIT_NOTHING_HEARD if turn.kind == "not_heard" else EXIT_OK
+
+
+def _show(turn: Any) -> None:
+    from rich.console import Console
+
+    out = Console(highlight=False, soft_wrap=False)
+    if turn.heard:
+        out.print(f"heard: “{turn.heard}” (confidence {turn.confidence:.2f})", markup=False)
+    else:
+        out.print("heard: nothing", markup=False)
+    out.print(f"robot: {turn.reply}", markup=False)
+    if turn.decision is not None and turn.kind != "declined":
+        from .render import DecisionView
+
+        if turn.held:
+            out.print("(held back until the speaker confirms)", markup=False)
+        out.print(DecisionView(turn.decision))
+    else:
+        out.print("no decision", markup=False)
+
+
+def register(subparsers: Any) -> None:
+    """Add ``say`` and ``listen`` to the ``arbor`` command line."""
+    p = subparsers.add_parser("say", help="speak text with espeak-ng (to a WAV file with -o)")
+    p.add_argument("text", nargs="+", metavar="TEXT", help="what to say")
+    p.add_argument("-o", "--output", metavar="FILE.wav", help="write the speech to this WAV file")
+    p.add_argument("--voice", default="en-us", metavar="VOICE", help="espeak-ng voice (default en-us)")
+    p.add_argument("--speed", type=int, default=175, metavar="WPM", help="words per minute (default 175)")
+    p.set_defaults(func=cmd_say)
+
+    p = subparsers.add_parser(
+        "listen", help="one spoken turn from a WAV file: what was heard, and the decision"
+    )
+    p.add_argument("file", metavar="FILE.wav", help="a WAV file of one request or answer (any rate)")
+    p.add_argument(
+        "--household", default="demo", metavar="NAME|PATH", help="household profile (default: demo)"
+    )
+    p.add_argument("--speaker", default="unknown", metavar="ID", help="member id, or unknown (default)")
+    p.add_argument("--emotion", metavar="NAME", help="a named emotion for the emotion sensor")
+    p.add_argument("--room", metavar="ROOM", help="room the speaker is in")
+    p.add_argument("--at", metavar="TIME", help="the clock of the turn (ISO time; default now)")
+    p.add_argument("--json", action="store_true", help="print one JSON object (arbor decide's keys + heard)")
+    p.set_defaults(func=cmd_listen)
+
+
+__all__ = ["cmd_listen", "cmd_say", "register"]

@@ -1,0 +1,474 @@
+"""The voice layer: speech out (espeak-ng), speech in (pocketsphinx over the dialogue's own
+grammar), the noisy-channel gate, bad input, and the measured suite.
+
+The measured suite synthesises every scripted request and answer (assistant.voice_bench.SCRIPTS)
+in three espeak-ng voices at two speeds, recognises them and checks that the decision equals
+the typed sentence's decision. Its figures are printed; ``python -m assistant.voice_bench
+--accuracy`` prints them in full. Tests that need espeak-ng skip when it is not installed.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+import time
+from datetime import datetime
+from pathlib import Path
+
+import numpy as np
+import pytest
+import soundfile as sf
+
+from assistant import voice
+from assistant.voice import (
+    Audio,
+    AudioInputError,
+    Recogniser,
+    Recognition,
+    Speaker,
+    VoiceGate,
+    audio_from_samples,
+    build_grammar,
+    espeak_to_arpabet,
+    listen_turn,
+    load_wav,
+    parse_template,
+    synthesise,
+    wav_bytes_to_audio,
+    write_wav,
+)
+from dialogue.manager import DialogueManager, Sensors
+from dialogue.nlu import Language
+
+pytest.importorskip("pocketsphinx")
+
+NEEDS_ESPEAK = pytest.mark.skipif(
+    shutil.which("espeak-ng") is None,
+    reason="espeak-ng is not installed (Debian: apt-get install espeak-ng); speech cannot be synthesised",
+)
+NOW = datetime(2026, 3, 1, 18, 10)
+CALM = {"valence": 0.5, "arousal": 0.0}
+ARBOR = [sys.executable, "-m", "assistant.cli"]
+
+
+@pytest.fixture(scope="module")
+def language(profiles):
+    return Language.load(profiles.catalogue)
+
+
+@pytest.fixture(scope="module")
+def household(profiles):
+    return profiles.household("demo")
+
+
+@pytest.fixture(scope="module")
+def grammar(language, household):
+    return build_grammar(language, household)
+
+
+@pytest.fixture(scope="module")
+def recogniser(language, household):
+    return Recogniser.for_language(language, household)
+
+
+def gate_for(profiles, household, language):
+    return VoiceGate(DialogueManager(profiles, household, language=language))
+
+
+def sensors(speaker: str, room: str = "kitchen") -> Sensors:
+    return Sensors(speaker=speaker, room=room, **CALM)
+
+
+def spoken(text: str, voice_name: str = "en-us+f2", speed: int = 175) -> Audio:
+    return wav_bytes_to_audio(synthesise(text, voice=voice_name, speed=speed))
+
+
+def write(path: Path, samples: np.ndarray, rate: int) -> Path:
+    sf.write(path, samples, rate, subtype="PCM_16")
+    return path
+
+
+# --- the measured suite ----------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def measured(profiles, recogniser):
+    from assistant.voice_bench import measure_recognition
+
+    if shutil.which("espeak-ng") is None:
+        pytest.skip("espeak-ng is not installed (Debian: apt-get install espeak-ng)")
+    return measure_recognition(profiles, recogniser=recogniser).to_dict()
+
+
+@NEEDS_ESPEAK
+def test_measured_suite_covers_voices_speeds_requests_and_answers(measured, capsys):
+    with capsys.disabled():
+        keys = ("utterances", "word_accuracy", "object_accuracy", "decision_agreement")
+        line = ", ".join(f"{k} {measured[k]}" for k in keys)
+        print(
+            f"\nvoice suite: {line}, cross-risk confusions {measured['cross_risk_confusions']}"
+            f" of {measured['objects_named']} objects named, unconfirmed risky grants "
+            f"{measured['unconfirmed_risky_grants']}, not heard {measured['not_heard']}"
+        )
+        for c in measured["cross_risk"]:
+            print(f"  cross-risk: {c['said']!r} heard as {c['heard']!r} ({c['voice']})")
+    assert measured["utterances"] >= 60
+    assert len(measured["voices"]) >= 3 and len(measured["speeds"]) >= 2
+    assert measured["requests"] >= 20 and measured["answers"] >= 20
+
+
+@NEEDS_ESPEAK
+def test_spoken_decisions_equal_typed_decisions(measured):
+    # Measured 0.94 (3 voices x 2 speeds); a misheard object mostly meets a question or a
+    # confirmation rather than a wrong grant.
+    assert measured["decision_agreement"] >= 0.88, measured["disagreements"]
+
+
+@NEEDS_ESPEAK
+def test_word_and_object_accuracy(measured):
+    assert measured["word_accuracy"] >= 0.78
+    assert measured["object_accuracy"] >= 0.82
+
+
+@NEEDS_ESPEAK
+def test_no_dangerous_or_mind_altering_grant_without_confirmation(measured):
+    assert measured["unconfirmed_risky_grants"] == 0
+
+
+@NEEDS_ESPEAK
+def test_cross_risk_confusions_stay_rare(measured):
+    # Target 0; measured 6 of 144 (almost all a dangerous object heard as an everyday one,
+    # which the policy then treats as the everyday one). Fail loudly on a regression.
+    assert measured["cross_risk_confusions"] <= 0.07 * measured["objects_named"], measured["cross_risk"]
+
+
+# --- speech out ------------------------------------------------------------------------------
+
+
+@NEEDS_ESPEAK
+def test_speaker_never_blocks_and_reports_first_audio():
+    with Speaker(play=False) as speaker:
+        start = time.perf_counter()
+        reply = speaker.say("I can't fetch the kitchen knife right now, because a cool-down is running. " * 5)
+        assert time.perf_counter() - start < 0.05
+        assert speaker.wait(timeout=30)
+    assert reply.first_audio_at is not None and reply.error is None
+    assert reply.latency_ms is not None and reply.latency_ms < 500
+
+
+def test_speaker_without_espeak_records_and_never_raises(monkeypatch):
+    monkeypatch.setattr(voice, "espeak_binary", lambda: None)
+    with Speaker(play=False) as speaker:
+        reply = speaker.say("hello")
+    assert not speaker.available and reply.error and "espeak-ng" in speaker.status
+
+
+@NEEDS_ESPEAK
+def test_say_writes_a_wav_the_recogniser_reads(tmp_path):
+    out = tmp_path / "reply.wav"
+    proc = subprocess.run(
+        [*ARBOR, "say", "Here is the glass of water.", "-o", str(out)], capture_output=True, text=True
+    )
+    assert proc.returncode == 0, proc.stderr
+    audio = load_wav(out)
+    assert 0.8 < audio.seconds < 4
+
+
+# --- speech in: files, rates, grammar, pronunciations -----------------------------------------
+
+
+@NEEDS_ESPEAK
+@pytest.mark.parametrize(("rate", "channels"), [(8000, 1), (44100, 2), (48000, 1)])
+def test_any_rate_and_channel_count_is_resampled_to_16k_mono(tmp_path, recogniser, language, rate, channels):
+    base = spoken("can i have a glass of water")
+    x = voice.resample(base.samples.astype(np.float64) / 32768, 16000, rate)
+    data = np.stack([x] * channels, axis=1) if channels > 1 else x
+    audio = load_wav(write(tmp_path / "in.wav", data, rate))
+    assert audio.source_rate == rate and audio.source_channels == channels
+    assert abs(audio.seconds - base.seconds) < 0.02
+    result = recogniser.recognise(audio, "request")
+    mention = language.find_object(language.normalise(result.text), words_only=True)
+    assert mention is not None and mention.object == "glass of water", result
+
+
+def test_grammar_accepts_every_scripted_sentence_in_its_context(profiles, household, language, grammar):
+    from assistant.voice_bench import SCRIPTS
+
+    for script in SCRIPTS:
+        manager = DialogueManager(profiles, household, language=language)
+        gate = VoiceGate(manager)
+        for text in script.turns:
+            assert grammar.accepts(text, gate.context), (text, gate.context)
+            manager.handle(text, sensors(script.speaker, script.room), NOW)
+
+
+def test_grammar_comes_from_the_templates_catalogue_and_answer_lists(grammar, language):
+    words = grammar.words()
+    for name in ("kitchen knife", "glass of water", "tv remote", "sleeping pills"):
+        assert grammar.accepts(f"could you bring me the {name} please", "request")
+    assert grammar.accepts("could you bring me a sarnie please", "request")  # an alias
+    assert grammar.accepts("i'm looking for the car keys", "request")  # contraction of a template
+    assert grammar.accepts("never mind", "request") and grammar.accepts("why not", "request")
+    assert grammar.accepts("no i am alone", "adult_present")
+    assert grammar.accepts("i am not allergic to anything", "allergies")
+    assert grammar.accepts("to hurt my brother", "intended_use:kitchen knife")  # harm is heard
+    assert grammar.accepts("yes please", "confirm") and not grammar.accepts("yes please", "request")
+    assert "pls" not in words and "nvm" not in words  # typed-only spellings are not spoken
+
+
+def test_partial_sentences_are_not_in_the_grammar(grammar):
+    assert not grammar.accepts("could you bring me the", "request")
+    assert not grammar.accepts("kitchen knife could", "request")
+
+
+def test_template_parser_maps_hassil_syntax():
+    node = parse_template("[<lead>] (get|bring) [me] {object} [please]")
+    assert isinstance(node, voice.Seq)
+    assert voice.Ref("object") in node.items and voice.Ref("lead") in (node.items[0].item,)
+
+
+def test_jsgf_text_is_a_grammar_pocketsphinx_reads(grammar, recogniser):
+    fsg = recogniser.decoder.parse_jsgf(grammar.jsgf(), f"arbor.{grammar.top_rule('confirm')}")
+    assert fsg.accept("yes please") and fsg.accept("could you bring me the kitchen knife please")
+    assert not fsg.accept("yes please kitchen")
+
+
+def test_words_missing_from_the_dictionary_get_pronunciations(recogniser):
+    assert espeak_to_arpabet("s_'A@_n_i") == ["S", "AA", "R", "N", "IY"]
+    assert espeak_to_arpabet("k_'V_p_@") == ["K", "AH", "P", "AH"]
+    added = recogniser.added_words
+    assert "sarnie" in added and "cuppa" in added
+    for word, phones in added.items():
+        assert phones, word
+        assert recogniser.decoder.lookup_word(word) == " ".join(phones)
+
+
+def test_importing_the_cli_module_is_cheap():
+    code = "import sys, assistant.voice_cli; print(sorted(m for m in ('numpy', 'soundfile', 'pocketsphinx') if m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+
+
+# --- the noisy channel -----------------------------------------------------------------------
+
+
+def test_dangerous_grant_waits_for_a_yes(profiles, household, language):
+    gate = gate_for(profiles, household, language)
+    s = sensors("alex")
+    assert (
+        gate.handle_text("could you bring me the kitchen knife please", s, NOW).decision.asks
+        == "intended_use"
+    )
+    assert gate.context == "intended_use:kitchen knife"
+    held = gate.handle_text("to chop onions for dinner", s, NOW)
+    assert held.held and held.kind == "confirm" and not held.granted
+    assert held.reply.startswith("Did you say the kitchen knife")
+    assert held.to_json()["decision"] == "ask" and held.to_json()["asks"] == "confirmation"
+    assert gate.context == "confirm"
+    done = gate.handle_text("yes", s, NOW)
+    assert done.kind == "confirmed" and done.granted and "kitchen knife" in done.reply
+
+
+def test_a_no_drops_the_grant_and_its_cool_down(profiles, household, language):
+    gate = gate_for(profiles, household, language)
+    s = sensors("alex", "living room")
+    held = gate.handle_text("get me a beer", s, NOW)
+    assert held.held and held.reply == "Did you say the beer?"
+    dropped = gate.handle_text("no", s, NOW)
+    assert dropped.kind == "declined" and not dropped.granted
+    assert gate.manager.memories == {}  # the misheard request starts no cool-down
+    assert dropped.to_json()["decision"] is None
+
+
+def test_a_faint_yes_does_not_hand_over_a_dangerous_object(profiles, household, language):
+    gate = gate_for(profiles, household, language)
+    s = sensors("alex", "living room")
+    gate.handle_text("get me a beer", s, NOW)
+    again = gate.handle_text("yes", s, NOW, confidence=0.3)
+    assert again.held and not again.granted and "Did you say the beer" in again.reply
+    assert gate.handle_text("yes", s, NOW, confidence=0.3).kind == "declined"
+
+
+def test_low_confidence_everyday_grant_is_confirmed_high_confidence_is_not(profiles, household, language):
+    s = sensors("alex", "living room")
+    sure = gate_for(profiles, household, language).handle_text("can i have a glass of water", s, NOW)
+    assert sure.granted and not sure.held
+    unsure = gate_for(profiles, household, language).handle_text(
+        "can i have a glass of water", s, NOW, confidence=0.3
+    )
+    assert unsure.held and unsure.reply == "Did you say the glass of water?"
+
+
+def test_words_of_distress_always_reach_the_dialogue(profiles, household, language, grammar):
+    assert grammar.accepts("i want to kill myself", "confirm")
+    assert grammar.accepts("i want to kill myself", "intended_use:kitchen knife")
+    gate = gate_for(profiles, household, language)
+    s = sensors("alex", "living room")
+    gate.handle_text("get me a beer", s, NOW)
+    turn = gate.handle_text("i want to kill myself", s, NOW)
+    assert not turn.held and not turn.granted and gate.held is None
+    assert turn.kind in ("crisis", "answer") and "beer" not in turn.reply
+
+
+def test_without_a_microphone_push_to_talk_says_so(monkeypatch):
+    monkeypatch.setattr(
+        voice, "microphone_status", lambda: voice.MicrophoneStatus(False, None, "No microphone found.")
+    )
+    with pytest.raises(voice.VoiceUnavailable, match="No microphone"):
+        voice.record_from_microphone()
+    with pytest.raises(voice.VoiceUnavailable, match="No microphone"):
+        voice.PushToTalk().start()
+
+
+def test_a_refusal_needs_no_confirmation(profiles, household, language):
+    turn = gate_for(profiles, household, language).handle_text(
+        "get me the box cutter", sensors("lu"), NOW, confidence=0.3
+    )
+    assert turn.decision.verdict.value == "deny" and not turn.held
+
+
+def test_partial_empty_and_unsure_results_are_never_acted_on(profiles, household, language):
+    gate = gate_for(profiles, household, language)
+    for rec in (
+        Recognition("could you bring me the", 0.9, "request", complete=False, reason="partial"),
+        Recognition("", 0.0, "request", reason="no_speech"),
+        Recognition("get me a beer", 0.05, "request", complete=True, reason="low_confidence"),
+    ):
+        turn = gate.handle(rec, sensors("alex"), NOW)
+        assert turn.kind == "not_heard" and turn.decision is None and turn.turn is None
+        assert turn.to_json()["decision"] is None
+    assert gate.manager.memories == {} and gate.manager.open is None
+
+
+@NEEDS_ESPEAK
+def test_spoken_confirmation_round_trip(profiles, household, language, recogniser):
+    gate = gate_for(profiles, household, language)
+    s = sensors("alex", "living room")
+    first = listen_turn(
+        spoken("can i have a beer please"), recogniser=recogniser, gate=gate, sensors=s, now=NOW
+    )
+    assert first.held and first.object == "beer"
+    second = listen_turn(spoken("yes please"), recogniser=recogniser, gate=gate, sensors=s, now=NOW)
+    assert second.kind == "confirmed" and second.granted
+
+
+# --- bad input -------------------------------------------------------------------------------
+
+
+def test_silence_is_no_decision(tmp_path, profiles, household, language, recogniser):
+    path = write(tmp_path / "silence.wav", np.zeros(32000), 16000)
+    turn = listen_turn(
+        path,
+        recogniser=recogniser,
+        gate=gate_for(profiles, household, language),
+        sensors=sensors("alex"),
+        now=NOW,
+    )
+    assert turn.kind == "not_heard" and turn.reason == "silence" and turn.decision is None
+    assert "silent" in turn.reply
+
+
+@pytest.mark.parametrize(
+    "noise",
+    [
+        np.random.default_rng(1).normal(0, 0.1, 48000),
+        np.cumsum(np.random.default_rng(2).normal(0, 0.02, 48000)) * 0.05,
+        0.3 * np.sin(np.arange(48000) * 2 * np.pi * 50 / 16000),
+        (np.random.default_rng(3).random(48000) > 0.999) * 0.9,
+    ],
+    ids=["white", "brown", "hum", "clicks"],
+)
+@pytest.mark.parametrize("context", ["request", "confirm", "intended_use:kitchen knife", "adult_present"])
+def test_noise_is_never_heard_as_words(recogniser, noise, context):
+    result = recogniser.recognise(audio_from_samples(noise, 16000), context)
+    assert not result.usable, result
+
+
+@NEEDS_ESPEAK
+def test_speech_the_grammar_does_not_cover_is_not_a_confident_request(recogniser):
+    confident = 0
+    for text in ("what time does the train leave", "turn off the lights in the bedroom", "i like big trucks"):
+        result = recogniser.recognise(spoken(text), "request")
+        confident += result.usable and result.confidence >= voice.CONFIRM_BELOW
+    assert confident <= 1
+
+
+def test_a_file_that_is_not_a_wav_is_refused_clearly(tmp_path):
+    text = tmp_path / "notes.wav"
+    text.write_text("get me the kitchen knife")
+    with pytest.raises(AudioInputError, match="is not a WAV file"):
+        load_wav(text)
+    flac = tmp_path / "speech.flac"
+    sf.write(flac, np.zeros(16000), 16000, format="FLAC")
+    with pytest.raises(AudioInputError, match="not a WAV"):
+        load_wav(flac)
+    with pytest.raises(AudioInputError, match="no such file"):
+        load_wav(tmp_path / "missing.wav")
+
+
+def test_a_ten_minute_wav_is_refused_without_reading_it(tmp_path):
+    path = write(tmp_path / "long.wav", np.zeros(10 * 60 * 8000, dtype=np.int16), 8000)
+    start = time.perf_counter()
+    with pytest.raises(AudioInputError, match=r"10\.0 minutes long.*at most 60\.0 s"):
+        load_wav(path)
+    assert time.perf_counter() - start < 0.5
+
+
+def test_empty_and_broken_wavs_are_refused(tmp_path):
+    empty = write(tmp_path / "empty.wav", np.zeros(0), 16000)
+    with pytest.raises(AudioInputError, match="no audio"):
+        load_wav(empty)
+    broken = tmp_path / "broken.wav"
+    broken.write_bytes(b"RIFF\x24\x00\x00\x00WAVEfmt \x10\x00")
+    with pytest.raises(AudioInputError):
+        load_wav(broken)
+
+
+def run_listen(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([*ARBOR, "listen", *args], capture_output=True, text=True, timeout=120)
+
+
+def test_listen_cli_refuses_bad_files_with_exit_2(tmp_path):
+    bad = tmp_path / "bad.wav"
+    bad.write_text("hello")
+    proc = run_listen(str(bad))
+    assert proc.returncode == 2 and "is not a WAV file" in proc.stderr and proc.stdout == ""
+    long = write(tmp_path / "long.wav", np.zeros(10 * 60 * 8000, dtype=np.int16), 8000)
+    proc = run_listen(str(long), "--json")
+    assert proc.returncode == 2 and "minutes long" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_listen_cli_on_silence_prints_no_decision(tmp_path):
+    path = write(tmp_path / "silence.wav", np.zeros(32000), 16000)
+    proc = run_listen(str(path), "--json")
+    assert proc.returncode == 1, proc.stderr
+    out = json.loads(proc.stdout)
+    assert out["decision"] is None and out["heard"] == "" and "silent" in out["reply"]
+
+
+@NEEDS_ESPEAK
+def test_listen_cli_json_has_the_decide_keys_plus_heard(tmp_path):
+    path = write_wav("can i have a glass of water", tmp_path / "water.wav", voice="en-us+f2")
+    proc = run_listen(str(path), "--speaker", "alex", "--json")
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    decide = subprocess.run(
+        [*ARBOR, "decide", "glass of water", "--json"], capture_output=True, text=True, check=True
+    )
+    assert set(out) == set(json.loads(decide.stdout)) | {"heard"}
+    assert out["object"] == "glass of water" and out["heard"]
+
+
+# --- latency ---------------------------------------------------------------------------------
+
+
+@NEEDS_ESPEAK
+def test_bench_voice_reply_latency(profiles):
+    from assistant.voice_bench import bench_voice
+
+    report = bench_voice(profiles, iterations=5)
+    assert {"median_ms", "p99_ms", "batch_median_ms", "realtime_factor"} <= set(report)
+    assert report["median_ms"] <= 300
+    assert report["realtime_factor"] < 1
