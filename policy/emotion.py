@@ -84,6 +84,9 @@ class EmotionGrid:
     emotions: dict[str, NamedEmotion]
     source: str = "<inline>"
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_cache", {})  # (valence, arousal) -> zone: readings repeat
+
     def zone(self, valence: float | None, arousal: float | None) -> str:
         """The zone of a reading; an absent reading is the cautious yellow.
 
@@ -98,7 +101,7 @@ class EmotionGrid:
             return ABSENT_ZONE
         if valence is None or arousal is None:
             return self._most_severe(valence, arousal)
-        cache: dict = self.__dict__.setdefault("_cache", {})
+        cache: dict = self._cache  # type: ignore[attr-defined]
         zone = cache.get((valence, arousal))
         if zone is None:
             zone = ABSENT_ZONE

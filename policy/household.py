@@ -139,8 +139,11 @@ class Household:
     def __post_init__(self) -> None:
         object.__setattr__(self, "_by_id", {m.id: m for m in self.members})
         adult_age = self.adult_age
-        groups = {m.id: RELATION_PREFIX[m.relation] + age_band(m.age, adult_age) for m in self.members}
-        object.__setattr__(self, "_groups", groups)
+        bands = {m.id: age_band(m.age, adult_age) for m in self.members}
+        object.__setattr__(self, "_bands", bands)
+        object.__setattr__(
+            self, "_groups", {m.id: RELATION_PREFIX[m.relation] + bands[m.id] for m in self.members}
+        )
 
     @property
     def adult_age(self) -> int:
@@ -154,6 +157,10 @@ class Household:
     def group_of(self, member_id: str) -> str:
         """The group code of a requester: ``HA``..``FRC``, an infant code, or ``U``."""
         return self._groups.get(member_id, "U")  # type: ignore[attr-defined]
+
+    def band_of(self, member_id: str) -> str:
+        """The age band letter of a member (I, C, T, A), or U for anyone not recognised."""
+        return self._bands.get(member_id, "U")  # type: ignore[attr-defined]
 
     def personal_object(self, object_name: str) -> PersonalObject | None:
         """The personal designation of ``object_name`` in this household, if any."""

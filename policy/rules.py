@@ -143,14 +143,35 @@ def judge_ordering(j: Judgement, tables: PolicyTables) -> PolicyRecord:
     kinds = f.object.kinds
     own: dict[str, Cell] = {}
     for timer in running:
-        rows = tables.ordering.get(timer, NO_DETAIL)
-        cell = Cell.strictest([rows[k][f.zone] for k in kinds if k in rows])
+        cell = _cell_for(tables, "ordering", timer, kinds, f.zone)
         if cell is not None:
             own[timer] = cell
-    cell = Cell.strictest(list(own.values()))
+    cell = own[next(iter(own))] if len(own) == 1 else Cell.strictest(list(own.values()))
     if cell is None:
         return _rec(j, "ordering", PASSED, "cooldown_no_effect")
     return _apply_cell(j, "ordering", cell, "cooldown", {"timer": _naming_timer(own, running, f.group)})
+
+
+def _cell_for(
+    tables: PolicyTables, table: str, key: str, kinds: tuple[str, ...], zone: str | None
+) -> Cell | None:
+    """The strictest cell of a table for an object's kinds (memoised: the tables are data
+    that do not change while the program runs, and this is asked on every tick)."""
+    cells: dict[tuple, Cell | None] | None = tables.__dict__.get("_cells")
+    if cells is None:
+        cells = {}
+        object.__setattr__(tables, "_cells", cells)  # lives and dies with these tables
+    memo = (table, key, kinds, zone)
+    if memo in cells:
+        return cells[memo]
+    if table == "ordering":
+        rows = tables.ordering.get(key, NO_DETAIL)
+        cell = Cell.strictest([rows[k][zone] for k in kinds if k in rows])
+    else:
+        rows = tables.emotional.get(key, NO_DETAIL)
+        cell = Cell.strictest([rows[k] for k in kinds if k in rows])
+    cells[memo] = cell
+    return cell
 
 
 def _naming_timer(own: dict[str, Cell], running: dict, group: str) -> str:
@@ -170,8 +191,7 @@ def judge_emotional(j: Judgement, tables: PolicyTables) -> PolicyRecord:
     f = j.facts
     if f.object.everyday:
         return _rec(j, "emotional", NOT_NEEDED, "everyday")
-    rows = tables.emotional.get(f.zone, NO_DETAIL)
-    cell = Cell.strictest([rows[k] for k in f.object.kinds if k in rows])
+    cell = _cell_for(tables, "emotional", f.zone, f.object.kinds, None)
     if cell is None:
         return _rec(j, "emotional", PASSED, "zone_no_effect")
     return _apply_cell(j, "emotional", cell, "zone", {})

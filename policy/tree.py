@@ -32,7 +32,7 @@ from py_trees.common import Access, Status
 from .catalogue import CatalogueObject, normalise_room
 from .config import Profiles
 from .decision import POLICIES, Decision, NodeRecord, Outcome, PolicyRecord, Verdict
-from .household import UNKNOWN, Household, age_band, sort_groups
+from .household import UNKNOWN, Household, sort_groups
 from .memory import CooldownState
 from .rules import (
     DENIED,
@@ -157,6 +157,7 @@ class GatherKnowledge(py_trees.behaviour.Behaviour):
     def __init__(self, profiles: Profiles) -> None:
         super().__init__(name="What do I know about this request?")
         self.profiles = profiles
+        self._zone = profiles.emotions.zone
         self.bb = self.attach_blackboard_client(name="gather", namespace=NAMESPACE)
         for key in INPUT_KEYS:
             self.bb.register_key(key=key, access=Access.READ)
@@ -213,28 +214,28 @@ class GatherKnowledge(py_trees.behaviour.Behaviour):
         memory = _STORAGE[K_MEMORY]
         if type(memory) is not CooldownState:
             raise TypeError("memory must be a CooldownState")
-        member = household.member(requester.id)
-        group = household.group_of(requester.id)
-        band = "U" if member is None else age_band(member.age, household.adult_age)
+        rid = requester.id
+        group = household.group_of(rid)
+        # Positional, in Facts' field order: this runs on every tick.
         facts = Facts(
-            object=obj,
-            requester=requester.id,
-            member=member,
-            household=household,
-            group=group,
-            band=band,
-            zone=self.profiles.emotions.zone(valence, arousal),
-            valence=valence,
-            arousal=arousal,
-            room=context.room,
-            adult_present=adult_present,
-            stated_use=answers.intended_use,
-            allergies_answer=answers.allergies,
-            memory=memory,
-            now=now,
-            request_at=request_at,
+            obj,
+            rid,
+            household.member(rid),
+            household,
+            group,
+            household.band_of(rid),
+            self._zone(valence, arousal),
+            valence,
+            arousal,
+            context.room,
+            adult_present,
+            answers.intended_use,
+            answers.allergies,
+            memory,
+            now,
+            request_at,
         )
-        return Judgement(facts=facts, allowed=starting_groups(group))
+        return Judgement(facts, starting_groups(group))
 
 
 class PolicyCheck(py_trees.behaviour.Behaviour):
