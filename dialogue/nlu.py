@@ -505,7 +505,7 @@ def _capitalised(utterance: str, word: str) -> bool:
     return any(w.strip(".,!?'\"").lower() == word and w[:1].isupper() for w in utterance.split())
 
 
-_VERBS = frozenset(
+_REQUEST_VERBS = frozenset(
     [
         "get",
         "bring",
@@ -514,24 +514,32 @@ _VERBS = frozenset(
         "hand",
         "pass",
         "give",
+        "have",
         "want",
         "need",
+        "borrow",
+        "find",
+        "toss",
+        "chuck",
+    ]
+)
+"""Verbs that ask for something: the object right after one is the one meant."""
+
+_VERBS = _REQUEST_VERBS | frozenset(
+    [
         "like",
         "would",
         "could",
         "can",
-        "have",
         "may",
         "might",
         "i",
         "we",
         "you",
         "please",
-        "find",
         "pick",
         "go",
         "take",
-        "borrow",
         "use",
         "is",
         "are",
@@ -543,8 +551,6 @@ _VERBS = frozenset(
         "will",
         "shall",
         "should",
-        "toss",
-        "chuck",
         "retrieve",
         "deliver",
         "love",
@@ -556,6 +562,7 @@ _VERBS = frozenset(
         "which",
     ]
 )
+"""Words around an object that are not part of its name: the request verbs and other glue."""
 
 
 def _max_typos(gram: str) -> int:
@@ -605,26 +612,6 @@ def _not_negated(tokens: list[str], hits: list[tuple[int, int, str]]) -> list[tu
     dropped (unless nothing else is named)."""
     kept = [h for h in hits if not {"not", "no", "without"} & set(tokens[max(0, h[0] - 2) : h[0]])]
     return kept or hits
-
-
-_REQUEST_VERBS = frozenset(
-    [
-        "get",
-        "bring",
-        "fetch",
-        "grab",
-        "hand",
-        "pass",
-        "give",
-        "have",
-        "want",
-        "need",
-        "borrow",
-        "find",
-        "toss",
-        "chuck",
-    ]
-)
 
 
 def _asked_for(tokens: list[str], hits: list[tuple[int, int, str]]) -> list[str]:
