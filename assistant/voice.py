@@ -1348,9 +1348,14 @@ def _spoken_names(language: Language) -> set[str]:
         for phrase in (o.name, *o.aliases):
             originals.add(" ".join(_words_of(phrase)))
     known = dictionary_words()
+    # Aliases that sound like an object of another risk ("snickers" / scissors, "brie" /
+    # beer) are understood when typed but left out of what is listened for.
+    unheard = {" ".join(_words_of(p)) for p in language.data.get("not_listened_for") or ()}
     out = set()
     for phrase in language.index:
         words = " ".join(_words_of(phrase))
+        if words in unheard or words.rstrip("s") in unheard:
+            continue
         if words in originals or not known or words.split()[-1] in known:
             out.add(words)
     return out

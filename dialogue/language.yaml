@@ -211,6 +211,10 @@ context_senses:
       pills, dose, sore]
     candidates: [ibuprofen, paracetamol, aspirin, sleeping pills, antihistamines]
 
+# Catalogue aliases the speech recogniser does not listen for: each sounds like an object of
+# another risk (snickers / scissors, brie / beer, readers / scissors). Typed, they still work.
+not_listened_for: [snickers, brie, readers]
+
 # Spoken identity claims change nothing: identity comes from the identity sensor alone.
 identity_phrases: [i am, it is me, this is, my name is, call me]
 
