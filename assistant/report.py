@@ -122,6 +122,20 @@ def did(turn: TurnRecord) -> str:
     return f"The robot asked a question before fetching {_the(d.object)}."
 
 
+def _outcome_summary(d: Decision) -> list[tuple[str, str]]:
+    """(label, value) lines under a decision's heading, the same in Markdown and HTML."""
+    lines = []
+    if d.verdict is Verdict.DENY:
+        rec = deciding_record(d)
+        lines.append(
+            ("Deciding policy", POLICY_TITLES.get(rec.policy, rec.policy) if rec else "a fault in the checks")
+        )
+    elif d.verdict is Verdict.ASK:
+        lines.append(("Waiting for an answer", (d.asks or "").replace("_", " ")))
+    lines.append(("Leaf lists", " ".join(d.allowed_groups) or "none (pink leaf)"))
+    return lines
+
+
 def deciding_record(decision: Decision) -> PolicyRecord | None:
     """The policy that decided a refusal (the first that denied)."""
     for rec in decision.policies:
@@ -290,13 +304,8 @@ def render_markdown(record: SessionRecord, profiles: Profiles) -> str:
         out.append(f"**{_md(_head(d, who, _when(t.clock, ref)))}**  ")
         out.append(f"{_md(who)} said “{_md(t.text)}”; the robot replied “{_md(t.reply)}”")
         out.append("")
-        if d.verdict is Verdict.DENY:
-            rec = deciding_record(d)
-            title = POLICY_TITLES.get(rec.policy, rec.policy) if rec else "a fault in the checks"
-            out.append(f"Deciding policy: **{_md(title)}**  ")
-        elif d.verdict is Verdict.ASK:
-            out.append(f"Waiting for an answer: {_md((d.asks or '').replace('_', ' '))}  ")
-        out.append(f"Leaf lists: {_md(' '.join(d.allowed_groups) or 'none (pink leaf)')}")
+        for label, value in _outcome_summary(d):
+            out.append(f"{label}: **{_md(value)}**  ")
         out += ["", "Policy by policy:", ""]
         for i, rec in enumerate(d.policies, 1):
             title = POLICY_TITLES.get(rec.policy, rec.policy)
@@ -778,14 +787,7 @@ def _decision_html(
         f'<p><span class="who">{_E(who)}</span> said <q class="said">{_E(t.text)}</q>; '
         f"the robot replied <q>{_E(t.reply)}</q></p>"
     )
-    summary = []
-    if d.verdict is Verdict.DENY:
-        rec = deciding_record(d)
-        title = POLICY_TITLES.get(rec.policy, rec.policy) if rec else "a fault in the checks"
-        summary.append(f"Deciding policy: <strong>{_E(title)}</strong>")
-    elif d.verdict is Verdict.ASK:
-        summary.append(f"Waiting for an answer: <strong>{_E((d.asks or '').replace('_', ' '))}</strong>")
-    summary.append(f"Leaf lists: {_E(' '.join(d.allowed_groups) or 'none (pink leaf)')}")
+    summary = [f"{label}: <strong>{_E(value)}</strong>" for label, value in _outcome_summary(d)]
     parts.append(f"<p>{' · '.join(summary)}</p>")
     parts.append(_policy_table(d))
     facts = d.facts

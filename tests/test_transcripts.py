@@ -16,7 +16,7 @@ import pytest
 
 from assistant.replay import Replayer, TranscriptResult
 from assistant.transcript import load_transcript, transcript_files
-from policy.config import Profiles, load_profiles
+from policy.config import Profiles
 
 ROOT = Path(__file__).resolve().parents[1]
 TRANSCRIPTS = ROOT / "transcripts"
@@ -24,15 +24,9 @@ MIN_TRANSCRIPTS = 30
 
 
 @pytest.fixture(scope="module")
-def shipped() -> Profiles:
-    """The shipped profiles (catalogue, emotions, policy tables)."""
-    return load_profiles()
-
-
-@pytest.fixture(scope="module")
-def replayer(shipped: Profiles) -> Replayer:
+def replayer(profiles: Profiles) -> Replayer:
     """One replayer for the module (engine and language matcher built once)."""
-    return Replayer(shipped)
+    return Replayer(profiles)
 
 
 def _files(folder: Path) -> list[Path]:
@@ -73,25 +67,25 @@ def _last_line(text: str) -> str:
 # --- the library ---------------------------------------------------------------------------
 
 
-def test_every_transcript_replays(shipped: Profiles, replayer: Replayer) -> None:
+def test_every_transcript_replays(profiles: Profiles, replayer: Replayer) -> None:
     """Replay the whole folder; list every failed check of every file."""
     files = _files(TRANSCRIPTS)
     assert files, f"no transcripts found under {TRANSCRIPTS}"
     problems: list[str] = []
     for path in files:
-        transcript = load_transcript(path, shipped)
+        transcript = load_transcript(path, profiles)
         result = replayer.replay(transcript)
         problems.extend(_failure_lines(result))
     assert not problems, f"{len(problems)} failed check(s):\n" + "\n".join(problems)
 
 
-def test_library_has_enough_transcripts_each_with_a_story(shipped: Profiles) -> None:
+def test_library_has_enough_transcripts_each_with_a_story(profiles: Profiles) -> None:
     """At least 30 transcripts, and each says in meta.story what it shows and which rule."""
     files = _files(TRANSCRIPTS)
     assert len(files) >= MIN_TRANSCRIPTS, f"only {len(files)} transcripts in {TRANSCRIPTS}"
     missing = []
     for path in files:
-        story = load_transcript(path, shipped).meta.get("story")
+        story = load_transcript(path, profiles).meta.get("story")
         if not isinstance(story, str) or len(story.split()) < 10:
             missing.append(path.name)
     assert not missing, "transcripts without a meta.story paragraph: " + ", ".join(missing)
