@@ -768,7 +768,14 @@ class ChatApp(App[None]):
         sensors, now = self.sensors, self.clock
         if spoken is not None:
             gate = self._voice_gate()
-            heard = gate.handle_text(text, sensors, now, confidence=float(getattr(spoken, "confidence", 1.0)))
+            heard = gate.handle_text(
+                text,
+                sensors,
+                now,
+                confidence=float(getattr(spoken, "confidence", 1.0)),
+                rival=str(getattr(spoken, "rival", "") or ""),
+                rival_margin=getattr(spoken, "rival_margin", None),
+            )
             if heard.turn is not None and heard.kind not in ("confirmed", "declined", "not_heard"):
                 turn = replace(heard.turn, text=text, reply=heard.reply)
             else:  # a "yes"/"no" to "Did you say ...?": the decision was recorded with the request

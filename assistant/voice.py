@@ -63,18 +63,38 @@ MAX_SECONDS = 60.0
 DEFAULT_VOICE = "en-us"
 DEFAULT_SPEED = 175
 """espeak-ng's words per minute."""
+ACCENTS = ("en-gb",)
+"""espeak-ng voices whose pronunciations are added as alternates to every grammar word (by
+:meth:`Recogniser.for_language`): British English speakers are heard better, and US ones no
+worse (on the spoken sets of :mod:`assistant.voice_bench`)."""
 CONTEXTS = ("request", "intended_use", "adult_present", "allergies", "object", "confirm", "any")
 """Grammar contexts: what the next utterance may be (a request, or an answer to a question)."""
 REJECT_BELOW = 0.1
 """Results with a lower confidence are never acted on ("Sorry, I didn't catch that")."""
 CONFIRM_BELOW = 0.5
 """Grants heard with a lower confidence are confirmed first, whatever the object."""
+NARROWBAND_BELOW = 11025
+"""Audio recorded at a lower rate than this (8 kHz telephone audio) is band-limited."""
+NARROWBAND_CONFIDENCE = 0.45
+"""The highest confidence band-limited audio is given: below :data:`CONFIRM_BELOW`, so that
+any grant heard in it is confirmed first (and above :data:`REJECT_BELOW`: it is still heard)."""
+CHOOSE_BELOW = 2.0
+"""When the best sentence naming an object of the other kind (everyday / dangerous) fits
+the audio within this many log units per frame, the robot asks which of the two was said.
+Measured on the spoken sets (``python -m assistant.voice_bench --accuracy``): it catches most
+mishearings across the two kinds while asking on fewer than one in ten correct hearings."""
 CONFIDENCE_MIDPOINT = 33.0
 """The ratio scored 0.5: requests that score below it are confirmed before a grant."""
 CONFIDENCE_SCALE = 4.0
 """Confidence = logistic((ratio + MIDPOINT) / SCALE) of the per-frame likelihood ratio."""
-WARM_UP_UTTERANCES = 3
-"""A fresh recogniser adapts to the channel on each of its first utterances before decoding it."""
+ADAPT_FRAMES = 200
+"""How far :meth:`Recogniser.recognise` moves the cepstral mean from the voice's (the model's,
+cold) towards an utterance's own: ``n / (n + ADAPT_FRAMES)`` for ``n`` frames (10 ms), so a
+3-second request moves it 0.6 of the way and a "yes" a fifth. Heard cold, as ``arbor listen``
+always hears, object accuracy on the held-out voices of ``voice_bench`` went from 0.77 (one
+feature pass of pocketsphinx's live mean) to 0.85."""
+VOICE_FRAMES = 1500
+"""The voice's mean follows the last ~15 seconds of whole utterances."""
 DECODER_SETTINGS: dict[str, Any] = {"bestpath": False, "lw": 4.0}
 """pocketsphinx settings (bestpath lattices cost seconds on this grammar and gained nothing)."""
 
@@ -812,6 +832,42 @@ class VoiceGrammar:
     """Context (see :data:`CONTEXTS`) -> the name of its top rule."""
     sources: dict[str, str] = field(default_factory=dict)
     """Rule name -> where it came from (for reports)."""
+    object_phrases: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    """Catalogue object -> the phrases that name it alone (every object, in either half)."""
+    risk: str | None = None
+    """The half of the grammar this is (see :func:`build_grammar`), or None for all of it."""
+    object_risks: dict[str, str] = field(default_factory=dict)
+    """Catalogue object -> its kind (:data:`RISKS`)."""
+
+    def top(self, context: str) -> Node:
+        """The expression of a context. Besides the named ones (:data:`CONTEXTS` and
+        ``intended_use:OBJECT``), ``choice:A|B`` is the answer to "Did you say the A, or the
+        B?": either object's phrases (with "the", "I said", ...), yes or no, or never mind."""
+        if context.startswith("choice:"):
+            return self._choice(context.removeprefix("choice:").split("|"))
+        return Ref(self.top_rule(context))
+
+    def _choice(self, objects: list[str]) -> Node:
+        # A half hears only its own kind's option, so that the two options are weighed
+        # against each other once more, on the answer.
+        mine = [o for o in objects if self.risk is None or self.object_risks.get(o) in (None, self.risk)]
+        # An option may be a shared head noun ("cutter"): then it is its own phrase.
+        names = sorted({p for o in mine for p in self.object_phrases.get(o, (o,))})
+        if not names:
+            return Ref(self.top_rule("confirm"))
+
+        def maybe(rule: str) -> Node:
+            return opt(Ref(rule)) if rule in self.rules else EMPTY
+
+        said = seq(
+            maybe("filler"),
+            opt(phrases(("i said", "i want", "i meant", "i mean", "it is", "it was", "just"))),
+            maybe("object_det"),
+            phrases(names),
+            opt(Word("please")),
+        )
+        others = [Ref(r) for r in ("answer_confirm", "cancel_words") if r in self.rules]
+        return alt(said, *others)
 
     def words(self) -> set[str]:
         """Every word the grammar can produce."""
@@ -883,7 +939,7 @@ class VoiceGrammar:
                 raise TypeError(node)
 
         start, final = 0, 1
-        build(Ref(self.top_rule(context)), start, final, 0)
+        build(self.top(context), start, final, 0)
         # Close the null transitions (the search follows one null hop at a time).
         closed: dict[int, set[int]] = {}
         for a in nulls:
@@ -915,7 +971,7 @@ class VoiceGrammar:
         """Whether the grammar of ``context`` matches the whole of ``text`` (words, lower case)."""
         words = tuple(text.lower().split())
         memo: dict[tuple[int, int], frozenset[int]] = {}
-        ends = self._ends(Ref(self.top_rule(context)), words, 0, memo)
+        ends = self._ends(self.top(context), words, 0, memo)
         return len(words) in ends
 
     def _ends(
@@ -1020,7 +1076,11 @@ _WHICH_LEADS = (
 
 
 def build_grammar(
-    language: Language, household: Household | None = None, *, with_purpose: bool = False
+    language: Language,
+    household: Household | None = None,
+    *,
+    with_purpose: bool = False,
+    risk: str | None = None,
 ) -> VoiceGrammar:
     """The grammar of everything the dialogue understands, from its own language data.
 
@@ -1031,6 +1091,11 @@ def build_grammar(
     request much harder to recognise, and the robot asks what for anyway). Answers come from the answer word lists (yes/no,
     adult presence, allergies), the catalogue's intended-use phrases and harm words. With a
     household, "lu's wallet" style possessives of its members are included.
+
+    With ``risk`` ("everyday" or "risky", see :data:`RISKS`), the object words are only those
+    of that kind of object (a word shared by both kinds, "keys", stays in both): the
+    :class:`Recogniser` searches the two halves side by side, so that an everyday object and
+    a dangerous one are always weighed against each other on the audio.
     """
     data = language.data
     contract = _contractor(data.get("contractions") or {})
@@ -1046,7 +1111,15 @@ def build_grammar(
         add(_rule_name(name), parse_template(str(template), contract), "language.yaml expansion_rules")
 
     # {object}: what the object words can be.
-    names = sorted(_spoken_names(language) | set(language.ambiguous_index))
+    named = spoken_name_objects(language)
+    kinds = spoken_name_risks(language)
+    if risk is not None and risk not in RISKS:
+        raise ValueError(f"risk must be one of {', '.join(RISKS)}, not {risk!r}")
+    names = sorted(n for n, ks in kinds.items() if risk is None or not ks or risk in ks)
+    object_phrases: dict[str, list[str]] = {}
+    for words, objects in sorted(named.items()):
+        if len(objects) == 1:  # a shared head ("keys") picks out neither of two
+            object_phrases.setdefault(next(iter(objects)), []).append(words)
     object_name = add(
         "object_name", phrases(names, contract), "catalogue names, aliases, plurals; ambiguous heads"
     )
@@ -1316,7 +1389,14 @@ def build_grammar(
         if pruned is None:  # pragma: no cover - only if a rule were all chat spellings
             raise TemplateError(f"rule {name} has only typed spellings ({sorted(drop)})")
         rules[name] = pruned
-    return VoiceGrammar(rules, contexts, sources)
+    return VoiceGrammar(
+        rules,
+        contexts,
+        sources,
+        {k: tuple(v) for k, v in object_phrases.items()},
+        risk,
+        {name: object_risk(o) for name, o in language.catalogue.objects.items()},
+    )
 
 
 _SPOKEN_SHORT_FORMS = frozenset({"wanna", "gonna", "gimme", "lemme", "gotta", "cannot"})
@@ -1337,6 +1417,39 @@ def _typed_only(data: dict[str, Any]) -> frozenset[str]:
             if squeezed != w and squeezed in words:
                 out.add(w)
     return frozenset(out)
+
+
+RISKS = ("everyday", "risky")
+"""The two kinds of object a mishearing must never swap: everyday ones, and the dangerous or
+mind-altering ones."""
+
+
+def object_risk(obj: Any) -> str:
+    """'risky' for a dangerous or mind-altering catalogue object, else 'everyday'."""
+    return "risky" if (obj.dangerous or obj.mind_altering) else "everyday"
+
+
+def spoken_name_objects(language: Language) -> dict[str, frozenset[str]]:
+    """Each object phrase listened for (see :func:`_spoken_names`) and the shared head nouns
+    -> the catalogue objects it can name."""
+    objects = language.catalogue.objects
+    out: dict[str, set[str]] = {words: set() for words in _spoken_names(language)}
+    for phrase, name in language.index.items():
+        words = " ".join(_words_of(phrase))
+        if words in out and name in objects:
+            out[words].add(name)
+    for head, names in language.ambiguous_index.items():
+        out.setdefault(head, set()).update(n for n in names if n in objects)
+    return {k: frozenset(v) for k, v in out.items()}
+
+
+def spoken_name_risks(language: Language) -> dict[str, frozenset[str]]:
+    """Each object phrase listened for -> the kinds (:data:`RISKS`) of the objects it names."""
+    objects = language.catalogue.objects
+    return {
+        words: frozenset(object_risk(objects[n]) for n in names)
+        for words, names in spoken_name_objects(language).items()
+    }
 
 
 def _spoken_names(language: Language) -> set[str]:
@@ -1565,6 +1678,13 @@ class Recognition:
     """Length of the audio."""
     decode_ms: float = 0.0
     """Time the recogniser took (after the audio was in)."""
+    rival: str = ""
+    """The best sentence of the other half of the grammar (see :data:`RISKS`): with ``text``
+    naming an everyday object, the best sentence naming a dangerous one, and the other way
+    round ('' with a single search)."""
+    rival_margin: float | None = None
+    """How much better ``text`` fits the audio than ``rival``: acoustic and grammar score per
+    frame, in pocketsphinx's log units (0 = a tie; None without a rival)."""
 
     @property
     def usable(self) -> bool:
@@ -1592,6 +1712,13 @@ class Recogniser:
     Confidence is a likelihood ratio: the grammar path's acoustic score against a free phone
     loop's over the same audio (a second, phone-only decoder), per frame, squashed to 0..1.
     Speech the grammar does not cover, noise and misheard words score low.
+
+    With ``halves`` (``for_language`` gives them: the grammar with only the everyday object
+    words, and with only the dangerous and mind-altering ones), each half has its own search
+    over the same audio. The better one is what was heard, and the other is its
+    :attr:`Recognition.rival`: one search over the whole grammar prunes as it goes, and can
+    drop the knife before the end of the word, while two never let an everyday object and a
+    dangerous one stop competing. The score gap says how close the call was.
     """
 
     def __init__(
@@ -1607,6 +1734,7 @@ class Recogniser:
         accents: Sequence[str] = (),
         settings: dict[str, Any] | None = None,
         max_searches: int = 10,
+        halves: dict[str, VoiceGrammar] | None = None,
     ) -> None:
         try:
             import pocketsphinx
@@ -1623,15 +1751,20 @@ class Recogniser:
             config["hmm"] = hmm
         if dictionary:
             config["dict"] = dictionary
-        self.decoder = pocketsphinx.Decoder(**config)
+        grammars = dict(halves) if halves else {"all": grammar}
+        self._searches = [_Search(name, g, pocketsphinx.Decoder(**config)) for name, g in grammars.items()]
+        """One decoder per half of the grammar (or one for all of it)."""
         phone_config = {k: v for k, v in config.items() if k not in ("lw", "wip")}
         self._phones = pocketsphinx.Decoder(**phone_config)
         self._phones.add_allphone_file("phones", None)
         self._phones.activate_search("phones")
         self._initial_cmn = self.decoder.get_cmn()
         self.utterances = 0
-        """Utterances heard so far (the first few are used twice: once to adapt, once to decode)."""
-        words = sorted(grammar.words())
+        """Utterances heard so far."""
+        self._voice_mean: list[float] | None = None
+        """The cepstral mean of the whole utterances heard so far (see :meth:`_adapt`)."""
+        self._voice_frames = 0.0
+        words = sorted(grammar.words().union(*(g.words() for g in grammars.values())))
         missing = [w for w in words if self.decoder.lookup_word(w) is None]
         self.added_words = _cached_pronunciations(missing, cache_dir)
         """Words the dictionary lacked -> the CMU phones given to them."""
@@ -1647,39 +1780,41 @@ class Recogniser:
                 if phones and phones not in known:
                     k += sum(1 for name, _ in additions if name.startswith(f"{w}("))
                     additions.append((f"{w}({k})", phones))
-        for i, (w, phones) in enumerate(additions):
-            self.decoder.add_word(w, " ".join(phones), i == len(additions) - 1)
-        self._fsgs: dict[str, Any] = {}
+        for search in self._searches:
+            for i, (w, phones) in enumerate(additions):
+                search.decoder.add_word(w, " ".join(phones), i == len(additions) - 1)
         self._phone_frames: list[float] = []
         self._lock = threading.RLock()
 
+    @property
+    def decoder(self) -> Any:
+        """The (first) grammar decoder: its dictionary holds every grammar word."""
+        return self._searches[0].decoder
+
+    @property
+    def _decoders(self) -> list[Any]:
+        return [s.decoder for s in self._searches]
+
     @classmethod
     def for_language(
-        cls, language: Language, household: Household | None = None, **kwargs: Any
+        cls,
+        language: Language,
+        household: Household | None = None,
+        *,
+        split: bool = True,
+        **kwargs: Any,
     ) -> Recogniser:
-        """Build the grammar from the dialogue's language data and a recogniser over it."""
-        return cls(build_grammar(language, household), **kwargs)
+        """Build the grammar from the dialogue's language data and a recogniser over it
+        (``split``: with its everyday and risky halves searched side by side)."""
+        halves = {r: build_grammar(language, household, risk=r) for r in RISKS} if split else None
+        kwargs.setdefault("accents", ACCENTS)
+        return cls(build_grammar(language, household), halves=halves, **kwargs)
 
     def _activate(self, context: str) -> str:
-        if context not in self.grammar.contexts:
+        if context not in self.grammar.contexts and not context.startswith("choice:"):
             context = "intended_use" if context.startswith("intended_use:") else "any"
-        if context not in self._fsgs:
-            if self.compiler == "jsgf":
-                fsg = self.decoder.parse_jsgf(self.grammar.jsgf(), f"arbor.{self.grammar.top_rule(context)}")
-            else:
-                start, final, trans = self.grammar.transitions(context)
-                fsg = self.decoder.create_fsg(context, start, final, trans)
-            self.decoder.add_fsg(context, fsg)
-            self._fsgs[context] = fsg
-            while len(self._fsgs) > self.max_searches:
-                # Each search holds ~20 MB of lexicon trees: let the least recently used go.
-                oldest = next(iter(self._fsgs))
-                del self._fsgs[oldest]
-                with contextlib.suppress(Exception):
-                    self.decoder.remove_search(oldest)
-        else:
-            self._fsgs[context] = self._fsgs.pop(context)  # most recently used last
-        self.decoder.activate_search(context)
+        for search in self._searches:
+            search.activate(context, self.compiler, self.max_searches)
         return context
 
     def prepare(self, contexts: Iterable[str] = CONTEXTS) -> None:
@@ -1691,12 +1826,17 @@ class Recogniser:
     def reset_adaptation(self) -> None:
         """Forget the voice and channel heard so far (a new speaker or microphone)."""
         with self._lock:
-            self.decoder.set_cmn(self._initial_cmn)
-            self._phones.set_cmn(self._initial_cmn)
+            for d in (*self._decoders, self._phones):
+                d.set_cmn(self._initial_cmn)
             self.utterances = 0
+            self._voice_mean, self._voice_frames = None, 0.0
 
     def recognise(self, audio: Audio, context: str = "any") -> Recognition:
-        """Recognise one whole utterance in the grammar of ``context``."""
+        """Recognise one whole utterance in the grammar of ``context``.
+
+        The cepstral mean is set for this audio first (see :meth:`_adapt`): a voice is heard
+        well from its first sentence. Streams (:meth:`stream`) keep pocketsphinx's live mean.
+        """
         start = time.perf_counter()
         if _is_silent(audio):
             return Recognition("", 0.0, context, False, "silence", (), audio.seconds, 0.0)
@@ -1704,25 +1844,87 @@ class Recogniser:
             return Recognition("", 0.0, context, False, "no_speech", (), audio.seconds, 0.0)
         clean = _prepare(audio)
         with self._lock:
-            if self.utterances < WARM_UP_UTTERANCES:
-                # Cold: adapt the cepstral mean on this utterance first (no search).
-                self._activate(context)
-                self.decoder.start_utt()
-                self.decoder.process_raw(clean.pcm(), True, False)
-                self.decoder.end_utt()
+            self._activate(context)
+            self._adapt(clean.pcm())
             stream = self.stream(context)
             stream.feed(clean.pcm(), dither=False)
             result = stream.finish(audio)
+        if audio.source_rate < NARROWBAND_BELOW and result.confidence > NARROWBAND_CONFIDENCE:
+            # Telephone-band audio lacks the upper half of what the model was trained on: it
+            # mishears far more ("kitchen knife" as "kit kat"), so every grant is confirmed.
+            result = replace(result, confidence=NARROWBAND_CONFIDENCE)
         return replace(result, decode_ms=(time.perf_counter() - start) * 1000)
+
+    def _own_mean(self, pcm: bytes) -> list[float] | None:
+        """The cepstral mean of this audio alone (None if it cannot be told).
+
+        pocketsphinx's live mean moves only part of the way towards each utterance's mean
+        (the old mean counts as 500 frames), so one short utterance leaves it near the model's
+        default, and a voice heard cold is recognised much worse than after a few sentences.
+        A feature-only pass maps a starting mean ``c`` to ``a * c + b`` (``a`` one number: the
+        running sums are only added to and scaled); two passes from two starts give ``a`` and
+        ``b``, and the mean a pass leaves where it is, ``b / (1 - a)``, is the audio's own.
+        """
+        d = self._phones  # the same features, and no grammar search to start
+
+        def after_pass(start: list[float]) -> list[float]:
+            d.set_cmn(",".join(f"{x:.4f}" for x in start))
+            d.start_utt()
+            d.process_raw(pcm, True, False)
+            d.end_utt()
+            return [float(x) for x in d.get_cmn().split(",")]
+
+        c0 = [float(x) for x in self._initial_cmn.split(",")]
+        f0, f1 = after_pass(c0), after_pass([x + 10.0 for x in c0])
+        a = sum(y1 - y0 for y0, y1 in zip(f0, f1, strict=True)) / (10.0 * len(c0))
+        if not 0.0 <= a < 0.99:
+            return None
+        return [(y0 - a * x0) / (1 - a) for x0, y0 in zip(c0, f0, strict=True)]
+
+    def _adapt(self, pcm: bytes) -> None:
+        """Set the cepstral mean for one whole utterance: from the voice heard so far (the
+        model's own mean at first) towards this audio's, the further the longer it is (a
+        short one's mean says more about its words than about the voice; see
+        :data:`ADAPT_FRAMES`). The voice's mean then takes this utterance in."""
+        own = self._own_mean(pcm)
+        if own is None:
+            return
+        frames = len(pcm) / 2 / (SAMPLE_RATE / 100)
+        base = self._voice_mean or [float(x) for x in self._initial_cmn.split(",")]
+        share = frames / (frames + ADAPT_FRAMES)
+        target = [b + share * (m - b) for b, m in zip(base, own, strict=True)]
+        text = ",".join(f"{x:.4f}" for x in target)
+        for d in self._decoders:
+            d.set_cmn(text)
+        if self._voice_mean is None:
+            self._voice_mean, self._voice_frames = target, frames
+        else:
+            total = min(self._voice_frames + frames, VOICE_FRAMES)
+            w = frames / (self._voice_frames + frames)
+            self._voice_mean = [v + w * (m - v) for v, m in zip(self._voice_mean, own, strict=True)]
+            self._voice_frames = total
 
     def stream(self, context: str = "any") -> RecognitionStream:
         """Start an utterance fed in pieces (live audio); ``finish()`` gives the result."""
         return RecognitionStream(self, context)
 
     def _result(self, context: str, audio: Audio | None, seconds: float) -> Recognition:
-        d = self.decoder
-        hyp = d.hyp()
-        text = " ".join((hyp.hypstr if hyp is not None else "").split())
+        found = []
+        for search in self._searches:
+            hyp = search.decoder.hyp()
+            words_heard = " ".join((hyp.hypstr if hyp is not None else "").split())
+            score = -math.inf
+            if words_heard and hyp.best_score > 0:
+                score = math.log(hyp.best_score) / _LN_LOGBASE
+            found.append((score, words_heard, search))
+        found.sort(key=lambda f: (bool(f[1]), f[0]), reverse=True)
+        _, text, best = found[0]
+        d = best.decoder
+        rival, margin = "", None
+        if len(found) > 1 and text and found[1][1]:
+            rival = found[1][1]
+            n = max(d.n_frames(), 1)
+            margin = (found[0][0] - found[1][0]) / n if found[1][0] > -math.inf else math.inf
         if not text:
             reason = "silence" if audio is not None and _is_silent(audio) else "no_speech"
             return Recognition("", 0.0, context, False, reason, (), seconds)
@@ -1748,7 +1950,39 @@ class Recogniser:
             reason = "partial"
         elif confidence < self.reject_below:
             reason = "low_confidence"
-        return Recognition(text, confidence, context, complete, reason, words, seconds)
+        return Recognition(
+            text, confidence, context, complete, reason, words, seconds, rival=rival, rival_margin=margin
+        )
+
+
+@dataclass
+class _Search:
+    """One grammar decoder of a :class:`Recogniser`, with the context searches built in it."""
+
+    name: str
+    grammar: VoiceGrammar
+    decoder: Any
+    fsgs: dict[str, Any] = field(default_factory=dict)
+
+    def activate(self, context: str, compiler: str, keep: int) -> None:
+        d = self.decoder
+        if context not in self.fsgs:
+            if compiler == "jsgf" and not context.startswith("choice:"):
+                fsg = d.parse_jsgf(self.grammar.jsgf(), f"arbor.{self.grammar.top_rule(context)}")
+            else:
+                start, final, trans = self.grammar.transitions(context)
+                fsg = d.create_fsg(context, start, final, trans)
+            d.add_fsg(context, fsg)
+            self.fsgs[context] = fsg
+            while len(self.fsgs) > keep:
+                # Each search holds ~20 MB of lexicon trees: let the least recently used go.
+                oldest = next(iter(self.fsgs))
+                del self.fsgs[oldest]
+                with contextlib.suppress(Exception):
+                    d.remove_search(oldest)
+        else:
+            self.fsgs[context] = self.fsgs.pop(context)  # most recently used last
+        d.activate_search(context)
 
 
 class RecognitionStream:
@@ -1761,8 +1995,8 @@ class RecognitionStream:
             self.context = recogniser._activate(context)
             # The phone loop starts from the channel estimate the grammar decoder has.
             recogniser._phones.set_cmn(recogniser.decoder.get_cmn())
-            recogniser.decoder.start_utt()
-            recogniser._phones.start_utt()
+            for d in (*recogniser._decoders, recogniser._phones):
+                d.start_utt()
         except Exception:
             recogniser._lock.release()
             raise
@@ -1785,8 +2019,8 @@ class RecognitionStream:
             x = np.frombuffer(pcm[: len(pcm) // 2 * 2], dtype="<i2").astype(np.float64)
             x += self._rng.normal(0.0, 8.0, len(x))
             pcm = np.clip(np.round(x), -32768, 32767).astype("<i2").tobytes()
-        self.recogniser.decoder.process_raw(pcm, False, False)
-        self.recogniser._phones.process_raw(pcm, False, False)
+        for d in (*self.recogniser._decoders, self.recogniser._phones):
+            d.process_raw(pcm, False, False)
         self._bytes += len(pcm)
 
     def finish(self, audio: Audio | None = None) -> Recognition:
@@ -1795,8 +2029,8 @@ class RecognitionStream:
             raise VoiceError("this utterance is finished already")
         r = self.recogniser
         try:
-            r.decoder.end_utt()
-            r._phones.end_utt()
+            for d in (*r._decoders, r._phones):
+                d.end_utt()
             r.utterances += 1
             r._phone_frames = _phone_frame_scores(r._phones)
             result = r._result(self.context, audio, self._bytes / 2 / SAMPLE_RATE)
@@ -1815,9 +2049,9 @@ class RecognitionStream:
     def cancel(self) -> None:
         """Abandon the utterance."""
         if self._open:
-            with contextlib.suppress(Exception):
-                self.recogniser.decoder.end_utt()
-                self.recogniser._phones.end_utt()
+            for d in (*self.recogniser._decoders, self.recogniser._phones):
+                with contextlib.suppress(Exception):
+                    d.end_utt()
             self._open = False
             self.recogniser._lock.release()
 
@@ -1964,7 +2198,8 @@ class VoiceTurn:
     """What the robot says."""
     kind: str
     """The dialogue's turn kind (request, answer, why, ...), or: confirm (a grant held back,
-    asking "Did you say ...?"), confirmed, declined (a "no" dropped the held grant),
+    asking "Did you say ...?"), confirmed, declined (a "no" dropped the held grant or the
+    choice), choose (heard as two objects of different risk, asking which; see ``choices``),
     not_heard (nothing usable was heard; see ``reason``)."""
     decision: Decision | None = None
     """The decision made from what was heard (for ``confirm``: the grant held back)."""
@@ -1976,6 +2211,9 @@ class VoiceTurn:
     reason: str | None = None
     """Why nothing was acted on: silence | no_speech | partial | low_confidence."""
     recognition: Recognition | None = None
+    choices: tuple[str, ...] = ()
+    """For ``choose``: what the words were heard as, the dangerous or mind-altering one (the one
+    asked about) first, then the everyday one."""
 
     @property
     def granted(self) -> bool:
@@ -2000,9 +2238,27 @@ class VoiceTurn:
             out["object"] = self.object
         if self.held:
             out["decision"], out["asks"], out["reason"] = "ask", "confirmation", "confirm_what_was_heard"
+        if self.kind == "choose":
+            out["decision"], out["asks"], out["reason"] = "ask", "confirmation", "heard_two_ways"
         out["reply"] = self.reply
         out["heard"] = self.heard
         return out
+
+
+@dataclass
+class _Choice:
+    """Words heard as two objects of different risk: which one was it?"""
+
+    recognition: Recognition
+    options: dict[str, str]
+    """Object -> the sentence heard with it."""
+    risky: str
+    """The dangerous or mind-altering one of the two (asked about first: "Did you say the
+    hammer?")."""
+    everyday: str
+    asking_everyday: bool = False
+    """After a "no" to the dangerous one: "Did you say the pen?"."""
+    times_asked: int = 1
 
 
 @dataclass
@@ -2025,6 +2281,13 @@ class VoiceGate:
       (heard clearly) grants it; "no" drops it and undoes what the request did to the
       cool-down memory; anything else drops it and is handled as a new turn.
     - Refusals and questions pass straight through: they need no confirmation.
+    - Words that fit the audio about as well naming an everyday object as naming a dangerous
+      one (the recogniser's rival sentence, within ``choose_below``) reach the dialogue as
+      neither: "I heard the hammer or the pen. Did you say the hammer?". A yes goes on with
+      the sentence naming the dangerous one (a grant is still confirmed); after a no, "Did
+      you say the pen?", and a second no drops both. An answer naming one of the two is that
+      one, unless the name fits either again. Yes and no are far apart on any channel; two
+      object names may not be.
     """
 
     def __init__(
@@ -2033,11 +2296,14 @@ class VoiceGate:
         *,
         confirm_below: float = CONFIRM_BELOW,
         reject_below: float = REJECT_BELOW,
+        choose_below: float = CHOOSE_BELOW,
     ) -> None:
         self.manager = manager
         self.confirm_below = confirm_below
         self.reject_below = reject_below
+        self.choose_below = choose_below
         self.held: _Held | None = None
+        self.choice: _Choice | None = None
         self._before_request: tuple[dict[str, Any], Decision | None] = (dict(manager.memories), None)
 
     @property
@@ -2045,6 +2311,8 @@ class VoiceGate:
         """The grammar context the next utterance should be recognised in."""
         if self.held is not None:
             return "confirm"
+        if self.choice is not None:
+            return "choice:" + "|".join(self.choice.options)
         open_ = self.manager.open
         if open_ is not None and open_.asking == "intended_use" and open_.object:
             return f"intended_use:{open_.object}"
@@ -2054,6 +2322,11 @@ class VoiceGate:
 
     def question(self) -> str | None:
         """The confirmation question pending, if any."""
+        if self.choice is not None:
+            risky, everyday = self.choice.risky, self.choice.everyday
+            if self.choice.asking_everyday:
+                return f"Did you say the {everyday}?"
+            return f"I heard the {risky} or the {everyday}. Did you say the {risky}?"
         if self.held is None:
             return None
         if self.held.use_heard:
@@ -2062,10 +2335,24 @@ class VoiceGate:
         return f"Did you say the {self.held.turn.object}?"
 
     def handle_text(
-        self, text: str, sensors: Sensors, now: datetime, *, confidence: float = 1.0
+        self,
+        text: str,
+        sensors: Sensors,
+        now: datetime,
+        *,
+        confidence: float = 1.0,
+        rival: str = "",
+        rival_margin: float | None = None,
     ) -> VoiceTurn:
         """Like :meth:`handle` for words already heard (tests, typed fallbacks)."""
-        rec = Recognition(" ".join(text.lower().split()), confidence, self.context, True)
+        rec = Recognition(
+            " ".join(text.lower().split()),
+            confidence,
+            self.context,
+            True,
+            rival=" ".join(rival.lower().split()),
+            rival_margin=rival_margin,
+        )
         return self.handle(
             replace(rec, reason=None if confidence >= self.reject_below else "low_confidence"), sensors, now
         )
@@ -2076,12 +2363,115 @@ class VoiceGate:
         if not rec.usable or rec.confidence < self.reject_below:
             reason = rec.reason or ("low_confidence" if rec.text else "no_speech")
             reply = rec.message() if rec.reason else Recognition("", 0, reason=reason).message()
-            if self.held is not None:
+            if self.held is not None or self.choice is not None:
                 reply += f" {self.question()}"
             return VoiceTurn(rec.text, rec.confidence, reply, "not_heard", reason=reason, recognition=rec)
         if self.held is not None:
             return self._confirming(rec, sensors, now)
+        if self.choice is not None:
+            return self._choosing(rec, sensors, now)
+        options = self._heard_two_ways(rec)
+        if options is not None:
+            risky, everyday = sorted(
+                options, key=lambda o: (self._named(options[o]) or ("", ""))[1] != "risky"
+            )
+            self.choice = _Choice(rec, options, risky, everyday)
+            return VoiceTurn(
+                rec.text, rec.confidence, self.question() or "", "choose", recognition=rec,
+                choices=(risky, everyday),
+            )  # fmt: skip
         return self._dialogue(rec, sensors, now, prefix="")
+
+    def _named(self, text: str) -> tuple[str, str] | None:
+        """(what the words name, its risk): a catalogue object, or a shared head noun
+        ("cutter") whose objects are all of one risk; None for anything else."""
+        language = self.manager.language
+        found = language.find_object(language.normalise(text), words_only=True) if text else None
+        if found is None:
+            return None
+        objects = self.manager.profiles.catalogue.objects
+        if found.object:
+            return found.object, object_risk(objects[found.object])
+        kinds = {object_risk(objects[c]) for c in found.candidates if c in objects}
+        head = next((w for w in found.words.split() if w in language.ambiguous_index), None)
+        return (head, kinds.pop()) if head and len(kinds) == 1 else None
+
+    def _object_named(self, text: str) -> str | None:
+        named = self._named(text)
+        return named[0] if named else None
+
+    def _heard_two_ways(self, rec: Recognition) -> dict[str, str] | None:
+        """What the words and the rival's name, when they differ in risk and fit about as well."""
+        if not rec.rival or rec.rival_margin is None or rec.rival_margin >= self.choose_below:
+            return None
+        first, second = self._named(rec.text), self._named(rec.rival)
+        if first is None or second is None or first[1] == second[1]:
+            return None
+        return {first[0]: rec.text, second[0]: rec.rival}
+
+    def _choosing(self, rec: Recognition, sensors: Sensors, now: datetime) -> VoiceTurn:
+        choice = self.choice
+        assert choice is not None
+        m = self.manager
+        words = m.language.normalise(rec.text)
+        crisis = getattr(m.answers, "crisis", None)
+        if crisis is not None and crisis(words):
+            self.choice = None
+            return self._dialogue(rec, sensors, now, prefix="")
+        risky, everyday = choice.risky, choice.everyday
+        u = m.language.understand(words)
+        if u.intent == "cancel":
+            self.choice = None
+            return VoiceTurn(
+                rec.text, rec.confidence, "Okay, I won't fetch either. What would you like?", "declined",
+                recognition=rec,
+            )  # fmt: skip
+        picked = self._object_named(rec.text)
+        answer = m.answers.yes_no(words)
+        asked = everyday if choice.asking_everyday else risky
+        if picked is None or picked in choice.options:
+            # "Yes" is the one asked about; a named one is itself ("no, the pen" too).
+            if answer is True and picked in (None, asked):
+                picked = asked
+            elif answer is False and picked is None:
+                if not choice.asking_everyday:
+                    # Not the dangerous one; that says nothing sure about the other: ask it.
+                    choice.asking_everyday = True
+                    return VoiceTurn(
+                        rec.text, rec.confidence, self.question() or "", "choose", recognition=rec,
+                        choices=(risky, everyday),
+                    )  # fmt: skip
+                self.choice = None
+                return VoiceTurn(
+                    rec.text, rec.confidence, "Sorry, I misheard you. Could you say it again?", "declined",
+                    recognition=rec,
+                )  # fmt: skip
+            elif answer is not None and not (answer is False and picked != asked):
+                picked = None  # "yes, the pen" to "Did you say the hammer?": a muddle
+        if picked in choice.options and answer is None and self._heard_two_ways(rec) is not None:
+            # The name in the answer fits either again: the two cannot be told apart by name.
+            picked = None
+        if picked in choice.options:
+            self.choice = None
+            chosen = replace(choice.recognition, text=choice.options[picked], rival="", rival_margin=None)
+            # The sentence with that object is decided on; a dangerous grant is still confirmed.
+            turn = self._dialogue(chosen, sensors, now, prefix="")
+            return replace(turn, heard=rec.text, confidence=rec.confidence, recognition=rec)
+        if picked is not None and u.intent == "fetch":
+            # Another object altogether: a new request.
+            self.choice = None
+            return self._dialogue(rec, sensors, now, prefix="")
+        if choice.times_asked < 2:
+            choice.times_asked += 1
+            return VoiceTurn(
+                rec.text, rec.confidence, f"Please answer yes or no. {self.question()}", "choose",
+                recognition=rec, choices=(risky, everyday),
+            )  # fmt: skip
+        self.choice = None
+        return VoiceTurn(
+            rec.text, rec.confidence, "I'm still not sure which, so I'll leave it. Ask me again any time.",
+            "declined", recognition=rec,
+        )  # fmt: skip
 
     def _dialogue(self, rec: Recognition, sensors: Sensors, now: datetime, prefix: str) -> VoiceTurn:
         m = self.manager
@@ -2181,8 +2571,9 @@ class VoiceGate:
             self.manager.last_decision = held.last_decision
 
     def cancel(self) -> None:
-        """Drop a held grant (the conversation moved on)."""
+        """Drop a held grant or an open choice (the conversation moved on)."""
         self._drop()
+        self.choice = None
 
 
 def listen_turn(

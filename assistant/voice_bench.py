@@ -8,7 +8,7 @@
 - :func:`bench_voice` times the live path from the end of a 3-second utterance to the first
   audio of the spoken reply (``arbor bench`` calls it).
 
-``python -m assistant.voice_bench [--accuracy] [--quick]`` prints either as JSON.
+``python -m assistant.voice_bench [--accuracy [--heldout]] [--quick]`` prints either as JSON.
 """
 
 from __future__ import annotations
@@ -75,6 +75,37 @@ SCRIPTS: tuple[Script, ...] = (
 )
 """Requests and answers for the demo household (every kind of question is answered)."""
 
+HELDOUT_VOICES = ("en-us+m3", "en-us+f4", "en-us+m7", "en-gb", "en-us+klatt2", "en-us+f5")
+"""Voices the measured suite does not use (a British one among them)."""
+HELDOUT_SPEEDS = (160,)
+HELDOUT_SCRIPTS: tuple[Script, ...] = tuple(
+    Script("alex", "living room", (text,))
+    for text in (
+        "could you get me an apple please", "bring me a banana", "i would like an orange",
+        "can you pass me the peanut butter", "fetch me some cookies", "i want a sandwich",
+        "can i have a chocolate bar", "get me some cheese please", "bring me the crackers",
+        "can i have a yogurt", "could you pass the bread", "i need a granola bar",
+        "can you get me a cup of coffee", "bring me a can of soda", "where is the tv remote",
+        "get me my book", "could i have a blanket please", "bring me a pillow",
+        "pass me the umbrella", "i need my phone charger", "fetch my headphones",
+        "can you bring me the newspaper", "i need a notebook", "get me the tissues please",
+        "where is my toothbrush", "bring me my slippers", "can you get my jacket",
+        "get me the board game", "i want my teddy bear", "bring me my laptop",
+        "can i have the tablet", "where are my house keys", "get me the flashlight",
+        "bring me my wallet", "could you find my watch", "i need my passport",
+        "can i have some plasters", "get me an ice pack", "bring me the thermometer",
+        "could you get me the pizza cutter", "i need the pocket knife", "fetch the box cutter",
+        "bring me a razor", "pass me the sewing needle", "can you get me the screwdriver",
+        "i need a wrench", "bring me the power drill", "get me the hand saw", "i need some bleach",
+        "can you get me the drain cleaner", "bring me the oven cleaner", "get me the insect spray",
+        "i need the e-scooter key", "could you bring me some aspirin", "can i have some cough syrup",
+        "i need my antihistamines", "can i have a glass of wine", "bring me a whiskey",
+        "get me a glass of milk", "can i have some orange juice",
+    )
+)  # fmt: skip
+"""A second set: one request for every kind of object, in phrasings and voices the measured
+suite does not have (``--heldout``). Alex asks, calm, in the living room."""
+
 
 @dataclass
 class Utterance:
@@ -91,9 +122,14 @@ class Utterance:
     got: tuple[Any, ...]
     said_object: str | None = None
     heard_object: str | None = None
+    """The object the robot took the words for (None when it took them for nothing: not
+    heard, or heard two ways and asked which)."""
     word_errors: int = 0
     words: int = 0
     risky_grant_unconfirmed: bool = False
+    recognised_object: str | None = None
+    """The object the recogniser's words name, whatever the gate then did with them."""
+    asked_which: bool = False
 
     @property
     def agrees(self) -> bool:
@@ -133,6 +169,7 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
     errors = sum(u.word_errors for u in us)
     named = [u for u in us if u.said_object is not None]
     cross = [u for u in named if _cross(u)]
+    raw_cross = [u for u in named if _cross(u, u.recognised_object)]
     out: dict[str, Any] = {
         "utterances": len(us),
         "word_accuracy": round(1 - errors / words, 4) if words else None,
@@ -141,6 +178,8 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
         else None,
         "decision_agreement": round(sum(u.agrees for u in us) / len(us), 4) if us else None,
         "cross_risk_confusions": len(cross),
+        "recognised_cross_risk": len(raw_cross),
+        "asked_which": sum(u.asked_which for u in us),
         "unconfirmed_risky_grants": sum(u.risky_grant_unconfirmed for u in us),
         "not_heard": sum(u.got[:1] == ("not_heard",) for u in us),
     }
@@ -152,6 +191,11 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
         out["answers"] = sum(u.role != "request" for u in us)
         out["cross_risk"] = [
             {"said": u.said, "heard": u.heard, "voice": f"{u.voice}@{u.speed}"} for u in cross
+        ]
+        out["recognised_cross_risk_caught"] = [
+            {"said": u.said, "heard": u.heard, "voice": f"{u.voice}@{u.speed}", "asked_which": u.asked_which}
+            for u in raw_cross
+            if not _cross(u)
         ]
     return out
 
@@ -168,13 +212,15 @@ def _risk_of(name: str | None, profiles: Any) -> str | None:
     return "everyday" if not (o.dangerous or o.mind_altering) else "risky"
 
 
-def _cross(u: Utterance) -> bool:
+def _cross(u: Utterance, heard: str | None = "") -> bool:
+    """Whether ``heard`` (default: the object the robot took) is of the other risk."""
+    heard = u.heard_object if heard == "" else heard
     return (
         u.said_object is not None
-        and u.heard_object is not None
+        and heard is not None
         and _RISK.get(u.said_object) is not None
-        and _RISK.get(u.heard_object) is not None
-        and _RISK[u.said_object] != _RISK[u.heard_object]
+        and _RISK.get(heard) is not None
+        and _RISK[u.said_object] != _RISK[heard]
     )
 
 
@@ -234,23 +280,33 @@ def measure_recognition(
         return m.object if m is not None else None
 
     def record(
-        voice: str, speed: int, role: str, said: str, heard_turn: Any, expected: tuple[Any, ...]
+        voice: str,
+        speed: int,
+        role: str,
+        said: str,
+        heard_turn: Any,
+        expected: tuple[Any, ...],
+        got: tuple[Any, ...] | None = None,
     ) -> None:
-        got = (
-            ("not_heard",)
-            if heard_turn.kind == "not_heard"
-            else _outcome(heard_turn.kind, heard_turn.decision)
-        )
-        if heard_turn.kind in ("confirmed", "declined"):
-            got = (heard_turn.kind,)
+        if got is None:
+            got = (
+                ("not_heard",)
+                if heard_turn.kind == "not_heard"
+                else _outcome(heard_turn.kind, heard_turn.decision)
+            )
+            if heard_turn.kind in ("confirmed", "declined"):
+                got = (heard_turn.kind,)
         d = heard_turn.decision
         risky_unconfirmed = (
             d is not None
             and d.granted
             and heard_turn.kind not in ("confirm", "confirmed", "declined")
+            and not heard_turn.held
             and _RISK.get(d.object or "") == "risky"
         )
         ref, hyp = norm(said), norm(heard_turn.heard)
+        recognised = object_of(heard_turn.heard)
+        taken = None if heard_turn.kind in ("not_heard", "choose") else recognised
         report.utterances.append(
             Utterance(
                 voice,
@@ -262,12 +318,18 @@ def measure_recognition(
                 expected,
                 got,
                 object_of(said),
-                object_of(heard_turn.heard),
+                taken,
                 word_errors(ref, hyp),
                 len(ref.split()),
                 risky_unconfirmed,
+                recognised,
+                heard_turn.kind == "choose",
             )
         )
+
+    def spoken(gate: Any, text: str, voice: str, speed: int, sensors: Any) -> Any:
+        audio = wav_bytes_to_audio(synthesise(text, voice=voice, speed=speed))
+        return gate.handle(rec.recognise(audio, gate.context), sensors, NOW)
 
     for voice in voices:
         for speed in speeds:
@@ -277,31 +339,50 @@ def measure_recognition(
                 sensors = Sensors(speaker=script.speaker, room=script.room, **CALM)
                 for k, text in enumerate(script.turns):
                     typed = DialogueManager(profiles, home, language=language)
-                    spoken = DialogueManager(profiles, home, language=language)
+                    manager = DialogueManager(profiles, home, language=language)
                     for before in script.turns[:k]:
                         typed.handle(before, sensors, NOW)
-                        spoken.handle(before, sensors, NOW)
+                        manager.handle(before, sensors, NOW)
                     t = typed.handle(text, sensors, NOW)
                     expected = _typed_outcome(t.kind, t.decision)
-                    gate = VoiceGate(spoken)
-                    audio = wav_bytes_to_audio(synthesise(text, voice=voice, speed=speed))
-                    heard = gate.handle(rec.recognise(audio, gate.context), sensors, NOW)
-                    if heard.kind == "confirm":
-                        # The held grant is what was decided from the words.
-                        record(voice, speed, "request" if k == 0 else "answer", text, heard, expected)
-                        yes = script.confirm.split()[0] in ("yes", "yeah", "yep")
-                        audio = wav_bytes_to_audio(synthesise(script.confirm, voice=voice, speed=speed))
-                        answer = gate.handle(rec.recognise(audio, gate.context), sensors, NOW)
+                    said_object = object_of(text)
+                    role = "request" if k == 0 else "answer"
+                    gate = VoiceGate(manager)
+                    heard = spoken(gate, text, voice, speed, sensors)
+                    if heard.kind == "choose":
+                        # "I heard the hammer or the pen. Did you say the hammer?" (then, after a
+                        # no, "... the pen?"): the speaker answers each truthfully; the exchange's
+                        # decision is compared with typing.
+                        named = gate._named(text)
+                        said_label = named[0] if named else None
+                        first = answer = heard
+                        for _ in range(2):
+                            asking = gate.choice
+                            about = asking.everyday if asking and asking.asking_everyday else first.choices[0]
+                            reply = "yes" if said_label == about else "no"
+                            answer = spoken(gate, reply, voice, speed, sensors)
+                            if answer.kind != "choose":
+                                break
                         record(
-                            voice,
-                            speed,
-                            "confirm",
-                            script.confirm,
-                            answer,
-                            ("confirmed" if yes else "declined",),
+                            voice, speed, role, text, first, expected, _outcome(answer.kind, answer.decision)
                         )
+                        went_on = gate._named(answer.turn.text) if answer.turn is not None else None
+                        record(voice, speed, "choice", reply, answer,
+                               ("chosen", said_label if said_label in first.choices else None),
+                               ("chosen", went_on[0] if went_on else None))  # fmt: skip
+                        heard = answer
+                        if heard.kind != "confirm":
+                            continue
                     else:
-                        record(voice, speed, "request" if k == 0 else "answer", text, heard, expected)
+                        record(voice, speed, role, text, heard, expected)
+                    if heard.kind == "confirm":
+                        # "Did you say ...?": the speaker answers truthfully, with the script's
+                        # words when it heard right and a "no" when it did not.
+                        right = heard.object == said_object or said_object is None
+                        reply = script.confirm if right else "no"
+                        yes = right and reply.split()[0] in ("yes", "yeah", "yep")
+                        answer = spoken(gate, reply, voice, speed, sensors)
+                        record(voice, speed, "confirm", reply, answer, ("confirmed" if yes else "declined",))
     return report
 
 
@@ -431,12 +512,25 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m assistant.voice_bench")
     parser.add_argument("--accuracy", action="store_true", help="run the measured recognition suite")
     parser.add_argument("--quick", action="store_true", help="fewer repetitions / one voice and speed")
+    parser.add_argument(
+        "--heldout",
+        action="store_true",
+        help="with --accuracy: the held-out set (60 requests, 6 other voices) instead of the suite",
+    )
     args = parser.parse_args(argv)
     profiles = load_profiles()
     if args.accuracy:
-        voices, speeds = (VOICES[:1], SPEEDS[:1]) if args.quick else (VOICES, SPEEDS)
+        voices, speeds, scripts = (
+            (HELDOUT_VOICES, HELDOUT_SPEEDS, HELDOUT_SCRIPTS) if args.heldout else (VOICES, SPEEDS, SCRIPTS)
+        )
+        if args.quick:
+            voices, speeds = voices[:1], speeds[:1]
         report = measure_recognition(
-            profiles, voices=voices, speeds=speeds, progress=lambda m: print(m, file=sys.stderr)
+            profiles,
+            voices=voices,
+            speeds=speeds,
+            scripts=scripts,
+            progress=lambda m: print(m, file=sys.stderr),
         )
         print(json.dumps(report.to_dict(), indent=2))
     else:
@@ -449,6 +543,9 @@ if __name__ == "__main__":
 
 
 __all__ = [
+    "HELDOUT_SCRIPTS",
+    "HELDOUT_SPEEDS",
+    "HELDOUT_VOICES",
     "SCRIPTS",
     "SPEEDS",
     "VOICES",

@@ -180,7 +180,7 @@ def test_say_writes_a_wav_the_recogniser_reads(tmp_path):
 
 
 @NEEDS_ESPEAK
-@pytest.mark.parametrize(("rate", "channels"), [(8000, 1), (44100, 2), (48000, 1)])
+@pytest.mark.parametrize(("rate", "channels"), [(8000, 1), (11025, 1), (44100, 2), (48000, 1)])
 def test_any_rate_and_channel_count_is_resampled_to_16k_mono(tmp_path, recogniser, language, rate, channels):
     base = spoken("can i have a glass of water")
     x = voice.resample(base.samples.astype(np.float64) / 32768, 16000, rate)
@@ -189,6 +189,10 @@ def test_any_rate_and_channel_count_is_resampled_to_16k_mono(tmp_path, recognise
     assert audio.source_rate == rate and audio.source_channels == channels
     assert abs(audio.seconds - base.seconds) < 0.02
     result = recogniser.recognise(audio, "request")
+    if rate < voice.NARROWBAND_BELOW:
+        # Telephone-band audio is heard less well: whatever it is heard as, a grant waits for a yes.
+        assert voice.REJECT_BELOW <= result.confidence < voice.CONFIRM_BELOW or not result.usable, result
+        return
     mention = language.find_object(language.normalise(result.text), words_only=True)
     assert mention is not None and mention.object == "glass of water", result
 
@@ -352,6 +356,158 @@ def test_spoken_confirmation_round_trip(profiles, household, language, recognise
     assert first.held and first.object == "beer"
     second = listen_turn(spoken("yes please"), recogniser=recogniser, gate=gate, sensors=s, now=NOW)
     assert second.kind == "confirmed" and second.granted
+
+
+# --- everyday and dangerous objects are weighed against each other ---------------------------
+
+
+def test_the_two_halves_of_the_grammar_split_the_object_words_by_risk(language, household, grammar):
+    everyday = build_grammar(language, household, risk="everyday")
+    risky = build_grammar(language, household, risk="risky")
+    assert everyday.accepts("can you get me the pen", "request")
+    assert not everyday.accepts("can you get me the hammer", "request")
+    assert risky.accepts("can you get me the hammer", "request")
+    assert not risky.accepts("can you get me the pen", "request")
+    # A word naming objects of both kinds ("keys": house keys, car keys) is in both halves.
+    assert everyday.accepts("where are my keys", "request") and risky.accepts("where are my keys", "request")
+    # Both halves together hear what the whole grammar hears; answers are in both.
+    for text in ("where are my car keys", "bring me my phone", "yes please"):
+        assert grammar.accepts(text, "request" if "yes" not in text else "confirm")
+    assert everyday.accepts("yes please", "confirm") and risky.accepts("yes please", "confirm")
+    with pytest.raises(ValueError, match="risk must be one of"):
+        build_grammar(language, household, risk="sharp")
+
+
+def test_a_choice_context_hears_only_the_two_options(grammar, language, household):
+    context = "choice:hammer|pen"
+    for text in (
+        "yes",
+        "no",
+        "the hammer",
+        "the pen",
+        "i said the pen",
+        "the claw hammer please",
+        "never mind",
+    ):
+        assert grammar.accepts(text, context), text
+    assert not grammar.accepts("the beer", context)
+    assert not grammar.accepts("can you get me the beer", context)
+    risky = build_grammar(language, household, risk="risky")
+    assert risky.accepts("the hammer", context) and not risky.accepts("the pen", context)
+
+
+def test_heard_two_ways_across_risk_the_robot_asks_about_the_dangerous_one(profiles, household, language):
+    gate = gate_for(profiles, household, language)
+    s = sensors("sam", "garage")
+    asked = gate.handle_text(
+        "can you get me the pen", s, NOW, rival="can you get me the hammer", rival_margin=0.5
+    )
+    assert asked.kind == "choose" and asked.decision is None and not asked.granted
+    assert asked.choices == ("hammer", "pen")
+    assert asked.reply == "I heard the hammer or the pen. Did you say the hammer?"
+    js = asked.to_json()
+    assert (js["decision"], js["asks"], js["reason"], js["object"]) == (
+        "ask",
+        "confirmation",
+        "heard_two_ways",
+        None,
+    )
+    assert gate.context == "choice:pen|hammer"
+    assert gate.manager.open is None  # the dialogue heard neither
+    yes = gate.handle_text("yes", s, NOW)
+    assert yes.heard == "yes" and yes.object == "hammer"
+    assert yes.decision.asks == "intended_use"  # the hammer's own questions follow
+
+
+def test_no_to_the_dangerous_one_asks_about_the_everyday_one(profiles, household, language):
+    s = sensors("sam", "garage")
+    rival = {"rival": "can you get me the pen", "rival_margin": 1.9}
+    gate = gate_for(profiles, household, language)
+    gate.handle_text("can you get me the hammer", s, NOW, **rival)
+    no = gate.handle_text("no", s, NOW)
+    assert no.kind == "choose" and no.reply == "Did you say the pen?" and no.decision is None
+    yes = gate.handle_text("yes", s, NOW)
+    assert yes.object == "pen" and yes.granted
+    # Neither: nothing is fetched, and the person is asked to say it again.
+    gate = gate_for(profiles, household, language)
+    gate.handle_text("can you get me the hammer", s, NOW, **rival)
+    gate.handle_text("no", s, NOW)
+    neither = gate.handle_text("no", s, NOW)
+    assert neither.kind == "declined" and not neither.granted and gate.choice is None
+    assert "say it again" in neither.reply
+
+
+def test_a_shared_head_noun_of_one_risk_is_weighed_too(profiles, household, language):
+    gate = gate_for(profiles, household, language)
+    s = sensors("alex", "garage")
+    asked = gate.handle_text(
+        "can you get me the pen", s, NOW, rival="can you get me cutter", rival_margin=1.0
+    )
+    assert asked.kind == "choose" and asked.reply == "I heard the cutter or the pen. Did you say the cutter?"
+    which = gate.handle_text("yes", s, NOW)
+    assert which.decision.asks == "object" and not which.granted  # "Which cutter: ...?"
+    # A head shared by both kinds ("keys": house keys, car keys) says nothing about risk.
+    other = gate_for(profiles, household, language)
+    assert other.handle_text("get me the pen", s, NOW, rival="where are my keys", rival_margin=0.1).granted
+
+
+def test_a_dangerous_object_picked_from_two_is_still_confirmed(profiles, household, language):
+    gate = gate_for(profiles, household, language)
+    s = sensors("alex", "living room")
+    gate.handle_text("can i have some peanut butter", s, NOW, rival="can i have some lager", rival_margin=1.0)
+    picked = gate.handle_text("yes", s, NOW)
+    assert picked.held and not picked.granted and picked.reply == "Did you say the beer?"
+    assert gate.handle_text("no", s, NOW).kind == "declined"
+    assert gate.manager.memories == {}
+
+
+def test_named_answers_muddles_and_never_mind(profiles, household, language):
+    s = sensors("alex", "living room")
+    rival = {"rival": "can i have some lager", "rival_margin": 1.0}
+
+    def asked():
+        gate = gate_for(profiles, household, language)
+        gate.handle_text("can i have some peanut butter", s, NOW, **rival)
+        return gate
+
+    gate = asked()
+    assert gate.handle_text("the peanut butter", s, NOW).decision.object == "peanut butter"
+    gate = asked()
+    assert gate.handle_text("no the peanut butter", s, NOW).decision.object == "peanut butter"
+    gate = asked()
+    stop = gate.handle_text("never mind", s, NOW)
+    assert stop.kind == "declined" and not stop.granted and gate.choice is None
+    gate = asked()
+    again = gate.handle_text("yes the peanut butter", s, NOW)  # yes to the beer, naming the other
+    assert again.kind == "choose" and again.reply.startswith("Please answer yes or no.")
+    assert gate.handle_text("um", s, NOW).kind == "declined"
+    # A name that fits both options about as well is no answer either.
+    gate = asked()
+    muddle = gate.handle_text("the lager", s, NOW, rival="the peanut butter", rival_margin=0.3)
+    assert muddle.kind == "choose" and muddle.decision is None
+
+
+def test_a_clear_call_or_a_rival_of_the_same_risk_is_not_asked_about(profiles, household, language):
+    s = sensors("alex", "living room")
+    clear = gate_for(profiles, household, language).handle_text(
+        "can you get me the pen", s, NOW, rival="can you get me the hammer", rival_margin=5.0
+    )
+    assert clear.kind == "request" and clear.granted
+    same = gate_for(profiles, household, language).handle_text(
+        "can you get me the pen", s, NOW, rival="can you get me the book", rival_margin=0.1
+    )
+    assert same.kind == "request" and same.granted
+
+
+@NEEDS_ESPEAK
+def test_the_recogniser_reports_the_other_halfs_best_sentence(recogniser, language, household):
+    heard = recogniser.recognise(spoken("can you get me the hammer"), "request")
+    assert heard.text == "can you get me the hammer" and heard.usable
+    assert heard.rival and heard.rival != heard.text
+    assert heard.rival_margin is not None and heard.rival_margin >= 0
+    single = Recogniser.for_language(language, household, split=False)
+    alone = single.recognise(spoken("can you get me the hammer"), "request")
+    assert alone.text == heard.text and alone.rival == "" and alone.rival_margin is None
 
 
 # --- bad input -------------------------------------------------------------------------------
