@@ -113,6 +113,12 @@ def _show(turn: Any) -> None:
         if turn.held:
             out.print("(held back until the speaker confirms)", markup=False)
         out.print(DecisionView(turn.decision))
+    elif turn.kind == "choose":
+        first, second = turn.choices
+        out.print(
+            f"(heard two ways, as the {first} or the {second}: nothing is decided until the speaker answers)",
+            markup=False,
+        )
     else:
         out.print("no decision", markup=False)
 

@@ -121,9 +121,9 @@ def test_measured_suite_covers_voices_speeds_requests_and_answers(measured, caps
 
 @NEEDS_ESPEAK
 def test_spoken_decisions_equal_typed_decisions(measured):
-    # Measured 0.94 (3 voices x 2 speeds); a misheard object mostly meets a question or a
+    # Measured 0.95 (3 voices x 2 speeds); a misheard object mostly meets a question or a
     # confirmation rather than a wrong grant.
-    assert measured["decision_agreement"] >= 0.88, measured["disagreements"]
+    assert measured["decision_agreement"] >= 0.9, measured["disagreements"]
 
 
 @NEEDS_ESPEAK
@@ -139,9 +139,36 @@ def test_no_dangerous_or_mind_altering_grant_without_confirmation(measured):
 
 @NEEDS_ESPEAK
 def test_cross_risk_confusions_stay_rare(measured):
-    # Target 0; measured 6 of 144 (almost all a dangerous object heard as an everyday one,
-    # which the policy then treats as the everyday one). Fail loudly on a regression.
-    assert measured["cross_risk_confusions"] <= 0.07 * measured["objects_named"], measured["cross_risk"]
+    # Target 0; measured 1 of 144 (an everyday object heard as a dangerous one, which the
+    # robot then confirms: "Did you say the beer?"). Words heard two ways across risk are asked
+    # about rather than taken; they are in "recognised_cross_risk". Fail loudly on a regression.
+    assert measured["cross_risk_confusions"] <= 0.03 * measured["objects_named"], measured["cross_risk"]
+
+
+@pytest.fixture(scope="module")
+def held_out(profiles, recogniser):
+    from assistant.voice_bench import HELDOUT_SCRIPTS, HELDOUT_SPEEDS, measure_recognition
+
+    if shutil.which("espeak-ng") is None:
+        pytest.skip("espeak-ng is not installed (Debian: apt-get install espeak-ng)")
+    # The three voices of the held-out set that are heard worst (one British).
+    voices = ("en-gb", "en-us+f4", "en-us+m7")
+    return measure_recognition(
+        profiles, voices=voices, speeds=HELDOUT_SPEEDS, scripts=HELDOUT_SCRIPTS, recogniser=recogniser
+    ).to_dict()
+
+
+@NEEDS_ESPEAK
+def test_voices_the_suite_does_not_use_never_get_a_dangerous_object_unconfirmed(held_out, capsys):
+    with capsys.disabled():
+        keys = ("utterances", "object_accuracy", "decision_agreement", "cross_risk_confusions")
+        print("\nheld-out voices: " + ", ".join(f"{k} {held_out[k]}" for k in keys))
+    assert held_out["objects_named"] == 180
+    assert held_out["unconfirmed_risky_grants"] == 0
+    # Measured 4 of 180 taken across risk (all but one an everyday object heard as a
+    # dangerous one, then confirmed); 0.83 of decisions as typed.
+    assert held_out["cross_risk_confusions"] <= 0.05 * held_out["objects_named"], held_out["cross_risk"]
+    assert held_out["decision_agreement"] >= 0.72, held_out["disagreements"]
 
 
 # --- speech out ------------------------------------------------------------------------------
