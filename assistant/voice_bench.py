@@ -335,6 +335,8 @@ def measure_recognition(
         for speed in speeds:
             if progress:
                 progress(f"voice {voice} at {speed} wpm")
+            if hasattr(rec, "reset_adaptation"):
+                rec.reset_adaptation()  # another voice is another person: heard fresh
             for script in scripts:
                 sensors = Sensors(speaker=script.speaker, room=script.room, **CALM)
                 for k, text in enumerate(script.turns):
