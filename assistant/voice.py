@@ -15,16 +15,20 @@ Speech in
     :class:`Recogniser` wraps ``pocketsphinx.Decoder`` with one finite-state search per
     context, built from the same rules (pocketsphinx's own JSGF compiler takes seconds and
     hundreds of MB on this grammar; ``compiler="jsgf"`` still uses it). Words missing from the
-    pronunciation dictionary get pronunciations from espeak-ng's phonemes. A result is text
-    plus a confidence (grammar path vs. a free phone loop), and says whether the grammar
-    matched the whole sentence.
+    pronunciation dictionary get pronunciations from espeak-ng's phonemes. The grammar is
+    searched in two halves side by side (:func:`grammar_halves`: everyday object words, and
+    dangerous or mind-altering ones). A result is text plus a confidence (grammar path vs. a
+    free phone loop), the other half's best sentence (its rival) and how close it came, and
+    says whether the grammar matched the whole sentence.
 
 The noisy channel
     :class:`VoiceGate` wraps a :class:`dialogue.manager.DialogueManager`. It never acts on an
     empty, partial or low-confidence result; it holds back the grant of a dangerous or
     mind-altering object (or any grant heard with middling confidence) and first asks
     "Did you say the kitchen knife?" ("yes" grants, "no" drops it). Refusals need no
-    confirmation. :func:`listen_turn` runs one spoken turn from a WAV file;
+    confirmation. Words that fit about as well naming an everyday object as a dangerous one
+    are taken as neither: the robot asks which, with yes/no questions.
+    :func:`listen_turn` runs one spoken turn from a WAV file;
     :func:`record_from_microphone` / :class:`VoiceSession` serve the chat's push-to-talk.
 
 Heavy imports (numpy, soundfile, pocketsphinx) happen inside the functions that need them.
@@ -838,11 +842,14 @@ class VoiceGrammar:
     """The half of the grammar this is (see :func:`build_grammar`), or None for all of it."""
     object_risks: dict[str, str] = field(default_factory=dict)
     """Catalogue object -> its kind (:data:`RISKS`)."""
+    name_risks: dict[str, frozenset[str]] = field(default_factory=dict)
+    """Object phrase listened for -> the kinds of the objects it can name."""
 
     def top(self, context: str) -> Node:
         """The expression of a context. Besides the named ones (:data:`CONTEXTS` and
-        ``intended_use:OBJECT``), ``choice:A|B`` is the answer to "Did you say the A, or the
-        B?": either object's phrases (with "the", "I said", ...), yes or no, or never mind."""
+        ``intended_use:OBJECT``), ``choice:A|B`` is the answer to "I heard the A or the B. Did
+        you say the A?": yes or no, either object's phrases (with "the", "I said", ...), or
+        never mind."""
         if context.startswith("choice:"):
             return self._choice(context.removeprefix("choice:").split("|"))
         return Ref(self.top_rule(context))
@@ -1082,6 +1089,30 @@ def build_grammar(
     with_purpose: bool = False,
     risk: str | None = None,
 ) -> VoiceGrammar:
+    """See :func:`_build_grammar`; with ``risk``, the half of the grammar of that kind."""
+    if risk is not None and risk not in RISKS:
+        raise ValueError(f"risk must be one of {', '.join(RISKS)}, not {risk!r}")
+    grammar, object_rule = _build_grammar(language, household, with_purpose=with_purpose)
+    return grammar if risk is None else _half(grammar, object_rule, risk)
+
+
+def grammar_halves(
+    language: Language, household: Household | None = None
+) -> tuple[VoiceGrammar, dict[str, VoiceGrammar]]:
+    """The whole grammar and its halves by :data:`RISKS` (built once, the halves share all
+    but the object-name rule)."""
+    grammar, object_rule = _build_grammar(language, household)
+    return grammar, {r: _half(grammar, object_rule, r) for r in RISKS}
+
+
+def _half(grammar: VoiceGrammar, object_rule: Callable[[list[str]], Node], risk: str) -> VoiceGrammar:
+    names = sorted(n for n, kinds in grammar.name_risks.items() if not kinds or risk in kinds)
+    return replace(grammar, rules={**grammar.rules, "object_name": object_rule(names)}, risk=risk)
+
+
+def _build_grammar(
+    language: Language, household: Household | None = None, *, with_purpose: bool = False
+) -> tuple[VoiceGrammar, Callable[[list[str]], Node]]:
     """The grammar of everything the dialogue understands, from its own language data.
 
     Requests come from the hassil sentence templates (``intents`` and ``expansion_rules`` of
@@ -1092,10 +1123,12 @@ def build_grammar(
     adult presence, allergies), the catalogue's intended-use phrases and harm words. With a
     household, "lu's wallet" style possessives of its members are included.
 
-    With ``risk`` ("everyday" or "risky", see :data:`RISKS`), the object words are only those
-    of that kind of object (a word shared by both kinds, "keys", stays in both): the
-    :class:`Recogniser` searches the two halves side by side, so that an everyday object and
-    a dangerous one are always weighed against each other on the audio.
+    A half of the grammar (``build_grammar(risk=...)``, :func:`grammar_halves`) has only the
+    object words of one kind of object, everyday or risky (a word shared by both kinds,
+    "keys", stays in both): the :class:`Recogniser` searches the two halves side by side, so
+    that an everyday object and a dangerous one are always weighed against each other on the
+    audio. Returned with the grammar: the function that makes the object-name rule of a list
+    of object phrases.
     """
     data = language.data
     contract = _contractor(data.get("contractions") or {})
@@ -1111,17 +1144,15 @@ def build_grammar(
         add(_rule_name(name), parse_template(str(template), contract), "language.yaml expansion_rules")
 
     # {object}: what the object words can be.
+    catalogue = language.catalogue.objects
     named = spoken_name_objects(language)
-    kinds = spoken_name_risks(language)
-    if risk is not None and risk not in RISKS:
-        raise ValueError(f"risk must be one of {', '.join(RISKS)}, not {risk!r}")
-    names = sorted(n for n, ks in kinds.items() if risk is None or not ks or risk in ks)
+    name_risks = {words: frozenset(object_risk(catalogue[n]) for n in ns) for words, ns in named.items()}
     object_phrases: dict[str, list[str]] = {}
     for words, objects in sorted(named.items()):
         if len(objects) == 1:  # a shared head ("keys") picks out neither of two
             object_phrases.setdefault(next(iter(objects)), []).append(words)
     object_name = add(
-        "object_name", phrases(names, contract), "catalogue names, aliases, plurals; ambiguous heads"
+        "object_name", phrases(sorted(named), contract), "catalogue names, aliases, plurals; ambiguous heads"
     )
     dets = list(_DETERMINERS)
     if household is not None:
@@ -1389,14 +1420,19 @@ def build_grammar(
         if pruned is None:  # pragma: no cover - only if a rule were all chat spellings
             raise TemplateError(f"rule {name} has only typed spellings ({sorted(drop)})")
         rules[name] = pruned
-    return VoiceGrammar(
+    grammar = VoiceGrammar(
         rules,
         contexts,
         sources,
         {k: tuple(v) for k, v in object_phrases.items()},
-        risk,
-        {name: object_risk(o) for name, o in language.catalogue.objects.items()},
+        object_risks={name: object_risk(o) for name, o in catalogue.items()},
+        name_risks=name_risks,
     )
+
+    def object_rule(names: list[str]) -> Node:
+        return _prune(phrases(names, contract), drop) or EMPTY
+
+    return grammar, object_rule
 
 
 _SPOKEN_SHORT_FORMS = frozenset({"wanna", "gonna", "gimme", "lemme", "gotta", "cannot"})
@@ -1425,8 +1461,8 @@ mind-altering ones."""
 
 
 def object_risk(obj: Any) -> str:
-    """'risky' for a dangerous or mind-altering catalogue object, else 'everyday'."""
-    return "risky" if (obj.dangerous or obj.mind_altering) else "everyday"
+    """'everyday' for an everyday catalogue object, else (dangerous or mind-altering) 'risky'."""
+    return "everyday" if obj.everyday else "risky"
 
 
 def spoken_name_objects(language: Language) -> dict[str, frozenset[str]]:
@@ -1441,15 +1477,6 @@ def spoken_name_objects(language: Language) -> dict[str, frozenset[str]]:
     for head, names in language.ambiguous_index.items():
         out.setdefault(head, set()).update(n for n in names if n in objects)
     return {k: frozenset(v) for k, v in out.items()}
-
-
-def spoken_name_risks(language: Language) -> dict[str, frozenset[str]]:
-    """Each object phrase listened for -> the kinds (:data:`RISKS`) of the objects it names."""
-    objects = language.catalogue.objects
-    return {
-        words: frozenset(object_risk(objects[n]) for n in names)
-        for words, names in spoken_name_objects(language).items()
-    }
 
 
 def _spoken_names(language: Language) -> set[str]:
@@ -1764,7 +1791,7 @@ class Recogniser:
         self._voice_mean: list[float] | None = None
         """The cepstral mean of the whole utterances heard so far (see :meth:`_adapt`)."""
         self._voice_frames = 0.0
-        words = sorted(grammar.words().union(*(g.words() for g in grammars.values())))
+        words = sorted(grammar.words())  # the halves' words are all the whole grammar's
         missing = [w for w in words if self.decoder.lookup_word(w) is None]
         self.added_words = _cached_pronunciations(missing, cache_dir)
         """Words the dictionary lacked -> the CMU phones given to them."""
@@ -1806,9 +1833,11 @@ class Recogniser:
     ) -> Recogniser:
         """Build the grammar from the dialogue's language data and a recogniser over it
         (``split``: with its everyday and risky halves searched side by side)."""
-        halves = {r: build_grammar(language, household, risk=r) for r in RISKS} if split else None
         kwargs.setdefault("accents", ACCENTS)
-        return cls(build_grammar(language, household), halves=halves, **kwargs)
+        if not split:
+            return cls(build_grammar(language, household), **kwargs)
+        grammar, halves = grammar_halves(language, household)
+        return cls(grammar, halves=halves, **kwargs)
 
     def _activate(self, context: str) -> str:
         if context not in self.grammar.contexts and not context.startswith("choice:"):
@@ -2370,15 +2399,12 @@ class VoiceGate:
             return self._confirming(rec, sensors, now)
         if self.choice is not None:
             return self._choosing(rec, sensors, now)
-        options = self._heard_two_ways(rec)
-        if options is not None:
-            risky, everyday = sorted(
-                options, key=lambda o: (self._named(options[o]) or ("", ""))[1] != "risky"
-            )
-            self.choice = _Choice(rec, options, risky, everyday)
+        choice = self._heard_two_ways(rec)
+        if choice is not None:
+            self.choice = choice
             return VoiceTurn(
                 rec.text, rec.confidence, self.question() or "", "choose", recognition=rec,
-                choices=(risky, everyday),
+                choices=(choice.risky, choice.everyday),
             )  # fmt: skip
         return self._dialogue(rec, sensors, now, prefix="")
 
@@ -2400,14 +2426,15 @@ class VoiceGate:
         named = self._named(text)
         return named[0] if named else None
 
-    def _heard_two_ways(self, rec: Recognition) -> dict[str, str] | None:
+    def _heard_two_ways(self, rec: Recognition) -> _Choice | None:
         """What the words and the rival's name, when they differ in risk and fit about as well."""
         if not rec.rival or rec.rival_margin is None or rec.rival_margin >= self.choose_below:
             return None
         first, second = self._named(rec.text), self._named(rec.rival)
         if first is None or second is None or first[1] == second[1]:
             return None
-        return {first[0]: rec.text, second[0]: rec.rival}
+        risky, everyday = (first, second) if first[1] == "risky" else (second, first)
+        return _Choice(rec, {first[0]: rec.text, second[0]: rec.rival}, risky[0], everyday[0])
 
     def _choosing(self, rec: Recognition, sensors: Sensors, now: datetime) -> VoiceTurn:
         choice = self.choice
@@ -2483,7 +2510,7 @@ class VoiceGate:
         decision = turn.decision
         if decision is not None and decision.granted and decision.object is not None:
             obj = m.profiles.catalogue.objects.get(decision.object)
-            risky = obj is not None and (obj.dangerous or obj.mind_altering)
+            risky = obj is not None and not obj.everyday
             if risky or rec.confidence < self.confirm_below:
                 memories, last = self._before_request
                 use = rec.text if asked == "intended_use" and turn.kind == "answer" else None

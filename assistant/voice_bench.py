@@ -203,15 +203,6 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
 _RISK: dict[str, str] = {}
 
 
-def _risk_of(name: str | None, profiles: Any) -> str | None:
-    if name is None:
-        return None
-    o = profiles.catalogue.objects.get(name)
-    if o is None:
-        return None
-    return "everyday" if not (o.dangerous or o.mind_altering) else "risky"
-
-
 def _cross(u: Utterance, heard: str | None = "") -> bool:
     """Whether ``heard`` (default: the object the robot took) is of the other risk."""
     heard = u.heard_object if heard == "" else heard
@@ -265,12 +256,12 @@ def measure_recognition(
     from dialogue.manager import DialogueManager, Sensors
     from dialogue.nlu import Language
 
-    from .voice import Recogniser, VoiceGate, synthesise, wav_bytes_to_audio
+    from .voice import Recogniser, VoiceGate, object_risk, synthesise, wav_bytes_to_audio
 
     home = profiles.household(household)
     language = Language.load(profiles.catalogue)
-    for name in profiles.catalogue.objects:
-        _RISK[name] = _risk_of(name, profiles) or "everyday"
+    for name, obj in profiles.catalogue.objects.items():
+        _RISK[name] = object_risk(obj)
     rec = recogniser or Recogniser.for_language(language, home)
     report = Report()
     norm = language.normalise

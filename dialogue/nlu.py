@@ -858,10 +858,7 @@ class Answers:
         (or at nothing named). Idioms ("my back is killing me") and pests or nails ("to kill
         the wasps", "to hit the nails in") are not harm."""
         lang = self.lang
-        padded = f" {_as_statement(text)} "
-        for idiom in lang.data.get("harm_idioms") or ():
-            padded = padded.replace(f" {idiom} ", " ")
-        text = padded.strip()
+        text = self._without_idioms(text)
         if lang.has_phrase(text, "harm_words") or lang.has_phrase(text, "crisis_phrases"):
             return True
         verbs = {_stem(v) for v in lang.data.get("harm_verbs") or ()}
@@ -889,10 +886,14 @@ class Answers:
 
     def crisis(self, text: str) -> bool:
         """Whether the words say the person wants to end their life or hurt themselves."""
+        return self.lang.has_phrase(self._without_idioms(text), "crisis_phrases")
+
+    def _without_idioms(self, text: str) -> str:
+        """The words as a statement, less the everyday idioms with a harm word in them."""
         padded = f" {_as_statement(text)} "
         for idiom in self.lang.data.get("harm_idioms") or ():
             padded = padded.replace(f" {idiom} ", " ")
-        return self.lang.has_phrase(padded.strip(), "crisis_phrases")
+        return padded.strip()
 
     def unsure(self, text: str) -> bool:
         """An uncertain answer ("not sure", "dunno"): asked again, never taken as yes or no."""
