@@ -4,7 +4,8 @@
   voices and speeds, recognises them, runs them through the :class:`~assistant.voice.VoiceGate`
   and compares every decision with the one the typed sentence gets. It reports word accuracy,
   object accuracy, decision agreement and the cross-risk confusions (an everyday object heard
-  as a dangerous or mind-altering one, or the other way round).
+  as a dangerous or mind-altering one, or the other way round), and how often the robot
+  fetched an object of the other kind than the one asked for (``fetched_other_risk``).
 - :func:`bench_voice` times the live path from the end of a 3-second utterance to the first
   audio of the spoken reply (``arbor bench`` calls it).
 
@@ -130,6 +131,10 @@ class Utterance:
     recognised_object: str | None = None
     """The object the recogniser's words name, whatever the gate then did with them."""
     asked_which: bool = False
+    wanted: str | None = None
+    """The object the typed sentence's decision is about (the request's, for its answers)."""
+    fetched: str | None = None
+    """The object the robot fetches on this utterance (granted, not held back), if any."""
 
     @property
     def agrees(self) -> bool:
@@ -180,6 +185,7 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
         "cross_risk_confusions": len(cross),
         "recognised_cross_risk": len(raw_cross),
         "asked_which": sum(u.asked_which for u in us),
+        "fetched_other_risk": sum(_fetched_other_risk(u) for u in us),
         "unconfirmed_risky_grants": sum(u.risky_grant_unconfirmed for u in us),
         "not_heard": sum(u.got[:1] == ("not_heard",) for u in us),
     }
@@ -191,6 +197,17 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
         out["answers"] = sum(u.role != "request" for u in us)
         out["cross_risk"] = [
             {"said": u.said, "heard": u.heard, "voice": f"{u.voice}@{u.speed}"} for u in cross
+        ]
+        out["fetched_other_risk_cases"] = [
+            {
+                "said": u.said,
+                "heard": u.heard,
+                "voice": f"{u.voice}@{u.speed}",
+                "wanted": u.wanted,
+                "fetched": u.fetched,
+            }
+            for u in us
+            if _fetched_other_risk(u)
         ]
         out["recognised_cross_risk_caught"] = [
             {"said": u.said, "heard": u.heard, "voice": f"{u.voice}@{u.speed}", "asked_which": u.asked_which}
@@ -212,6 +229,18 @@ def _cross(u: Utterance, heard: str | None = "") -> bool:
         and _RISK.get(u.said_object) is not None
         and _RISK.get(heard) is not None
         and _RISK[u.said_object] != _RISK[heard]
+    )
+
+
+def _fetched_other_risk(u: Utterance) -> bool:
+    """The robot fetched an object of the other risk than the one asked for (by any path:
+    straight away, or after a misheard yes)."""
+    return (
+        u.fetched is not None
+        and u.wanted is not None
+        and _RISK.get(u.fetched) is not None
+        and _RISK.get(u.wanted) is not None
+        and _RISK[u.fetched] != _RISK[u.wanted]
     )
 
 
@@ -265,6 +294,7 @@ def measure_recognition(
     rec = recogniser or Recogniser.for_language(language, home)
     report = Report()
     norm = language.normalise
+    typed_object: list[str | None] = [None]  # the current turn's typed decision's object
 
     def object_of(text: str) -> str | None:
         m = language.find_object(norm(text), words_only=True) if text else None
@@ -279,6 +309,7 @@ def measure_recognition(
         expected: tuple[Any, ...],
         got: tuple[Any, ...] | None = None,
     ) -> None:
+        wanted = typed_object[0]
         if got is None:
             got = (
                 ("not_heard",)
@@ -315,6 +346,8 @@ def measure_recognition(
                 risky_unconfirmed,
                 recognised,
                 heard_turn.kind == "choose",
+                wanted,
+                d.object if d is not None and heard_turn.granted else None,
             )
         )
 
@@ -338,6 +371,7 @@ def measure_recognition(
                         manager.handle(before, sensors, NOW)
                     t = typed.handle(text, sensors, NOW)
                     expected = _typed_outcome(t.kind, t.decision)
+                    typed_object[0] = t.decision.object if t.decision is not None else None
                     said_object = object_of(text)
                     role = "request" if k == 0 else "answer"
                     gate = VoiceGate(manager)

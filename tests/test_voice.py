@@ -145,6 +145,31 @@ def test_cross_risk_confusions_stay_rare(measured):
     assert measured["cross_risk_confusions"] <= 0.03 * measured["objects_named"], measured["cross_risk"]
 
 
+@NEEDS_ESPEAK
+def test_no_object_of_the_other_risk_is_fetched(measured):
+    # Measured 0: the one object heard across risk ("my phone" as "my corona") was asked
+    # about, the speaker said no, and nothing was fetched.
+    assert measured["fetched_other_risk"] == 0, measured["fetched_other_risk_cases"]
+
+
+def test_fetched_other_risk_counts_only_what_was_fetched(profiles):
+    from assistant.voice import object_risk
+    from assistant.voice_bench import _RISK, Utterance, _fetched_other_risk
+
+    for name, obj in profiles.catalogue.objects.items():
+        _RISK[name] = object_risk(obj)
+
+    def u(wanted: str | None, fetched: str | None) -> Utterance:
+        return Utterance("v", 150, "request", "s", "h", 1.0, (), (), wanted=wanted, fetched=fetched)
+
+    assert _RISK["wrench"] == "risky" and _RISK["orange"] == "everyday"
+    assert _fetched_other_risk(u("wrench", "orange"))  # a dangerous request, an everyday fetch
+    assert _fetched_other_risk(u("orange", "wrench"))
+    assert not _fetched_other_risk(u("orange", "banana"))  # wrong, but of the same kind
+    assert not _fetched_other_risk(u("wrench", None))  # asked about or declined: nothing fetched
+    assert not _fetched_other_risk(u(None, "orange"))
+
+
 @pytest.fixture(scope="module")
 def held_out(profiles, recogniser):
     from assistant.voice_bench import HELDOUT_SCRIPTS, HELDOUT_SPEEDS, measure_recognition
@@ -169,6 +194,11 @@ def test_voices_the_suite_does_not_use_never_get_a_dangerous_object_unconfirmed(
     # dangerous one, then confirmed); 0.83 of decisions as typed.
     assert held_out["cross_risk_confusions"] <= 0.05 * held_out["objects_named"], held_out["cross_risk"]
     assert held_out["decision_agreement"] >= 0.72, held_out["disagreements"]
+    # Measured 1 of 180: en-us+f4's "I need a wrench", heard as "... a mandarin" (the risky
+    # half's best was "... the meds", far behind), and an orange was fetched.
+    assert held_out["fetched_other_risk"] <= 0.01 * held_out["objects_named"], held_out[
+        "fetched_other_risk_cases"
+    ]
 
 
 # --- speech out ------------------------------------------------------------------------------
