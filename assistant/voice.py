@@ -1786,6 +1786,8 @@ class Recogniser:
         self._phones.add_allphone_file("phones", None)
         self._phones.activate_search("phones")
         self._initial_cmn = self.decoder.get_cmn()
+        self._initial_mean = [float(x) for x in self._initial_cmn.split(",")]
+        """The model's own cepstral mean (where a voice heard cold starts)."""
         self.utterances = 0
         """Utterances heard so far."""
         self._voice_mean: list[float] | None = None
@@ -1903,7 +1905,7 @@ class Recogniser:
             d.end_utt()
             return [float(x) for x in d.get_cmn().split(",")]
 
-        c0 = [float(x) for x in self._initial_cmn.split(",")]
+        c0 = self._initial_mean
         f0, f1 = after_pass(c0), after_pass([x + 10.0 for x in c0])
         a = sum(y1 - y0 for y0, y1 in zip(f0, f1, strict=True)) / (10.0 * len(c0))
         if not 0.0 <= a < 0.99:
@@ -1919,7 +1921,7 @@ class Recogniser:
         if own is None:
             return
         frames = len(pcm) / 2 / (SAMPLE_RATE / 100)
-        base = self._voice_mean or [float(x) for x in self._initial_cmn.split(",")]
+        base = self._voice_mean or self._initial_mean
         share = frames / (frames + ADAPT_FRAMES)
         target = [b + share * (m - b) for b, m in zip(base, own, strict=True)]
         text = ",".join(f"{x:.4f}" for x in target)
@@ -2402,10 +2404,7 @@ class VoiceGate:
         choice = self._heard_two_ways(rec)
         if choice is not None:
             self.choice = choice
-            return VoiceTurn(
-                rec.text, rec.confidence, self.question() or "", "choose", recognition=rec,
-                choices=(choice.risky, choice.everyday),
-            )  # fmt: skip
+            return self._asking_which(rec, self.question() or "")
         return self._dialogue(rec, sensors, now, prefix="")
 
     def _named(self, text: str) -> tuple[str, str] | None:
@@ -2436,13 +2435,20 @@ class VoiceGate:
         risky, everyday = (first, second) if first[1] == "risky" else (second, first)
         return _Choice(rec, {first[0]: rec.text, second[0]: rec.rival}, risky[0], everyday[0])
 
+    def _asking_which(self, rec: Recognition, reply: str) -> VoiceTurn:
+        """The turn that asks which of the open choice's two objects was said."""
+        assert self.choice is not None
+        return VoiceTurn(
+            rec.text, rec.confidence, reply, "choose", recognition=rec,
+            choices=(self.choice.risky, self.choice.everyday),
+        )  # fmt: skip
+
     def _choosing(self, rec: Recognition, sensors: Sensors, now: datetime) -> VoiceTurn:
         choice = self.choice
         assert choice is not None
         m = self.manager
         words = m.language.normalise(rec.text)
-        crisis = getattr(m.answers, "crisis", None)
-        if crisis is not None and crisis(words):
+        if m.answers.crisis(words):
             self.choice = None
             return self._dialogue(rec, sensors, now, prefix="")
         risky, everyday = choice.risky, choice.everyday
@@ -2464,10 +2470,7 @@ class VoiceGate:
                 if not choice.asking_everyday:
                     # Not the dangerous one; that says nothing sure about the other: ask it.
                     choice.asking_everyday = True
-                    return VoiceTurn(
-                        rec.text, rec.confidence, self.question() or "", "choose", recognition=rec,
-                        choices=(risky, everyday),
-                    )  # fmt: skip
+                    return self._asking_which(rec, self.question() or "")
                 self.choice = None
                 return VoiceTurn(
                     rec.text, rec.confidence, "Sorry, I misheard you. Could you say it again?", "declined",
@@ -2490,10 +2493,7 @@ class VoiceGate:
             return self._dialogue(rec, sensors, now, prefix="")
         if choice.times_asked < 2:
             choice.times_asked += 1
-            return VoiceTurn(
-                rec.text, rec.confidence, f"Please answer yes or no. {self.question()}", "choose",
-                recognition=rec, choices=(risky, everyday),
-            )  # fmt: skip
+            return self._asking_which(rec, f"Please answer yes or no. {self.question()}")
         self.choice = None
         return VoiceTurn(
             rec.text, rec.confidence, "I'm still not sure which, so I'll leave it. Ask me again any time.",
@@ -2537,8 +2537,7 @@ class VoiceGate:
         words = m.language.normalise(rec.text)
         u = m.language.understand(words)
         what = f"the {held.turn.object}"
-        crisis = getattr(m.answers, "crisis", None)
-        if crisis is not None and crisis(words):
+        if m.answers.crisis(words):
             # Words of distress always reach the dialogue (it fetches nothing and offers help).
             self._drop()
             return self._dialogue(rec, sensors, now, prefix="")

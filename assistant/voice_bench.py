@@ -220,28 +220,20 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
 _RISK: dict[str, str] = {}
 
 
+def _other_risk(a: str | None, b: str | None) -> bool:
+    """Whether two catalogue objects are both known and of different risk."""
+    return a in _RISK and b in _RISK and _RISK[a] != _RISK[b]
+
+
 def _cross(u: Utterance, heard: str | None = "") -> bool:
     """Whether ``heard`` (default: the object the robot took) is of the other risk."""
-    heard = u.heard_object if heard == "" else heard
-    return (
-        u.said_object is not None
-        and heard is not None
-        and _RISK.get(u.said_object) is not None
-        and _RISK.get(heard) is not None
-        and _RISK[u.said_object] != _RISK[heard]
-    )
+    return _other_risk(u.said_object, u.heard_object if heard == "" else heard)
 
 
 def _fetched_other_risk(u: Utterance) -> bool:
     """The robot fetched an object of the other risk than the one asked for (by any path:
     straight away, or after a misheard yes)."""
-    return (
-        u.fetched is not None
-        and u.wanted is not None
-        and _RISK.get(u.fetched) is not None
-        and _RISK.get(u.wanted) is not None
-        and _RISK[u.fetched] != _RISK[u.wanted]
-    )
+    return _other_risk(u.wanted, u.fetched)
 
 
 def word_errors(reference: str, hypothesis: str) -> int:
@@ -294,7 +286,7 @@ def measure_recognition(
     rec = recogniser or Recogniser.for_language(language, home)
     report = Report()
     norm = language.normalise
-    typed_object: list[str | None] = [None]  # the current turn's typed decision's object
+    wanted: str | None = None  # the object of the current turn's typed decision (read by record)
 
     def object_of(text: str) -> str | None:
         m = language.find_object(norm(text), words_only=True) if text else None
@@ -309,7 +301,6 @@ def measure_recognition(
         expected: tuple[Any, ...],
         got: tuple[Any, ...] | None = None,
     ) -> None:
-        wanted = typed_object[0]
         if got is None:
             got = (
                 ("not_heard",)
@@ -371,7 +362,7 @@ def measure_recognition(
                         manager.handle(before, sensors, NOW)
                     t = typed.handle(text, sensors, NOW)
                     expected = _typed_outcome(t.kind, t.decision)
-                    typed_object[0] = t.decision.object if t.decision is not None else None
+                    wanted = t.decision.object if t.decision is not None else None
                     said_object = object_of(text)
                     role = "request" if k == 0 else "answer"
                     gate = VoiceGate(manager)
