@@ -1,4 +1,4 @@
-"""Tests for assistant.bag: ROS 2 bags built from a real session record.
+"""Tests for assistant.record.bag: ROS 2 bags built from a real session record.
 
 One session is recorded into a real SQLite file by driving the dialogue manager (grants,
 denials, a question, "why?", small talk, four speakers, an absent emotion reading). Its bags
@@ -29,10 +29,10 @@ from mcap_ros2.decoder import DecoderFactory
 from rosbags.highlevel import AnyReader
 from rosmsg import plain
 
-from assistant import bag as bagmod
-from assistant import bagtypes as bt
-from assistant.bag import bag_after_session, build_bag, node_uuid
-from assistant.store import DB_NAME, SessionRecord, Store, StoreError
+from assistant.record import bag as bagmod
+from assistant.record import bagtypes as bt
+from assistant.record.bag import bag_after_session, build_bag, node_uuid
+from assistant.record.store import DB_NAME, SessionRecord, Store, StoreError
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 from policy.explain import reviewer_explanation
@@ -490,7 +490,7 @@ def test_bag_after_session_without_turns(tmp_path: Path) -> None:
 
 
 def test_importing_bag_stays_cheap() -> None:
-    code = "import sys, assistant.bag; print(sorted(m for m in ('rosbags', 'assistant.store') if m in sys.modules))"
+    code = "import sys, assistant.record.bag; print(sorted(m for m in ('rosbags', 'assistant.record.store') if m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
     assert bagmod.STORAGES[0] == "mcap"

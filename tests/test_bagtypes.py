@@ -1,4 +1,4 @@
-"""Tests for assistant.bagtypes: the message definitions, the builders, and bag round trips.
+"""Tests for assistant.record.bagtypes: the message definitions, the builders, and bag round trips.
 
 The round-trip tests write a real rosbag2 bag (MCAP and SQLite3 storage) with rosbags'
 Writer and read it back in two ways. One is rosbags' AnyReader. For MCAP the other is the
@@ -23,7 +23,7 @@ from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import Stores, get_typestore
 from rosmsg import plain
 
-from assistant import bagtypes as bt
+from assistant.record import bagtypes as bt
 
 WHEN = datetime(2024, 5, 1, 12, 30, 15, 123456, tzinfo=UTC)
 WHEN_NS = 1714566615_123456000

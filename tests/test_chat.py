@@ -28,12 +28,12 @@ import pytest
 from textual.pilot import Pilot
 from textual.widgets import Input, RadioButton, Select, Tree
 
-from assistant import chat
 from assistant.chat import ChatApp, ChatLine, HelpScreen, ZoneGrid
+from assistant.chat import app as chat
 from assistant.cli import main
-from assistant.replay import Replayer
-from assistant.store import DB_NAME, Store, StoreError
-from assistant.transcript import load_transcript
+from assistant.record.store import DB_NAME, Store, StoreError
+from assistant.scenarios.replay import Replayer
+from assistant.scenarios.transcript import load_transcript
 from dialogue.manager import DialogueManager
 from policy.config import Profiles
 
@@ -344,10 +344,10 @@ async def test_quit_ends_the_session_and_a_bag_failure_keeps_the_record(
         calls.append(session_id)
         raise RuntimeError("no space for the bag")
 
-    fake = types.ModuleType("assistant.bag")
-    fake.__spec__ = importlib.machinery.ModuleSpec("assistant.bag", None)
+    fake = types.ModuleType("assistant.record.bag")
+    fake.__spec__ = importlib.machinery.ModuleSpec("assistant.record.bag", None)
     fake.bag_after_session = bag_after_session  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, "assistant.bag", fake)
+    monkeypatch.setitem(sys.modules, "assistant.record.bag", fake)
     async with app.run_test(size=SIZE) as pilot:
         await enter(pilot, "bring me the tv remote")
         await enter(pilot, "/quit")
@@ -362,7 +362,7 @@ async def test_quit_ends_the_session_and_a_bag_failure_keeps_the_record(
 
 async def test_ending_the_session_writes_its_bag(app: ChatApp, store: Store) -> None:
     """A chat session writes its bag (built from the record) when it ends."""
-    pytest.importorskip("assistant.bag")
+    pytest.importorskip("assistant.record.bag")
     async with app.run_test(size=SIZE) as pilot:
         await enter(pilot, "bring me the tv remote")
         await pilot.press("ctrl+q")

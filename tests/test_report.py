@@ -23,9 +23,9 @@ from pathlib import Path
 
 import pytest
 
-from assistant import report
-from assistant.report import render_html, render_markdown, tree_svg, zone_grid_svg, zone_regions
-from assistant.store import SessionRecord, Store
+from assistant.record import report
+from assistant.record.report import render_html, render_markdown, tree_svg, zone_grid_svg, zone_regions
+from assistant.record.store import SessionRecord, Store
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import Profiles, load_profiles
 from policy.decision import POLICY_TITLES, Outcome, Verdict

@@ -12,10 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from assistant.export import session_transcript
-from assistant.replay import Replayer
-from assistant.store import Store, StoreError
-from assistant.transcript import dump_transcript, reload
+from assistant.record.export import session_transcript
+from assistant.record.store import Store, StoreError
+from assistant.scenarios.replay import Replayer
+from assistant.scenarios.transcript import dump_transcript, reload
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 

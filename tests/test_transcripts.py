@@ -14,8 +14,8 @@ from pathlib import Path
 
 import pytest
 
-from assistant.replay import Replayer, TranscriptResult
-from assistant.transcript import load_transcript, transcript_files
+from assistant.scenarios.replay import Replayer, TranscriptResult
+from assistant.scenarios.transcript import load_transcript, transcript_files
 from policy.config import Profiles
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,9 +1,9 @@
 """The voice layer: speech out (espeak-ng), speech in (pocketsphinx over the dialogue's own
 grammar), the noisy-channel gate, bad input, and the measured suite.
 
-The measured suite synthesises every scripted request and answer (assistant.voice_bench.SCRIPTS)
+The measured suite synthesises every scripted request and answer (assistant.bench.voice.SCRIPTS)
 in three espeak-ng voices at two speeds, recognises them and checks that the decision equals
-the typed sentence's decision. Its figures are printed; ``python -m assistant.voice_bench
+the typed sentence's decision. Its figures are printed; ``python -m assistant.bench.voice
 --accuracy`` prints them in full. Tests that need espeak-ng skip when it is not installed.
 """
 
@@ -95,7 +95,7 @@ def write(path: Path, samples: np.ndarray, rate: int) -> Path:
 
 @pytest.fixture(scope="module")
 def measured(profiles, recogniser):
-    from assistant.voice_bench import measure_recognition
+    from assistant.bench.voice import measure_recognition
 
     if shutil.which("espeak-ng") is None:
         pytest.skip("espeak-ng is not installed (Debian: apt-get install espeak-ng)")
@@ -153,8 +153,8 @@ def test_no_object_of_the_other_risk_is_fetched(measured):
 
 
 def test_fetched_other_risk_counts_only_what_was_fetched(profiles):
+    from assistant.bench.voice import _RISK, Utterance, _fetched_other_risk
     from assistant.voice import object_risk
-    from assistant.voice_bench import _RISK, Utterance, _fetched_other_risk
 
     for name, obj in profiles.catalogue.objects.items():
         _RISK[name] = object_risk(obj)
@@ -172,7 +172,7 @@ def test_fetched_other_risk_counts_only_what_was_fetched(profiles):
 
 @pytest.fixture(scope="module")
 def held_out(profiles, recogniser):
-    from assistant.voice_bench import HELDOUT_SCRIPTS, HELDOUT_SPEEDS, measure_recognition
+    from assistant.bench.voice import HELDOUT_SCRIPTS, HELDOUT_SPEEDS, measure_recognition
 
     if shutil.which("espeak-ng") is None:
         pytest.skip("espeak-ng is not installed (Debian: apt-get install espeak-ng)")
@@ -255,7 +255,7 @@ def test_any_rate_and_channel_count_is_resampled_to_16k_mono(tmp_path, recognise
 
 
 def test_grammar_accepts_every_scripted_sentence_in_its_context(profiles, household, language, grammar):
-    from assistant.voice_bench import SCRIPTS
+    from assistant.bench.voice import SCRIPTS
 
     for script in SCRIPTS:
         manager = DialogueManager(profiles, household, language=language)
@@ -307,7 +307,7 @@ def test_words_missing_from_the_dictionary_get_pronunciations(recogniser):
 
 
 def test_importing_the_cli_module_is_cheap():
-    code = "import sys, assistant.voice_cli; print(sorted(m for m in ('numpy', 'soundfile', 'pocketsphinx') if m in sys.modules))"
+    code = "import sys, assistant.cli.voice; print(sorted(m for m in ('numpy', 'soundfile', 'pocketsphinx') if m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
 
@@ -679,7 +679,7 @@ def test_listen_cli_json_has_the_decide_keys_plus_heard(tmp_path):
 
 @NEEDS_ESPEAK
 def test_bench_voice_reply_latency(profiles):
-    from assistant.voice_bench import bench_voice
+    from assistant.bench.voice import bench_voice
 
     report = bench_voice(profiles, iterations=5)
     assert {"median_ms", "p99_ms", "batch_median_ms", "realtime_factor"} <= set(report)

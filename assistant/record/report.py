@@ -909,7 +909,7 @@ def cmd_explain(args: argparse.Namespace) -> int:
     """arbor explain SESSION [--format md|html] [-o FILE]: the session report."""
     from policy.config import load_profiles
 
-    from .session_cli import EXIT_OK, _console, write_output
+    from ..cli.records import EXIT_OK, _console, write_output
 
     output = Path(args.output) if getattr(args, "output", None) else None
     if output is not None and output.is_dir():

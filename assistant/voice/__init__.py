@@ -70,7 +70,7 @@ DEFAULT_SPEED = 175
 ACCENTS = ("en-gb",)
 """espeak-ng voices whose pronunciations are added as alternates to every grammar word (by
 :meth:`Recogniser.for_language`): British English speakers are heard better, and US ones no
-worse (on the spoken sets of :mod:`assistant.voice_bench`)."""
+worse (on the spoken sets of :mod:`assistant.bench.voice`)."""
 CONTEXTS = ("request", "intended_use", "adult_present", "allergies", "object", "confirm", "any")
 """Grammar contexts: what the next utterance may be (a request, or an answer to a question)."""
 REJECT_BELOW = 0.1
@@ -85,7 +85,7 @@ any grant heard in it is confirmed first (and above :data:`REJECT_BELOW`: it is 
 CHOOSE_BELOW = 2.0
 """When the best sentence naming an object of the other kind (everyday / dangerous) fits
 the audio within this many log units per frame, the robot asks which of the two was said.
-Measured on the spoken sets (``python -m assistant.voice_bench --accuracy``): it catches most
+Measured on the spoken sets (``python -m assistant.bench.voice --accuracy``): it catches most
 mishearings across the two kinds while asking on fewer than one in ten correct hearings."""
 CONFIDENCE_MIDPOINT = 33.0
 """The ratio scored 0.5: requests that score below it are confirmed before a grant."""
@@ -2255,7 +2255,7 @@ class VoiceTurn:
 
     def to_json(self) -> dict[str, Any]:
         """``arbor decide --json``'s keys (null without a decision) plus ``heard``."""
-        from .cli import decision_json
+        from ..cli import decision_json
 
         keys = (
             "decision", "object", "group", "zone", "policy", "reason", "asks", "allowed_groups",

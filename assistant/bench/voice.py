@@ -9,7 +9,7 @@
 - :func:`bench_voice` times the live path from the end of a 3-second utterance to the first
   audio of the spoken reply (``arbor bench`` calls it).
 
-``python -m assistant.voice_bench [--accuracy [--heldout]] [--quick]`` prints either as JSON.
+``python -m assistant.bench.voice [--accuracy [--heldout]] [--quick]`` prints either as JSON.
 """
 
 from __future__ import annotations
@@ -277,7 +277,7 @@ def measure_recognition(
     from dialogue.manager import DialogueManager, Sensors
     from dialogue.nlu import Language
 
-    from .voice import Recogniser, VoiceGate, object_risk, synthesise, wav_bytes_to_audio
+    from ..voice import Recogniser, VoiceGate, object_risk, synthesise, wav_bytes_to_audio
 
     home = profiles.household(household)
     language = Language.load(profiles.catalogue)
@@ -414,7 +414,7 @@ def _three_seconds(audio: Any) -> Any:
     """The utterance padded with silence (or cut) to exactly 3 seconds."""
     import numpy as np
 
-    from .voice import SAMPLE_RATE
+    from ..voice import SAMPLE_RATE
 
     n = 3 * SAMPLE_RATE
     x = audio.samples[:n]
@@ -447,7 +447,7 @@ def bench_voice(profiles: Any, *, quick: bool = False, iterations: int | None = 
     from dialogue.manager import DialogueManager, Sensors
     from dialogue.nlu import Language
 
-    from .voice import (
+    from ..voice import (
         SAMPLE_RATE,
         Recogniser,
         Speaker,
@@ -520,14 +520,14 @@ def bench_voice(profiles: Any, *, quick: bool = False, iterations: int | None = 
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m assistant.voice_bench [--accuracy] [--quick]``: print the figures as JSON."""
+    """``python -m assistant.bench.voice [--accuracy] [--quick]``: print the figures as JSON."""
     import argparse
     import json
     import sys
 
     from policy.config import load_profiles
 
-    parser = argparse.ArgumentParser(prog="python -m assistant.voice_bench")
+    parser = argparse.ArgumentParser(prog="python -m assistant.bench.voice")
     parser.add_argument("--accuracy", action="store_true", help="run the measured recognition suite")
     parser.add_argument("--quick", action="store_true", help="fewer repetitions / one voice and speed")
     parser.add_argument(

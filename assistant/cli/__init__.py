@@ -10,7 +10,6 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
-import sys
 from collections.abc import Callable
 from datetime import datetime
 from pathlib import Path
@@ -18,14 +17,10 @@ from typing import Any
 
 from policy.schema import ProfileError
 
-EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
+from ..errors import EXIT_FAILED, EXIT_INVALID, EXIT_OK, UsageError
 
-COMMAND_MODULES = ("assistant.session_cli", "assistant.admin", "assistant.voice_cli")
+COMMAND_MODULES = ("assistant.cli.records", "assistant.cli.admin", "assistant.cli.voice")
 """Modules that add their own commands with ``register(subparsers)`` (when present)."""
-
-
-class UsageError(Exception):
-    """Bad input from the command line; printed and exits 2."""
 
 
 def _console(stderr: bool = False):
@@ -56,7 +51,7 @@ def check_file(path: Path, profiles: Any) -> str:
     from policy.emotion import parse_emotion_grid
     from policy.schema import load_yaml_file
 
-    from .transcript import parse_transcript
+    from ..scenarios.transcript import parse_transcript
 
     data = load_yaml_file(path)
     source = str(path)
@@ -85,7 +80,7 @@ def check_file(path: Path, profiles: Any) -> str:
 
 def cmd_check(args: argparse.Namespace) -> int:
     """arbor check PATH...: validate profiles and transcripts."""
-    from .transcript import transcript_files
+    from ..scenarios.transcript import transcript_files
 
     profiles = _profiles(args)
     out, err = _console(), _console(stderr=True)
@@ -228,7 +223,7 @@ def cmd_decide(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(decision_json(decision), indent=2))
     else:
-        from .render import DecisionView
+        from ..render import DecisionView
 
         _console().print(DecisionView(decision))
     return EXIT_OK
@@ -239,8 +234,8 @@ def cmd_decide(args: argparse.Namespace) -> int:
 
 def cmd_replay(args: argparse.Namespace) -> int:
     """arbor replay PATH... [--json]."""
-    from .replay import Replayer
-    from .transcript import load_transcript, transcript_files
+    from ..scenarios.replay import Replayer
+    from ..scenarios.transcript import load_transcript, transcript_files
 
     profiles = _profiles(args)
     files = transcript_files(args.paths)
@@ -263,7 +258,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
         for r in results:
             print(json.dumps(r.to_dict()))
     else:
-        from .render import replay_table
+        from ..render import replay_table
 
         out = _console()
         for r in results:
@@ -280,7 +275,7 @@ def cmd_replay(args: argparse.Namespace) -> int:
 
 def cmd_bench(args: argparse.Namespace) -> int:
     """arbor bench [--json]: decision, text turn, replay and cold-start figures."""
-    from .bench import run_benchmarks
+    from ..bench import run_benchmarks
 
     report = run_benchmarks(
         _profiles(args), quick=args.quick, progress=None if args.json else _console(stderr=True)
@@ -288,7 +283,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(report, indent=2))
     else:
-        from .bench import report_table
+        from ..bench import report_table
 
         _console().print(report_table(report))
     return EXIT_OK
@@ -393,10 +388,6 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return EXIT_OK
-
-
-if __name__ == "__main__":
-    sys.exit(main())
 
 
 __all__ = ["build_parser", "check_file", "decide_query", "decision_json", "main"]

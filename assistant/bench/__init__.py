@@ -192,8 +192,8 @@ def bench_replay(profiles: Profiles, rounds: int) -> dict[str, Any]:
     """Replay throughput of the scenario library, in turns per second."""
     from policy.schema import ProfileError
 
-    from .replay import Replayer
-    from .transcript import load_transcript, transcript_files
+    from ..scenarios.replay import Replayer
+    from ..scenarios.transcript import load_transcript, transcript_files
 
     files = transcript_files([ROOT / "transcripts"])
     transcripts, invalid = [], 0
@@ -256,10 +256,10 @@ def run_benchmarks(profiles: Profiles, *, quick: bool = False, progress: Any = N
     report["replay"] = bench_replay(profiles, 2 if quick else 10)
     say("cold start of arbor replay ...")
     report["cold_start"] = bench_cold_start(3 if quick else 7)
-    if importlib.util.find_spec("assistant.voice_bench") is not None:
+    if importlib.util.find_spec("assistant.bench.voice") is not None:
         say("voice: end of a 3 s utterance to the spoken reply ...")
         try:
-            from .voice_bench import bench_voice
+            from .voice import bench_voice
 
             report["voice"] = bench_voice(profiles, quick=quick)
         except Exception as exc:

@@ -58,7 +58,7 @@ def _flow(items: list[str]):
 def _write_validated(path: Path, data: Any, profiles: Any) -> None:
     from policy.schema import load_yaml_text
 
-    from .session_cli import write_output
+    from .records import write_output
 
     buf = io.StringIO()
     _round_trip().dump(data, buf)
@@ -131,7 +131,7 @@ def cmd_admin(args: argparse.Namespace) -> int:
     from policy.config import load_profiles
     from policy.schema import ProfileError
 
-    from .store import StoreError
+    from ..record.store import StoreError
 
     profiles = load_profiles(args.profiles)
     try:

@@ -26,7 +26,7 @@ def _err(command: str, message: str) -> int:
 
 def cmd_say(args: argparse.Namespace) -> int:
     """arbor say TEXT [-o FILE.wav]: speak TEXT (into a WAV file, or aloud)."""
-    from .voice import Speaker, VoiceError, espeak_binary, write_wav
+    from ..voice import Speaker, VoiceError, espeak_binary, write_wav
 
     text = " ".join(args.text).strip()
     if not text:
@@ -64,8 +64,8 @@ def cmd_listen(args: argparse.Namespace) -> int:
     from dialogue.nlu import Language
     from policy.config import load_profiles
 
-    from .cli import UsageError
-    from .voice import AudioInputError, Recogniser, VoiceError, VoiceGate, listen_turn, load_wav
+    from ..errors import UsageError
+    from ..voice import AudioInputError, Recogniser, VoiceError, VoiceGate, listen_turn, load_wav
 
     try:
         audio = load_wav(args.file)  # before the slower start-up: a bad file fails fast
@@ -108,7 +108,7 @@ def _show(turn: Any) -> None:
         out.print("heard: nothing", markup=False)
     out.print(f"robot: {turn.reply}", markup=False)
     if turn.decision is not None and turn.kind != "declined":
-        from .render import DecisionView
+        from ..render import DecisionView
 
         if turn.held:
             out.print("(held back until the speaker confirms)", markup=False)

@@ -9,7 +9,7 @@ command and a panel widget do exactly the same thing. Styling lives in ``chat.tc
 The session record comes first: each turn is committed to the store before its reply is shown,
 so a crash never loses a turn that was answered, and the cool-down memory (stored per household
 in the same transaction) survives a restart. When the session ends its bag is written (when
-``assistant.bag`` is installed); a bag failure is reported and never touches the record.
+``assistant.record.bag`` is installed); a bag failure is reported and never touches the record.
 
 Example::
 
@@ -65,8 +65,8 @@ from policy.explain import reviewer_explanation, why_reply
 from policy.household import UNKNOWN, Household
 from policy.memory import CooldownState, Timer, format_duration, parse_duration
 
-from .render import STATUS_STYLE
-from .store import Store, StoreError
+from ..record.store import Store, StoreError
+from ..render import STATUS_STYLE
 
 CSS_FILE = Path(__file__).with_name("chat.tcss")
 TIMER_TITLES = {"danger": "danger", "mind_altering": "mind-altering"}
@@ -951,9 +951,9 @@ class ChatApp(App[None]):
 
     def command_save(self, arg: str) -> str:
         """/save FILE [--force]: the session so far as a replayable transcript."""
-        from .export import session_transcript
-        from .session_cli import write_output
-        from .transcript import dump_transcript
+        from ..cli.records import write_output
+        from ..record.export import session_transcript
+        from ..scenarios.transcript import dump_transcript
 
         words = arg.split()
         force = "--force" in words
@@ -1072,9 +1072,9 @@ class ChatApp(App[None]):
             self.store.end_session(self.session_id)
         except StoreError as exc:
             notes.append(f"The session's end could not be recorded: {exc}")
-        if importlib.util.find_spec("assistant.bag") is not None:
+        if importlib.util.find_spec("assistant.record.bag") is not None:
             try:
-                from .bag import bag_after_session
+                from ..record.bag import bag_after_session
 
                 path = bag_after_session(
                     self.store, self.session_id, self.store.path.parent, emotions=self.profiles.emotions
@@ -1102,7 +1102,7 @@ def cmd_chat(args: argparse.Namespace) -> int:
     """arbor chat [--household NAME|PATH] [--data DIR] [--voice] [--start TIME]."""
     from policy.config import load_profiles
 
-    from .cli import UsageError
+    from ..errors import UsageError
 
     profiles = load_profiles(getattr(args, "profiles", None))
     ref: Any = args.household

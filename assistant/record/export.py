@@ -16,9 +16,9 @@ from dialogue.manager import Sensors
 from policy.config import Profiles
 from policy.household import Household
 
+from ..scenarios.transcript import Expect, SenseTurn, Transcript, UserTurn, WaitTurn
+from ..scenarios.transcript import Turn as TranscriptTurn
 from .store import SessionRecord
-from .transcript import Expect, SenseTurn, Transcript, UserTurn, WaitTurn
-from .transcript import Turn as TranscriptTurn
 
 
 def _household(record: SessionRecord, profiles: Profiles) -> Household:

@@ -1,6 +1,6 @@
 """Session commands: chat, sessions, show, export, audit, bag, explain.
 
-Each is a thin layer over :mod:`assistant.store` and friends; ``register()`` adds them to the
+Each is a thin layer over :mod:`assistant.record.store` and friends; ``register()`` adds them to the
 ``arbor`` parser. Output files are written whole or not at all (a temporary file renamed into
 place), and an existing file is never overwritten without ``--force``.
 """
@@ -18,7 +18,7 @@ EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
 
 
 def _store(args: argparse.Namespace):
-    from .store import Store
+    from ..record.store import Store
 
     return Store.open(args.data)
 
@@ -31,7 +31,7 @@ def _console(stderr: bool = False):
 
 def write_output(path: str | Path, text: str, *, force: bool = False) -> Path:
     """Write ``text`` to ``path`` atomically; refuse to overwrite unless ``force``."""
-    from .store import StoreError
+    from ..record.store import StoreError
 
     path = Path(path)
     if path.exists() and not force:
@@ -55,7 +55,7 @@ def _guard(fn):
     """Turn StoreError into a clear message and exit code 2."""
 
     def run(args: argparse.Namespace) -> int:
-        from .store import StoreError
+        from ..record.store import StoreError
 
         try:
             return fn(args)
@@ -107,8 +107,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     """arbor export SESSION -o FILE: the session as a replayable transcript."""
     from policy.config import load_profiles
 
-    from .export import session_transcript
-    from .transcript import dump_transcript
+    from ..record.export import session_transcript
+    from ..scenarios.transcript import dump_transcript
 
     record = _store(args).session(args.session)
     transcript = session_transcript(record, load_profiles(args.profiles))
@@ -187,7 +187,7 @@ def register(sub: Any) -> None:
     data_arg(p)
     p.set_defaults(func=cmd_audit)
 
-    if _has("assistant.bag"):
+    if _has("assistant.record.bag"):
         p = sub.add_parser("bag", help="build a ROS 2 bag of a stored session")
         p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
         p.add_argument(
@@ -197,13 +197,13 @@ def register(sub: Any) -> None:
             "--storage", choices=["mcap", "sqlite3"], default="mcap", help="storage plugin (default mcap)"
         )
         data_arg(p)
-        p.set_defaults(func=_guard(_lazy("assistant.bag", "cmd_bag")))
+        p.set_defaults(func=_guard(_lazy("assistant.record.bag", "cmd_bag")))
 
-    if _has("assistant.report"):
+    if _has("assistant.record.report"):
         p = sub.add_parser("explain", help="a report of a session a family can read and a reviewer can check")
         p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
         p.add_argument("--format", choices=["md", "html"], default="md", help="markdown (default) or html")
         p.add_argument("-o", "--output", metavar="FILE", help="file to write (default: print)")
         p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
         data_arg(p)
-        p.set_defaults(func=_guard(_lazy("assistant.report", "cmd_explain")))
+        p.set_defaults(func=_guard(_lazy("assistant.record.report", "cmd_explain")))

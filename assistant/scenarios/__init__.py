@@ -1,0 +1,1 @@
+"""Scripted conversations: the transcript format (load, save) and replaying it through the dialogue."""
