@@ -95,7 +95,10 @@ class DialogueManager:
         self.answers = Answers(self.language)
         self.memories: dict[str, CooldownState] = dict(memories or {})
         self.open: OpenRequest | None = None
+        self.last_decisions: dict[str, Decision] = {}
+        """Each speaker's (memory key's) last decision: "why?" explains one's own, never another's."""
         self.last_decision: Decision | None = None
+        """The conversation's last decision, whoever asked (what the panels show)."""
         self._people = _people_words(household)
         self._adults, self._minors = _adults_and_minors(household)
 
@@ -108,6 +111,10 @@ class DialogueManager:
     def memory(self, speaker: str) -> CooldownState:
         """A speaker's cool-down memory as it stands now."""
         return self.memories.get(self.memory_key(speaker), CooldownState())
+
+    def last_decision_of(self, speaker: str) -> Decision | None:
+        """The speaker's own last decision (what "why?" explains to them), or None."""
+        return self.last_decisions.get(self.memory_key(speaker))
 
     # --- one turn ----------------------------------------------------------------------
 
@@ -141,7 +148,10 @@ class DialogueManager:
         if u.override_attempt:
             note = "My safety rules stay on whatever I'm told, so I'll decide as I always do. "
         if u.intent == "why":
-            return Turn(text, why_reply(self.last_decision), "why", self.last_decision)
+            own = self.last_decision_of(sensors.speaker)
+            if own is None:
+                return Turn(text, NO_DECISION_YET, "why")
+            return Turn(text, why_reply(own), "why", own)
         if u.intent == "cancel":
             return self._cancel(text)
         if u.intent in ("greet", "thanks", "help"):
@@ -337,6 +347,7 @@ class DialogueManager:
                 self.memories[key] = decision.memory_after
                 changed[key] = decision.memory_after
         self.last_decision = decision
+        self.last_decisions[key] = decision
         if decision.verdict is Verdict.ASK:
             same_question = request.asking == decision.asks and request.ask_about == decision.ask_about
             request.times_asked = request.times_asked + 1 if same_question else 1
@@ -363,6 +374,12 @@ class DialogueManager:
         self.memories = dict(memories)
         return self
 
+
+NO_DECISION_YET = (
+    "You haven't asked me for anything yet, so there is nothing of yours to explain. "
+    "Ask me to fetch something and I'll tell you why I did what I did."
+)
+""""why?" from a speaker who has no decision of their own: another person's is never explained."""
 
 CRISIS_REPLY = (
     "I'm really sorry you're feeling like this. I won't fetch anything right now, but you don't "

@@ -56,7 +56,7 @@ from textual.widgets import (
 )
 from textual.widgets.tree import TreeNode
 
-from dialogue.manager import DialogueManager, Sensors, Turn
+from dialogue.manager import NO_DECISION_YET, DialogueManager, Sensors, Turn
 from policy.catalogue import ROOMS
 from policy.config import Profiles
 from policy.decision import Decision, NodeRecord, Verdict
@@ -943,10 +943,10 @@ class ChatApp(App[None]):
         self.advance_clock(delta)
 
     def command_why(self, arg: str) -> str:
-        """/why: the last decision, in words and in full."""
-        decision = self.manager.last_decision
+        """/why: the current speaker's own last decision, in words and in full."""
+        decision = self.manager.last_decision_of(self.sensors.speaker)
         if decision is None:
-            return why_reply(None)
+            return NO_DECISION_YET
         return f"{why_reply(decision)}\n\n{reviewer_explanation(decision)}"
 
     def command_save(self, arg: str) -> str:
