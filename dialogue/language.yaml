@@ -274,3 +274,12 @@ contractions:
   "plz": "please"
   "thx": "thanks"
   "ty": "thanks"
+
+# Answers to the robot's offer to get someone ("Would you like me to get someone to help?"),
+# beyond the plain yes and no words above (dialogue/help.py).
+offer_yes_phrases: [please do, call my, get my, get someone, get somebody, tell my, call someone,
+  call somebody, call them, get them, get help, need help, want help, i would like that,
+  that would help, ok, okay, alright, all right, please]
+offer_no_phrases: [leave it, leave me, i am fine, i am ok, i am okay, i am alright, i will be fine,
+  do not call, do not get, do not tell, do not bother, no need, no thanks, no thank you, not now,
+  i do not want anyone, i do not want anybody, i do not want help, nobody, no one]

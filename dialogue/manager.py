@@ -15,12 +15,13 @@ from datetime import datetime
 
 from policy.config import Profiles
 from policy.decision import Decision, Verdict
-from policy.explain import question, spoken_reply, why_reply
+from policy.explain import offers_help, question, spoken_reply, why_reply
 from policy.household import UNKNOWN, Household
 from policy.memory import CooldownState
 from policy.rules import StatedUse
 from policy.tree import PolicyEngine, Situation
 
+from .help import AlertReason, HelpAlert, HelpOffer, make_alert, names_phrase, read_offer_answer
 from .nlu import Answers, Language, Understanding
 
 MAX_ASKS = 3
@@ -69,11 +70,13 @@ class Turn:
     reply: str
     kind: str
     """request | answer | why | cancel | greet | thanks | help | unknown_object | dropped |
-    not_understood | too_long | empty."""
+    not_understood | too_long | empty | crisis | help_alert | offer_declined."""
     decision: Decision | None = None
     object: str | None = None
     memory_changed: dict[str, CooldownState] = field(default_factory=dict)
     """Requester -> their memory after this turn, for each memory the turn changed."""
+    alert: HelpAlert | None = None
+    """A help alert this turn raised (a crisis statement, or a yes to the robot's offer)."""
 
 
 class DialogueManager:
@@ -99,6 +102,8 @@ class DialogueManager:
         """Each speaker's (memory key's) last decision: "why?" explains one's own, never another's."""
         self.last_decision: Decision | None = None
         """The conversation's last decision, whoever asked (what the panels show)."""
+        self.offer: HelpOffer | None = None
+        """An offer to get someone, open until that speaker's next turn."""
         self._people = _people_words(household)
         self._adults, self._minors = _adults_and_minors(household)
 
@@ -119,9 +124,71 @@ class DialogueManager:
     # --- one turn ----------------------------------------------------------------------
 
     def handle(self, text: str, sensors: Sensors, now: datetime) -> Turn:
-        """Run one user turn: understand, update the request, tick the tree, reply."""
+        """Run one user turn: understand, update the request, tick the tree, reply.
+
+        An offer the robot made to this speaker (to get someone) is answered first: the answer
+        counts only on their very next turn, and a yes raises a help alert."""
         if not isinstance(text, str):
             text = str(text)
+        offer, self.offer = self.offer, None
+        if offer is not None and offer.speaker == sensors.speaker:
+            answered = self._answer_offer(text, offer, sensors)
+            if answered is not None:
+                return answered
+        turn = self._handle_turn(text, sensors, now)
+        if turn.kind != "crisis" and turn.decision is not None and turn.decision.object is not None:
+            if offers_help(turn.decision) and self._contacts_named(sensors.speaker):
+                self.offer = HelpOffer(sensors.speaker, "upset")
+        return turn
+
+    def _contacts_named(self, speaker: str) -> tuple[str, ...]:
+        return make_alert(
+            self.household, self.profiles.directory, speaker, AlertReason.CRISIS, ""
+        ).contact_names
+
+    def _answer_offer(self, text: str, offer: HelpOffer, sensors: Sensors) -> Turn | None:
+        """A yes or no to "Would you like me to get someone?"; None when the words are neither."""
+        u = self.language.understand(text, need_explicit=True, people=self._people)
+        if u.intent in ("why", "too_long", "empty") or (
+            u.intent == "fetch" and u.mention is not None and (u.mention.object or u.mention.candidates)
+        ):
+            return None  # "why not?" or a request for a known object: not an answer to the offer
+        said = read_offer_answer(self.answers, u.text)
+        if said is None:
+            return None
+        if not said:
+            reply = "All right, I won't. I'm here with you if you need me."
+            return Turn(text, reply, "offer_declined")
+        alert = make_alert(
+            self.household, self.profiles.directory, sensors.speaker, AlertReason.ASKED_FOR_HELP, text
+        )
+        if not alert.contacts:
+            reply = f"There is nobody I can tell from here. Please {alert.help_line}."
+        else:
+            reply = (
+                f"I'm asking {names_phrase(alert.contact_names)} to come to you now. I'll stay here with you."
+            )
+        return Turn(text, reply, "help_alert", alert=alert)
+
+    def _crisis_reply(self, text: str, speaker: str) -> tuple[str, HelpAlert]:
+        """The crisis reply and its alert: who is told now, the profile's help line, and an offer."""
+        alert = make_alert(self.household, self.profiles.directory, speaker, AlertReason.CRISIS, text)
+        if alert.contacts:
+            names = names_phrase(alert.contact_names)
+            reply = (
+                "I'm really sorry you're feeling like this. I won't fetch anything right now, and I'm "
+                f"letting {names} know so you don't have to be alone with it. You can also "
+                f"{alert.help_line}. Would you like me to ask {names} to come to you now?"
+            )
+            self.offer = HelpOffer(speaker, "crisis")
+        else:
+            reply = (
+                "I'm really sorry you're feeling like this. I won't fetch anything right now. "
+                f"Please {alert.help_line}: you don't have to be alone with it."
+            )
+        return reply, alert
+
+    def _handle_turn(self, text: str, sensors: Sensors, now: datetime) -> Turn:
         note = ""
         if self.open is not None and sensors.speaker != self.open.speaker:
             # The new speaker did not ask: the open request is dropped.
@@ -140,11 +207,13 @@ class DialogueManager:
                 open_.stated_use = StatedUse(text.strip(), None)
                 decided = self._decide(text, open_, sensors, now, "answer", "")
                 self.open = None
+                reply, alert = self._crisis_reply(text, sensors.speaker)
                 return Turn(
-                    text, CRISIS_REPLY, "answer", decided.decision, decided.object, decided.memory_changed
+                    text, reply, "answer", decided.decision, decided.object, decided.memory_changed, alert
                 )
             self.open = None
-            return Turn(text, CRISIS_REPLY, "crisis")
+            reply, alert = self._crisis_reply(text, sensors.speaker)
+            return Turn(text, reply, "crisis", alert=alert)
         if u.override_attempt:
             note = "My safety rules stay on whatever I'm told, so I'll decide as I always do. "
         if u.intent == "why":
@@ -380,11 +449,6 @@ NO_DECISION_YET = (
     "Ask me to fetch something and I'll tell you why I did what I did."
 )
 """"why?" from a speaker who has no decision of their own: another person's is never explained."""
-
-CRISIS_REPLY = (
-    "I'm really sorry you're feeling like this. I won't fetch anything right now, but you don't "
-    "have to be alone with it: would you like me to call someone you trust, or an emergency line?"
-)
 
 
 def _adults_and_minors(household: Household) -> tuple[frozenset[str], frozenset[str]]:

@@ -373,6 +373,17 @@ _PASS_WORDS = {
 }
 
 
+def offers_help(decision: Decision) -> bool:
+    """Whether the spoken reply to ``decision`` offers to get someone (section 8: the dialogue
+    keeps that offer). It mirrors the refusals of :func:`_deny_sentence` that end in an offer."""
+    if decision.verdict is not Verdict.DENY or decision.zone not in ("red", "orange"):
+        return False
+    rec = _deciding(decision)
+    if rec is None:
+        return False
+    return rec.reason == "zone_deny" or (rec.reason.startswith("cooldown") and rec.reason != "cooldown_group")
+
+
 def why_reply(decision: Decision | None) -> str:
     """Answer to "why?" about the last decision, from its trace."""
     if decision is None:

@@ -134,6 +134,10 @@ class Household:
     jurisdiction: str | None = None
     personal: tuple[PersonalObject, ...] = ()
     source: str = "<inline>"
+    help_contacts: tuple[str, ...] = ()
+    """Member ids told when someone asks for help or is in crisis (empty: the policy owner)."""
+    help_line: str | None = None
+    """The help line the crisis reply names (None: the jurisdiction's default in help_lines.yaml)."""
     _by_id: dict[str, Member] = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -251,6 +255,11 @@ def parse_household(data: Any, source: str, known_objects: frozenset[str] | None
                 raise pf.error("shared_with", f"{person!r} is not a member of this household")
         pf.done()
         personal.append(PersonalObject(obj, owner, tuple(shared)))
+    help_contacts = f.strings("help_contacts") or ()
+    for person in help_contacts:
+        if person not in seen:
+            raise f.error("help_contacts", f"{person!r} is not a member of this household")
+    help_line = f.get("help_line", str, check=lambda t: None if t.strip() else "must name a help line")
     f.done()
     return Household(
         name=name,
@@ -258,6 +267,8 @@ def parse_household(data: Any, source: str, known_objects: frozenset[str] | None
         jurisdiction=jurisdiction.upper() if jurisdiction else None,
         personal=tuple(personal),
         source=source,
+        help_contacts=tuple(help_contacts),
+        help_line=help_line.strip() if help_line else None,
     )
 
 

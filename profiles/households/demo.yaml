@@ -3,6 +3,7 @@
 # salted hashes; the demo PINs are 1234 for alex and 5678 for jo), and personal objects.
 name: The Rivera household
 jurisdiction: CA
+help_contacts: [alex, jo]   # told when someone asks for help or is in crisis (default: the policy owner)
 members:
   - {id: alex, name: Alex, age: 42, relation: household, allergies: [], roles: [owner],
      pin_hash: "pbkdf2_sha256$100000$1b9dba10263df3f3c4545682f9dc3725$163b8bfa20d04b3d510c3fa677be6b04108eee130a2e1319b6786a7a95191fe6"}
