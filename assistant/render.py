@@ -1,6 +1,8 @@
-"""Rich renderings of decisions and replay results (terminal, chat app and logs alike)."""
+"""Renderings of decisions and replay results: rich for the terminal, the chat app and logs, and\nthe plain-data (JSON) form beside them."""
 
 from __future__ import annotations
+
+from typing import Any
 
 from rich.console import Group
 from rich.panel import Panel
@@ -9,7 +11,7 @@ from rich.text import Text
 from rich.tree import Tree
 
 from policy.decision import Decision, Verdict
-from policy.explain import reviewer_explanation, spoken_reply
+from policy.explain import reviewer_explanation, spoken_reply, tree_path
 
 STATUS_STYLE = {"SUCCESS": "green", "FAILURE": "red", "RUNNING": "yellow", "INVALID": "dim"}
 VERDICT_STYLE = {Verdict.GRANT: "bold green", Verdict.DENY: "bold red", Verdict.ASK: "bold yellow"}
@@ -31,6 +33,23 @@ def decision_tree(decision: Decision) -> Tree:
             made[i] = made[node.parent].add(label)
     assert root is not None
     return root
+
+
+def decision_json(decision: Decision) -> dict[str, Any]:
+    """A decision as plain data: the keys ``arbor decide --json`` (and ``arbor listen``) print."""
+    return {
+        "decision": decision.verdict.value,
+        "object": decision.object,
+        "group": decision.group,
+        "zone": decision.zone,
+        "policy": decision.policy,
+        "reason": decision.reason,
+        "asks": decision.asks,
+        "allowed_groups": list(decision.allowed_groups),
+        "reply": spoken_reply(decision),
+        "explanation": reviewer_explanation(decision),
+        "path": [{"depth": d, "name": n, "status": s} for d, n, s in tree_path(decision)],
+    }
 
 
 class DecisionView:

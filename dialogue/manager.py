@@ -10,7 +10,7 @@ model: each request restarts its own timers once, at the clock of the turn it wa
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from datetime import datetime
 
 from policy.config import Profiles
@@ -22,23 +22,10 @@ from policy.rules import StatedUse
 from policy.tree import PolicyEngine, Situation
 
 from .nlu import Answers, Language, Understanding
+from .turn import Sensors, Turn
 
 MAX_ASKS = 3
 """A question is asked once and re-asked at most twice; then the request is dropped."""
-
-
-@dataclass(frozen=True)
-class Sensors:
-    """What the robot's sensors report at a turn (the tester plays them)."""
-
-    speaker: str = UNKNOWN
-    """Identity sensor: a member id, or ``unknown``."""
-    valence: float | None = None
-    arousal: float | None = None
-    room: str | None = None
-    adult_present: bool | None = None
-    emotion: str | None = None
-    """The named emotion the reading came from, if any (for transcripts and logs)."""
 
 
 @dataclass
@@ -59,21 +46,6 @@ class OpenRequest:
     times_asked: int = 0
     recorded: bool = False
     """Whether this request's timers were written to the memory already."""
-
-
-@dataclass(frozen=True)
-class Turn:
-    """What one user turn did."""
-
-    text: str
-    reply: str
-    kind: str
-    """request | answer | why | cancel | greet | thanks | help | unknown_object | dropped |
-    not_understood | too_long | empty."""
-    decision: Decision | None = None
-    object: str | None = None
-    memory_changed: dict[str, CooldownState] = field(default_factory=dict)
-    """Requester -> their memory after this turn, for each memory the turn changed."""
 
 
 class DialogueManager:

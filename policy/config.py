@@ -20,8 +20,17 @@ from .schema import Fields, LineDict, ProfileError, load_yaml_file
 KINDS = ("vehicle", "mind_altering", "dangerous")
 TIMERS = ("danger", "mind_altering")
 
-DEFAULT_PROFILES = Path(__file__).resolve().parent.parent / "profiles"
-"""The shipped profiles directory (next to the packages in a source checkout)."""
+
+def profiles_dir() -> Path:
+    """The shipped profiles: ``policy/profiles`` when installed (package data), else the
+    ``profiles/`` folder at the top of a source checkout."""
+    here = Path(__file__).resolve().parent
+    installed = here / "profiles"
+    return installed if installed.is_dir() else here.parent / "profiles"
+
+
+DEFAULT_PROFILES = profiles_dir()
+"""The shipped profiles directory."""
 
 
 @dataclass(frozen=True)

@@ -7,15 +7,18 @@
 - decide(): the whole call (blackboard write, tick, Decision with its trace).
 - text turn: utterance to reply through the dialogue manager, tree included.
 - replay: the scenario library's turns per second; cold start of ``arbor replay`` on one file.
+- record commands: cold start of ``arbor sessions``, ``show``, ``audit verify`` and ``export``
+  over a small recorded session, each against ``python -c pass`` in the same run (they import
+  no numpy, hassil, rapidfuzz, pocketsphinx or Textual).
 - voice (when the voice layer is installed): end of a 3 s utterance to the spoken reply.
 """
 
 from __future__ import annotations
 
-import importlib.util
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from datetime import datetime, timedelta
 from pathlib import Path
@@ -28,22 +31,24 @@ from policy.config import Profiles
 from policy.decision import Decision
 from policy.memory import CooldownState, Timer
 from policy.rules import StatedUse
+from policy.schema import ProfileError
 from policy.tree import PolicyEngine, Situation
 
-ROOT = Path(__file__).resolve().parent.parent
+from ..record.store import Store
+from ..scenarios.replay import Replayer
+from ..scenarios.transcript import load_transcript, transcript_files
+from .stats import percentile
+
+ROOT = Path(__file__).resolve().parents[2]
+"""The source checkout (its ``transcripts/``); an installed package has none, and skips them."""
 NOW = datetime(2026, 3, 1, 18, 0)
-
-
-def _percentile(values: list[float], q: float) -> float:
-    ordered = sorted(values)
-    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
 def _summary(ns: list[int]) -> dict[str, float]:
     us = [v / 1000 for v in ns]
     return {
         "median_us": round(statistics.median(us), 2),
-        "p99_us": round(_percentile(us, 0.99), 2),
+        "p99_us": round(percentile(us, 0.99), 2),
         "n": len(us),
     }
 
@@ -190,11 +195,6 @@ def bench_turns(profiles: Profiles, rounds: int) -> dict[str, Any]:
 
 def bench_replay(profiles: Profiles, rounds: int) -> dict[str, Any]:
     """Replay throughput of the scenario library, in turns per second."""
-    from policy.schema import ProfileError
-
-    from ..scenarios.replay import Replayer
-    from ..scenarios.transcript import load_transcript, transcript_files
-
     files = transcript_files([ROOT / "transcripts"])
     transcripts, invalid = [], 0
     for f in files:
@@ -218,25 +218,85 @@ def bench_replay(profiles: Profiles, rounds: int) -> dict[str, Any]:
     }
 
 
+def _wall(cmd: list[str], cwd: Path, *, check: bool = False) -> float:
+    t0 = time.perf_counter()
+    subprocess.run(cmd, cwd=cwd, capture_output=True, check=check)
+    return time.perf_counter() - t0
+
+
 def bench_cold_start(repeats: int) -> dict[str, Any]:
     """Wall time of ``arbor replay`` on one file in a new process, and of a bare interpreter."""
     files = sorted((ROOT / "transcripts").glob("*.yaml"))
     if not files:
         return {"skipped": "no transcripts"}
     target = str(files[0])
-
-    def run(cmd: list[str]) -> float:
-        t0 = time.perf_counter()
-        subprocess.run(cmd, cwd=ROOT, capture_output=True, check=False)
-        return time.perf_counter() - t0
-
-    replay = [run([sys.executable, "-m", "assistant.cli", "replay", "-q", target]) for _ in range(repeats)]
-    python = [run([sys.executable, "-c", "pass"]) for _ in range(repeats)]
+    replay = [
+        _wall([sys.executable, "-m", "assistant.cli", "replay", "-q", target], ROOT) for _ in range(repeats)
+    ]
+    python = [_wall([sys.executable, "-c", "pass"], ROOT) for _ in range(repeats)]
     return {
         "file": Path(target).name,
         "median_s": round(statistics.median(replay), 3),
         "max_s": round(max(replay), 3),
         "python_alone_median_s": round(statistics.median(python), 3),
+    }
+
+
+def record_sample_session(data_dir: Path, profiles: Profiles) -> str:
+    """A small session (the first benchmark conversation) recorded in ``data_dir``; its id."""
+    household = profiles.household("demo")
+    manager = DialogueManager(profiles, household)
+    store = Store.open(data_dir)
+    try:
+        sid = store.start_session(household, "demo", NOW, memory={})
+        for text, sensors in CONVERSATIONS[0]:
+            store.record_turn(sid, NOW, sensors, manager.handle(text, sensors, NOW), household)
+        store.end_session(sid)
+    finally:
+        store.close()
+    return sid
+
+
+RECORD_COMMANDS: dict[str, list[str]] = {
+    "sessions": ["sessions"],
+    "show": ["show", "last"],
+    "audit verify": ["audit", "verify"],
+    "export": ["export", "last", "-o", "{out}", "--force"],
+}
+"""The commands that read the record, as run by the cold-start benchmark and pinned by the
+start-up test (``{out}`` is a file in a temporary folder)."""
+
+
+def bench_record_cold_start(profiles: Profiles, repeats: int) -> dict[str, Any]:
+    """Wall time of each record command in a new process, against ``python -c pass``, interleaved."""
+    with tempfile.TemporaryDirectory(prefix="arbor-bench-") as tmp:
+        data = Path(tmp) / "data"
+        record_sample_session(data, profiles)
+        out = str(Path(tmp) / "export.yaml")
+        times: dict[str, list[float]] = {name: [] for name in RECORD_COMMANDS}
+        python: list[float] = []
+        for _ in range(repeats):
+            python.append(_wall([sys.executable, "-c", "pass"], ROOT))
+            for name, argv in RECORD_COMMANDS.items():
+                cmd = [
+                    sys.executable,
+                    "-m",
+                    "assistant.cli",
+                    *(a.format(out=out) for a in argv),
+                    "--data",
+                    str(data),
+                ]
+                times[name].append(_wall(cmd, ROOT, check=True))
+    base = statistics.median(python)
+    return {
+        "python_alone_median_s": round(base, 3),
+        "commands": {
+            name: {
+                "median_s": round(statistics.median(ts), 3),
+                "over_python_s": round(statistics.median(ts) - base, 3),
+            }
+            for name, ts in times.items()
+        },
     }
 
 
@@ -256,14 +316,17 @@ def run_benchmarks(profiles: Profiles, *, quick: bool = False, progress: Any = N
     report["replay"] = bench_replay(profiles, 2 if quick else 10)
     say("cold start of arbor replay ...")
     report["cold_start"] = bench_cold_start(3 if quick else 7)
-    if importlib.util.find_spec("assistant.bench.voice") is not None:
-        say("voice: end of a 3 s utterance to the spoken reply ...")
-        try:
-            from .voice import bench_voice
+    say("cold start of the record commands (sessions, show, audit verify, export) ...")
+    report["record_cold_start"] = bench_record_cold_start(profiles, 3 if quick else 7)
+    say("voice: end of a 3 s utterance to the spoken reply ...")
+    # The one lazy import of this package: the voice layer (numpy, pocketsphinx) serves only
+    # this benchmark, and ``python -m assistant.bench.voice`` must not find itself imported.
+    from .voice import bench_voice
 
-            report["voice"] = bench_voice(profiles, quick=quick)
-        except Exception as exc:
-            report["voice"] = {"skipped": f"{type(exc).__name__}: {exc}"}
+    try:
+        report["voice"] = bench_voice(profiles, quick=quick)
+    except Exception as exc:  # no espeak-ng, no model: the report says why
+        report["voice"] = {"skipped": f"{type(exc).__name__}: {exc}"}
     report["targets"] = {
         "decision_p99_ms_max": 2.0,
         "ratio_max": 1.3,
@@ -331,6 +394,16 @@ def report_table(report: dict[str, Any]):
             "< 1 s",
             mark(c["median_s"] < 1),
         )
+    rc = report.get("record_cold_start")
+    if rc:
+        for name, figures in rc["commands"].items():
+            table.add_row(
+                f"cold start ({name})",
+                f"median {figures['median_s']} s",
+                f"python alone {rc['python_alone_median_s']} s (+{figures['over_python_s']} s)",
+                "< 1 s",
+                mark(figures["median_s"] < 1),
+            )
     v = report.get("voice")
     if v and "median_ms" in v:
         table.add_row(

@@ -12,7 +12,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any
 
-from dialogue.manager import Sensors
+from dialogue.turn import Sensors
 from policy.config import Profiles
 from policy.household import Household
 

@@ -27,7 +27,7 @@ from typing import Any
 
 import sqlite_utils
 
-from dialogue.manager import Sensors, Turn
+from dialogue.turn import Sensors, Turn
 from policy.decision import Decision
 from policy.explain import reviewer_explanation
 from policy.household import Household

@@ -12,17 +12,29 @@ Example::
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from datetime import datetime
+from pathlib import Path
 from typing import Any
 
 from dialogue.manager import DialogueManager, Sensors
 from dialogue.manager import Turn as DialogueTurn
 from dialogue.nlu import Language
 from policy.config import Profiles
+from policy.schema import ProfileError
 from policy.tree import PolicyEngine
 
-from .transcript import Expect, SenseTurn, Transcript, UserTurn, WaitTurn
+from ..errors import InputError
+from .transcript import (
+    Expect,
+    SenseTurn,
+    Transcript,
+    UserTurn,
+    WaitTurn,
+    load_transcript,
+    transcript_files,
+)
 
 
 @dataclass(frozen=True)
@@ -211,3 +223,40 @@ class Replayer:
                     )
                 )
         return TranscriptResult(transcript.source, transcript.name, tuple(results))
+
+
+@dataclass(frozen=True)
+class ReplayRun:
+    """Replaying a set of files: each valid transcript's result, and each invalid file's error."""
+
+    results: tuple[TranscriptResult, ...]
+    invalid: tuple[ProfileError, ...] = ()
+
+    @property
+    def passed(self) -> int:
+        """How many transcripts held every expectation."""
+        return sum(r.passed for r in self.results)
+
+    @property
+    def failed(self) -> int:
+        """How many transcripts broke an expectation."""
+        return len(self.results) - self.passed
+
+
+def replay_paths(paths: Sequence[str | Path], profiles: Profiles) -> ReplayRun:
+    """Replay every transcript in ``paths`` (files or folders of ``*.yaml``).
+
+    An invalid file does not stop the others; it is reported in ``invalid``. Raises
+    :class:`~assistant.errors.InputError` when the paths hold no file at all.
+    """
+    files = transcript_files(list(paths))
+    if not files:
+        raise InputError("no transcript files found")
+    transcripts, invalid = [], []
+    for path in files:
+        try:
+            transcripts.append(load_transcript(path, profiles))
+        except ProfileError as exc:
+            invalid.append(exc)
+    replayer = Replayer(profiles)
+    return ReplayRun(tuple(replayer.replay(t) for t in transcripts), tuple(invalid))

@@ -19,12 +19,14 @@ from typing import Any
 
 import yaml
 
-from policy.catalogue import ROOMS, normalise_room
 from policy.config import Profiles
 from policy.decision import POLICIES, QUESTIONS
 from policy.household import ALL_GROUPS, Household
 from policy.memory import exact_duration, parse_duration
 from policy.schema import Fields, LineDict, ProfileError, load_yaml_file, load_yaml_text
+
+from ..errors import InputError
+from ..sensors import parse_emotion, parse_room, parse_speaker
 
 DEFAULT_START = datetime(2026, 1, 1, 12, 0, 0)
 DECISIONS = ("grant", "deny", "ask", "none")
@@ -163,44 +165,29 @@ def _parse_sense(data: Any, where: str, source: str, profiles: Profiles, househo
             raise f.error(key, f"unknown sensor; sensors are {', '.join(SENSE_KEYS)}")
         f.has(key)
         value = data[key]
-        if key == "speaker":
-            speaker = f.get(key, str, required=True)
-            if speaker != "unknown" and household.member(speaker) is None:
-                ids = ", ".join(m.id for m in household.members)
-                raise f.error(
-                    key, f"{speaker!r} is not a member of {household.name} (members: {ids}, or unknown)"
+        try:
+            if key == "speaker":
+                changes.append((key, parse_speaker(household, f.get(key, str, required=True))))
+            elif key == "emotion":
+                named = None if value is None else parse_emotion(profiles.emotions, f.get(key, str))
+                changes.append((key, named.name if named is not None else None))
+            elif key in ("valence", "arousal"):
+                number = f.get(
+                    key,
+                    float,
+                    required=True,
+                    check=lambda v: None if -1 <= v <= 1 else "must be between -1 and 1",
                 )
-            changes.append((key, speaker))
-        elif key == "emotion":
-            if value is None or value == "none":
-                changes.append((key, None))
-                continue
-            name = f.get(key, str, required=True)
-            if profiles.emotions.named(name) is None:
-                names = ", ".join(sorted(profiles.emotions.emotions))
-                raise f.error(key, f"unknown emotion {name!r}; named emotions are {names}")
-            changes.append((key, name.lower()))
-        elif key in ("valence", "arousal"):
-            number = f.get(
-                key,
-                float,
-                required=True,
-                check=lambda v: None if -1 <= v <= 1 else "must be between -1 and 1",
-            )
-            changes.append((key, float(number)))
-        elif key == "room":
-            if value is None or value == "none":
-                changes.append((key, None))
-                continue
-            room = normalise_room(f.get(key, str, required=True))
-            if room not in ROOMS:
-                raise f.error(key, f"unknown room {value!r}; rooms are {', '.join(sorted(ROOMS))}")
-            changes.append((key, room))
-        elif key == "adult_present":
-            if value is None or value == "unknown":
-                changes.append((key, None))
-            else:
-                changes.append((key, f.get(key, bool, required=True)))
+                changes.append((key, float(number)))
+            elif key == "room":
+                changes.append((key, None if value is None else parse_room(f.get(key, str))))
+            elif key == "adult_present":
+                if value is None or value == "unknown":
+                    changes.append((key, None))
+                else:
+                    changes.append((key, f.get(key, bool, required=True)))
+        except InputError as exc:
+            raise f.error(key, str(exc)) from exc
     f.done()
     # Each value stays until changed: valence alone keeps the arousal it had (a half reading,
     # judged by the most severe zone the known axis allows, if there was none).

@@ -2255,7 +2255,7 @@ class VoiceTurn:
 
     def to_json(self) -> dict[str, Any]:
         """``arbor decide --json``'s keys (null without a decision) plus ``heard``."""
-        from ..cli import decision_json
+        from ..render import decision_json
 
         keys = (
             "decision", "object", "group", "zone", "policy", "reason", "asks", "allowed_groups",

@@ -1,0 +1,180 @@
+"""The command line is a thin layer over the library (issue 13): what a command does can be
+asked from Python with plain arguments, every query command has --json, the exit codes are the
+same everywhere (0 ok, 1 a check found a problem, 2 bad usage or unreadable input) and said in
+every --help, and a mistyped command or option is answered with the closest one.
+
+Commands run in-process through ``assistant.cli.main`` (the same code ``arbor`` runs), with
+their output captured; the start-up test runs them in fresh processes."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from datetime import datetime
+from pathlib import Path
+
+import pytest
+
+from assistant.check import check_paths
+from assistant.cli import build_parser, main
+from assistant.errors import EXIT_CODES_TEXT, EXIT_FAILED, EXIT_INVALID, EXIT_OK, InputError
+from assistant.render import decision_json
+from assistant.understand import understand
+from assistant.whatif import what_if
+from policy.config import DEFAULT_PROFILES, Profiles
+from policy.memory import parse_duration
+
+ROOT = Path(__file__).resolve().parent.parent
+AT = "2026-03-01T18:00"
+
+
+def _run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    try:
+        code = main(list(argv))
+    except SystemExit as exc:  # argparse's own exits (usage errors, --help)
+        code = int(exc.code or 0)
+    out, err = capsys.readouterr()
+    return code, out, " ".join(err.split())
+
+
+# --- a library under the command line -----------------------------------------------------
+
+
+def test_what_if_takes_plain_arguments_and_matches_arbor_decide_json(profiles: Profiles, capsys) -> None:
+    """`what_if(...)` (today's decide_query) takes plain arguments; `arbor decide --json` prints
+    exactly its decision's JSON."""
+    decision = what_if(
+        profiles, "kitchen knife", speaker="alex", emotion="furious", at=datetime.fromisoformat(AT)
+    )
+    assert (decision.verdict.value, decision.policy) == ("deny", "emotional")
+    code, out, _ = _run(
+        capsys, "decide", "kitchen knife", "--speaker", "alex", "--emotion", "furious", "--at", AT, "--json"
+    )
+    assert code == EXIT_OK
+    assert json.loads(out) == decision_json(decision)
+
+
+def test_what_if_keeps_car_keys_from_someone_given_a_mind_altering_object(profiles: Profiles) -> None:
+    """A cool-down given as plain data (a timedelta) reaches the ordering policy."""
+    d = what_if(
+        profiles,
+        "car keys",
+        speaker="alex",
+        emotion="calm",
+        since_mind_altering=parse_duration("1h"),
+        at=datetime.fromisoformat(AT),
+    )
+    assert (d.verdict.value, d.policy) == ("deny", "ordering"), decision_json(d)
+
+
+def test_what_if_names_the_closest_objects_for_an_unknown_one(profiles: Profiles) -> None:
+    with pytest.raises(InputError, match=r"Closest catalogue names: .*kitchen knife"):
+        what_if(profiles, "kitchen knif")
+
+
+def test_decide_exits_2_naming_the_members_for_an_unknown_speaker(capsys) -> None:
+    code, _, err = _run(capsys, "decide", "book", "--speaker", "alx")
+    assert code == EXIT_INVALID
+    assert "'alx' is not a member" in err and "alex" in err, err
+
+
+def test_decide_exits_2_for_a_reading_out_of_range(capsys) -> None:
+    code, _, err = _run(capsys, "decide", "book", "--valence", "2", "--arousal", "0")
+    assert code == EXIT_INVALID
+    assert "valence must be between -1 and 1" in err, err
+
+
+# --- arbor check --------------------------------------------------------------------------
+
+
+def test_check_json_lists_every_file_and_exits_1_when_one_is_invalid(tmp_path: Path, capsys) -> None:
+    """`check` found invalid data: exit 1; the JSON names the file, the line and the key."""
+    shutil.copy(DEFAULT_PROFILES / "households" / "demo.yaml", tmp_path / "a_demo.yaml")
+    bad = tmp_path / "b_bad.yaml"
+    bad.write_text("name: Bad\nmembers:\n  - id: ann\n    age: old\n")
+    code, out, _ = _run(capsys, "check", str(tmp_path), "--json")
+    assert code == EXIT_FAILED
+    report = json.loads(out)
+    assert (report["valid"], report["invalid"], report["ok"]) == (1, 1, False)
+    bad_entry = report["files"][1]
+    assert bad_entry["path"] == str(bad) and bad_entry["ok"] is False
+    assert bad_entry["line"] == 4 and "age" in bad_entry["key"], bad_entry
+
+
+def test_check_of_the_shipped_data_exits_0(profiles: Profiles) -> None:
+    run = check_paths([DEFAULT_PROFILES], profiles)
+    assert run.ok and len(run.files) >= 4, run.to_dict()
+
+
+def test_check_exits_2_for_a_path_that_does_not_exist(tmp_path: Path, capsys) -> None:
+    code, _, err = _run(capsys, "check", str(tmp_path / "nowhere.yaml"))
+    assert code == EXIT_INVALID
+    assert "nowhere.yaml" in err, err
+
+
+# --- arbor understand ---------------------------------------------------------------------
+
+
+def test_understand_reads_a_typo_as_the_object_without_deciding(profiles: Profiles, capsys) -> None:
+    """`understand` prints how the words read: intent, the template's slot, the object and how
+    it matched (here a typo)."""
+    code, out, _ = _run(capsys, "understand", "can", "i", "have", "a", "hamer", "--json")
+    assert code == EXIT_OK
+    reading = json.loads(out)
+    assert reading["intent"] == "fetch" and reading["explicit_fetch"] is True
+    assert reading["mention"]["object"] == "hammer" and reading["mention"]["how"] == "typo"
+    assert reading == json.loads(json.dumps(understand(profiles, "can i have a hamer").to_dict()))
+
+
+def test_understand_lists_the_candidates_of_words_that_fit_several(profiles: Profiles) -> None:
+    mention = understand(profiles, "bring me the knife").mention
+    assert mention is not None and mention.how == "several"
+    assert {"kitchen knife", "pocket knife"} <= set(mention.candidates)
+
+
+def test_understand_takes_a_member_name_as_a_person_not_an_object(profiles: Profiles) -> None:
+    """ "Rose" is Grandma Rose in the demo household, never an object."""
+    reading = understand(profiles, "bring rose the blanket", speaker="alex")
+    assert reading.mention is not None and reading.mention.object == "blanket", reading
+
+
+# --- arbor replay -------------------------------------------------------------------------
+
+
+def test_replay_json_prints_one_object_per_transcript(capsys) -> None:
+    files = sorted((ROOT / "transcripts").glob("*.yaml"))[:2]
+    code, out, _ = _run(capsys, "replay", *map(str, files), "--json")
+    assert code == EXIT_OK
+    lines = [json.loads(line) for line in out.splitlines()]
+    assert len(lines) == 2 and all(r["passed"] for r in lines), lines
+
+
+# --- usage: exit codes, help, suggestions ---------------------------------------------------
+
+
+def test_every_help_ends_with_the_exit_codes() -> None:
+    """Each command's --help says the exit codes, in the one sentence of assistant.errors."""
+    parser = build_parser(every=True)
+    sub = next(a for a in parser._actions if a.dest == "command")
+    helps = {"arbor": parser.format_help(), **{n: p.format_help() for n, p in sub.choices.items()}}
+    assert len(helps) > 15
+    for name, text in helps.items():
+        assert EXIT_CODES_TEXT in " ".join(text.split()), name
+
+
+def test_a_mistyped_command_suggests_the_closest(capsys) -> None:
+    code, _, err = _run(capsys, "shwo")
+    assert code == EXIT_INVALID
+    assert "did you mean 'show'?" in err, err
+
+
+def test_a_mistyped_option_suggests_the_closest_option_of_its_command(capsys) -> None:
+    code, _, err = _run(capsys, "replay", "transcripts", "--jsn")
+    assert code == EXIT_INVALID
+    assert "did you mean '--json'?" in err, err
+
+
+def test_a_mistyped_choice_suggests_the_closest(capsys) -> None:
+    code, _, err = _run(capsys, "audit", "verfy")
+    assert code == EXIT_INVALID
+    assert "did you mean 'verify'?" in err, err
