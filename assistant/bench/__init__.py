@@ -15,6 +15,7 @@
 
 from __future__ import annotations
 
+import resource
 import statistics
 import subprocess
 import sys
@@ -25,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 import py_trees
+from rich.table import Table
 
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import Profiles
@@ -267,36 +269,44 @@ RECORD_COMMANDS: dict[str, list[str]] = {
 start-up test (``{out}`` is a file in a temporary folder)."""
 
 
+def _timed(cmd: list[str], cwd: Path) -> tuple[float, float]:
+    """Wall and CPU seconds (user + system) of one command in a new process; it must succeed.
+    CPU time is what start-up costs; wall time also holds the wait for a busy machine."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    wall = _wall(cmd, cwd, check=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
 def bench_record_cold_start(profiles: Profiles, repeats: int) -> dict[str, Any]:
-    """Wall time of each record command in a new process, against ``python -c pass``, interleaved."""
+    """Each record command in a new process against ``python -c pass``, interleaved: medians
+    of wall and CPU time."""
     with tempfile.TemporaryDirectory(prefix="arbor-bench-") as tmp:
         data = Path(tmp) / "data"
         record_sample_session(data, profiles)
         out = str(Path(tmp) / "export.yaml")
-        times: dict[str, list[float]] = {name: [] for name in RECORD_COMMANDS}
-        python: list[float] = []
+        runs: dict[str, list[tuple[float, float]]] = {
+            name: [] for name in ("python -c pass", *RECORD_COMMANDS)
+        }
         for _ in range(repeats):
-            python.append(_wall([sys.executable, "-c", "pass"], ROOT))
+            runs["python -c pass"].append(_timed([sys.executable, "-c", "pass"], ROOT))
             for name, argv in RECORD_COMMANDS.items():
-                cmd = [
-                    sys.executable,
-                    "-m",
-                    "assistant.cli",
-                    *(a.format(out=out) for a in argv),
-                    "--data",
-                    str(data),
-                ]
-                times[name].append(_wall(cmd, ROOT, check=True))
-    base = statistics.median(python)
+                args = [a.format(out=out) for a in argv]
+                runs[name].append(
+                    _timed([sys.executable, "-m", "assistant.cli", *args, "--data", str(data)], ROOT)
+                )
+
+    def medians(pairs: list[tuple[float, float]]) -> dict[str, float]:
+        return {
+            "median_s": round(statistics.median(w for w, _ in pairs), 3),
+            "cpu_median_s": round(statistics.median(c for _, c in pairs), 3),
+        }
+
+    base = medians(runs.pop("python -c pass"))
     return {
-        "python_alone_median_s": round(base, 3),
-        "commands": {
-            name: {
-                "median_s": round(statistics.median(ts), 3),
-                "over_python_s": round(statistics.median(ts) - base, 3),
-            }
-            for name, ts in times.items()
-        },
+        "python_alone_median_s": base["median_s"],
+        "python_alone_cpu_median_s": base["cpu_median_s"],
+        "commands": {name: medians(pairs) for name, pairs in runs.items()},
     }
 
 
@@ -338,10 +348,8 @@ def run_benchmarks(profiles: Profiles, *, quick: bool = False, progress: Any = N
     return report
 
 
-def report_table(report: dict[str, Any]):
+def report_table(report: dict[str, Any]) -> Table:
     """The figures as a rich table, each against its target."""
-    from rich.table import Table
-
     d, t, r, c = report["decision"], report["text_turn"], report["replay"], report["cold_start"]
 
     def mark(ok: bool) -> str:
@@ -399,8 +407,8 @@ def report_table(report: dict[str, Any]):
         for name, figures in rc["commands"].items():
             table.add_row(
                 f"cold start ({name})",
-                f"median {figures['median_s']} s",
-                f"python alone {rc['python_alone_median_s']} s (+{figures['over_python_s']} s)",
+                f"median {figures['median_s']} s, cpu {figures['cpu_median_s']} s",
+                f"python alone {rc['python_alone_median_s']} s, cpu {rc['python_alone_cpu_median_s']} s",
                 "< 1 s",
                 mark(figures["median_s"] < 1),
             )

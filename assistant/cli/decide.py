@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import argparse
 import json
-from typing import Any
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 from policy.config import load_profiles
 from policy.memory import parse_duration
@@ -15,22 +16,21 @@ from ..sensors import parse_adult, parse_allergies, parse_time
 from ..whatif import what_if
 from .parser import add_command, console, household_option, json_option, speaker_option
 
+T = TypeVar("T")
 
-def _duration(flag: str, value: str | None):
-    if not value:
+
+def _option(flag: str, parse: Callable[[str], T], value: str | None) -> T | None:
+    """``value`` parsed, None when not given; a bad value is a usage error naming the flag."""
+    if value is None:
         return None
     try:
-        return parse_duration(value)
-    except ValueError as exc:
+        return parse(value)
+    except ValueError as exc:  # InputError is a ValueError, as parse_duration raises
         raise UsageError(f"{flag}: {exc}") from exc
 
 
 def cmd_decide(args: argparse.Namespace) -> int:
     """Parse the facts, decide once, print the decision (or its JSON)."""
-    if args.emotion and args.valence is not None:
-        raise UsageError("give --emotion or --valence/--arousal, not both")
-    if (args.valence is None) != (args.arousal is None):
-        raise UsageError("--valence and --arousal go together")
     decision = what_if(
         load_profiles(args.profiles),
         args.object,
@@ -40,12 +40,14 @@ def cmd_decide(args: argparse.Namespace) -> int:
         valence=args.valence,
         arousal=args.arousal,
         room=args.room,
-        adult_present=parse_adult(args.adult_present) if args.adult_present is not None else None,
+        adult_present=_option("--adult-present", parse_adult, args.adult_present),
         use=args.use,
-        allergies=parse_allergies(args.allergies) if args.allergies is not None else None,
-        since_dangerous=_duration("--since-dangerous", args.since_dangerous),
-        since_mind_altering=_duration("--since-mind-altering", args.since_mind_altering),
-        at=parse_time(args.at) if args.at else None,
+        allergies=_option("--allergies", parse_allergies, args.allergies),
+        since_dangerous=_option("--since-dangerous", parse_duration, args.since_dangerous or None),
+        since_mind_altering=_option(
+            "--since-mind-altering", parse_duration, args.since_mind_altering or None
+        ),
+        at=_option("--at", parse_time, args.at or None),
     )
     if args.json:
         print(json.dumps(decision_json(decision), indent=2))
