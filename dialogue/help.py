@@ -15,13 +15,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from enum import StrEnum
-from functools import cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
+from policy.helplines import load_help_lines
 from policy.household import Household
-from policy.schema import Fields, load_yaml_file
 
-from .nlu import Answers
+if TYPE_CHECKING:
+    from .nlu import Answers
 
 
 class AlertReason(StrEnum):
@@ -71,30 +72,11 @@ class HelpAlert:
         }
 
 
-HELP_LINES_FILE = "help_lines.yaml"
-
-
-@cache
-def _help_lines(directory: str) -> tuple[dict[str, str], str]:
-    path = Path(directory) / HELP_LINES_FILE
-    f = Fields(load_yaml_file(path), "", source=str(path))
-    default = f.get("default", str, required=True)
-    lines: dict[str, str] = {}
-    by_code = f.get("jurisdictions", dict, required=True)
-    for code, text in by_code.items():
-        if not isinstance(text, str) or not text.strip():
-            raise f.error(f"jurisdictions.{code}", "must be the words that name the help line")
-        lines[str(code).upper()] = text.strip()
-    f.done()
-    return lines, default
-
-
 def help_line(household: Household, profiles_dir: str | Path) -> str:
     """The help line the crisis reply names: the household's own, else its jurisdiction's default."""
     if household.help_line:
         return household.help_line
-    lines, default = _help_lines(str(profiles_dir))
-    return lines.get(household.jurisdiction or "", default)
+    return load_help_lines(str(profiles_dir)).for_jurisdiction(household.jurisdiction)
 
 
 def help_contacts(household: Household, speaker: str) -> tuple[str, ...]:
