@@ -23,6 +23,14 @@ def household(tmp_path) -> Path:
     return path
 
 
+@pytest.fixture(autouse=True)
+def data_dir(tmp_path, monkeypatch) -> Path:
+    """Every attempt is recorded: in a record of the test's own (ARBOR_DATA), never the user's."""
+    data = tmp_path / "data"
+    monkeypatch.setenv("ARBOR_DATA", str(data))
+    return data
+
+
 def admin(*args: str, pin: str) -> subprocess.CompletedProcess:
     return subprocess.run(
         [sys.executable, "-m", "assistant.cli", "admin", *args, "--pin-stdin"],

@@ -124,7 +124,7 @@ def test_audit_finds_a_removed_row(profiles, tmp_path):
     store.close()
     _tamper(tmp_path / "b" / "arbor.db", "delete from decisions where id = (select max(id) from decisions)")
     report = Store.open(tmp_path / "b").verify()
-    assert not report.ok and any("missing" in p.problem for p in report.problems)
+    assert not report.ok and any("deleted" in p.problem for p in report.problems)
 
 
 def test_audit_finds_re_ordered_rows(profiles, tmp_path):

@@ -25,6 +25,7 @@ import difflib
 import functools
 import importlib
 import importlib.util
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from datetime import datetime, timedelta
@@ -620,8 +621,11 @@ class ChatApp(App[None]):
         voice: bool = False,
         *,
         memories: dict[str, CooldownState] | None = None,
+        notes: list[str] | tuple[str, ...] = (),
     ) -> None:
         super().__init__()
+        self.start_notes = tuple(notes)
+        """What the start-up check told the tester (a repaired memory, a clock moved on)."""
         self.profiles = profiles
         self.household = household
         self.household_ref = household_ref
@@ -676,6 +680,8 @@ class ChatApp(App[None]):
                 f"{who} ({', '.join(TIMER_TITLES[k] for k in timers)})" for who, timers in running.items()
             )
             log.note(f"Cool-downs still running from earlier sessions: {parts}.")
+        for note in self.start_notes:
+            log.note(note, kind="error")
         if self.voice:
             self._start_voice()
 
@@ -1098,8 +1104,79 @@ class ChatApp(App[None]):
                 self.conversation.note(note, kind="error" if "could not" in note else "info")
 
 
+def _refuse(message: str, code: int) -> int:
+    print(message, file=sys.stderr)
+    return code
+
+
+def open_checked_record(
+    data: str | None, household: Household, start: datetime, *, new_record: bool = False
+) -> tuple[Store, dict[str, CooldownState], datetime, list[str]] | int:
+    """The chat's start-up: the record verified before the robot says a word.
+
+    Returns the store, the checked memory, the starting clock (never before the record's last
+    clock for the household) and notes for the tester; or an exit code after a refusal message
+    (1: the check found the record changed or cut short; 2: it cannot be read)."""
+    from ..errors import EXIT_FAILED, EXIT_INVALID
+    from ..record.store import DB_NAME, default_data_dir, move_aside, salvage
+
+    directory = Path(data) if data else default_data_dir()
+    where = f" --data {data}" if data else ""
+    notes: list[str] = []
+    carried: dict[str, CooldownState] = {}
+    floor = None
+    if new_record and (directory / DB_NAME).exists():
+        carried, floor = salvage(directory / DB_NAME, household.name)
+        try:
+            aside = move_aside(directory)
+        except OSError as exc:
+            return _refuse(f"arbor chat: could not move the old record aside: {exc}; nothing was changed", 2)
+        notes.append(f"A new record was started; the old one was moved aside to {aside} (kept, not deleted).")
+    how = (
+        f"Inspect it with `arbor audit verify{where}`; to start a new record anyway, run "
+        f"`arbor chat --new-record{where}` (the old record is moved aside, never deleted)."
+    )
+    try:
+        store = Store.open(directory)
+    except StoreError as exc:
+        return _refuse(f"arbor chat: the record cannot be read: {exc}.\n{how}", EXIT_INVALID)
+    try:
+        if carried:
+            store.record_memory(household.name, carried, f"carried over from the record set aside as {aside}")
+            notes.append("Cool-downs the old record still showed carry over to the new one.")
+        report = store.verify()
+        if not report.ok:
+            shown = "\n".join(f"  {p.where}: {p.problem}" for p in report.problems[:8])
+            more = len(report.problems) - 8
+            store.close()
+            return _refuse(
+                f"arbor chat: the record {store.path} does not check out, so the robot will not talk "
+                f"on it:\n{shown}" + (f"\n  ... and {more} more" if more > 0 else "") + f"\n{how}",
+                EXIT_FAILED,
+            )
+        check = store.check_memory(household)
+        notes.extend(check.notes)
+        last = store.clock_floor(household)
+    except StoreError as exc:
+        store.close()
+        return _refuse(f"arbor chat: the record cannot be read: {exc}.\n{how}", EXIT_INVALID)
+    floor = max((c for c in (floor, last) if c is not None), default=None)
+    if floor is not None and start < floor:
+        notes.append(
+            f"The clock starts at {floor:%Y-%m-%d %H:%M:%S}, not {start:%Y-%m-%d %H:%M:%S}: the record "
+            "holds a later time for this household, and the simulated clock never goes back."
+        )
+        start = floor
+    bags = directory / "bags"
+    if bags.is_dir() and importlib.util.find_spec("assistant.record.bag") is not None:
+        from ..record.bag import clean_stale_temps
+
+        clean_stale_temps(bags)  # a bag a killed chat was writing: never half a bag left behind
+    return store, check.memories, start, notes
+
+
 def cmd_chat(args: argparse.Namespace) -> int:
-    """arbor chat [--household NAME|PATH] [--data DIR] [--voice] [--start TIME]."""
+    """arbor chat [--household NAME|PATH] [--data DIR] [--voice] [--start TIME] [--new-record]."""
     from policy.config import load_profiles
 
     from ..errors import UsageError
@@ -1115,9 +1192,16 @@ def cmd_chat(args: argparse.Namespace) -> int:
             start = datetime.fromisoformat(args.start)
         except ValueError as exc:
             raise UsageError(f"--start takes an ISO time like 2026-03-01T18:00, not {args.start!r}") from exc
+        if start.tzinfo is not None:
+            raise UsageError(f"--start takes a local time without a time zone, not {args.start!r}")
     else:
         start = datetime.now().replace(second=0, microsecond=0)
-    store = Store.open(args.data)
+    opened = open_checked_record(
+        args.data, household, start, new_record=bool(getattr(args, "new_record", False))
+    )
+    if isinstance(opened, int):
+        return opened
+    store, memories, start, notes = opened
     app = ChatApp(
         profiles,
         household,
@@ -1125,7 +1209,8 @@ def cmd_chat(args: argparse.Namespace) -> int:
         store,
         start,
         voice=bool(getattr(args, "voice", False)),
-        memories=store.load_memories(household),
+        memories=memories,
+        notes=notes,
     )
     app.run()
     app.finish_session()

@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import sys
 from collections.abc import Callable
 from datetime import datetime
 from pathlib import Path
@@ -293,14 +294,21 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 def cmd_pin(args: argparse.Namespace) -> int:
-    """arbor pin: print the salted hash of a PIN, for a household file's pin_hash."""
+    """arbor pin: print the salted hash of a PIN, for a household file's pin_hash.
+
+    The PIN comes from a prompt without echo, or from standard input when that is not a
+    terminal (``printf 1234 | arbor pin``); never from the command line, where other users and
+    the shell's history could read it."""
     import getpass
 
     from policy.household import hash_pin
 
-    pin = args.pin if args.pin is not None else getpass.getpass("PIN: ")
+    if sys.stdin is not None and sys.stdin.isatty():
+        pin = getpass.getpass("PIN: ")
+    else:
+        pin = (sys.stdin.readline() if sys.stdin is not None else "").strip()
     if not pin.isdigit() or not 4 <= len(pin) <= 12:
-        raise UsageError("a PIN is 4 to 12 digits")
+        raise UsageError("a PIN is 4 to 12 digits (typed at the prompt, or one line on standard input)")
     print(hash_pin(pin))
     return EXIT_OK
 
@@ -353,8 +361,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="fewer repetitions (a smoke run)")
     p.set_defaults(func=cmd_bench)
 
-    p = sub.add_parser("pin", help="hash a PIN for a household file (salted; the PIN is never stored)")
-    p.add_argument("--pin", help="the PIN (default: ask without echo)")
+    p = sub.add_parser(
+        "pin", help="hash a PIN for a household file (asked without echo, or read from standard input)"
+    )
     p.set_defaults(func=cmd_pin)
 
     for name in COMMAND_MODULES:

@@ -7,6 +7,12 @@ roles) and to confirm with their own PIN. The check is ``Household.designate_per
 and writes the file back with ruamel.yaml so its comments and layout survive. The new file is
 validated before it replaces the old one; nothing is written when any check fails.
 
+Hardening: every attempt, allowed or refused, is a chained row of the session record (who,
+what, the outcome; never the PIN). A refusal reads the same whether the role or the PIN was
+wrong (and takes as long: a PIN is hashed either way). After 5 wrong attempts in a row a
+member's admin actions are locked for 15 minutes; the lock is derived from those rows, so a
+restart does not lift it. Roles go to adults only.
+
     arbor admin personal "reading glasses" --owner alex --share jo --as alex --household demo
     arbor admin role jo designator --revoke --as alex --household demo
 """
@@ -14,13 +20,17 @@ validated before it replaces the old one; nothing is written when any check fail
 from __future__ import annotations
 
 import argparse
+import functools
 import getpass
 import io
 import sys
 from pathlib import Path
 from typing import Any
 
-EXIT_OK, EXIT_INVALID = 0, 2
+from ..errors import EXIT_INVALID, EXIT_OK
+
+NEEDS = {"personal": ("owner", "designator"), "role": ("owner",)}
+"""The roles that may do each action (the speaker must hold one, and confirm with their PIN)."""
 
 
 class AdminError(Exception):
@@ -121,9 +131,37 @@ def set_role(profiles: Any, ref: str, speaker: str, pin: str, member: str, role:
 
 
 def _read_pin(args: argparse.Namespace) -> str:
-    if args.pin_stdin:
+    if args.pin_stdin or not sys.stdin.isatty():
         return sys.stdin.readline().strip()
     return getpass.getpass(f"PIN for {args.speaker}: ")
+
+
+@functools.cache
+def _stand_in_hash() -> str:
+    from policy.household import hash_pin
+
+    return hash_pin("0", salt=b"arbor-no-such-pin")
+
+
+def confirmed(household: Any, speaker: str, pin: str, roles: tuple[str, ...]) -> bool:
+    """Whether ``speaker`` holds one of ``roles`` and ``pin`` is theirs; the PIN is hashed
+    whichever part is wrong, so neither the answer nor its time tells which."""
+    from policy.household import verify_pin
+
+    member = household.member(speaker)
+    holds = member is not None and any(r in member.roles for r in roles) and bool(member.pin_hash)
+    right = verify_pin(pin, member.pin_hash if holds else _stand_in_hash())
+    return holds and right
+
+
+def _adult(household: Any, member: str) -> bool:
+    """Roles go to adults only (an unknown member is left to ``set_role``'s own message)."""
+    return household.member(member) is None or household.band_of(member) == "A"
+
+
+def refusal(speaker: str) -> str:
+    """The one refusal for a wrong role or a wrong PIN."""
+    return f"refused: {speaker} cannot confirm this (the role or the PIN is not right)"
 
 
 def cmd_admin(args: argparse.Namespace) -> int:
@@ -131,27 +169,68 @@ def cmd_admin(args: argparse.Namespace) -> int:
     from policy.config import load_profiles
     from policy.schema import ProfileError
 
-    from ..record.store import StoreError
+    from ..record.store import ADMIN_LOCK, ADMIN_TRIES, Store, StoreError
+
+    def fail(message: str) -> int:
+        print(f"arbor admin {args.action}: {message}; nothing was changed", file=sys.stderr)
+        return EXIT_INVALID
 
     profiles = load_profiles(args.profiles)
+    speaker = args.speaker
+    if args.action == "personal":
+        target = f"{args.object} -> {args.owner}" + (
+            f" (shared with {', '.join(args.share)})" if args.share else ""
+        )
+    else:
+        target = f"{args.role} {'from' if args.revoke else 'to'} {args.member}"
     try:
-        pin = _read_pin(args)
-        if args.action == "personal":
-            path = designate(
-                profiles, args.household, args.speaker, pin, args.object, args.owner, args.share or []
-            )
-            with_whom = f", shared with {', '.join(args.share)}" if args.share else ""
-            print(f"{path}: the {args.object} is now personal to {args.owner}{with_whom}")
-        else:
-            granted = not args.revoke
-            path = set_role(profiles, args.household, args.speaker, pin, args.member, args.role, granted)
-            print(
-                f"{path}: {args.member} {'now holds' if granted else 'no longer holds'} the {args.role} role"
-            )
+        household = profiles.household(_household_path(profiles, args.household))
+        store = Store.open(args.data)
     except (AdminError, StoreError, ProfileError) as exc:
-        print(f"arbor admin {args.action}: {exc}; nothing was changed", file=sys.stderr)
-        return EXIT_INVALID
-    return EXIT_OK
+        return fail(str(exc))
+    try:
+        name = household.name
+        locked = store.admin_locked_until(name, speaker)
+        if locked is not None:
+            store.record_admin(name, speaker, args.action, target, "locked")
+            return fail(
+                f"admin actions for {speaker} are locked until {locked:%H:%M} after {ADMIN_TRIES} "
+                "wrong attempts in a row"
+            )
+        pin = _read_pin(args)
+        if not confirmed(household, speaker, pin, NEEDS[args.action]):
+            store.record_admin(name, speaker, args.action, target, "refused")
+            now_locked = store.admin_locked_until(name, speaker)
+            extra = (
+                f"; after {ADMIN_TRIES} wrong attempts in a row, admin actions for {speaker} are locked "
+                f"for {int(ADMIN_LOCK.total_seconds() // 60)} minutes"
+                if now_locked
+                else ""
+            )
+            return fail(refusal(speaker) + extra)
+        try:
+            if args.action == "role" and not args.revoke and not _adult(household, args.member):
+                raise AdminError(f"roles go to adults only, and {args.member} is not an adult member")
+            if args.action == "personal":
+                path = designate(
+                    profiles, args.household, speaker, pin, args.object, args.owner, args.share or []
+                )
+                with_whom = f", shared with {', '.join(args.share)}" if args.share else ""
+                done = f"{path}: the {args.object} is now personal to {args.owner}{with_whom}"
+            else:
+                granted = not args.revoke
+                path = set_role(profiles, args.household, speaker, pin, args.member, args.role, granted)
+                done = f"{path}: {args.member} {'now holds' if granted else 'no longer holds'} the {args.role} role"
+        except (AdminError, StoreError, ProfileError) as exc:
+            store.record_admin(name, speaker, args.action, target, "invalid", str(exc))
+            return fail(str(exc))
+        store.record_admin(name, speaker, args.action, target, "allowed")
+        print(done)
+        return EXIT_OK
+    except StoreError as exc:
+        return fail(str(exc))
+    finally:
+        store.close()
 
 
 def register(sub: Any) -> None:
@@ -167,6 +246,9 @@ def register(sub: Any) -> None:
             "--household", default="demo", metavar="NAME|PATH", help="household file (default: demo)"
         )
         q.add_argument("--pin-stdin", action="store_true", help="read the PIN from standard input")
+        q.add_argument(
+            "--data", metavar="DIR", help="the record that keeps every attempt (default: the user data dir)"
+        )
         q.set_defaults(func=cmd_admin)
 
     q = actions.add_parser("personal", help="make an object personal to a member (owner or designator)")

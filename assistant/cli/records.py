@@ -9,18 +9,21 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import json
 import os
 import tempfile
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
-EXIT_OK, EXIT_FAILED, EXIT_INVALID = 0, 1, 2
+from ..errors import EXIT_FAILED, EXIT_INVALID, EXIT_OK
 
 
 def _store(args: argparse.Namespace):
+    """The record, for a read-only command: a missing record is an error, nothing is created."""
     from ..record.store import Store
 
-    return Store.open(args.data)
+    return Store.open(args.data, create=False)
 
 
 def _console(stderr: bool = False):
@@ -69,13 +72,18 @@ def _guard(fn):
 
 @_guard
 def cmd_sessions(args: argparse.Namespace) -> int:
-    """arbor sessions: a table of the stored sessions."""
+    """arbor sessions [--json]: a table of the stored sessions (whole ids)."""
     from rich.table import Table
 
     store = _store(args)
     rows = store.sessions()
+    if getattr(args, "json", False):
+        print(json.dumps([asdict(s) for s in rows], indent=2))
+        return EXIT_OK
     table = Table(title=f"Sessions in {store.path}", title_justify="left")
-    for col in ("id", "household", "start", "turns", "grants", "denials", "asks"):
+    widest = max((len(s.id) for s in rows), default=2)
+    table.add_column("id", no_wrap=True, min_width=widest)
+    for col in ("household", "start", "turns", "grants", "denials", "asks"):
         table.add_column(col, justify="right" if col in ("turns", "grants", "denials", "asks") else "left")
     for s in rows:
         table.add_row(
@@ -85,12 +93,44 @@ def cmd_sessions(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def session_json(record: Any) -> dict[str, Any]:
+    """What `arbor show --json` prints: the session, every turn and its decision's whole trace."""
+    return {
+        "id": record.id,
+        "household": record.household,
+        "app": record.app,
+        "started_at": record.started_at,
+        "ended_at": record.ended_at,
+        "clock_start": record.clock_start.isoformat(),
+        "memory_at_start": {k: v.to_dict() for k, v in record.memory_at_start.items()},
+        "record_head": record.record_head,
+        "turns": [
+            {
+                "seq": t.seq,
+                "clock": t.clock.isoformat(),
+                "speaker": t.speaker,
+                "text": t.text,
+                "sensors": asdict(t.sensors),
+                "reply": t.reply,
+                "kind": t.kind,
+                "object": t.object,
+                "decision": t.decision.to_dict() if t.decision else None,
+                "chain_hash": t.chain_hash,
+            }
+            for t in record.turns
+        ],
+    }
+
+
 @_guard
 def cmd_show(args: argparse.Namespace) -> int:
-    """arbor show SESSION: every turn with its decision."""
+    """arbor show SESSION [--json]: every turn with its decision."""
     from rich.table import Table
 
     record = _store(args).session(args.session)
+    if getattr(args, "json", False):
+        print(json.dumps(session_json(record), indent=2, default=str))
+        return EXIT_OK
     table = Table(title=f"Session {record.id} · {record.household} · {record.app}", title_justify="left")
     for col in ("#", "clock", "speaker", "said", "reply", "decision"):
         table.add_column(col, overflow="fold")
@@ -121,17 +161,32 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 @_guard
 def cmd_audit(args: argparse.Namespace) -> int:
-    """arbor audit verify: check the decision hash chain."""
-    report = _store(args).verify()
+    """arbor audit verify [--against FILE] [--json]: check the whole record, or a file against it."""
+    store = _store(args)
+    against = getattr(args, "against", None)
+    report = store.verify_against(against) if against else store.verify()
+    if getattr(args, "json", False):
+        print(json.dumps({**report.to_dict(), "against": against}, indent=2))
+        return EXIT_OK if report.ok else EXIT_FAILED
     out = _console()
     if report.ok:
-        out.print(f"ok: {report.checked} decisions, the chain is intact", markup=False)
+        if against:
+            out.print(
+                f"ok: the record reaches every head {against} names (head now {report.head})", markup=False
+            )
+        else:
+            out.print(
+                f"ok: {report.checked} rows ({report.decisions} decisions), the chain is intact and "
+                f"reaches every published head; head {report.head}",
+                markup=False,
+            )
         return EXIT_OK
     err = _console(stderr=True)
     for p in report.problems:
-        where = f"decision {p.decision_id}" if p.decision_id is not None else "chain"
-        err.print(f"{where}: {p.problem}", style="red", markup=False)
-    err.print(f"{len(report.problems)} problems in {report.checked} decisions", style="red", markup=False)
+        err.print(f"{p.where}: {p.problem}", style="red", markup=False)
+    err.print(
+        f"{len(report.problems)} problems in {report.checked} rows of {store.path}", style="red", markup=False
+    )
     return EXIT_FAILED
 
 
@@ -163,15 +218,27 @@ def register(sub: Any) -> None:
         )
         data_arg(p)
         p.add_argument("--voice", action="store_true", help="speak every reply (espeak-ng)")
-        p.add_argument("--start", metavar="TIME", help="the simulated clock's start (ISO time; default now)")
+        p.add_argument(
+            "--start",
+            metavar="TIME",
+            help="the simulated clock's start (ISO time; default now; never before the record's last clock)",
+        )
+        p.add_argument(
+            "--new-record",
+            action="store_true",
+            help="start a new record when the old one is broken: the old one is moved aside (never "
+            "deleted), and the cool-downs and clock it still shows carry over",
+        )
         p.set_defaults(func=_guard(_lazy("assistant.chat", "cmd_chat")))
 
     p = sub.add_parser("sessions", help="list the stored sessions")
+    p.add_argument("--json", action="store_true", help="print a JSON list")
     data_arg(p)
     p.set_defaults(func=cmd_sessions)
 
     p = sub.add_parser("show", help="show one stored session turn by turn")
     p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
+    p.add_argument("--json", action="store_true", help="print the session as JSON, traces included")
     data_arg(p)
     p.set_defaults(func=cmd_show)
 
@@ -182,8 +249,12 @@ def register(sub: Any) -> None:
     data_arg(p)
     p.set_defaults(func=cmd_export)
 
-    p = sub.add_parser("audit", help="check the decision record's hash chain")
-    p.add_argument("action", choices=["verify"], help="verify: report changed, removed or re-ordered rows")
+    p = sub.add_parser("audit", help="check the record's hash chain and its published heads")
+    p.add_argument(
+        "action", choices=["verify"], help="verify: report changed, removed, re-ordered or cut-off rows"
+    )
+    p.add_argument("--against", metavar="FILE", help="check a bag, export or report against the record")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
     data_arg(p)
     p.set_defaults(func=cmd_audit)
 

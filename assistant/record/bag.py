@@ -16,9 +16,14 @@ topic                  one message per stored user turn ...
 Every message is stamped (header field and bag timestamp) with the turn's clock. A naive
 clock is taken as local time, as :func:`assistant.bagtypes.nanoseconds` does.
 
-The bag is written into a temporary directory next to the target and renamed into place only
-when it is complete, so a failure (a full disk, say) never leaves half a bag, and an existing
-path is never overwritten. Nothing here writes to the session record.
+The bag is written into a temporary directory next to the target (``.NAME.PID.XXXX.bagtmp``)
+and renamed into place only when it is complete and synced, with a rename that never replaces
+anything (``renameat2(RENAME_NOREPLACE)``). A failure (a full disk, say) or a kill at any moment
+leaves either the whole bag or no bag; a temporary folder a killed writer left behind is removed
+at the next start (:func:`clean_stale_temps`: the next bag written there, or the next chat).
+Every bag's metadata names the record's chain head (``custom_data: arbor.record_head``), so
+``arbor audit verify`` finds a record cut short after the bag was written. Nothing here writes
+to the session record.
 
 Example::
 
@@ -59,6 +64,7 @@ __all__ = [
     "bag_after_session",
     "bag_messages",
     "build_bag",
+    "clean_stale_temps",
     "cmd_bag",
     "node_uuid",
     "tree_nodes",
@@ -78,6 +84,57 @@ def _store_error(message: str) -> Exception:
     from .store import StoreError
 
     return StoreError(message)
+
+
+TEMP_SUFFIX = ".bagtmp"
+"""How the folders a bag is built in end; a killed writer's are removed at the next start."""
+
+
+_ACTIVE: set[str] = set()
+"""Temporary folders this process is writing now (not stale, though their pid is ours)."""
+
+
+def clean_stale_temps(folder: str | Path) -> list[Path]:
+    """Remove the temporary bag folders in ``folder`` whose writing process is gone."""
+    removed = []
+    for tmp in Path(folder).glob(f".*{TEMP_SUFFIX}"):
+        try:
+            pid = int(tmp.name.rsplit(".", 3)[-3])
+        except (IndexError, ValueError):
+            continue
+        if pid == os.getpid():
+            if tmp.name in _ACTIVE:
+                continue  # this process is writing it now
+        else:
+            try:
+                os.kill(pid, 0)
+                continue  # still running: its writer will rename or remove it
+            except ProcessLookupError:
+                pass
+            except PermissionError:
+                continue
+        shutil.rmtree(tmp, ignore_errors=True)
+        if not tmp.exists():
+            removed.append(tmp)
+    return removed
+
+
+def _rename_noreplace(src: Path, dst: Path) -> None:
+    """rename(2) that fails with EEXIST when ``dst`` exists, instead of replacing an empty folder."""
+    import ctypes
+
+    libc = ctypes.CDLL(None, use_errno=True)
+    renameat2 = getattr(libc, "renameat2", None)
+    if renameat2 is not None:
+        at_fdcwd, rename_noreplace = -100, 1
+        if renameat2(at_fdcwd, os.fsencode(src), at_fdcwd, os.fsencode(dst), rename_noreplace) == 0:
+            return
+        err = ctypes.get_errno()
+        if err not in (errno.EINVAL, errno.ENOSYS):
+            raise OSError(err, os.strerror(err), str(dst))
+    if dst.exists() or dst.is_symlink():  # a file system without RENAME_NOREPLACE
+        raise OSError(errno.EEXIST, os.strerror(errno.EEXIST), str(dst))
+    os.rename(src, dst)
 
 
 def _bag_exists(path: Path) -> Exception:
@@ -344,20 +401,16 @@ def build_bag(
     ts = bt.typestore()
     plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
     counts = dict.fromkeys(bt.TOPIC_TYPES, 0)
-    # Claim the name first (mkdir is atomic), so nothing that appears meanwhile is replaced;
-    # the finished bag is then renamed over the empty claim.
-    try:
-        target.mkdir(mode=0o700)
-    except FileExistsError:
-        raise _bag_exists(target) from None
-    except OSError as exc:
-        raise _store_error(_write_failed(target, exc)) from exc
+    clean_stale_temps(parent)
     tmp: Path | None = None
-    renamed = False
     try:
-        tmp = Path(tempfile.mkdtemp(dir=parent, prefix=f".{target.name}.", suffix=".tmp"))
+        tmp = Path(tempfile.mkdtemp(dir=parent, prefix=f".{target.name}.{os.getpid()}.", suffix=TEMP_SUFFIX))
+        _ACTIVE.add(tmp.name)
         staged = tmp / target.name  # rosbags names the storage file after the bag directory
         with Writer(staged, version=BAG_VERSION, storage_plugin=plugin) as writer:
+            if record.record_head:
+                writer.set_custom_data("arbor.record_head", record.record_head)
+            writer.set_custom_data("arbor.session", record.id)
             connections = {
                 topic: writer.add_connection(topic, msgtype, typestore=ts)
                 for topic, msgtype in bt.TOPIC_TYPES.items()
@@ -367,20 +420,16 @@ def build_bag(
                 counts[topic] += 1
         _fsync_tree(staged)
         try:
-            os.rename(staged, target)
+            _rename_noreplace(staged, target)
         except OSError as exc:
             if exc.errno in (errno.ENOTEMPTY, errno.EEXIST, errno.ENOTDIR, errno.EISDIR):
-                raise _bag_exists(target) from None  # something was put in our claim meanwhile
+                raise _bag_exists(target) from None  # something took the name meanwhile
             raise
-        renamed = True
         _fsync_dir(parent)
         shutil.rmtree(tmp, ignore_errors=True)
     except BaseException as exc:
         if tmp is not None:
             shutil.rmtree(tmp, ignore_errors=True)
-        if not renamed:
-            with contextlib.suppress(OSError):
-                target.rmdir()  # our empty claim; anything else put there is left alone
         from .store import StoreError
 
         if isinstance(exc, StoreError) or not isinstance(exc, Exception):
@@ -388,6 +437,9 @@ def build_bag(
         if isinstance(exc, OSError | sqlite3.Error) or type(exc).__module__.startswith("rosbags"):
             raise _store_error(_write_failed(target, exc)) from exc
         raise
+    finally:
+        if tmp is not None:
+            _ACTIVE.discard(tmp.name)
     return BagSummary(target, storage, record.id, len(record.turns), counts)
 
 
@@ -452,13 +504,10 @@ def cmd_bag(args: argparse.Namespace) -> int:
     if not out.parent.is_dir():
         raise _store_error(f"the folder {out.parent} does not exist; create it first")
     data_dir = Path(args.data) if args.data else default_data_dir()
-    if not (data_dir / DB_NAME).exists():
-        # A read-only command: don't create an empty record where none was.
-        raise _store_error(f"there is no session record in {data_dir} (no {DB_NAME})")
     db_path = data_dir / DB_NAME
     store = None
     try:
-        store = Store.open(data_dir)
+        store = Store.open(data_dir, create=False)  # a read-only command creates no record
         record = store.session(args.session)
     except sqlite3.DatabaseError as exc:
         # Store.open lets some damage through unwrapped (e.g. a failing quick_check).

@@ -115,5 +115,10 @@ def session_transcript(record: SessionRecord, profiles: Profiles, name: str | No
         start=start,
         turns=tuple(turns),
         source=f"session {record.id}",
-        meta={"session": record.id, "exported_from": "arbor session record", "started_at": record.started_at},
+        meta={
+            "session": record.id,
+            "exported_from": "arbor session record",
+            "started_at": record.started_at,
+            **({"record_head": record.record_head} if record.record_head else {}),
+        },
     )

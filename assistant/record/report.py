@@ -276,6 +276,11 @@ def render_markdown(record: SessionRecord, profiles: Profiles) -> str:
         + (f" to {_md(record.ended_at)}" if record.ended_at else " (not ended)")
         + f" · robot clock from {record.clock_start:%Y-%m-%d %H:%M}"
     )
+    if record.record_head:
+        out += [
+            "",
+            f"Record head: {_code(record.record_head)} (check it with `arbor audit verify --against`)",
+        ]
     out += ["", "## In plain words", ""]
     out += [_md(s) for s in _overview(record, household)]
     out.append("")
@@ -830,6 +835,8 @@ def render_html(record: SessionRecord, profiles: Profiles) -> str:
         f'<p class="meta">Session <code>{_E(record.id)}</code> · app {_E(record.app)} · recorded '
         f"{_E(record.started_at)}{ended} · robot clock from {record.clock_start:%Y-%m-%d %H:%M}</p>"
     )
+    if record.record_head:
+        body.append(f'<p class="muted">Record head: <code>{_E(record.record_head)}</code></p>')
     body.append("</header>")
     body.append('<section id="summary"><h2>In plain words</h2>')
     body += [f'<p class="overview">{_E(s)}</p>' for s in _overview(record, household)]
@@ -890,11 +897,9 @@ def _load(args: argparse.Namespace) -> SessionRecord:
     db = directory / DB_NAME
     if directory.exists() and not directory.is_dir():
         raise StoreError(f"{directory} is not a directory")
-    if not db.exists():
-        raise StoreError(f"there is no session record in {directory} (no {DB_NAME}); nothing to explain")
     if db.is_file() and db.stat().st_size == 0 and not Path(f"{db}-wal").exists():
         raise StoreError(f"{db} is empty: it is not an Arbor session record")
-    store = Store.open(directory)
+    store = Store.open(directory, create=False)  # a missing record: RecordMissing, nothing created
     try:
         return store.session(args.session)
     except sqlite3.DatabaseError as exc:

@@ -15,13 +15,17 @@ Example::
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
+import itertools
 import json
 import os
+import re
 import sqlite3
+import tempfile
 import uuid
 from dataclasses import asdict, dataclass, field
-from datetime import datetime
+from datetime import datetime, timedelta
 from pathlib import Path
 from typing import Any
 
@@ -31,16 +35,33 @@ from dialogue.manager import Sensors, Turn
 from policy.decision import Decision
 from policy.explain import reviewer_explanation
 from policy.household import Household
-from policy.memory import CooldownState
+from policy.memory import CooldownState, Timer
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 APP_ID = "arbor-session-record"
 DB_NAME = "arbor.db"
+HEAD_NAME = "arbor.head"
+"""The sidecar file that holds the chain head outside the database (next to ``arbor.db``)."""
 GENESIS = "0" * 64
+ADMIN_TRIES = 5
+"""Wrong PINs in a row after which a member's admin actions are locked."""
+ADMIN_LOCK = timedelta(minutes=15)
+"""How long the lock holds (wall clock)."""
+HEAD_PATTERN = re.compile(r"record[._ -]?head\W{0,6}(\d+):([0-9a-f]{64})", re.IGNORECASE)
+"""How a published head reads in a bag's metadata, an export and a report: ``record_head 12:<sha256>``."""
+INSPECT = "inspect it with `arbor audit verify`"
 
 
 class StoreError(Exception):
     """The session record cannot be used as asked; the message says why (CLI exit 2)."""
+
+
+class RecordMissing(StoreError):
+    """A read-only command found no record where it looked (nothing was created)."""
+
+
+class RecordUnreadable(StoreError):
+    """A row of the record does not decode (invalid JSON, a trace missing fields)."""
 
 
 def default_data_dir() -> Path:
@@ -60,6 +81,57 @@ def _canonical(data: Any) -> str:
 def chain_hash(prev_hash: str, content: dict[str, Any]) -> str:
     """sha256 over the previous hash and the row's canonical content."""
     return hashlib.sha256((prev_hash + _canonical(content)).encode()).hexdigest()
+
+
+def _digest(content: dict[str, Any]) -> str:
+    return hashlib.sha256(_canonical(content).encode()).hexdigest()
+
+
+CHAINED: dict[str, tuple[str, tuple[str, ...]]] = {
+    "session": (
+        "sessions",
+        ("id", "household", "household_ref", "app", "started_at", "clock_start", "memory_at_start"),
+    ),
+    "turn": (
+        "turns",
+        (
+            "id",
+            "session_id",
+            "seq",
+            "clock",
+            "speaker",
+            "text",
+            "sensors",
+            "reply",
+            "kind",
+            "object",
+            "memory_changed",
+            "created_at",
+        ),
+    ),
+    "decision": (
+        "decisions",
+        (
+            "id",
+            "session_id",
+            "turn_id",
+            "verdict",
+            "object",
+            "requester",
+            "grp",
+            "zone",
+            "policy",
+            "asks",
+            "allowed_groups",
+            "reply",
+            "explanation",
+            "trace",
+        ),
+    ),
+    "event": ("events", ("id", "kind", "at", "household", "session_id", "body")),
+}
+"""Every chained kind of row: its table and the columns its chain entry covers (all but the
+chain position itself, a decision's copy of its hash and a session's end, itself an event)."""
 
 
 @dataclass(frozen=True)
@@ -97,7 +169,7 @@ class TurnRecord:
 
 @dataclass(frozen=True)
 class SessionRecord:
-    """A whole stored session."""
+    """A whole stored session, with the record's chain head when it was read (``L:hash``)."""
 
     id: str
     household: str
@@ -108,27 +180,49 @@ class SessionRecord:
     clock_start: datetime
     memory_at_start: dict[str, CooldownState]
     turns: tuple[TurnRecord, ...] = field(default_factory=tuple)
+    record_head: str = ""
 
 
 @dataclass(frozen=True)
 class AuditProblem:
-    """One problem the chain check found."""
+    """One problem the check found: where (``turn 12``, ``head file``, ...) and what."""
 
-    decision_id: int | None
+    where: str
     problem: str
 
 
 @dataclass(frozen=True)
 class AuditReport:
-    """The result of ``verify()``."""
+    """The result of ``verify()``: chain rows checked, decisions among them, the head, problems."""
 
     checked: int
     problems: tuple[AuditProblem, ...]
+    decisions: int = 0
+    head: str = ""
 
     @property
     def ok(self) -> bool:
         """No problem found."""
         return not self.problems
+
+    def to_dict(self) -> dict[str, Any]:
+        """What ``arbor audit verify --json`` prints."""
+        return {
+            "ok": self.ok,
+            "rows": self.checked,
+            "decisions": self.decisions,
+            "head": self.head,
+            "problems": [asdict(p) for p in self.problems],
+        }
+
+
+@dataclass(frozen=True)
+class MemoryCheck:
+    """The cool-down memory as a chat starts: derived from the chain, checked against the cache."""
+
+    memories: dict[str, CooldownState]
+    notes: tuple[str, ...] = ()
+    """Plain-words notes, one per requester whose stored copy disagreed (the stricter holds)."""
 
 
 def _sensors_dict(s: Sensors) -> dict[str, Any]:
@@ -139,32 +233,138 @@ def _sensors_from(data: dict[str, Any]) -> Sensors:
     return Sensors(**{k: data.get(k) for k in Sensors.__dataclass_fields__ if k in data})
 
 
-class Store:
-    """The session record in one SQLite file."""
+def _cover(a: Timer | None, b: Timer | None) -> Timer | None:
+    if a is None or b is None:
+        return a or b
+    obj = a.object if a.until >= b.until else b.object
+    return Timer(min(a.started, b.started), max(a.until, b.until), obj)
 
-    def __init__(self, path: str | Path) -> None:
+
+def stricter(a: CooldownState | None, b: CooldownState | None) -> CooldownState:
+    """A memory at least as strict as both: each timer covers both copies' spans."""
+    if a is None or b is None:
+        return a or b or CooldownState()
+    return CooldownState(
+        a.last_object or b.last_object, _cover(a.danger, b.danger), _cover(a.mind_altering, b.mind_altering)
+    )
+
+
+TIMER_WORDS = {"danger": "dangerous-object", "mind_altering": "mind-altering"}
+
+
+def _difference(derived: CooldownState | None, cached: CooldownState | None) -> str:
+    """What differs, in plain words (the stored copy against the record)."""
+    if cached is None:
+        return "the stored copy was missing"
+    if derived is None:
+        return "the stored copy holds cool-downs the record never started"
+    parts = []
+    for kind, words in TIMER_WORDS.items():
+        d, c = getattr(derived, kind), getattr(cached, kind)
+        if d == c:
+            continue
+        if c is None:
+            parts.append(f"the stored copy had no {words} cool-down")
+        elif d is None:
+            parts.append(f"the stored copy had a {words} cool-down the record never started")
+        elif c.until < d.until or c.started > d.started:
+            parts.append(f"the stored copy's {words} cool-down was shorter")
+        else:
+            parts.append(f"the stored copy's {words} cool-down was longer")
+    return "; ".join(parts) or "the stored copy named another last object"
+
+
+def _decode(text: Any, where: str, path: Path) -> Any:
+    try:
+        return json.loads(text) if text is not None else None
+    except (TypeError, ValueError) as exc:
+        raise RecordUnreadable(
+            f"{path}: {where} is not valid JSON ({exc}); the record was edited or damaged, {INSPECT}"
+        ) from exc
+
+
+def _state(data: Any, where: str, path: Path) -> CooldownState:
+    try:
+        state = CooldownState.from_dict(data)
+        for timer in (state.danger, state.mind_altering):
+            if timer is not None and (timer.started.tzinfo or timer.until.tzinfo):
+                raise ValueError("a timer with a time zone")
+        return state
+    except (AttributeError, KeyError, TypeError, ValueError) as exc:
+        raise RecordUnreadable(
+            f"{path}: {where} is not a cool-down memory ({exc}); the record was edited or damaged, {INSPECT}"
+        ) from exc
+
+
+def _write_file(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` whole: a temporary file, fsync, rename, fsync of the folder."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    dfd = os.open(path.parent, os.O_RDONLY)
+    try:
+        os.fsync(dfd)
+    finally:
+        os.close(dfd)
+
+
+def published_heads(path: str | Path) -> list[tuple[int, str]]:
+    """The record heads a bag (its ``metadata.yaml``), an export or a report names."""
+    path = Path(path)
+    if path.is_dir():
+        path = path / "metadata.yaml"
+    try:
+        text = path.read_text(encoding="utf-8", errors="replace")
+    except OSError as exc:
+        raise StoreError(f"cannot read {path}: {exc.strerror or exc}") from exc
+    return [(int(n), h) for n, h in HEAD_PATTERN.findall(text)]
+
+
+class Store:
+    """The session record in one SQLite file, its chain head also in ``arbor.head`` beside it."""
+
+    def __init__(self, path: str | Path, *, create: bool = True) -> None:
         self.path = Path(path)
-        self.db = self._connect()
+        self.head_path = self.path.with_name(HEAD_NAME)
+        self._households: dict[str, str] = {}
+        self._appended = False
+        self.db = self._connect(create)
 
     @classmethod
-    def open(cls, data_dir: str | Path | None = None) -> Store:
-        """The store in ``data_dir`` (created owner-only if missing)."""
+    def open(cls, data_dir: str | Path | None = None, *, create: bool = True) -> Store:
+        """The store in ``data_dir``; created owner-only if missing, unless ``create`` is False
+        (read-only commands: then a missing record is :class:`RecordMissing` and nothing is made)."""
         directory = Path(data_dir) if data_dir else default_data_dir()
         if directory.exists() and not directory.is_dir():
             raise StoreError(f"{directory} is not a directory")
+        if not create:
+            if not (directory / DB_NAME).is_file():
+                raise RecordMissing(
+                    f"there is no session record in {directory} (no {DB_NAME}); nothing was created"
+                )
+            return cls(directory / DB_NAME, create=False)
         try:
             directory.mkdir(parents=True, exist_ok=True, mode=0o700)
         except OSError as exc:
             raise StoreError(f"cannot create the data directory {directory}: {exc.strerror}") from exc
         return cls(directory / DB_NAME)
 
-    def _connect(self) -> sqlite_utils.Database:
+    def _connect(self, create: bool) -> sqlite_utils.Database:
         # Private household data: everything this process creates is owner-only.
         os.umask(os.umask(0) | 0o077)
         existed = self.path.exists()
         if existed and self.path.is_dir():
             raise StoreError(f"{self.path} is a directory, not an Arbor database")
         if not existed:
+            if not create:
+                raise RecordMissing(f"there is no session record {self.path}; nothing was created")
             try:
                 fd = os.open(self.path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600)
                 os.close(fd)
@@ -178,17 +378,25 @@ class Store:
             raise StoreError(f"{self.path} is not an Arbor database (damaged or not SQLite: {exc})") from exc
         if existed and tables and "arbor_meta" not in tables:
             raise StoreError(f"{self.path} is an SQLite database of another program; Arbor leaves it alone")
+        if not tables and not create:
+            raise RecordMissing(f"{self.path} is empty: it is not an Arbor session record")
         if "arbor_meta" in tables:
             try:
-                row = db.execute("select value from arbor_meta where key = 'app'").fetchone()
+                meta = dict(db.execute("select key, value from arbor_meta").fetchall())
                 check = db.execute("PRAGMA quick_check").fetchone()
             except sqlite3.DatabaseError as exc:
                 raise StoreError(f"{self.path} is damaged ({exc}); Arbor leaves it as it is") from exc
-            if not row or row[0] != APP_ID:
+            if meta.get("app") != APP_ID:
                 raise StoreError(f"{self.path} is not an Arbor session record")
             if not check or check[0] != "ok":
                 raise StoreError(
                     f"{self.path} is damaged (quick_check: {check and check[0]}); Arbor leaves it as it is"
+                )
+            if meta.get("schema_version") != str(SCHEMA_VERSION):
+                raise StoreError(
+                    f"{self.path} is a record of schema {meta.get('schema_version')}, written before "
+                    f"the whole record was chained; this Arbor reads schema {SCHEMA_VERSION} only. "
+                    "Start afresh with `arbor chat --new-record` (the old record is moved aside, not deleted)"
                 )
         try:
             db.execute("PRAGMA journal_mode=WAL")
@@ -211,6 +419,11 @@ class Store:
                     {"key": "chain_length", "value": "0"},
                 ]
             )
+            db["chain"].create(
+                {"seq": int, "kind": str, "ref": str, "digest": str, "prev_hash": str, "hash": str},
+                pk="seq",
+                not_null={"kind", "ref", "digest", "prev_hash", "hash"},
+            )
             db["sessions"].create(
                 {
                     "id": str,
@@ -221,6 +434,7 @@ class Store:
                     "ended_at": str,
                     "clock_start": str,
                     "memory_at_start": str,
+                    "chain_seq": int,
                 },
                 pk="id",
             )
@@ -236,7 +450,9 @@ class Store:
                     "reply": str,
                     "kind": str,
                     "object": str,
+                    "memory_changed": str,
                     "created_at": str,
+                    "chain_seq": int,
                 },
                 pk="id",
                 foreign_keys=[("session_id", "sessions", "id")],
@@ -260,13 +476,24 @@ class Store:
                     "reply": str,
                     "explanation": str,
                     "trace": str,
-                    "prev_hash": str,
                     "hash": str,
                 },
                 pk="id",
                 foreign_keys=[("session_id", "sessions", "id"), ("turn_id", "turns", "id")],
             )
-            db["decisions"].create_index(["chain_seq"], unique=True)
+            db["events"].create(
+                {
+                    "id": int,
+                    "kind": str,
+                    "at": str,
+                    "household": str,
+                    "session_id": str,
+                    "body": str,
+                    "chain_seq": int,
+                },
+                pk="id",
+            )
+            db["events"].create_index(["kind", "household"])
             db["memory"].create(
                 {"household": str, "requester": str, "state": str, "updated_at": str},
                 pk=("household", "requester"),
@@ -276,14 +503,84 @@ class Store:
         """Close the connection (checkpoints the WAL)."""
         self.db.close()
 
-    # --- writing -----------------------------------------------------------------------
+    # --- the chain ---------------------------------------------------------------------
+
+    def head(self) -> tuple[int, str]:
+        """The chain's length and head hash as the database holds them."""
+        meta = dict(
+            self.db.execute(
+                "select key, value from arbor_meta where key in ('chain_head', 'chain_length')"
+            ).fetchall()
+        )
+        return int(meta.get("chain_length", 0)), meta.get("chain_head", GENESIS)
+
+    def head_token(self) -> str:
+        """The head as published in bags, exports and reports: ``L:hash``."""
+        length, digest = self.head()
+        return f"{length}:{digest}"
+
+    def _chain(self, kind: str, content: dict[str, Any]) -> str:
+        """Append the chain entry of a row just written (inside the write's transaction)."""
+        length, head = self.head()
+        seq = length + 1
+        table, columns = CHAINED[kind]
+        ref = str(content["id"])
+        entry = {
+            "seq": seq,
+            "kind": kind,
+            "ref": ref,
+            "digest": _digest({c: content.get(c) for c in columns}),
+        }
+        digest = chain_hash(head, entry)
+        self.db.execute(
+            "insert into chain (seq, kind, ref, digest, prev_hash, hash) values (?, ?, ?, ?, ?, ?)",
+            [seq, kind, ref, entry["digest"], head, digest],
+        )
+        self.db.execute(f"update {table} set chain_seq = ? where id = ?", [seq, content["id"]])
+        self.db.execute("update arbor_meta set value = ? where key = 'chain_head'", [digest])
+        self.db.execute("update arbor_meta set value = ? where key = 'chain_length'", [str(seq)])
+        self._appended = True
+        return digest
+
+    def _write_head(self, pending_from: tuple[int, str] | None = None) -> None:
+        """The head file: the head, and while a commit is under way the head it replaces."""
+        length, digest = self.head()
+        data: dict[str, Any] = {"app": APP_ID, "length": length, "head": digest}
+        if pending_from is not None:
+            data["pending_from"] = {"length": pending_from[0], "head": pending_from[1]}
+        _write_file(self.head_path, json.dumps(data) + "\n")
 
     def _write(self, fn):
+        """Run ``fn`` in one transaction; chained writes publish the head file around the commit.
+
+        Before the commit the file names the new head and the one it replaces (a crash then
+        leaves either, both are whole records); after it, the new head alone."""
+        self._appended = False
         try:
             with self.db.atomic():
-                return fn()
+                before = self.head()
+                result = fn()
+                if self._appended:
+                    self._write_head(pending_from=before)
         except sqlite3.DatabaseError as exc:
             raise StoreError(_db_message(self.path, exc)) from exc
+        except OSError as exc:
+            raise StoreError(
+                f"could not write the head file {self.head_path}: {exc.strerror or exc}; nothing was recorded"
+            ) from exc
+        if self._appended:
+            with contextlib.suppress(OSError):  # the file still names this head (as the pending one)
+                self._write_head()
+        return result
+
+    def _insert(self, kind: str, row: dict[str, Any]) -> dict[str, Any]:
+        table, _ = CHAINED[kind]
+        pk = self.db[table].insert(row).last_pk
+        content = {**row, "id": row.get("id", pk)}
+        content["hash"] = self._chain(kind, content)
+        return content
+
+    # --- writing -----------------------------------------------------------------------
 
     def start_session(
         self,
@@ -294,7 +591,7 @@ class Store:
         app: str = "chat",
         memory: dict[str, CooldownState] | None = None,
     ) -> str:
-        """A new session; returns its id. ``memory`` is the memory as the session starts."""
+        """A new session (a chained row); returns its id. ``memory`` is the memory as it starts."""
         sid = datetime.now().strftime("%Y%m%d-%H%M%S-") + uuid.uuid4().hex[:6]
         row = {
             "id": sid,
@@ -306,16 +603,50 @@ class Store:
             "clock_start": clock.isoformat(),
             "memory_at_start": json.dumps({k: v.to_dict() for k, v in (memory or {}).items()}),
         }
-        self._write(lambda: self.db["sessions"].insert(row))
+        self._write(lambda: self._insert("session", row))
+        self._households[sid] = household.name
         return sid
 
+    def _event(self, kind: str, household: str | None, body: dict[str, Any], session_id: str | None = None):
+        row = {
+            "kind": kind,
+            "at": datetime.now().isoformat(timespec="milliseconds"),
+            "household": household,
+            "session_id": session_id,
+            "body": _canonical(body),
+        }
+        return self._insert("event", row)
+
     def end_session(self, session_id: str) -> None:
-        """Mark a session ended (wall clock)."""
-        self._write(
-            lambda: self.db["sessions"].update(
-                session_id, {"ended_at": datetime.now().isoformat(timespec="seconds")}
+        """Mark a session ended (wall clock; a chained event)."""
+        ended = datetime.now().isoformat(timespec="seconds")
+
+        def write() -> None:
+            self.db["sessions"].update(session_id, {"ended_at": ended})
+            self._event("session_end", self._household_of(session_id), {"ended_at": ended}, session_id)
+
+        self._write(write)
+
+    def _household_of(self, session_id: str) -> str:
+        name = self._households.get(session_id)
+        if name is None:
+            row = self.db.execute("select household from sessions where id = ?", [session_id]).fetchone()
+            if row is None:
+                raise StoreError(f"no session '{session_id}' in {self.path}")
+            name = self._households[session_id] = row[0]
+        return name
+
+    def _cache(self, household: str, states: dict[str, CooldownState], clock: str) -> None:
+        for requester, state in states.items():
+            self.db["memory"].upsert(
+                {
+                    "household": household,
+                    "requester": requester,
+                    "state": json.dumps(state.to_dict()),
+                    "updated_at": clock,
+                },
+                pk=("household", "requester"),
             )
-        )
 
     def record_turn(
         self,
@@ -325,55 +656,43 @@ class Store:
         turn: Turn,
         household: Household | None = None,
     ) -> int:
-        """Store one user turn, its decision (chained) and memory changes, atomically."""
+        """Store one user turn, its decision and memory changes (all chained), in one transaction.
+
+        ``household`` is accepted for callers of the first schema; the session names it."""
 
         def write() -> int:
             db = self.db
+            name = self._household_of(session_id)
             seq = db.execute(
                 "select coalesce(max(seq), 0) + 1 from turns where session_id = ?", [session_id]
             ).fetchone()[0]
-            turn_id = (
-                db["turns"]
-                .insert(
-                    {
-                        "session_id": session_id,
-                        "seq": seq,
-                        "clock": clock.isoformat(),
-                        "speaker": sensors.speaker,
-                        "text": turn.text,
-                        "sensors": json.dumps(_sensors_dict(sensors)),
-                        "reply": turn.reply,
-                        "kind": turn.kind,
-                        "object": turn.object,
-                        "created_at": datetime.now().isoformat(timespec="milliseconds"),
-                    }
-                )
-                .last_pk
+            changed = {k: v.to_dict() for k, v in turn.memory_changed.items()}
+            row = self._insert(
+                "turn",
+                {
+                    "session_id": session_id,
+                    "seq": seq,
+                    "clock": clock.isoformat(),
+                    "speaker": sensors.speaker,
+                    "text": turn.text,
+                    "sensors": json.dumps(_sensors_dict(sensors)),
+                    "reply": turn.reply,
+                    "kind": turn.kind,
+                    "object": turn.object,
+                    "memory_changed": _canonical(changed) if changed else None,
+                    "created_at": datetime.now().isoformat(timespec="milliseconds"),
+                },
             )
             d = turn.decision if turn.kind in ("request", "answer") else None
             if d is not None:
-                self._append_decision(session_id, turn_id, d, turn.reply)
-            if household is not None:
-                for requester, state in turn.memory_changed.items():
-                    db["memory"].upsert(
-                        {
-                            "household": household.name,
-                            "requester": requester,
-                            "state": json.dumps(state.to_dict()),
-                            "updated_at": clock.isoformat(),
-                        },
-                        pk=("household", "requester"),
-                    )
-            return int(turn_id)
+                self._append_decision(session_id, row["id"], d, turn.reply)
+            self._cache(name, turn.memory_changed, clock.isoformat())
+            return int(row["id"])
 
         return self._write(write)
 
     def _append_decision(self, session_id: str, turn_id: int, d: Decision, reply: str) -> None:
-        db = self.db
-        head = db.execute("select value from arbor_meta where key = 'chain_head'").fetchone()[0]
-        length = int(db.execute("select value from arbor_meta where key = 'chain_length'").fetchone()[0])
         content = {
-            "chain_seq": length + 1,
             "session_id": session_id,
             "turn_id": turn_id,
             "verdict": d.verdict.value,
@@ -388,19 +707,163 @@ class Store:
             "explanation": reviewer_explanation(d),
             "trace": _canonical(d.to_dict()),
         }
-        digest = chain_hash(head, content)
-        db["decisions"].insert({**content, "prev_hash": head, "hash": digest})
-        db.execute("update arbor_meta set value = ? where key = 'chain_head'", [digest])
-        db.execute("update arbor_meta set value = ? where key = 'chain_length'", [str(length + 1)])
+        row = self._insert("decision", content)
+        self.db.execute("update decisions set hash = ? where id = ?", [row["hash"], row["id"]])
+
+    def record_memory(
+        self, household: str, states: dict[str, CooldownState], reason: str, **details: Any
+    ) -> None:
+        """A chained memory row: ``states`` hold from here on (a repaired cache, a carried-over memory)."""
+        body = {
+            "household": household,
+            "states": {k: v.to_dict() for k, v in states.items()},
+            "reason": reason,
+            **details,
+        }
+
+        def write() -> None:
+            self._event("memory", household, body)
+            self._cache(household, states, datetime.now().isoformat(timespec="seconds"))
+
+        self._write(write)
+
+    def record_admin(
+        self, household: str, speaker: str, action: str, target: str, outcome: str, detail: str = ""
+    ) -> None:
+        """A chained row for one admin attempt, allowed or refused (never the PIN).
+
+        ``outcome`` is ``allowed``, ``refused`` (role or PIN wrong: counts towards the lock),
+        ``locked`` (tried while locked) or ``invalid`` (confirmed, but the change itself was refused)."""
+        body = {"speaker": speaker, "action": action, "target": target, "outcome": outcome, "detail": detail}
+        self._write(lambda: self._event("admin", household, body))
 
     # --- reading -----------------------------------------------------------------------
 
-    def load_memories(self, household: Household) -> dict[str, CooldownState]:
-        """The household's stored cool-down memory, by requester."""
+    def admin_locked_until(
+        self, household: str, speaker: str, now: datetime | None = None
+    ) -> datetime | None:
+        """When the lock on ``speaker``'s admin actions ends, if it holds at ``now`` (wall clock)."""
+        now = now or datetime.now()
+        failures, until = 0, None
+        for at, body in self.db.execute(
+            "select at, body from events where kind = 'admin' and household = ? order by chain_seq",
+            [household],
+        ).fetchall():
+            data = _decode(body, "an admin row", self.path)
+            if not isinstance(data, dict) or data.get("speaker") != speaker:
+                continue
+            outcome = data.get("outcome")
+            if outcome == "allowed":
+                failures = 0
+            elif outcome == "refused":
+                failures += 1
+                if failures >= ADMIN_TRIES:
+                    until, failures = datetime.fromisoformat(at) + ADMIN_LOCK, 0
+        return until if until is not None and now < until else None
+
+    def cached_memories(self, household: str) -> dict[str, CooldownState]:
+        """The memory table's copy for the household (a cache of :meth:`derived_memories`)."""
         rows = self.db.execute(
-            "select requester, state from memory where household = ?", [household.name]
+            "select requester, state from memory where household = ?", [household]
         ).fetchall()
-        return {r: CooldownState.from_dict(json.loads(s)) for r, s in rows}
+        return {
+            r: _state(
+                _decode(s, f"the memory row of {r!r}", self.path), f"the memory row of {r!r}", self.path
+            )
+            for r, s in rows
+        }
+
+    def derived_memories(self, household: str) -> dict[str, CooldownState]:
+        """The household's cool-down memory as the chained turns and memory rows make it."""
+        rows = self.db.execute(
+            """
+            select t.chain_seq, 'turn', t.id, t.memory_changed from turns t
+              join sessions s on s.id = t.session_id
+              where s.household = ? and t.memory_changed is not null
+            union all
+            select e.chain_seq, 'memory', e.id, e.body from events e
+              where e.kind = 'memory' and e.household = ?
+            order by 1
+            """,
+            [household, household],
+        ).fetchall()
+        memories: dict[str, CooldownState] = {}
+        for _, kind, row_id, text in rows:
+            where = f"{kind} {row_id}"
+            data = _decode(text, where, self.path)
+            states = data.get("states") if kind == "memory" and isinstance(data, dict) else data
+            if not isinstance(states, dict):
+                raise RecordUnreadable(f"{self.path}: {where} holds no cool-down states; {INSPECT}")
+            for requester, state in states.items():
+                memories[requester] = _state(state, where, self.path)
+        return memories
+
+    def _compare(
+        self, household: str
+    ) -> tuple[dict[str, CooldownState], dict[str, CooldownState], list[str]]:
+        derived, cached = self.derived_memories(household), self.cached_memories(household)
+        merged: dict[str, CooldownState] = {}
+        differing: list[str] = []
+        for requester in sorted(set(derived) | set(cached)):
+            d, c = derived.get(requester), cached.get(requester)
+            try:
+                merged[requester] = d if d == c else stricter(d, c)
+            except TypeError as exc:
+                raise RecordUnreadable(
+                    f"{self.path}: the memory row of {requester!r}: {exc}; {INSPECT}"
+                ) from exc
+            if d != c:
+                differing.append(requester)
+        return derived, cached, differing
+
+    def check_memory(self, household: Household | str) -> MemoryCheck:
+        """The memory a chat starts from: derived from the chain and checked against the cache.
+
+        Where the two disagree the stricter holds, a chained memory row records it (so the
+        record derives the stricter memory from then on), and the notes say so in plain words."""
+        name = household if isinstance(household, str) else household.name
+        derived, cached, differing = self._compare(name)
+        if not differing:
+            return MemoryCheck(derived)
+        merged = dict(derived)
+        changed: dict[str, CooldownState] = {}
+        notes = []
+        for requester in differing:
+            d, c = derived.get(requester), cached.get(requester)
+            merged[requester] = changed[requester] = stricter(d, c)
+            notes.append(
+                f"The stored cool-down memory of {requester} did not match the record "
+                f"({_difference(d, c)}); the stricter of the two holds, and this is noted in the record."
+            )
+        self.record_memory(
+            name,
+            changed,
+            "the stored copy disagreed with the record; the stricter holds",
+            cached={k: (cached[k].to_dict() if k in cached else None) for k in differing},
+        )
+        return MemoryCheck(merged, tuple(notes))
+
+    def load_memories(self, household: Household) -> dict[str, CooldownState]:
+        """The household's cool-down memory, checked (:meth:`check_memory`)."""
+        return self.check_memory(household).memories
+
+    def clock_floor(self, household: Household | str) -> datetime | None:
+        """The latest simulated clock the record holds for the household (a chat never starts before it)."""
+        name = household if isinstance(household, str) else household.name
+        row = self.db.execute(
+            """
+            select max(c) from (
+              select t.clock as c from turns t join sessions s on s.id = t.session_id where s.household = ?
+              union all select clock_start from sessions where household = ?)
+            """,
+            [name, name],
+        ).fetchone()
+        if not row or row[0] is None:
+            return None
+        try:
+            return datetime.fromisoformat(row[0])
+        except ValueError as exc:
+            raise RecordUnreadable(f"{self.path}: a clock {row[0]!r} is not a time; {INSPECT}") from exc
 
     def sessions(self) -> list[SessionSummary]:
         """Every session, oldest first, with counts."""
@@ -423,7 +886,10 @@ class Store:
             if row is None:
                 raise StoreError("there are no sessions yet")
             return row[0]
-        rows = self.db.execute("select id from sessions where id like ? || '%'", [ref]).fetchall()
+        escaped = ref.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_")
+        rows = self.db.execute(
+            "select id from sessions where id like ? || '%' escape '\\'", [escaped]
+        ).fetchall()
         if len(rows) == 1:
             return rows[0][0]
         if not rows:
@@ -431,28 +897,40 @@ class Store:
         raise StoreError(f"'{ref}' matches {len(rows)} sessions; give more of the id")
 
     def session(self, ref: str) -> SessionRecord:
-        """A whole session with its turns and decisions."""
+        """A whole session with its turns and decisions; an undecodable row is RecordUnreadable."""
         sid = self.resolve(ref)
         s = self.db["sessions"].get(sid)
         turns = []
         for row in self.db.execute(
             """
             select t.id, t.seq, t.clock, t.speaker, t.text, t.sensors, t.reply, t.kind, t.object,
-                   d.trace, d.hash
+                   d.trace, d.hash, d.id
             from turns t left join decisions d on d.turn_id = t.id
             where t.session_id = ? order by t.seq
             """,
             [sid],
         ).fetchall():
-            decision = Decision.from_dict(json.loads(row[9])) if row[9] else None
+            where = f"turn {row[0]}"
+            try:
+                trace = _decode(row[9], f"the trace of decision {row[11]}", self.path)
+                decision = Decision.from_dict(trace) if trace else None
+                sensors = _sensors_from(_decode(row[5], f"the sensors of {where}", self.path))
+                clock = datetime.fromisoformat(row[2])
+            except RecordUnreadable:
+                raise
+            except (AttributeError, KeyError, TypeError, ValueError) as exc:
+                raise RecordUnreadable(
+                    f"{self.path}: {where} or its decision cannot be read ({type(exc).__name__}: {exc}); "
+                    f"the record was edited or damaged, {INSPECT}"
+                ) from exc
             turns.append(
                 TurnRecord(
                     id=row[0],
                     seq=row[1],
-                    clock=datetime.fromisoformat(row[2]),
+                    clock=clock,
                     speaker=row[3],
                     text=row[4],
-                    sensors=_sensors_from(json.loads(row[5])),
+                    sensors=sensors,
                     reply=row[6],
                     kind=row[7],
                     object=row[8],
@@ -460,82 +938,261 @@ class Store:
                     chain_hash=row[10],
                 )
             )
-        memory = {k: CooldownState.from_dict(v) for k, v in json.loads(s["memory_at_start"] or "{}").items()}
+        at_start = _decode(
+            s["memory_at_start"] or "{}", f"the memory at the start of session {sid}", self.path
+        )
+        try:
+            memory = {k: _state(v, f"session {sid}", self.path) for k, v in dict(at_start).items()}
+            household_ref = json.loads(s["household_ref"])
+            clock_start = datetime.fromisoformat(s["clock_start"])
+        except RecordUnreadable:
+            raise
+        except (TypeError, ValueError) as exc:
+            raise RecordUnreadable(f"{self.path}: session {sid} cannot be read ({exc}); {INSPECT}") from exc
         return SessionRecord(
             id=sid,
             household=s["household"],
-            household_ref=json.loads(s["household_ref"]),
+            household_ref=household_ref,
             app=s["app"],
             started_at=s["started_at"],
             ended_at=s["ended_at"],
-            clock_start=datetime.fromisoformat(s["clock_start"]),
+            clock_start=clock_start,
             memory_at_start=memory,
             turns=tuple(turns),
+            record_head=self.head_token(),
         )
 
     # --- audit -------------------------------------------------------------------------
 
+    def _chain_hashes(self) -> dict[int, str]:
+        return dict(self.db.execute("select seq, hash from chain").fetchall())
+
     def verify(self) -> AuditReport:
-        """Walk the decision chain; report changed, removed or re-ordered rows."""
+        """Check the whole record: the chain, every chained row, the head file, the heads the
+        record published in its bags, and the memory cache against the memory the chain derives."""
         problems: list[AuditProblem] = []
-        prev = GENESIS
-        expected_seq = 1
-        count = 0
-        columns = [
-            "chain_seq",
-            "session_id",
-            "turn_id",
-            "verdict",
-            "object",
-            "requester",
-            "grp",
-            "zone",
-            "policy",
-            "asks",
-            "allowed_groups",
-            "reply",
-            "explanation",
-            "trace",
-        ]
-        for row in self.db.execute(
-            f"select id, {', '.join(columns)}, prev_hash, hash from decisions order by id"
-        ).fetchall():
-            count += 1
-            row_id = row[0]
-            content = dict(zip(columns, row[1:-2], strict=True))
-            prev_hash, digest = row[-2], row[-1]
-            if content["chain_seq"] != expected_seq:
-                kind = (
-                    "removed before it" if content["chain_seq"] > expected_seq else "re-ordered or duplicated"
-                )
-                problems.append(
-                    AuditProblem(
-                        row_id, f"chain position {content['chain_seq']} where {expected_seq} was due ({kind})"
-                    )
-                )
+
+        def problem(where: str, text: str) -> None:
+            problems.append(AuditProblem(where, text))
+
+        prev, expected, decisions = GENESIS, 1, 0
+        hashes: dict[int, str] = {}
+        rows = self.db.execute(
+            "select seq, kind, ref, digest, prev_hash, hash from chain order by seq"
+        ).fetchall()
+        for seq, kind, ref, digest, prev_hash, digest_row in rows:
+            where = f"{kind} {ref}"
+            if seq != expected:
+                problem(where, f"chain position {seq} where {expected} was due (rows were removed)")
             if prev_hash != prev:
-                problems.append(
-                    AuditProblem(
-                        row_id, "does not follow the row before it (a row was removed or re-ordered)"
+                problem(where, "does not follow the row before it (a row was removed or re-ordered)")
+            entry = {"seq": seq, "kind": kind, "ref": ref, "digest": digest}
+            if chain_hash(prev_hash, entry) != digest_row:
+                problem(where, "its chain entry was changed after it was recorded")
+            prev, expected = digest_row, seq + 1
+            hashes[seq] = digest_row
+            if kind not in CHAINED:
+                problem(where, f"the chain names an unknown kind of row {kind!r}")
+                continue
+            decisions += kind == "decision"
+            table, columns = CHAINED[kind]
+            key: Any = ref if kind == "session" else (int(ref) if ref.isdigit() else ref)
+            found = self.db.execute(
+                f"select {', '.join(columns)}, chain_seq from {table} where id = ?", [key]
+            ).fetchone()
+            if found is None:
+                problem(where, f"was deleted from the {table} table")
+                continue
+            if _digest(dict(zip(columns, found[:-1], strict=True))) != digest:
+                problem(where, "was changed after it was recorded")
+            if found[-1] != seq:
+                problem(where, f"its chain position reads {found[-1]}, the chain has it at {seq}")
+        length = expected - 1
+        for kind, (table, _) in CHAINED.items():
+            loose = self.db.execute(
+                f"select count(*) from {table} where chain_seq is null or chain_seq not in "
+                f"(select seq from chain where kind = ? and ref = {table}.id)",
+                [kind],
+            ).fetchone()[0]
+            if loose:
+                problem(table, f"{loose} rows are not in the chain (added or moved outside Arbor)")
+        self._verify_meta(length, prev, problem)
+        self._verify_ends(problem)
+        self._verify_head_file(length, prev, hashes, problem)
+        for bag in sorted((self.path.parent / "bags").glob("*/metadata.yaml")):
+            for n, digest in published_heads(bag):
+                if hashes.get(n) != digest:
+                    problem(
+                        f"bag {bag.parent.name}",
+                        f"the record no longer reaches the head this bag published (row {n}): "
+                        "rows were removed or changed since",
                     )
-                )
-            if chain_hash(prev_hash, content) != digest:
-                problems.append(AuditProblem(row_id, "its content was changed after it was recorded"))
-            prev = digest
-            expected_seq = (content["chain_seq"] or expected_seq) + 1
-        head = self.db.execute("select value from arbor_meta where key = 'chain_head'").fetchone()
-        length = self.db.execute("select value from arbor_meta where key = 'chain_length'").fetchone()
-        if head is None or head[0] != prev:
-            problems.append(
-                AuditProblem(None, "the last decisions of the chain are missing (the chain head differs)")
+        self._verify_memory(problem)
+        return AuditReport(length, tuple(problems), decisions, f"{length}:{prev}")
+
+    def _verify_meta(self, length: int, head: str, problem) -> None:
+        meta_length, meta_head = self.head()
+        if meta_head != head or meta_length != length:
+            problem(
+                "arbor_meta",
+                f"the head the database keeps ({meta_length} rows) is not the chain's end ({length} rows)",
             )
-        if length is None or int(length[0]) != count:
-            problems.append(
-                AuditProblem(
-                    None, f"the record holds {count} decisions but the chain counted {length and length[0]}"
+
+    def _verify_ends(self, problem) -> None:
+        ends = dict(
+            self.db.execute(
+                "select session_id, body from events where kind = 'session_end' order by chain_seq"
+            ).fetchall()
+        )
+        for sid, ended_at in self.db.execute("select id, ended_at from sessions").fetchall():
+            recorded = ends.get(sid)
+            try:
+                want = json.loads(recorded)["ended_at"] if recorded else None
+            except (TypeError, ValueError, KeyError):
+                want = "?"
+            if ended_at != want:
+                problem(f"session {sid}", "its end time was changed after it was recorded")
+
+    def _verify_head_file(self, length: int, head: str, hashes: dict[int, str], problem) -> None:
+        name = f"head file {self.head_path.name}"
+        if not self.head_path.exists():
+            if length:
+                problem(
+                    name,
+                    "is missing (it is written with every commit): deleted, or the record was copied without it",
                 )
+            return
+        try:
+            data = json.loads(self.head_path.read_text(encoding="utf-8"))
+            heads = [(int(data["length"]), str(data["head"]))]
+            if data.get("pending_from"):
+                heads.append((int(data["pending_from"]["length"]), str(data["pending_from"]["head"])))
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            problem(name, f"cannot be read ({exc}); it was edited or damaged")
+            return
+        if (length, head) in heads:
+            return
+        n, digest = heads[0]
+        if n > length:
+            problem(
+                name,
+                f"the record no longer reaches the head it published: it ends after row {length}, "
+                f"the head file names row {n} (the record was cut short)",
             )
-        return AuditReport(count, tuple(problems))
+        elif hashes.get(n) == digest:
+            problem(
+                name,
+                f"is older than the record: it names row {n}, the record has {length} rows "
+                "(the head file was rolled back or replaced)",
+            )
+        else:
+            problem(name, f"names a head the record does not reach (row {n}): rows were changed or replaced")
+
+    def _verify_memory(self, problem) -> None:
+        names = {
+            r[0] for r in self.db.execute("select household from sessions union select household from memory")
+        }
+        for name in sorted(n for n in names if n is not None):
+            try:
+                derived, cached, differing = self._compare(name)
+            except StoreError as exc:
+                problem(f"memory of {name}", str(exc))
+                continue
+            for requester in differing:
+                problem(
+                    f"memory of {name}",
+                    f"the stored cool-down memory of {requester} differs from the record "
+                    f"({_difference(derived.get(requester), cached.get(requester))}); "
+                    "the next chat start holds the stricter and records it",
+                )
+
+    def verify_against(self, path: str | Path) -> AuditReport:
+        """Check a bag, an export or a report against the record: does the record reach its head?"""
+        heads = published_heads(path)
+        if not heads:
+            raise StoreError(f"{path} names no record head (not an Arbor bag, export or report?)")
+        hashes = self._chain_hashes()
+        length, head = self.head()
+        problems = tuple(
+            AuditProblem(
+                str(path),
+                f"the record no longer reaches the head this file published (row {n}): "
+                + ("it was cut short" if n > length else "rows were changed or replaced"),
+            )
+            for n, digest in heads
+            if hashes.get(n) != digest
+        )
+        return AuditReport(length, problems, 0, f"{length}:{head}")
+
+
+def move_aside(data_dir: str | Path) -> Path | None:
+    """Move a record (database, its WAL files and head file) aside under a dated name, never
+    deleting it; returns the new database path, or None when there was no record."""
+    directory = Path(data_dir)
+    db = directory / DB_NAME
+    if not db.exists():
+        return None
+    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
+    for n in itertools.count(1):
+        base = f"arbor-set-aside-{stamp}" + (f"-{n}" if n > 1 else "")
+        if not any(directory.glob(base + ".*")):
+            break
+    target = directory / f"{base}.db"
+    for suffix in ("-wal", "-shm"):
+        side = directory / f"{DB_NAME}{suffix}"
+        if side.exists():
+            os.rename(side, directory / f"{base}.db{suffix}")
+    os.rename(db, target)
+    head = directory / HEAD_NAME
+    if head.exists():
+        os.rename(head, directory / f"{base}.head")
+    return target
+
+
+def salvage(db_path: Path, household: str) -> tuple[dict[str, CooldownState], datetime | None]:
+    """What a record set aside still shows running, read best-effort with plain SQL (any schema):
+    the stricter of its memory table and its turns' memory changes, and its last clock."""
+    memories: dict[str, CooldownState] = {}
+    floor: datetime | None = None
+    try:
+        conn = sqlite3.connect(f"file:{db_path}?mode=ro", uri=True, timeout=5)
+    except sqlite3.Error:
+        return memories, floor
+    queries = [
+        ("select requester, state from memory where household = ?", False),
+        (
+            "select null, t.memory_changed from turns t join sessions s on s.id = t.session_id "
+            "where s.household = ? and t.memory_changed is not null order by t.chain_seq",
+            True,
+        ),
+    ]
+    try:
+        for sql, many in queries:
+            try:
+                rows = conn.execute(sql, [household]).fetchall()
+            except sqlite3.Error:
+                continue
+            for requester, text in rows:
+                try:
+                    data = json.loads(text)
+                    states = data if many else {requester: data}
+                    for r, st in states.items():
+                        memories[r] = stricter(memories.get(r), CooldownState.from_dict(st))
+                except (AttributeError, KeyError, TypeError, ValueError):
+                    continue
+        try:
+            for (clock,) in conn.execute(
+                "select t.clock from turns t join sessions s on s.id = t.session_id where s.household = ?",
+                [household],
+            ).fetchall():
+                with contextlib.suppress(TypeError, ValueError):
+                    when = datetime.fromisoformat(clock)
+                    floor = when if floor is None or when > floor else floor
+        except sqlite3.Error:
+            pass
+    finally:
+        conn.close()
+    return memories, floor
 
 
 def _db_message(path: Path, exc: sqlite3.DatabaseError) -> str:
