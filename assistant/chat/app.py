@@ -1144,15 +1144,15 @@ def open_checked_record(
         if carried:
             store.record_memory(household.name, carried, f"carried over from the record set aside as {aside}")
             notes.append("Cool-downs the old record still showed carry over to the new one.")
-        report = store.verify()
-        if not report.ok:
-            shown = "\n".join(f"  {p.where}: {p.problem}" for p in report.problems[:8])
-            more = len(report.problems) - 8
+        broken = [p for p in store.verify().problems if p.kind != "cache"]  # a cache is repaired below
+        if broken:
+            shown = "\n".join(f"  {p.where}: {p.problem}" for p in broken[:8])
+            more = len(broken) - 8
             store.close()
             return _refuse(
                 f"arbor chat: the record {store.path} does not check out, so the robot will not talk "
                 f"on it:\n{shown}" + (f"\n  ... and {more} more" if more > 0 else "") + f"\n{how}",
-                EXIT_FAILED,
+                EXIT_INVALID if any(p.kind == "unreadable" for p in broken) else EXIT_FAILED,
             )
         check = store.check_memory(household)
         notes.extend(check.notes)

@@ -47,7 +47,7 @@ ADMIN_TRIES = 5
 """Wrong PINs in a row after which a member's admin actions are locked."""
 ADMIN_LOCK = timedelta(minutes=15)
 """How long the lock holds (wall clock)."""
-HEAD_PATTERN = re.compile(r"record[._ -]?head\W{0,6}(\d+):([0-9a-f]{64})", re.IGNORECASE)
+HEAD_PATTERN = re.compile(r"record[._ -]?head[\s:=\"'`]{0,40}(\d+):([0-9a-f]{64})", re.IGNORECASE)
 """How a published head reads in a bag's metadata, an export and a report: ``record_head 12:<sha256>``."""
 INSPECT = "inspect it with `arbor audit verify`"
 
@@ -134,6 +134,15 @@ CHAINED: dict[str, tuple[str, tuple[str, ...]]] = {
 chain position itself, a decision's copy of its hash and a session's end, itself an event)."""
 
 
+JSON_COLUMNS = {
+    "session": ("household_ref", "memory_at_start"),
+    "turn": ("sensors", "memory_changed"),
+    "decision": ("allowed_groups", "trace"),
+    "event": ("body",),
+}
+"""The chained columns that hold JSON (a row whose JSON no longer decodes is reported as such)."""
+
+
 @dataclass(frozen=True)
 class SessionSummary:
     """One row of ``arbor sessions``."""
@@ -185,10 +194,15 @@ class SessionRecord:
 
 @dataclass(frozen=True)
 class AuditProblem:
-    """One problem the check found: where (``turn 12``, ``head file``, ...) and what."""
+    """One problem the check found: where (``turn 12``, ``head file``, ...) and what.
+
+    ``kind``: ``tampered`` (the chain or a chained row), ``unreadable`` (a row that does not
+    decode: also tampered), or ``cache`` (the memory table disagrees with the memory the chain
+    derives: the next chat start holds the stricter of the two and records it)."""
 
     where: str
     problem: str
+    kind: str = "tampered"
 
 
 @dataclass(frozen=True)
@@ -972,8 +986,8 @@ class Store:
         record published in its bags, and the memory cache against the memory the chain derives."""
         problems: list[AuditProblem] = []
 
-        def problem(where: str, text: str) -> None:
-            problems.append(AuditProblem(where, text))
+        def problem(where: str, text: str, kind: str = "tampered") -> None:
+            problems.append(AuditProblem(where, text, kind))
 
         prev, expected, decisions = GENESIS, 1, 0
         hashes: dict[int, str] = {}
@@ -1003,8 +1017,14 @@ class Store:
             if found is None:
                 problem(where, f"was deleted from the {table} table")
                 continue
-            if _digest(dict(zip(columns, found[:-1], strict=True))) != digest:
+            content = dict(zip(columns, found[:-1], strict=True))
+            if _digest(content) != digest:
                 problem(where, "was changed after it was recorded")
+                for column in JSON_COLUMNS.get(kind, ()):
+                    try:
+                        json.loads(content[column]) if content[column] is not None else None
+                    except (TypeError, ValueError):
+                        problem(where, f"its {column} is not valid JSON", "unreadable")
             if found[-1] != seq:
                 problem(where, f"its chain position reads {found[-1]}, the chain has it at {seq}")
         length = expected - 1
@@ -1096,7 +1116,7 @@ class Store:
             try:
                 derived, cached, differing = self._compare(name)
             except StoreError as exc:
-                problem(f"memory of {name}", str(exc))
+                problem(f"memory of {name}", str(exc), "unreadable")
                 continue
             for requester in differing:
                 problem(
@@ -1104,6 +1124,7 @@ class Store:
                     f"the stored cool-down memory of {requester} differs from the record "
                     f"({_difference(derived.get(requester), cached.get(requester))}); "
                     "the next chat start holds the stricter and records it",
+                    "cache",
                 )
 
     def verify_against(self, path: str | Path) -> AuditReport:
@@ -1126,8 +1147,8 @@ class Store:
 
 
 def move_aside(data_dir: str | Path) -> Path | None:
-    """Move a record (database, its WAL files and head file) aside under a dated name, never
-    deleting it; returns the new database path, or None when there was no record."""
+    """Move a record (database, its WAL files, head file and bags) aside under a dated name,
+    never deleting it; returns the new database path, or None when there was no record."""
     directory = Path(data_dir)
     db = directory / DB_NAME
     if not db.exists():
@@ -1146,6 +1167,9 @@ def move_aside(data_dir: str | Path) -> Path | None:
     head = directory / HEAD_NAME
     if head.exists():
         os.rename(head, directory / f"{base}.head")
+    bags = directory / "bags"
+    if bags.is_dir():  # its bags publish its heads, not the new record's
+        os.rename(bags, directory / f"{base}.bags")
     return target
 
 
