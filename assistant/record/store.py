@@ -47,7 +47,7 @@ ADMIN_TRIES = 5
 """Wrong PINs in a row after which a member's admin actions are locked."""
 ADMIN_LOCK = timedelta(minutes=15)
 """How long the lock holds (wall clock)."""
-HEAD_PATTERN = re.compile(r"record[._ -]?head[\s:=\"'`]{0,40}(\d+):([0-9a-f]{64})", re.IGNORECASE)
+HEAD_PATTERN = re.compile(r"record[._ -]?head[\s:=\"'`]{0,40}(?:<code>)?(\d+):([0-9a-f]{64})", re.IGNORECASE)
 """How a published head reads in a bag's metadata, an export and a report: ``record_head 12:<sha256>``."""
 INSPECT = "inspect it with `arbor audit verify`"
 
