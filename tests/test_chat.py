@@ -577,6 +577,47 @@ def test_a_killed_chat_keeps_every_answered_turn_and_its_cool_down(
         restarted.close()
 
 
+def test_a_cool_down_started_after_wait_holds_after_a_kill_and_a_restart(tmp_path: Path) -> None:
+    """Issue 11: SIGKILL after `/wait`, then `arbor chat` again without --start: the clock starts at
+    the record's last clock (never the wall clock behind it), and the cool-down still runs
+    (section 5.1: 'Timers MUST survive a restart of the program')."""
+    data = tmp_path / "data"
+    db = data / DB_NAME
+    chat_argv = [sys.executable, "-m", "assistant.cli", "chat", "--data", str(data)]
+    term = Terminal([*chat_argv, "--start", "2030-01-01T18:00:00"], cwd=tmp_path)
+    try:
+        term.wait_for_text("something to the robot", timeout=30)
+        term.type("/as alex\r")
+        term.wait_for_text("Now speaking: Alex", timeout=15)
+        term.type("/wait 2h\r")
+        term.wait_for_text("20:00:00", timeout=15)
+        term.type("can I have the kitchen knife\r")
+        _wait_for_turns(db, 1, timeout=15)
+        term.wait_for_text("What do you need the kitchen knife for?", timeout=15)
+        term.type("to chop onions\r")
+        _wait_for_turns(db, 2, timeout=15)
+        term.wait_for_text("Here is the kitchen knife", timeout=15)
+        os.kill(term.proc.pid, signal.SIGKILL)
+        assert term.proc.wait(timeout=10) == -signal.SIGKILL
+    finally:
+        term.close()
+    again = Terminal(chat_argv, cwd=tmp_path)  # the wall clock (2026) is years behind the record
+    try:
+        again.wait_for_text("something to the robot", timeout=30)
+        again.wait_for_text("Cool-downs still running", timeout=15)
+        again.wait_for_text("Clock Tue 01 Jan 2030, 20:00:00", timeout=15)
+    finally:
+        again.close()
+    store = Store.open(data)
+    try:
+        assert store.verify().ok
+        restarted = store.session("last")
+        assert restarted.clock_start == datetime(2030, 1, 1, 20, 0)
+        assert "danger" in restarted.memory_at_start["alex"].running(restarted.clock_start)
+    finally:
+        store.close()
+
+
 async def test_push_to_talk_holds_a_risky_grant_until_the_speaker_confirms(
     profiles: Profiles, store: Store, monkeypatch: pytest.MonkeyPatch
 ) -> None:
