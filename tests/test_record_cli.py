@@ -210,3 +210,59 @@ def test_a_record_of_the_first_schema_is_refused_clearly(tmp_path, capsys):
     code, _, err = run(capsys, "sessions", "--data", str(tmp_path))
     assert code == 2 and "schema 1" in err and "--new-record" in err
     assert (tmp_path / DB_NAME).read_bytes() == before
+
+
+WRITER = """
+import sys
+from datetime import datetime, timedelta
+from assistant.record.store import Store
+from dialogue.manager import DialogueManager, Sensors
+from policy.config import load_profiles
+profiles = load_profiles()
+household = profiles.household("demo")
+store = Store.open(sys.argv[1])
+manager = DialogueManager(profiles, household)
+sensors = Sensors("alex", 0.47, -0.83, "kitchen", True, "calm")
+start = datetime(2030, 5, 1, 18)
+sid = store.start_session(household, "demo", start, memory={})
+print("ready", flush=True)
+sys.stdin.readline()
+for i in range(15):
+    clock = start + timedelta(minutes=i)
+    store.record_turn(sid, clock, sensors, manager.handle("a beer please", sensors, clock), household)
+store.end_session(sid)
+store.close()
+"""
+
+
+def test_two_processes_writing_at_once_keep_one_unbroken_chain(tmp_path):
+    """Writers wait for each other (BEGIN IMMEDIATE and the lock file): the chain never forks,
+    and the head file ends at the chain's head."""
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-c", WRITER, str(tmp_path)],
+            cwd=ROOT,
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for _ in range(2)
+    ]
+    for p in procs:
+        assert p.stdout.readline().strip() == "ready", p.stderr.read()
+    for p in procs:
+        p.stdin.write("go\n")
+        p.stdin.flush()
+    for p in procs:
+        _, err = p.communicate(timeout=120)
+        assert p.returncode == 0, err
+    store = Store.open(tmp_path, create=False)
+    try:
+        report = store.verify()
+        assert report.ok, report.problems
+        assert report.checked == 2 * (1 + 15 + 15 + 1)  # session, turns, decisions, end
+        head = json.loads((tmp_path / HEAD_NAME).read_text())
+        assert (head["length"], head["head"]) == store.head()
+    finally:
+        store.close()

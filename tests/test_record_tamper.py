@@ -338,3 +338,26 @@ def test_new_record_moves_the_old_one_aside_and_keeps_its_cool_downs(profiles, r
     conn = sqlite3.connect(aside[0])
     assert conn.execute("select count(*) from decisions").fetchone()[0] > 0  # kept, not deleted
     conn.close()
+
+
+async def test_the_chat_says_in_plain_words_that_the_stored_memory_disagreed(profiles, record):
+    """Item 1: a shortened memory row: the chat starts with the stricter memory, says so on
+    screen, and the disagreement is a chained row of the record."""
+    from assistant.chat.app import ChatApp
+
+    shorten_memory(record)
+    household = profiles.household("demo")
+    store, memories, start, notes = open_checked_record(str(record), household, NOW)
+    try:
+        app = ChatApp(profiles, household, "demo", store, start, memories=memories, notes=notes)
+        async with app.run_test(size=(160, 50)) as pilot:
+            await pilot.pause()
+            said = " ".join(line.text for line in app.conversation.lines())
+        assert "The stored cool-down memory of alex did not match the record" in said
+        assert "mind-altering cool-down was shorter" in said and "the stricter of the two holds" in said
+        assert "mind_altering" in app.manager.memory("alex").running(start)
+        rows = store.db.execute("select body from events where kind = 'memory'").fetchall()
+        assert len(rows) == 1 and "the stored copy disagreed" in rows[0][0]
+        assert store.verify().ok
+    finally:
+        store.close()

@@ -16,6 +16,7 @@ Example::
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import hashlib
 import itertools
 import json
@@ -42,6 +43,8 @@ APP_ID = "arbor-session-record"
 DB_NAME = "arbor.db"
 HEAD_NAME = "arbor.head"
 """The sidecar file that holds the chain head outside the database (next to ``arbor.db``)."""
+LOCK_NAME = "arbor.lock"
+"""Held by a writer from its transaction's start until its head file is written."""
 GENESIS = "0" * 64
 ADMIN_TRIES = 5
 """Wrong PINs in a row after which a member's admin actions are locked."""
@@ -349,6 +352,7 @@ class Store:
         self.head_path = self.path.with_name(HEAD_NAME)
         self._households: dict[str, str] = {}
         self._appended = False
+        self._lock_fd: int | None = None
         self.db = self._connect(create)
 
     @classmethod
@@ -382,6 +386,8 @@ class Store:
             try:
                 fd = os.open(self.path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600)
                 os.close(fd)
+            except FileExistsError:
+                pass  # another process created it a moment ago; its schema is made under the lock
             except OSError as exc:
                 raise StoreError(f"cannot create {self.path}: {exc.strerror}") from exc
         try:
@@ -417,7 +423,9 @@ class Store:
             db.execute("PRAGMA synchronous=FULL")
             db.execute("PRAGMA foreign_keys=ON")
             if "arbor_meta" not in tables:
-                self._create_schema(db)
+                with self._locked():  # two processes starting on a new record make it once
+                    if "arbor_meta" not in set(db.table_names()):
+                        self._create_schema(db)
         except sqlite3.DatabaseError as exc:
             raise StoreError(_db_message(self.path, exc)) from exc
         return db
@@ -516,6 +524,9 @@ class Store:
     def close(self) -> None:
         """Close the connection (checkpoints the WAL)."""
         self.db.close()
+        if self._lock_fd is not None:
+            os.close(self._lock_fd)
+            self._lock_fd = None
 
     # --- the chain ---------------------------------------------------------------------
 
@@ -568,24 +579,45 @@ class Store:
         """Run ``fn`` in one transaction; chained writes publish the head file around the commit.
 
         Before the commit the file names the new head and the one it replaces (a crash then
-        leaves either, both are whole records); after it, the new head alone."""
+        leaves either, both are whole records); after it, the new head alone. Writers of other
+        processes wait (``BEGIN IMMEDIATE``, and a lock file held until the head file is
+        written), so the chain never forks and the head file never goes back."""
         self._appended = False
+        conn = self.db.conn
         try:
-            with self.db.atomic():
-                before = self.head()
-                result = fn()
+            with self._locked():
+                conn.execute("BEGIN IMMEDIATE")
+                try:
+                    before = self.head()
+                    result = fn()
+                    if self._appended:
+                        self._write_head(pending_from=before)
+                    conn.execute("COMMIT")
+                except BaseException:
+                    if conn.in_transaction:
+                        conn.execute("ROLLBACK")
+                    raise
                 if self._appended:
-                    self._write_head(pending_from=before)
+                    with contextlib.suppress(OSError):  # the file still names this head (as the pending one)
+                        self._write_head()
         except sqlite3.DatabaseError as exc:
             raise StoreError(_db_message(self.path, exc)) from exc
         except OSError as exc:
             raise StoreError(
                 f"could not write the head file {self.head_path}: {exc.strerror or exc}; nothing was recorded"
             ) from exc
-        if self._appended:
-            with contextlib.suppress(OSError):  # the file still names this head (as the pending one)
-                self._write_head()
         return result
+
+    @contextlib.contextmanager
+    def _locked(self):
+        """Hold ``arbor.lock`` (beside the database) for one write and its head file."""
+        if self._lock_fd is None:
+            self._lock_fd = os.open(self.path.with_name(LOCK_NAME), os.O_CREAT | os.O_RDWR, 0o600)
+        fcntl.flock(self._lock_fd, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(self._lock_fd, fcntl.LOCK_UN)
 
     def _insert(self, kind: str, row: dict[str, Any]) -> dict[str, Any]:
         table, _ = CHAINED[kind]
