@@ -1130,7 +1130,9 @@ def open_checked_record(
         try:
             aside = move_aside(directory)
         except OSError as exc:
-            return _refuse(f"arbor chat: could not move the old record aside: {exc}; nothing was changed", 2)
+            return _refuse(
+                f"arbor chat: could not move the old record aside: {exc}; nothing was changed", EXIT_INVALID
+            )
         notes.append(f"A new record was started; the old one was moved aside to {aside} (kept, not deleted).")
     how = (
         f"Inspect it with `arbor audit verify{where}`; to start a new record anyway, run "

@@ -1,10 +1,18 @@
 """The durable session record: one SQLite file (sqlite-utils, WAL mode).
 
-Every user turn is stored with its clock, sensor readings, reply and decision (full trace) in
-one transaction that commits before the reply is shown. Decisions form a hash chain: each row
-holds the hash of its content and of the previous row, and the chain head is kept in
-``arbor_meta``, so ``verify()`` finds any changed, removed or re-ordered row. The cool-down
-memory is stored per household and survives restarts. Files are readable by their owner only.
+Every user turn is stored with its clock, sensor readings, reply, cool-down changes and
+decision (full trace) in one transaction that commits before the reply is shown. Everything a
+decision depends on is in one hash chain (table ``chain``): session starts, turns, decisions,
+session ends, admin attempts and memory rows; each entry holds the hash of its row's content
+and of the entry before, so ``verify()`` finds any changed, removed, added or re-ordered row.
+The chain head is kept in ``arbor_meta`` and, outside the database, in the head file
+``arbor.head`` (written with every commit) and in every bag, export and report, so a record
+cut short is found too.
+
+The cool-down memory is derived from the chain (the turns' changes, then memory rows); the
+``memory`` table is a cache of it, checked at every chat start (:meth:`Store.check_memory`):
+where the two disagree the stricter holds and a chained memory row records it. Files are
+readable by their owner only. Schema 2; a record of schema 1 is refused with a message.
 
 Example::
 
@@ -87,7 +95,20 @@ def chain_hash(prev_hash: str, content: dict[str, Any]) -> str:
 
 
 def _digest(content: dict[str, Any]) -> str:
-    return hashlib.sha256(_canonical(content).encode()).hexdigest()
+    """sha256 over a row's columns, sorted by name, each value typed and length-prefixed (as
+    unambiguous as canonical JSON, without escaping long traces: the audit reads every row)."""
+    h = hashlib.sha256()
+    for key in sorted(content):
+        value = content[key]
+        if value is None:
+            encoded = b"n"
+        elif isinstance(value, bool | int | float):
+            encoded = b"v" + repr(value).encode()
+        else:
+            encoded = b"s" + str(value).encode("utf-8", "surrogatepass")
+        name = key.encode()
+        h.update(b"%d:%s%d:%s" % (len(name), name, len(encoded), encoded))
+    return h.hexdigest()
 
 
 CHAINED: dict[str, tuple[str, tuple[str, ...]]] = {
@@ -313,23 +334,26 @@ def _state(data: Any, where: str, path: Path) -> CooldownState:
         ) from exc
 
 
-def _write_file(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` whole: a temporary file, fsync, rename, fsync of the folder."""
+def _write_file(path: Path, text: str, *, sync: bool = True) -> None:
+    """Write ``text`` to ``path`` whole: a temporary file, renamed over it; with ``sync``, the
+    file and then its folder are fsynced, so the new content survives a power cut too."""
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
+            if sync:
+                fh.flush()
+                os.fsync(fh.fileno())
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-    dfd = os.open(path.parent, os.O_RDONLY)
-    try:
-        os.fsync(dfd)
-    finally:
-        os.close(dfd)
+    if sync:
+        dfd = os.open(path.parent, os.O_RDONLY)
+        try:
+            os.fsync(dfd)
+        finally:
+            os.close(dfd)
 
 
 def published_heads(path: str | Path) -> list[tuple[int, str]]:
@@ -568,12 +592,16 @@ class Store:
         return digest
 
     def _write_head(self, pending_from: tuple[int, str] | None = None) -> None:
-        """The head file: the head, and while a commit is under way the head it replaces."""
+        """The head file: the head, and while a commit is under way the head it replaces.
+
+        The file written before the commit is synced (it must be on disk before the commit
+        is); the one after it is not: should a power cut lose it, the synced one still names
+        this head, as the pending one."""
         length, digest = self.head()
         data: dict[str, Any] = {"app": APP_ID, "length": length, "head": digest}
         if pending_from is not None:
             data["pending_from"] = {"length": pending_from[0], "head": pending_from[1]}
-        _write_file(self.head_path, json.dumps(data) + "\n")
+        _write_file(self.head_path, json.dumps(data) + "\n", sync=pending_from is not None)
 
     def _write(self, fn):
         """Run ``fn`` in one transaction; chained writes publish the head file around the commit.
@@ -1026,6 +1054,13 @@ class Store:
         rows = self.db.execute(
             "select seq, kind, ref, digest, prev_hash, hash from chain order by seq"
         ).fetchall()
+        tables = {  # every chained row, by its id as the chain names it (one query per table)
+            kind: {
+                str(r[0]): r
+                for r in self.db.execute(f"select {', '.join(columns)}, chain_seq from {table}").fetchall()
+            }
+            for kind, (table, columns) in CHAINED.items()
+        }
         for seq, kind, ref, digest, prev_hash, digest_row in rows:
             where = f"{kind} {ref}"
             if seq != expected:
@@ -1042,10 +1077,7 @@ class Store:
                 continue
             decisions += kind == "decision"
             table, columns = CHAINED[kind]
-            key: Any = ref if kind == "session" else (int(ref) if ref.isdigit() else ref)
-            found = self.db.execute(
-                f"select {', '.join(columns)}, chain_seq from {table} where id = ?", [key]
-            ).fetchone()
+            found = tables[kind].get(ref)
             if found is None:
                 problem(where, f"was deleted from the {table} table")
                 continue
@@ -1060,12 +1092,9 @@ class Store:
             if found[-1] != seq:
                 problem(where, f"its chain position reads {found[-1]}, the chain has it at {seq}")
         length = expected - 1
+        named = {(kind, ref) for _, kind, ref, *_ in rows}
         for kind, (table, _) in CHAINED.items():
-            loose = self.db.execute(
-                f"select count(*) from {table} where chain_seq is null or chain_seq not in "
-                f"(select seq from chain where kind = ? and ref = {table}.id)",
-                [kind],
-            ).fetchone()[0]
+            loose = sum(1 for ref in tables[kind] if (kind, ref) not in named)
             if loose:
                 problem(table, f"{loose} rows are not in the chain (added or moved outside Arbor)")
         self._verify_meta(length, prev, problem)
