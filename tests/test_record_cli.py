@@ -210,6 +210,14 @@ def test_a_record_of_the_first_schema_is_refused_clearly(tmp_path, capsys):
     code, _, err = run(capsys, "sessions", "--data", str(tmp_path))
     assert code == 2 and "schema 1" in err and "--new-record" in err
     assert (tmp_path / DB_NAME).read_bytes() == before
+    from assistant.chat.app import open_checked_record
+
+    household = load_profiles().household("demo")
+    assert open_checked_record(str(tmp_path), household, NOW) == 2
+    store, _, _, notes = open_checked_record(str(tmp_path), household, NOW, new_record=True)
+    store.close()
+    assert any("moved aside" in n for n in notes)
+    assert [p.read_bytes() for p in tmp_path.glob("arbor-set-aside-*.db")] == [before]
 
 
 WRITER = """
@@ -266,3 +274,27 @@ def test_two_processes_writing_at_once_keep_one_unbroken_chain(tmp_path):
         assert (head["length"], head["head"]) == store.head()
     finally:
         store.close()
+
+
+def test_arbor_chat_refuses_a_broken_record_before_it_talks(profiles, tmp_path):
+    """Item 3: `arbor chat` on a changed record: a message saying what is wrong and how to
+    inspect it, exit 1, and nothing appended; `--new-record` is named as the way on."""
+    store, _ = record(profiles, tmp_path)
+    store.close()
+    sql(tmp_path, "update decisions set verdict = 'grant' where id = 1")
+    before = (tmp_path / DB_NAME).read_bytes()
+    chat = subprocess.run(
+        [sys.executable, "-m", "assistant.cli", "chat", "--data", str(tmp_path)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        stdin=subprocess.DEVNULL,
+        timeout=120,
+    )
+    assert chat.returncode == 1, chat.stderr
+    assert (
+        "does not check out" in chat.stderr and "decision 1: was changed after it was recorded" in chat.stderr
+    )
+    assert f"arbor audit verify --data {tmp_path}" in chat.stderr and "--new-record" in chat.stderr
+    assert "Traceback" not in chat.stderr
+    assert (tmp_path / DB_NAME).read_bytes() == before
