@@ -832,7 +832,12 @@ class Store:
             elif outcome == "refused":
                 failures += 1
                 if failures >= ADMIN_TRIES:
-                    until, failures = datetime.fromisoformat(at) + ADMIN_LOCK, 0
+                    try:
+                        until, failures = datetime.fromisoformat(at) + ADMIN_LOCK, 0
+                    except (TypeError, ValueError) as exc:
+                        raise RecordUnreadable(
+                            f"{self.path}: an admin row's time {at!r} is not a time; {INSPECT}"
+                        ) from exc
         return until if until is not None and now < until else None
 
     def cached_memories(self, household: str) -> dict[str, CooldownState]:
