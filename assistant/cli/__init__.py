@@ -28,17 +28,23 @@ from .parser import COMMANDS, ArborParser, add_command, console, print_error
 
 
 def cmd_pin(args: argparse.Namespace) -> int:
-    """arbor pin: print the salted hash of a PIN, for a household file's pin_hash."""
-    pin = args.pin if args.pin is not None else getpass.getpass("PIN: ")
+    """arbor pin: print the salted hash of a PIN, for a household file's pin_hash.
+
+    The PIN comes from a prompt without echo, or from standard input when that is not a
+    terminal (``printf 1234 | arbor pin``); never from the command line, where other users and
+    the shell's history could read it."""
+    if sys.stdin is not None and sys.stdin.isatty():
+        pin = getpass.getpass("PIN: ")
+    else:
+        pin = (sys.stdin.readline() if sys.stdin is not None else "").strip()
     if not pin.isdigit() or not 4 <= len(pin) <= 12:
-        raise UsageError("a PIN is 4 to 12 digits")
+        raise UsageError("a PIN is 4 to 12 digits (typed at the prompt, or one line on standard input)")
     print(hash_pin(pin))
     return EXIT_OK
 
 
 def _register_pin(sub: Any) -> None:
     p = add_command(sub, "pin")
-    p.add_argument("--pin", help="the PIN (default: ask without echo)")
     p.set_defaults(func=cmd_pin)
 
 

@@ -34,7 +34,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "admin": ("admin", "admin actions on a household file, confirmed with your PIN"),
     "say": ("voice", "speak text with espeak-ng (to a WAV file with -o)"),
     "listen": ("voice", "one spoken turn from a WAV file: what was heard, and the decision"),
-    "pin": ("", "hash a PIN for a household file (salted; the PIN is never stored)"),
+    "pin": (
+        "",
+        "hash a PIN for a household file (asked without echo, or one line on standard input; salted)",
+    ),
 }
 """Every command: the ``assistant.cli`` module that adds it (``register(sub)``) and its help.
 Only the module of the command being run is imported, so ``arbor sessions`` does not pay for
