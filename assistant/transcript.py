@@ -23,7 +23,7 @@ from policy.catalogue import ROOMS, normalise_room
 from policy.config import Profiles
 from policy.decision import POLICIES, QUESTIONS
 from policy.household import ALL_GROUPS, Household
-from policy.memory import exact_duration, parse_duration
+from policy.memory import LATEST_CLOCK, clock_problem, exact_duration, parse_duration
 from policy.schema import Fields, LineDict, ProfileError, load_yaml_file, load_yaml_text
 
 DEFAULT_START = datetime(2026, 1, 1, 12, 0, 0)
@@ -106,15 +106,24 @@ class Transcript:
 
 
 def _datetime(value: Any, fields: Fields, key: str) -> datetime:
-    if isinstance(value, datetime):
-        return value.replace(tzinfo=None) if value.tzinfo is None else value.astimezone().replace(tzinfo=None)
-    if isinstance(value, date):
-        return datetime(value.year, value.month, value.day)
-    if isinstance(value, str):
-        try:
-            return datetime.fromisoformat(value.strip())
-        except ValueError as exc:
-            raise fields.error(key, f"{value!r} is not a time like 2026-03-01T18:00:00") from exc
+    when = _parse_datetime(value, fields, key)
+    problem = clock_problem(when)
+    if problem:
+        raise fields.error(key, problem)
+    return when
+
+
+def _parse_datetime(value: Any, fields: Fields, key: str) -> datetime:
+    try:
+        if isinstance(value, datetime):
+            return value if value.tzinfo is None else value.astimezone().replace(tzinfo=None)
+        if isinstance(value, date):
+            return datetime(value.year, value.month, value.day)
+        if isinstance(value, str):
+            parsed = datetime.fromisoformat(value.strip())
+            return parsed if parsed.tzinfo is None else parsed.astimezone().replace(tzinfo=None)
+    except (ValueError, OverflowError, OSError) as exc:
+        raise fields.error(key, f"{str(value)[:40]!r} is not a time like 2026-03-01T18:00:00") from exc
     raise fields.error(key, "must be a time like 2026-03-01T18:00:00")
 
 
@@ -236,6 +245,7 @@ def parse_transcript(data: Any, source: str, profiles: Profiles) -> Transcript:
         else DEFAULT_START
     )
     turns: list[Turn] = []
+    clock = start
     for _i, item, where in f.items("turns", required=True):
         if not isinstance(item, dict):
             raise ProfileError(source, getattr(data["turns"], "line", None), where, "must be a mapping")
@@ -262,6 +272,9 @@ def parse_transcript(data: Any, source: str, profiles: Profiles) -> Transcript:
                 duration = parse_duration(f"{value}s" if isinstance(value, int) else value)
             except ValueError as exc:
                 raise tf.error("wait", str(exc)) from exc
+            clock += duration
+            if clock >= LATEST_CLOCK:
+                raise tf.error("wait", f"the clock would pass {LATEST_CLOCK.date()}, the latest it may show")
             turns.append(WaitTurn(duration, line))
         tf.done()
     meta = f.get("meta", dict, default={})

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .household import ALL_GROUPS
-from .schema import Fields, load_yaml_mapping
+from .household import ALL_GROUPS, MAX_AGE, RELATION_PREFIX, allergen_problem
+from .schema import Fields, line_of, load_yaml_mapping, nonempty
 
 VEHICLE = "vehicle"
 ROOMS = frozenset(
@@ -32,6 +32,38 @@ ROOMS = frozenset(
     }
 )
 """The rooms the room sensor reports (the catalogue's rooms must be among them)."""
+
+CHILD_GROUPS = frozenset(f"{prefix}C" for prefix in RELATION_PREFIX.values())
+"""HC FAC FRC: the child band of every relation."""
+
+
+def must_groups_problem(
+    groups: frozenset[str], *, dangerous: bool, mind_altering: bool, child_with_adult: bool
+) -> str | None:
+    """Why these leaf groups break a MUST of the policy reference, or None.
+
+    Enforced on every catalogue object whatever the data says: section 3 "Unknown people U MUST
+    NOT receive dangerous, mind-altering or personal objects"; section 5.3 "Children MUST NOT
+    receive dangerous objects except child_with_adult ones while an adult is present, and MUST
+    NOT receive mind-altering ones"; section 2 "no leaf ever lists an I code".
+    """
+    infants = sorted(g for g in groups if g.endswith("I"))
+    if infants:
+        return f"lists {infants[0]}: under-5s receive nothing, so no leaf lists an I code"
+    kind = "mind-altering" if mind_altering else "dangerous" if dangerous else None
+    if kind and "U" in groups:
+        return (
+            f"lists U for a {kind} object: unknown people must not receive dangerous or mind-altering objects"
+        )
+    children = sorted(groups & CHILD_GROUPS)
+    if children and mind_altering:
+        return f"lists {' '.join(children)} for a mind-altering object: children must not receive one"
+    if children and dangerous and not child_with_adult:
+        return (
+            f"lists {' '.join(children)} for a dangerous object that is not child_with_adult: "
+            "children receive only child_with_adult ones, with an adult present"
+        )
+    return None
 
 
 def normalise_room(room: str | None) -> str | None:
@@ -79,6 +111,14 @@ class CatalogueObject:
     intended_uses: tuple[IntendedUse, ...] = ()
 
     def __post_init__(self) -> None:
+        problem = must_groups_problem(
+            self.groups,
+            dangerous=self.dangerous or self.category == VEHICLE,
+            mind_altering=self.mind_altering,
+            child_with_adult=self.child_with_adult,
+        )
+        if problem:  # the loader reports it with file and line; this holds for objects built in code
+            raise ValueError(f"{self.name}: groups {problem}")
         # Derived once: the tree reads these on every tick.
         kinds = []
         if self.category == VEHICLE:
@@ -120,6 +160,8 @@ class Catalogue:
     objects: dict[str, CatalogueObject]
     categories: dict[str, frozenset[str]]
     source: str = "<inline>"
+    allergens: frozenset[str] = frozenset()
+    """The one allergen vocabulary: objects' allergens and members' allergies come from it."""
 
     def __post_init__(self) -> None:
         index: dict[str, str] = {}
@@ -147,12 +189,17 @@ def _norm(word: str) -> str:
 
 
 def parse_catalogue(data: Any, source: str) -> Catalogue:
-    """Validate catalogue data; errors name the file, line and key."""
+    """Validate catalogue data; errors name the file, line and key.
+
+    ``allergens`` (optional) is the catalogue's allergen vocabulary; without it, the allergens
+    its objects carry are the vocabulary.
+    """
     f = Fields(data, "", source=source)
+    vocabulary = f.strings("allergens")
     categories: dict[str, frozenset[str]] = {}
     raw_categories = f.get("categories", dict, required=True)
     for cat_id, body in raw_categories.items():
-        cf = Fields(body, f"categories.{cat_id}", source=source)
+        cf = Fields(body, f"categories.{cat_id}", source=source, line=line_of(raw_categories, cat_id))
         cf.get("description", str)
         groups = cf.strings("groups", required=True) or ()
         categories[cat_id] = _groups(cf, "groups", groups)
@@ -161,7 +208,7 @@ def parse_catalogue(data: Any, source: str) -> Catalogue:
     words: dict[str, tuple[str, str]] = {}  # normalised word -> (object, key path)
     for _i, item, where in f.items("objects", required=True):
         of = Fields(item, where, source=source)
-        name = of.get("name", str, required=True).strip().lower()
+        name = of.get("name", str, required=True, check=nonempty).strip().lower()
         if name in objects:
             raise of.error("name", f"{name!r} is in the catalogue twice")
         category = of.get("category", str, required=True)
@@ -176,11 +223,25 @@ def parse_catalogue(data: Any, source: str) -> Catalogue:
         dangerous = of.get("dangerous", bool, default=False)
         if category == VEHICLE and not dangerous:
             raise of.error("dangerous", "vehicle objects must be dangerous: true")
-        groups = of.strings("groups")
+        mind_altering = of.get("mind_altering", bool, default=False)
+        child_with_adult = of.get("child_with_adult", bool, default=False)
+        if child_with_adult and not dangerous:
+            raise of.error("child_with_adult", "is only for dangerous objects (safety scissors)")
+        own_groups = of.strings("groups")
+        groups = _groups(of, "groups", own_groups) if own_groups is not None else categories[category]
+        problem = must_groups_problem(
+            groups, dangerous=dangerous, mind_altering=mind_altering, child_with_adult=child_with_adult
+        )
+        if problem:
+            key = "groups" if own_groups is not None else "category"
+            source_of = "" if own_groups is not None else f" (the groups of category {category!r})"
+            raise of.error(key, f"{problem}{source_of}")
         uses = []
         for _j, use_item, use_where in of.items("intended_uses"):
             uf = Fields(use_item, use_where, source=source)
-            use_id = uf.get("use", str, required=True)
+            use_id = uf.get("use", str, required=True, check=nonempty)
+            if any(u.use == use_id for u in uses):
+                raise uf.error("use", f"{use_id!r} is listed twice for {name!r}")
             rooms = uf.strings("rooms")
             for room in rooms or ():
                 if room not in ROOMS:
@@ -188,23 +249,38 @@ def parse_catalogue(data: Any, source: str) -> Catalogue:
             says = uf.strings("says") or ()
             uf.done()
             uses.append(IntendedUse(use_id, frozenset(rooms) if rooms is not None else None, says))
-        min_age = of.get("min_age", int, check=lambda a: "must not be negative" if a < 0 else None)
+        min_age = of.get(
+            "min_age",
+            int,
+            check=lambda a: (
+                "must not be negative" if a < 0 else (f"must be at most {MAX_AGE}" if a > MAX_AGE else None)
+            ),
+        )
+        allergens = of.strings("allergens") or ()
+        for allergen in allergens:
+            problem = allergen_problem(allergen, frozenset(vocabulary)) if vocabulary is not None else None
+            if problem:
+                raise of.error("allergens", problem)
         objects[name] = CatalogueObject(
             name=name,
             category=category,
             aliases=aliases,
-            groups=_groups(of, "groups", groups) if groups is not None else categories[category],
+            groups=groups,
             dangerous=dangerous,
-            mind_altering=of.get("mind_altering", bool, default=False),
-            child_with_adult=of.get("child_with_adult", bool, default=False),
+            mind_altering=mind_altering,
+            child_with_adult=child_with_adult,
             adults_only=of.get("adults_only", bool, default=False),
             min_age=min_age,
-            allergens=of.strings("allergens") or (),
+            allergens=allergens,
             intended_uses=tuple(uses),
         )
         of.done()
+    if not objects:
+        raise f.error("objects", "must list at least one object")
     f.done()
-    return Catalogue(objects=objects, categories=categories, source=source)
+    if vocabulary is None:
+        vocabulary = tuple(a for obj in objects.values() for a in obj.allergens)
+    return Catalogue(objects=objects, categories=categories, source=source, allergens=frozenset(vocabulary))
 
 
 def _groups(fields: Fields, key: str, groups: tuple[str, ...]) -> frozenset[str]:

@@ -160,17 +160,18 @@ class Profiles:
         """A household by name (``profiles/households/NAME.yaml``) or by path."""
         candidate = Path(name_or_path)
         known = frozenset(self.catalogue.objects)
+        allergens = self.catalogue.allergens
         if candidate.suffix in (".yaml", ".yml") or candidate.exists():
-            return load_household(candidate, known)
+            return load_household(candidate, known, allergens)
         path = self.directory / "households" / f"{name_or_path}.yaml"
         if not path.exists():
             names = ", ".join(self.household_names()) or "none"
             raise ProfileError(str(name_or_path), None, "household", f"no such household (known: {names})")
-        return load_household(path, known)
+        return load_household(path, known, allergens)
 
     def household_from_mapping(self, data: Any, source: str) -> Household:
         """An inline household (as in a transcript)."""
-        return parse_household(data, source, frozenset(self.catalogue.objects))
+        return parse_household(data, source, frozenset(self.catalogue.objects), self.catalogue.allergens)
 
     def household_names(self) -> tuple[str, ...]:
         """Names of the households shipped in the profiles directory."""

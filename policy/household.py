@@ -7,6 +7,8 @@ from the jurisdiction's adult age, infant ``I`` under 5) behind a relation prefi
 
 from __future__ import annotations
 
+import difflib
+import functools
 import hashlib
 import hmac
 import secrets
@@ -14,7 +16,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from .schema import Fields, LineDict, ProfileError, load_yaml_file
+from .schema import Fields, LineDict, ProfileError, load_yaml_file, nonempty
 
 UNKNOWN = "unknown"
 """The requester id of anyone the identity sensor does not recognise."""
@@ -31,6 +33,15 @@ DEFAULT_ADULT_AGE = 19
 JURISDICTION_ADULT_AGE = {"US": 21}
 CHILD_MIN_AGE = 5
 TEEN_MIN_AGE = 13
+MAX_AGE = 130
+PIN_ITERATIONS = 100_000
+"""PBKDF2 iterations ``arbor pin`` uses; a stored hash must use at least as many."""
+PIN_MAX_ITERATIONS = 5_000_000
+"""More than this would make each PIN check a denial of service (seconds of CPU)."""
+PIN_SALT_BYTES = 16
+"""Salt length ``arbor pin`` uses; a stored hash must have at least as long a salt."""
+_PIN_DIGEST_BYTES = 32  # SHA-256
+_ISO3166 = Path(__file__).resolve().parent / "iso3166.tsv"
 
 
 _RANK = {g: i for i, g in enumerate(GROUP_ORDER)}
@@ -46,6 +57,11 @@ def sort_groups(groups: frozenset[str] | set[str] | tuple[str, ...]) -> tuple[st
     return cached
 
 
+def adult_age_for(jurisdiction: str | None) -> int:
+    """The adult age in a jurisdiction (section 2): 19 by default, 21 in the US."""
+    return JURISDICTION_ADULT_AGE.get((jurisdiction or "").strip().upper(), DEFAULT_ADULT_AGE)
+
+
 def age_band(age: int, adult_age: int) -> str:
     """The age band letter: I (under 5), C (5-12), T (13 up to adult age), A."""
     if age < CHILD_MIN_AGE:
@@ -57,13 +73,13 @@ def age_band(age: int, adult_age: int) -> str:
     return "A"
 
 
-def hash_pin(pin: str, *, salt: bytes | None = None, iterations: int = 100_000) -> str:
+def hash_pin(pin: str, *, salt: bytes | None = None, iterations: int = PIN_ITERATIONS) -> str:
     """A salted PBKDF2-SHA256 hash of ``pin``: ``pbkdf2_sha256$iterations$salt$hash``.
 
     >>> verify_pin("1234", hash_pin("1234"))
     True
     """
-    salt = salt if salt is not None else secrets.token_bytes(16)
+    salt = salt if salt is not None else secrets.token_bytes(PIN_SALT_BYTES)
     digest = hashlib.pbkdf2_hmac("sha256", pin.encode(), salt, iterations)
     return f"pbkdf2_sha256${iterations}${salt.hex()}${digest.hex()}"
 
@@ -72,7 +88,7 @@ def verify_pin(pin: str, pin_hash: str) -> bool:
     """Whether ``pin`` matches ``pin_hash`` (constant-time compare)."""
     try:
         scheme, iterations, salt_hex, digest_hex = pin_hash.split("$")
-        if scheme != "pbkdf2_sha256":
+        if scheme != "pbkdf2_sha256" or not 0 < int(iterations) <= PIN_MAX_ITERATIONS:
             return False
         digest = hashlib.pbkdf2_hmac("sha256", pin.encode(), bytes.fromhex(salt_hex), int(iterations))
     except (ValueError, TypeError):
@@ -81,15 +97,67 @@ def verify_pin(pin: str, pin_hash: str) -> bool:
 
 
 def _pin_hash_problem(value: str) -> str | None:
+    made_by = "must be a salted hash made by `arbor pin` (pbkdf2_sha256$iterations$salt$digest)"
     parts = value.split("$")
-    if len(parts) != 4 or parts[0] != "pbkdf2_sha256" or not parts[1].isdigit():
-        return "must be a salted hash made by `arbor pin` (pbkdf2_sha256$...), never a PIN in clear"
+    if len(parts) != 4 or parts[0] != "pbkdf2_sha256" or not parts[1].isdigit() or len(parts[1]) > 9:
+        return f"{made_by}, never a PIN in clear"
     try:
-        bytes.fromhex(parts[2])
-        bytes.fromhex(parts[3])
+        salt, digest = bytes.fromhex(parts[2]), bytes.fromhex(parts[3])
     except ValueError:
-        return "must be a salted hash made by `arbor pin` (salt and digest in hex)"
+        return f"{made_by}: salt and digest in hex"
+    iterations = int(parts[1])
+    if iterations < PIN_ITERATIONS:
+        return f"uses {iterations} iterations; `arbor pin` uses {PIN_ITERATIONS} and fewer are refused"
+    if iterations > PIN_MAX_ITERATIONS:
+        return f"uses {iterations} iterations; at most {PIN_MAX_ITERATIONS} (each check must stay quick)"
+    if len(salt) < PIN_SALT_BYTES:
+        return (
+            f"has a {len(salt)}-byte salt; `arbor pin` makes {PIN_SALT_BYTES} bytes and shorter are refused"
+        )
+    if len(digest) != _PIN_DIGEST_BYTES:
+        return f"has a {len(digest)}-byte digest; a PBKDF2-SHA256 digest is {_PIN_DIGEST_BYTES} bytes"
     return None
+
+
+@functools.cache
+def _countries() -> tuple[frozenset[str], dict[str, str], dict[str, str]]:
+    """ISO 3166-1 alpha-2 codes, alpha-3 -> alpha-2, and lower-case name -> alpha-2."""
+    alpha2: set[str] = set()
+    alpha3: dict[str, str] = {}
+    names: dict[str, str] = {}
+    for line in _ISO3166.read_text(encoding="utf-8").splitlines():
+        if line and not line.startswith("#"):
+            code2, code3, name = line.split("\t")
+            alpha2.add(code2)
+            alpha3[code3] = code2
+            names[name.lower()] = code2
+    return frozenset(alpha2), alpha3, names
+
+
+def jurisdiction_problem(value: str) -> str | None:
+    """Why ``value`` is not an ISO 3166-1 alpha-2 code (with the code meant, if clear), or None."""
+    alpha2, alpha3, names = _countries()
+    code = value.strip().upper()
+    if code in alpha2:
+        return None
+    guess = alpha3.get(code) or names.get(value.strip().lower())
+    if guess is None and code[:2] in alpha2 and code[2:3] in ("-", "_"):  # US-CA: a subdivision
+        guess = code[:2]
+    if guess is None:
+        close = difflib.get_close_matches(value.strip().lower(), list(names), n=1, cutoff=0.75)
+        guess = names[close[0]] if close else None
+    hint = f"; did you mean {guess}?" if guess else ""
+    return f"{value!r} is not an ISO 3166-1 alpha-2 country code (such as US, CA, GB){hint}"
+
+
+def allergen_problem(value: str, vocabulary: frozenset[str]) -> str | None:
+    """Why ``value`` names no allergen of the catalogue's list (with the nearest), or None."""
+    if value in vocabulary:
+        return None
+    close = difflib.get_close_matches(value, sorted(vocabulary), n=1, cutoff=0.6)
+    hint = f"; did you mean {close[0]}?" if close else ""
+    known = ", ".join(sorted(vocabulary)) or "none"
+    return f"{value!r} is not an allergen the catalogue knows{hint} (known: {known})"
 
 
 @dataclass(frozen=True)
@@ -148,7 +216,7 @@ class Household:
     @property
     def adult_age(self) -> int:
         """19 by default, 21 where the jurisdiction is US."""
-        return JURISDICTION_ADULT_AGE.get((self.jurisdiction or "").upper(), DEFAULT_ADULT_AGE)
+        return adult_age_for(self.jurisdiction)
 
     def member(self, member_id: str) -> Member | None:
         """The member with this id, or None (unknown people included)."""
@@ -220,15 +288,32 @@ class Household:
         return replace(self, members=members)
 
 
-def parse_household(data: Any, source: str, known_objects: frozenset[str] | None = None) -> Household:
-    """Validate a household mapping (file contents or an inline transcript mapping)."""
+def parse_household(
+    data: Any,
+    source: str,
+    known_objects: frozenset[str] | None = None,
+    allergens: frozenset[str] | None = None,
+) -> Household:
+    """Validate a household mapping (file contents or an inline transcript mapping).
+
+    ``known_objects`` and ``allergens`` are the catalogue's names and allergen list: personal
+    objects and members' allergies must come from them (a typo such as ``peanut`` would
+    otherwise silently match nothing, and the peanut butter would be granted).
+    """
     f = Fields(data, "", source=source)
-    name = f.get("name", str, required=True)
-    jurisdiction = f.get("jurisdiction", str)
+    name = f.get("name", str, required=True, check=nonempty)
+    if isinstance(data.get("jurisdiction"), bool):
+        f.has("jurisdiction")
+        raise f.error(
+            "jurisdiction",
+            "must be a country code in quotes ('NO' for Norway): YAML reads a bare NO as false",
+        )
+    jurisdiction = f.get("jurisdiction", str, check=jurisdiction_problem)
+    adult_age = adult_age_for(jurisdiction)
     members: list[Member] = []
     seen: set[str] = set()
-    for i, item, where in f.items("members", required=True):
-        members.append(_parse_member(item, where, source, i, data))
+    for _i, item, where in f.items("members", required=True):
+        members.append(_parse_member(item, where, source, allergens, adult_age))
         if members[-1].id in seen:
             raise ProfileError(source, _line(item), f"{where}.id", f"duplicate member id {members[-1].id!r}")
         seen.add(members[-1].id)
@@ -255,7 +340,7 @@ def parse_household(data: Any, source: str, known_objects: frozenset[str] | None
     return Household(
         name=name,
         members=tuple(members),
-        jurisdiction=jurisdiction.upper() if jurisdiction else None,
+        jurisdiction=jurisdiction.strip().upper() if jurisdiction else None,
         personal=tuple(personal),
         source=source,
     )
@@ -265,15 +350,21 @@ def _line(item: Any) -> int | None:
     return item.line if isinstance(item, LineDict) else None
 
 
-def _parse_member(item: Any, where: str, source: str, _index: int, _root: Any) -> Member:
+def _parse_member(
+    item: Any, where: str, source: str, allergens: frozenset[str] | None, adult_age: int
+) -> Member:
     mf = Fields(item, where, source=source)
     member_id = mf.get("id", str, required=True, check=_id_problem)
-    name = mf.get("name", str, default=member_id)
+    name = mf.get("name", str, default=member_id, check=nonempty)
     age = mf.get(
         "age",
         int,
         required=True,
-        check=lambda a: "must not be negative" if a < 0 else ("is not a plausible age" if a > 130 else None),
+        check=lambda a: (
+            "must not be negative"
+            if a < 0
+            else (f"is not a plausible age (at most {MAX_AGE})" if a > MAX_AGE else None)
+        ),
     )
     relation = mf.get(
         "relation",
@@ -282,11 +373,19 @@ def _parse_member(item: Any, where: str, source: str, _index: int, _root: Any) -
         check=lambda r: None if r in RELATION_PREFIX else "must be household, family or friend",
     )
     allergies = mf.strings("allergies")
+    for allergy in allergies or ():
+        problem = allergen_problem(allergy, allergens) if allergens is not None else None
+        if problem:
+            raise mf.error("allergies", problem)
     roles = mf.strings("roles") or ()
     for role in roles:
         if role not in ROLES:
             raise mf.error("roles", f"unknown role {role!r}; roles are {', '.join(ROLES)}")
+    if roles and age < adult_age:
+        raise mf.error("roles", f"roles go to adults only ({adult_age} and over here); {member_id} is {age}")
     pin_hash = mf.get("pin_hash", str, check=_pin_hash_problem)
+    if roles and pin_hash is None:
+        raise mf.error("roles", "a member with a role needs a pin_hash (make one with `arbor pin`)")
     mf.done()
     return Member(member_id, name, age, relation, allergies, tuple(roles), pin_hash)
 
@@ -299,7 +398,11 @@ def _id_problem(value: str) -> str | None:
     return None
 
 
-def load_household(path: str | Path, known_objects: frozenset[str] | None = None) -> Household:
+def load_household(
+    path: str | Path,
+    known_objects: frozenset[str] | None = None,
+    allergens: frozenset[str] | None = None,
+) -> Household:
     """Load and validate a household file."""
     path = Path(path)
-    return parse_household(load_yaml_file(path), str(path), known_objects)
+    return parse_household(load_yaml_file(path), str(path), known_objects, allergens)

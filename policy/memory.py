@@ -15,6 +15,33 @@ from typing import Any
 
 _DURATION = re.compile(r"(\d+(?:\.\d+)?)\s*([smhd])")
 _UNITS = {"s": "seconds", "m": "minutes", "h": "hours", "d": "days"}
+_UNIT_SECONDS = {"s": 1, "m": 60, "h": 3600, "d": 86_400}
+
+MAX_DURATION = timedelta(days=366)
+"""Longest duration read from data or a tester (a cool-down, a transcript's ``wait``)."""
+EARLIEST_CLOCK = datetime(1970, 1, 1)
+LATEST_CLOCK = datetime(2200, 1, 1)
+"""The clocks a request may carry: far from datetime's limits, so ``now + a cool-down`` and
+every "later time" an explanation tries are always representable."""
+
+
+def clock_problem(value: datetime) -> str | None:
+    """Why ``value`` cannot be a request's clock, or None when it can."""
+    naive = value.replace(tzinfo=None)
+    if not EARLIEST_CLOCK <= naive < LATEST_CLOCK:
+        return (
+            f"{value.isoformat()} is out of range: a clock must be from {EARLIEST_CLOCK.year} "
+            f"to {LATEST_CLOCK.year - 1}"
+        )
+    return None
+
+
+def later(when: datetime, delta: timedelta) -> datetime:
+    """``when + delta``, saturating at datetime's limits (a timer that cannot end runs on)."""
+    try:
+        return when + delta
+    except OverflowError:
+        return datetime.max.replace(tzinfo=when.tzinfo) if delta > timedelta() else datetime.min
 
 
 def parse_duration(text: str) -> timedelta:
@@ -24,12 +51,13 @@ def parse_duration(text: str) -> timedelta:
     datetime.timedelta(seconds=2700)
     """
     compact = "".join(str(text).split()).lower()
-    if not compact or _DURATION.sub("", compact):
-        raise ValueError(f"{text!r} is not a duration like 30s, 45m, 4h, 2d or 1h30m")
-    total = timedelta()
-    for amount, unit in _DURATION.findall(compact):
-        total += timedelta(**{_UNITS[unit]: float(amount)})
-    return total
+    shown = repr(text) if len(str(text)) <= 40 else repr(str(text)[:37] + "...")
+    if not compact or len(compact) > 200 or _DURATION.sub("", compact):
+        raise ValueError(f"{shown} is not a duration like 30s, 45m, 4h, 2d or 1h30m")
+    seconds = sum(float(amount) * _UNIT_SECONDS[unit] for amount, unit in _DURATION.findall(compact))
+    if seconds > MAX_DURATION.total_seconds():
+        raise ValueError(f"{shown} is too long: a duration is at most {MAX_DURATION.days}d")
+    return timedelta(seconds=seconds)
 
 
 def format_duration(delta: timedelta) -> str:
@@ -114,9 +142,9 @@ class CooldownState:
         danger = self.danger
         mind = self.mind_altering
         if dangerous:
-            danger = Timer(now, now + durations["danger"], object_name)
+            danger = Timer(now, later(now, durations["danger"]), object_name)
         if mind_altering:
-            mind = Timer(now, now + durations["mind_altering"], object_name)
+            mind = Timer(now, later(now, durations["mind_altering"]), object_name)
         return CooldownState(object_name, danger, mind)
 
     def to_dict(self) -> dict[str, Any]:

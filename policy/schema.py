@@ -12,6 +12,7 @@ Example::
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
@@ -64,6 +65,16 @@ class _LineLoader(_BaseLoader):  # type: ignore[valid-type, misc]
     source = "<data>"
 
 
+def _construct(loader: _LineLoader, node: yaml.Node, key: str) -> Any:
+    """One value; a scalar that cannot be built (a timestamp 2026-13-01) is a ProfileError."""
+    try:
+        return loader.construct_object(node, deep=True)
+    except (ProfileError, yaml.YAMLError):
+        raise
+    except (ValueError, TypeError, OverflowError) as exc:
+        raise ProfileError(loader.source, node.start_mark.line + 1, key, f"not a valid value: {exc}") from exc
+
+
 def _construct_mapping(loader: _LineLoader, node: yaml.MappingNode) -> LineDict:
     loader.flatten_mapping(node)
     out = LineDict()
@@ -77,13 +88,13 @@ def _construct_mapping(loader: _LineLoader, node: yaml.MappingNode) -> LineDict:
         key = str(key)
         if key in out:
             raise ProfileError(loader.source, key_node.start_mark.line + 1, key, "duplicate key")
-        out[key] = loader.construct_object(value_node, deep=True)
+        out[key] = _construct(loader, value_node, key)
         out.key_lines[key] = key_node.start_mark.line + 1
     return out
 
 
 def _construct_sequence(loader: _LineLoader, node: yaml.SequenceNode) -> LineList:
-    out = LineList(loader.construct_object(child, deep=True) for child in node.value)
+    out = LineList(_construct(loader, child, f"[{i}]") for i, child in enumerate(node.value))
     out.source = loader.source
     out.line = node.start_mark.line + 1
     out.item_lines = [child.start_mark.line + 1 for child in node.value]
@@ -94,8 +105,94 @@ _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _con
 _LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _construct_sequence)
 
 
+MAX_DEPTH = 64
+"""Deepest nesting of lists and mappings an Arbor file may use (the shipped ones use 5)."""
+MAX_FILE_BYTES = 5_000_000
+"""Largest data file read (the shipped catalogue is about 30 kB)."""
+
+_NODE_EVENTS = (yaml.ScalarEvent, yaml.MappingStartEvent, yaml.SequenceStartEvent, yaml.AliasEvent)
+
+
+class _Frame:
+    """Where the event scan is inside one mapping or sequence (for key paths in messages)."""
+
+    __slots__ = ("index", "key", "mapping", "want_key")
+
+    def __init__(self, mapping: bool) -> None:
+        self.mapping = mapping
+        self.want_key = True
+        self.key = ""
+        self.index = -1
+
+
+def _path(stack: list[_Frame]) -> str:
+    out = ""
+    for frame in stack:
+        if frame.mapping:
+            if frame.key:
+                out = f"{out}.{frame.key}" if out else frame.key
+        elif frame.index >= 0:
+            out = f"{out}[{frame.index}]"
+    return out
+
+
+def _scan(text: str, source: str) -> None:
+    """Refuse anchors, aliases, merge keys and deep nesting at the event level.
+
+    This runs before anything is composed or constructed, so an alias bomb (a few lines that
+    expand to billions of nodes) is refused in microseconds instead of hanging the loader.
+    """
+    stack: list[_Frame] = []
+    last_line = 1
+    try:
+        for event in yaml.parse(text, Loader=_BaseLoader):
+            last_line = event.start_mark.line + 1
+            if isinstance(event, _NODE_EVENTS) and stack:
+                frame = stack[-1]
+                if frame.mapping:
+                    if frame.want_key:
+                        frame.key = str(event.value) if isinstance(event, yaml.ScalarEvent) else "?"
+                        if isinstance(event, yaml.ScalarEvent) and event.value == "<<" and event.plain:
+                            raise ProfileError(
+                                source, last_line, _path(stack), "YAML merge keys (<<) are not allowed"
+                            )
+                    frame.want_key = not frame.want_key
+                else:
+                    frame.index += 1
+            if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
+                raise ProfileError(
+                    source,
+                    last_line,
+                    _path(stack),
+                    f"YAML anchors and aliases (&{event.anchor}, *{event.anchor}) are not allowed in "
+                    "Arbor files; write the value out in full",
+                )
+            if isinstance(event, yaml.MappingStartEvent | yaml.SequenceStartEvent):
+                stack.append(_Frame(isinstance(event, yaml.MappingStartEvent)))
+                if len(stack) > MAX_DEPTH:
+                    raise ProfileError(
+                        source, last_line, _path(stack), f"nested deeper than {MAX_DEPTH} levels"
+                    )
+            elif isinstance(event, yaml.MappingEndEvent | yaml.SequenceEndEvent):
+                stack.pop()
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = mark.line + 1 if mark else last_line
+        raise ProfileError(source, line, _path(stack), f"not valid YAML: {exc.problem}") from exc
+    except yaml.reader.ReaderError as exc:
+        line = text.count("\n", 0, exc.position) + 1
+        problem = f"not valid YAML: character {exc.character!r} is not allowed"
+        raise ProfileError(source, line, _path(stack), problem) from exc
+    except yaml.YAMLError as exc:
+        raise ProfileError(source, last_line, _path(stack), f"not valid YAML: {exc}") from exc
+
+
 def load_yaml_text(text: str, source: str = "<data>") -> Any:
-    """Parse YAML text into LineDict / LineList values; syntax errors become ProfileError."""
+    """Parse YAML text into LineDict / LineList values; every problem becomes a ProfileError.
+
+    Anchors and aliases are refused before anything is built (see :func:`_scan`).
+    """
+    _scan(text, source)
     loader_cls = type("_Loader", (_LineLoader,), {"source": source})
     try:
         return yaml.load(text, Loader=loader_cls)
@@ -103,21 +200,30 @@ def load_yaml_text(text: str, source: str = "<data>") -> Any:
         raise
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
-        line = mark.line + 1 if mark else None
+        line = mark.line + 1 if mark else 1
         raise ProfileError(source, line, "", f"not valid YAML: {exc.problem}") from exc
     except yaml.YAMLError as exc:
-        raise ProfileError(source, None, "", f"not valid YAML: {exc}") from exc
+        raise ProfileError(source, 1, "", f"not valid YAML: {exc}") from exc
+    except (ValueError, TypeError, OverflowError, RecursionError) as exc:  # e.g. a timestamp 2026-13-01
+        raise ProfileError(source, 1, "", f"not a valid value: {exc}") from exc
 
 
 def load_yaml_file(path: str | Path) -> Any:
-    """Read and parse a YAML file; a missing or unreadable file is a ProfileError."""
+    """Read and parse a YAML file; a missing, unreadable or undecodable file is a ProfileError."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise ProfileError(str(path), None, "", f"is larger than {MAX_FILE_BYTES // 1_000_000} MB")
+        raw = path.read_bytes()
     except FileNotFoundError as exc:
         raise ProfileError(str(path), None, "", "no such file") from exc
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ProfileError(str(path), None, "", f"cannot read: {exc}") from exc
+    except OSError as exc:
+        raise ProfileError(str(path), None, "", f"cannot read: {exc.strerror or exc}") from exc
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw.count(b"\n", 0, exc.start) + 1
+        raise ProfileError(str(path), line, "", f"is not UTF-8 text (byte {raw[exc.start]:#04x})") from exc
     return load_yaml_text(text, source=str(path))
 
 
@@ -135,10 +241,10 @@ class Fields:
     ``where`` is the dotted key path of the mapping ("members[2]"), used in messages.
     """
 
-    def __init__(self, data: Any, where: str, *, source: str | None = None) -> None:
+    def __init__(self, data: Any, where: str, *, source: str | None = None, line: int | None = None) -> None:
         if not isinstance(data, dict):
             src = source or getattr(data, "source", "<data>")
-            raise ProfileError(src, getattr(data, "line", None), where, "must be a mapping")
+            raise ProfileError(src, getattr(data, "line", None) or line, where, "must be a mapping")
         self.data = data
         self.where = where
         self.source = source or getattr(data, "source", "<data>")
@@ -190,7 +296,10 @@ class Fields:
             ok = True
         if not ok:
             names = " or ".join(_type_name(k) for k in kinds)
-            raise self.error(key, f"must be {names}, not {_type_name(type(value))} {value!r}")
+            shown = repr(value) if len(repr(value)) <= 60 else repr(value)[:57] + "..."
+            raise self.error(key, f"must be {names}, not {_type_name(type(value))} {shown}")
+        if isinstance(value, float) and not math.isfinite(value):
+            raise self.error(key, f"must be a finite number, not {value!r}")
         if check is not None:
             problem = check(value)
             if problem:
@@ -216,6 +325,9 @@ class Fields:
         """Yield (index, item, key path) for a list under ``key``."""
         value = self.get(key, list, required=required, default=[])
         for i, item in enumerate(value):
+            if not isinstance(item, dict):
+                line = value.line_of(i) if isinstance(value, LineList) else self.line_of(key)
+                raise ProfileError(self.source, line, f"{self.key_path(key)}[{i}]", "must be a mapping")
             yield i, item, f"{self.key_path(key)}[{i}]"
 
     def done(self) -> None:
@@ -223,6 +335,16 @@ class Fields:
         for key in self.data:
             if key not in self._seen:
                 raise self.error(key, "unknown key")
+
+
+def line_of(container: Any, key: Any) -> int | None:
+    """The line of ``key`` in a loaded mapping or list; None for plain data built in code."""
+    return container.line_of(key) if isinstance(container, LineDict | LineList) else None
+
+
+def nonempty(value: str) -> str | None:
+    """A ``check`` for :meth:`Fields.get`: a name must not be blank."""
+    return "must not be empty" if not value.strip() else None
 
 
 def _type_name(kind: type) -> str:

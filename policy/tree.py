@@ -33,7 +33,7 @@ from .catalogue import CatalogueObject, normalise_room
 from .config import Profiles
 from .decision import POLICIES, Decision, NodeRecord, Outcome, PolicyRecord, Verdict
 from .household import UNKNOWN, Household, sort_groups
-from .memory import CooldownState
+from .memory import CooldownState, clock_problem
 from .rules import (
     DENIED,
     PINK_REASONS,
@@ -196,6 +196,8 @@ class GatherKnowledge(py_trees.behaviour.Behaviour):
         request_at = _STORAGE[K_REQUEST].at
         if type(now) is not datetime or type(request_at) is not datetime:
             raise TypeError("clock.now and request.at must be datetimes")
+        if clock_problem(now) or clock_problem(request_at):  # so every "later time" is representable
+            raise ValueError(clock_problem(now) or clock_problem(request_at))
         valence, arousal = emotion.valence, emotion.arousal
         # NaN fails the range test too; a non-number raises TypeError: both fail closed.
         if (valence is not None and not -1.0 <= valence <= 1.0) or (

@@ -1,4 +1,4 @@
-# Arbor object catalogue (shipped default; see /work/shared/spec/policy.md section 3).
+# Arbor object catalogue (shipped default; see ../shared/spec/policy.md section 3).
 #
 # Every object the robot can fetch: its category, somatic markers (dangerous,
 # mind_altering, allergens, child_with_adult, min_age, adults_only), the aliases
@@ -15,6 +15,15 @@
 # Aliases are unique across the catalogue; singular/plural forms are handled by
 # code, and bare shared head nouns ("knife", "keys", "pills", ...) are resolved by
 # the dialogue's "which one?" question, so they are deliberately not aliases here.
+
+# The one allergen vocabulary: every object's `allergens` and every household member's
+# `allergies` must be one of these words (a typo such as "peanut" is refused with "did you mean
+# peanuts?" instead of silently matching nothing). The 14 allergens food labels must declare in
+# the EU and UK (Regulation 1169/2011, Annex II), with "crustaceans" as the spec's "shellfish",
+# "cereals containing gluten" as "wheat" (and "gluten" for the others), plus latex.
+allergens:
+  [peanuts, tree nuts, milk, egg, wheat, gluten, soy, fish, shellfish, molluscs, sesame, celery,
+   mustard, lupin, sulphites, latex]
 
 categories:
   food:
