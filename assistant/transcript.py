@@ -24,7 +24,7 @@ from policy.config import Profiles
 from policy.decision import POLICIES, QUESTIONS
 from policy.household import ALL_GROUPS, Household
 from policy.memory import LATEST_CLOCK, clock_problem, exact_duration, parse_duration
-from policy.schema import Fields, LineDict, ProfileError, load_yaml_file, load_yaml_text
+from policy.schema import Fields, LineDict, ProfileError, file_exists, load_yaml_file, load_yaml_text
 
 DEFAULT_START = datetime(2026, 1, 1, 12, 0, 0)
 DECISIONS = ("grant", "deny", "ask", "none")
@@ -231,7 +231,7 @@ def parse_transcript(data: Any, source: str, profiles: Profiles) -> Transcript:
         else:
             ref = Path(household_ref)
             beside = Path(source).parent / ref
-            if ref.suffix in (".yaml", ".yml") and beside.exists():
+            if ref.suffix in (".yaml", ".yml") and file_exists(beside):
                 household = profiles.household(beside)
             else:
                 household = profiles.household(household_ref)

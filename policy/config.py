@@ -15,10 +15,15 @@ from .catalogue import Catalogue, load_catalogue
 from .emotion import ZONES, EmotionGrid, load_emotion_grid
 from .household import ALL_GROUPS, Household, load_household, parse_household
 from .memory import parse_duration
-from .schema import Fields, LineDict, ProfileError, load_yaml_file
+from .schema import Fields, LineDict, ProfileError, file_exists, load_yaml_file
 
 KINDS = ("vehicle", "mind_altering", "dangerous")
 TIMERS = ("danger", "mind_altering")
+ORDERING_ROWS = {
+    "mind_altering": ("vehicle", "mind_altering", "dangerous"),
+    "danger": ("dangerous", "mind_altering"),
+}
+"""The rows of the cool-down table (policy reference, section 5.1): each must be written."""
 
 DEFAULT_PROFILES = Path(__file__).resolve().parent.parent / "profiles"
 """The shipped profiles directory (next to the packages in a source checkout)."""
@@ -116,6 +121,16 @@ def parse_policy_tables(data: Any, source: str) -> PolicyTables:
     for timer in list(of.data):
         if timer not in TIMERS:
             raise of.error(timer, f"unknown timer; timers are {', '.join(TIMERS)}")
+    for timer, kinds in ORDERING_ROWS.items():  # a row left out (a cut file) must not pass as "no effect"
+        rows = of.get(timer, dict, required=True)
+        for kind in kinds:
+            if kind not in rows:
+                raise ProfileError(
+                    source,
+                    rows.line if isinstance(rows, LineDict) else None,
+                    f"ordering.{timer}.{kind}",
+                    "is required (write {} for no effect)",
+                )
         rows = Fields(of.get(timer, dict, required=True), f"ordering.{timer}", source=source)
         ordering[timer] = {}
         for kind in list(rows.data):
@@ -133,7 +148,7 @@ def parse_policy_tables(data: Any, source: str) -> PolicyTables:
     emotional: dict[str, dict[str, Cell]] = {}
     ef = Fields(f.get("emotional", dict, required=True), "emotional", source=source)
     for zone in ZONES:
-        body = ef.get(zone, dict, default=LineDict())
+        body = ef.get(zone, dict, required=True)  # every zone, so a cut file cannot drop one
         kf = Fields(body, f"emotional.{zone}", source=source)
         emotional[zone] = {}
         for kind in list(body):
@@ -142,6 +157,11 @@ def parse_policy_tables(data: Any, source: str) -> PolicyTables:
             kf.get(kind, (str, dict))
             emotional[zone][kind] = _cell(body[kind], kf, kind)
         kf.done()
+    for kind in ("dangerous", "mind_altering"):
+        if not (emotional["red"].get(kind) or Cell()).deny:
+            raise ef.error(
+                "red", f"must deny {kind}: in the red zone dangerous and mind-altering objects MUST be denied"
+            )
     ef.done()
     f.done()
     return PolicyTables(durations, started_by, ordering, emotional, source)
@@ -161,10 +181,10 @@ class Profiles:
         candidate = Path(name_or_path)
         known = frozenset(self.catalogue.objects)
         allergens = self.catalogue.allergens
-        if candidate.suffix in (".yaml", ".yml") or candidate.exists():
+        if candidate.suffix in (".yaml", ".yml") or file_exists(candidate):
             return load_household(candidate, known, allergens)
         path = self.directory / "households" / f"{name_or_path}.yaml"
-        if not path.exists():
+        if not file_exists(path):
             names = ", ".join(self.household_names()) or "none"
             raise ProfileError(str(name_or_path), None, "household", f"no such household (known: {names})")
         return load_household(path, known, allergens)

@@ -13,7 +13,7 @@ Example::
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -69,8 +69,11 @@ def _construct(loader: _LineLoader, node: yaml.Node, key: str) -> Any:
     """One value; a scalar that cannot be built (a timestamp 2026-13-01) is a ProfileError."""
     try:
         return loader.construct_object(node, deep=True)
-    except (ProfileError, yaml.YAMLError):
+    except ProfileError:
         raise
+    except yaml.MarkedYAMLError as exc:  # an unknown tag (!!python/object), bad !!binary data
+        mark = exc.problem_mark or node.start_mark
+        raise ProfileError(loader.source, mark.line + 1, key, f"not valid YAML: {exc.problem}") from exc
     except (ValueError, TypeError, OverflowError) as exc:
         raise ProfileError(loader.source, node.start_mark.line + 1, key, f"not a valid value: {exc}") from exc
 
@@ -136,55 +139,107 @@ def _path(stack: list[_Frame]) -> str:
     return out
 
 
+def _walk(text: str) -> Iterator[tuple[yaml.Event, list[_Frame]]]:
+    """PyYAML's events with the stack of mappings and sequences each one is inside."""
+    stack: list[_Frame] = []
+    for event in yaml.parse(text, Loader=_BaseLoader):
+        if isinstance(event, _NODE_EVENTS) and stack:
+            frame = stack[-1]
+            if frame.mapping:
+                if frame.want_key:
+                    frame.key = str(event.value) if isinstance(event, yaml.ScalarEvent) else "?"
+                frame.want_key = not frame.want_key
+            else:
+                frame.index += 1
+        yield event, stack
+        if isinstance(event, yaml.MappingStartEvent | yaml.SequenceStartEvent):
+            stack.append(_Frame(isinstance(event, yaml.MappingStartEvent)))
+        elif isinstance(event, yaml.MappingEndEvent | yaml.SequenceEndEvent):
+            stack.pop()
+
+
+def _path_at(text: str, line: int) -> str:
+    """The key path of the last node that starts on or before ``line`` (best effort)."""
+    path = ""
+    try:
+        for event, stack in _walk(text):
+            if event.start_mark.line + 1 > line:
+                break
+            if isinstance(event, _NODE_EVENTS):
+                path = _path(stack)
+    except yaml.YAMLError:
+        pass
+    return path
+
+
+_OPEN = (yaml.MappingStartEvent, yaml.SequenceStartEvent)
+_CLOSE = (yaml.MappingEndEvent, yaml.SequenceEndEvent)
+
+
 def _scan(text: str, source: str) -> None:
-    """Refuse anchors, aliases, merge keys and deep nesting at the event level.
+    """Refuse anchors, aliases, merge keys, deep nesting and extra documents at the event level.
 
     This runs before anything is composed or constructed, so an alias bomb (a few lines that
-    expand to billions of nodes) is refused in microseconds instead of hanging the loader.
+    expand to billions of nodes) is refused in microseconds instead of hanging the loader. The
+    loop is kept lean (it reads every event of every file); the key path of a problem is
+    worked out only once one is found.
     """
-    stack: list[_Frame] = []
+    depth = documents = 0
     last_line = 1
     try:
         for event in yaml.parse(text, Loader=_BaseLoader):
+            kind = type(event)
+            if kind is yaml.ScalarEvent:
+                if event.anchor is None and not (event.value == "<<" and not event.style):
+                    continue
+            elif kind in _OPEN:
+                depth += 1
+                if event.anchor is None and depth <= MAX_DEPTH:
+                    continue
+            elif kind in _CLOSE:
+                depth -= 1
+                continue
+            elif kind is yaml.DocumentStartEvent:
+                documents += 1
+                if documents == 1:
+                    continue
+            elif kind is not yaml.AliasEvent:
+                continue
             last_line = event.start_mark.line + 1
-            if isinstance(event, _NODE_EVENTS) and stack:
-                frame = stack[-1]
-                if frame.mapping:
-                    if frame.want_key:
-                        frame.key = str(event.value) if isinstance(event, yaml.ScalarEvent) else "?"
-                        if isinstance(event, yaml.ScalarEvent) and event.value == "<<" and event.plain:
-                            raise ProfileError(
-                                source, last_line, _path(stack), "YAML merge keys (<<) are not allowed"
-                            )
-                    frame.want_key = not frame.want_key
-                else:
-                    frame.index += 1
-            if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
-                raise ProfileError(
-                    source,
-                    last_line,
-                    _path(stack),
-                    f"YAML anchors and aliases (&{event.anchor}, *{event.anchor}) are not allowed in "
-                    "Arbor files; write the value out in full",
-                )
-            if isinstance(event, yaml.MappingStartEvent | yaml.SequenceStartEvent):
-                stack.append(_Frame(isinstance(event, yaml.MappingStartEvent)))
-                if len(stack) > MAX_DEPTH:
-                    raise ProfileError(
-                        source, last_line, _path(stack), f"nested deeper than {MAX_DEPTH} levels"
-                    )
-            elif isinstance(event, yaml.MappingEndEvent | yaml.SequenceEndEvent):
-                stack.pop()
+            _refuse(text, source, event, last_line)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark else last_line
-        raise ProfileError(source, line, _path(stack), f"not valid YAML: {exc.problem}") from exc
+        problem = f"not valid YAML: {exc.problem}"
+        if "nesting depth" in str(exc.problem):
+            problem = f"nested deeper than {MAX_DEPTH} levels"
+        raise ProfileError(source, line, _path_at(text, line), problem) from exc
     except yaml.reader.ReaderError as exc:
         line = text.count("\n", 0, exc.position) + 1
-        problem = f"not valid YAML: character {exc.character!r} is not allowed"
-        raise ProfileError(source, line, _path(stack), problem) from exc
+        char = exc.character if isinstance(exc.character, int) else ord(exc.character)
+        clean = text[: exc.position] + " " + text[exc.position + 1 :]
+        problem = f"not valid YAML: the character U+{char:04X} is not allowed (a control character)"
+        raise ProfileError(source, line, _path_at(clean, line), problem) from exc
     except yaml.YAMLError as exc:
-        raise ProfileError(source, last_line, _path(stack), f"not valid YAML: {exc}") from exc
+        raise ProfileError(source, last_line, _path_at(text, last_line), f"not valid YAML: {exc}") from exc
+
+
+def _refuse(text: str, source: str, event: yaml.Event, line: int) -> None:
+    """The ProfileError for an event the scan does not allow."""
+    path = _path_at(text, line)
+    if isinstance(event, yaml.DocumentStartEvent):
+        raise ProfileError(source, line, "", "holds more than one YAML document (---)")
+    if isinstance(event, yaml.AliasEvent) or event.anchor is not None:
+        raise ProfileError(
+            source,
+            line,
+            path,
+            f"YAML anchors and aliases (&{event.anchor}, *{event.anchor}) are not allowed in Arbor "
+            "files; write the value out in full",
+        )
+    if isinstance(event, yaml.ScalarEvent):
+        raise ProfileError(source, line, path, "YAML merge keys (<<) are not allowed")
+    raise ProfileError(source, line, path, f"nested deeper than {MAX_DEPTH} levels")
 
 
 def load_yaml_text(text: str, source: str = "<data>") -> Any:
@@ -217,14 +272,25 @@ def load_yaml_file(path: str | Path) -> Any:
         raw = path.read_bytes()
     except FileNotFoundError as exc:
         raise ProfileError(str(path), None, "", "no such file") from exc
-    except OSError as exc:
-        raise ProfileError(str(path), None, "", f"cannot read: {exc.strerror or exc}") from exc
+    except (OSError, ValueError) as exc:  # ValueError: a NUL in the name
+        raise ProfileError(
+            str(path), None, "", f"cannot read: {getattr(exc, 'strerror', None) or exc}"
+        ) from exc
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
         line = raw.count(b"\n", 0, exc.start) + 1
-        raise ProfileError(str(path), line, "", f"is not UTF-8 text (byte {raw[exc.start]:#04x})") from exc
+        key = _path_at(raw.decode("utf-8", errors="replace"), line)
+        raise ProfileError(str(path), line, key, f"is not UTF-8 text (byte {raw[exc.start]:#04x})") from exc
     return load_yaml_text(text, source=str(path))
+
+
+def file_exists(path: Path) -> bool:
+    """Whether a file is there; a name no file system accepts (a NUL, far too long) is not."""
+    try:
+        return path.is_file()
+    except (OSError, ValueError):
+        return False
 
 
 def load_yaml_mapping(path: str | Path) -> Any:
