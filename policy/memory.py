@@ -52,7 +52,7 @@ def parse_duration(text: str) -> timedelta:
     """
     compact = "".join(str(text).split()).lower()
     shown = repr(text) if len(str(text)) <= 40 else repr(str(text)[:37] + "...")
-    if not compact or len(compact) > 200 or _DURATION.sub("", compact):
+    if not compact or len(compact) > 1000 or _DURATION.sub("", compact):
         raise ValueError(f"{shown} is not a duration like 30s, 45m, 4h, 2d or 1h30m")
     seconds = sum(float(amount) * _UNIT_SECONDS[unit] for amount, unit in _DURATION.findall(compact))
     if seconds > MAX_DURATION.total_seconds():

@@ -158,15 +158,20 @@ def _walk(text: str) -> Iterator[tuple[yaml.Event, list[_Frame]]]:
             stack.pop()
 
 
-def _path_at(text: str, line: int) -> str:
-    """The key path of the last node that starts on or before ``line`` (best effort)."""
+def _path_at(text: str, line: int, column: int | None = None) -> str:
+    """The key path of the node at (``line``, ``column``), or of the last node that starts on
+    or before ``line`` when no column is given (best effort: a broken text gives what it can)."""
     path = ""
     try:
         for event, stack in _walk(text):
-            if event.start_mark.line + 1 > line:
+            if not isinstance(event, _NODE_EVENTS):
+                continue
+            at = (event.start_mark.line + 1, event.start_mark.column)
+            if column is not None and at >= (line, column):
+                return _path(stack)
+            if at[0] > line:
                 break
-            if isinstance(event, _NODE_EVENTS):
-                path = _path(stack)
+            path = _path(stack)
     except yaml.YAMLError:
         pass
     return path
@@ -206,7 +211,7 @@ def _scan(text: str, source: str) -> None:
             elif kind is not yaml.AliasEvent:
                 continue
             last_line = event.start_mark.line + 1
-            _refuse(text, source, event, last_line)
+            _refuse(text, source, event)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark else last_line
@@ -224,9 +229,10 @@ def _scan(text: str, source: str) -> None:
         raise ProfileError(source, last_line, _path_at(text, last_line), f"not valid YAML: {exc}") from exc
 
 
-def _refuse(text: str, source: str, event: yaml.Event, line: int) -> None:
+def _refuse(text: str, source: str, event: yaml.Event) -> None:
     """The ProfileError for an event the scan does not allow."""
-    path = _path_at(text, line)
+    line = event.start_mark.line + 1
+    path = _path_at(text, line, event.start_mark.column)
     if isinstance(event, yaml.DocumentStartEvent):
         raise ProfileError(source, line, "", "holds more than one YAML document (---)")
     if isinstance(event, yaml.AliasEvent) or event.anchor is not None:

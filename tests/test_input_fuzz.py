@@ -98,7 +98,7 @@ def slots(text: str) -> tuple[Slot, ...]:
 
 
 NUMBER = re.compile(r"-?\d+(\.\d+)?")
-OUT_OF_RANGE = ["99999999999999999999", "1.0e999", ".nan", ".inf", "-.inf", "-99999999999", "131", "-1.5"]
+OUT_OF_RANGE = ["99999999999999999999", "1.0e+999", ".nan", ".inf", "-.inf", "-99999999999", "131", "-1.5"]
 
 
 def _replace_value(lines: list[str], slot: Slot, value: str) -> None:
@@ -308,7 +308,7 @@ def domain_trap(text: str, rng: random.Random):
         (r"duration: \S+", "duration: 99999999999d"),
         (r"age: \d+", "age: 99999999999"),
         (r"valence: \S+", "valence: .nan"),
-        (r"arousal: \S+", "arousal: 1e999"),
+        (r"arousal: \S+", "arousal: 1.0e+999"),
         (r"valence: \S+", "valence: 99999999999999999999"),
         (r"(?m)^objects:\n(.|\n)*", "objects: []\n"),
         (r"- name: [a-z ]+\n", "- name: '  '\n"),
