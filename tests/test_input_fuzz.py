@@ -31,8 +31,13 @@ import pytest
 import yaml
 
 from assistant.cli import check_file
-from assistant.replay import Replayer
-from assistant.transcript import load_transcript
+
+try:  # issue 13 moves them under assistant/scenarios/
+    from assistant.scenarios.replay import Replayer
+    from assistant.scenarios.transcript import load_transcript
+except ImportError:
+    from assistant.replay import Replayer
+    from assistant.transcript import load_transcript
 from policy.config import DEFAULT_PROFILES
 from policy.schema import ProfileError
 

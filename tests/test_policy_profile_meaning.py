@@ -20,7 +20,11 @@ import pytest
 from conftest import NOW, member
 
 from assistant.cli import main as arbor
-from assistant.transcript import load_transcript
+
+try:  # issue 13 moves it under assistant/scenarios/
+    from assistant.scenarios.transcript import load_transcript
+except ImportError:
+    from assistant.transcript import load_transcript
 from policy.catalogue import parse_catalogue
 from policy.config import DEFAULT_PROFILES, load_profiles
 from policy.decision import Verdict
