@@ -42,7 +42,12 @@ from policy.config import DEFAULT_PROFILES
 from policy.schema import ProfileError
 
 ROOT = Path(__file__).resolve().parent.parent
-PROFILE_FILES = sorted([*DEFAULT_PROFILES.glob("*.yaml"), *(DEFAULT_PROFILES / "households").glob("*.yaml")])
+PROFILE_FILES = sorted(
+    [
+        *(DEFAULT_PROFILES / name for name in ("catalogue.yaml", "emotions.yaml", "policy.yaml")),
+        *(DEFAULT_PROFILES / "households").glob("*.yaml"),
+    ]
+)
 TRANSCRIPT_FILES = sorted((ROOT / "transcripts").glob("*.yaml"))
 MUTANTS = 420
 HANG_SECONDS = 5.0
@@ -415,6 +420,12 @@ def results(tmp_path_factory, profiles):
             outcome = ("crash", f"{type(exc).__name__}: {exc}"[:300])
         out.append((mutant, path, outcome, time.perf_counter() - started))
     return out
+
+
+def test_every_seed_file_passes_before_it_is_mutated(profiles):
+    """So a refusal below is the mutation's doing."""
+    for path in (*PROFILE_FILES, *TRANSCRIPT_FILES):
+        check_file(path, profiles)
 
 
 def test_at_least_300_mutants_of_profiles_and_transcripts(results):
