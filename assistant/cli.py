@@ -60,11 +60,8 @@ def check_file(path: Path, profiles: Any) -> str:
 
     data = load_yaml_file(path)
     source = str(path)
-    if data is None:
-        raise ProfileError(source, None, "", "the file is empty")
     if not isinstance(data, dict):
-        line = getattr(data, "line", None) or 1
-        raise ProfileError(source, line, "", "is not an Arbor file (expected a mapping at the top)")
+        raise ProfileError(source, None, "", "is not an Arbor file (expected a mapping at the top)")
     if "turns" in data:
         t = parse_transcript(data, source, profiles)
         users = sum(1 for turn in t.turns if hasattr(turn, "text"))
@@ -82,7 +79,7 @@ def check_file(path: Path, profiles: Any) -> str:
         h = profiles.household_from_mapping(data, source)
         return f"{source}: household '{h.name}', {len(h.members)} members, {len(h.personal)} personal objects"
     raise ProfileError(
-        source, data.line or 1, "", "is not an Arbor file (no turns, objects, zones, cooldowns or members)"
+        source, None, "", "is not an Arbor file (no turns, objects, zones, cooldowns or members)"
     )
 
 

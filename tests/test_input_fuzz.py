@@ -30,14 +30,19 @@ from pathlib import Path
 import pytest
 import yaml
 
-from assistant.cli import check_file
-
-try:  # issue 13 moves them under assistant/scenarios/
-    from assistant.scenarios.replay import Replayer
-    from assistant.scenarios.transcript import load_transcript
+# Issue 13 moves these (assistant/check.py, assistant/scenarios/); the old homes are tried
+# first, since an editable install of another checkout can answer for a module missing here.
+try:
+    from assistant.cli import check_file
 except ImportError:
+    from assistant.check import check_file
+
+try:
     from assistant.replay import Replayer
     from assistant.transcript import load_transcript
+except ImportError:
+    from assistant.scenarios.replay import Replayer
+    from assistant.scenarios.transcript import load_transcript
 from policy.config import DEFAULT_PROFILES
 from policy.schema import ProfileError
 
@@ -396,6 +401,7 @@ def _write(tmp_path: Path, mutant: Mutant) -> Path:
     return path
 
 
+WHOLE_FILE = ("the file is empty", "is not an Arbor file")
 LOCATED = re.compile(r"^(?P<file>.+?):(?P<line>\d+): (?P<rest>.+)$", re.S)
 
 
@@ -461,11 +467,15 @@ def test_every_refusal_names_file_line_and_problem(results):
     for mutant, path, outcome, _ in results:
         if not isinstance(outcome, ProfileError):
             continue
-        if outcome.key == "" and outcome.line is None and outcome.problem == "the file is empty":
-            continue  # nothing in it to point at
+        if (
+            outcome.key == ""
+            and outcome.problem.startswith(WHOLE_FILE)
+            and str(outcome).startswith(f"{path}:")
+        ):
+            continue  # a problem of the whole file (empty, or no Arbor keys at all): no line to point at
         match = LOCATED.match(str(outcome))
         whole_file = outcome.key == "" and outcome.problem.startswith(
-            ("the file is empty", "is not an Arbor file", "holds more than one YAML document")
+            (*WHOLE_FILE, "holds more than one YAML document")
         )
         if not match or match["file"] != str(path) or int(match["line"]) < 1 or not outcome.problem:
             bad.append((mutant.what, str(outcome)[:160]))

@@ -21,10 +21,10 @@ from conftest import NOW, member
 
 from assistant.cli import main as arbor
 
-try:  # issue 13 moves it under assistant/scenarios/
-    from assistant.scenarios.transcript import load_transcript
-except ImportError:
+try:  # the old home first: an editable install of another checkout answers for a missing module
     from assistant.transcript import load_transcript
+except ImportError:  # issue 13 moves it under assistant/scenarios/
+    from assistant.scenarios.transcript import load_transcript
 from policy.catalogue import parse_catalogue
 from policy.config import DEFAULT_PROFILES, load_profiles
 from policy.decision import Verdict
