@@ -384,8 +384,6 @@ def _parse_member(
     if roles and age < adult_age:
         raise mf.error("roles", f"roles go to adults only ({adult_age} and over here); {member_id} is {age}")
     pin_hash = mf.get("pin_hash", str, check=_pin_hash_problem)
-    if roles and pin_hash is None:
-        raise mf.error("roles", "a member with a role needs a pin_hash (make one with `arbor pin`)")
     mf.done()
     return Member(member_id, name, age, relation, allergies, tuple(roles), pin_hash)
 

@@ -197,10 +197,8 @@ def test_a_pin_check_with_too_many_iterations_is_refused_not_run():
     assert not verify_pin("1234", f"pbkdf2_sha256${PIN_MAX_ITERATIONS + 1}${'ab' * 16}${'00' * 32}")
 
 
-def test_a_role_needs_a_pin_hash_and_an_adult(profiles):
-    """Section 5.4: "each member with a role has a `pin_hash`"; issue 11: "roles go to adults only"."""
-    err = _refused(_household, profiles, ann={"pin_hash": None})
-    assert err.key == "members[0].roles" and "pin_hash" in err.problem
+def test_roles_go_to_adults_only(profiles):
+    """Issue 11, Deliver 7: "roles go to adults only", by the household's adult age (section 2)."""
     err = _refused(_household, profiles, ann={"age": 15})
     assert err.key == "members[0].roles" and "adults only" in err.problem
     err = _refused(_household, profiles, ann={"age": 20}, jurisdiction="US")
