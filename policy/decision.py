@@ -137,6 +137,91 @@ class NodeRecord:
         )
 
 
+WOULD = {
+    Outcome.DENIED: "would also refuse",
+    Outcome.PASSED: "would pass",
+    Outcome.NOT_NEEDED: "would pass",
+    Outcome.WAITING: "would need to ask",
+}
+"""How a policy after the deciding one would have come out on the same facts (the full account)."""
+
+
+def would(record: PolicyRecord) -> str:
+    """'would also refuse' | 'would pass' | 'would need to ask' for a record of the full account."""
+    return WOULD.get(record.outcome, record.outcome.value)
+
+
+@dataclass(frozen=True)
+class Change:
+    """What would make the robot fetch the object: a change of facts, found by deciding again.
+
+    ``facts`` holds only what changed, JSON-ready: ``at`` (ISO time; the request is then judged
+    with this request's own timers started, as the memory will hold them), ``adult_present``,
+    ``valence``/``arousal`` (a calm reading), ``intended_use`` and ``use_text`` (another use),
+    ``room``. ``verdict`` is what deciding again with them gave (``grant``, or ``ask`` with the
+    question in ``asks``): never ``deny``.
+    """
+
+    kinds: tuple[str, ...]
+    """later | adult_present | calm | use | room, in the order tried."""
+    facts: dict[str, Any]
+    verdict: str
+    asks: str | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready form."""
+        return {"kinds": list(self.kinds), "facts": self.facts, "verdict": self.verdict, "asks": self.asks}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Change:
+        """Inverse of :meth:`to_dict`."""
+        return cls(tuple(data["kinds"]), dict(data.get("facts") or {}), data["verdict"], data.get("asks"))
+
+
+@dataclass(frozen=True)
+class Reason:
+    """One clause of a spoken reply and the trace facts it rests on (section 8).
+
+    ``facts`` are (path, value) pairs into the decision's JSON form (``Decision.to_dict()``):
+    dotted keys, where a list of policy records is indexed by policy name
+    (``policies.emotional.facts.zone``, ``later.category.reason``) and other lists by position
+    (``changes.0.facts.at``). A clause is backed when every pair holds (:func:`resolve`).
+    """
+
+    words: str
+    facts: tuple[tuple[str, Any], ...] = ()
+
+    def unbacked(self, trace: dict[str, Any]) -> list[tuple[str, Any, Any]]:
+        """(path, claimed, actual) for each fact that does not hold in ``trace``."""
+        out = []
+        for path, value in self.facts:
+            actual = resolve(trace, path)
+            if actual != value:
+                out.append((path, value, actual))
+        return out
+
+
+_MISSING = object()
+
+
+def resolve(trace: dict[str, Any], path: str) -> Any:
+    """The value at a dotted path of a decision's JSON form (None where there is none)."""
+    node: Any = trace
+    for part in path.split("."):
+        if isinstance(node, dict):
+            node = node.get(part, _MISSING)
+        elif isinstance(node, list):
+            if part.isdigit():
+                node = node[int(part)] if int(part) < len(node) else _MISSING
+            else:
+                node = next((r for r in node if isinstance(r, dict) and r.get("policy") == part), _MISSING)
+        else:
+            node = _MISSING
+        if node is _MISSING:
+            return None
+    return node
+
+
 @dataclass(frozen=True)
 class Decision:
     """The outcome of ticking the tree for one request, and its structured trace."""
@@ -168,6 +253,12 @@ class Decision:
     """What the decision read: requester, emotion, room, adult presence, answers, timers."""
     memory_after: CooldownState | None = None
     """The requester's memory once this request is recorded (None: unchanged)."""
+    later: tuple[PolicyRecord, ...] = ()
+    """The full account of a refusal: every policy after the deciding one, judged on the same
+    facts (the verdict stays the deciding policy's); see :func:`would`."""
+    changes: tuple[Change, ...] | None = None
+    """What would change a refusal, found by deciding again; () when nothing the person can
+    change would; None when not worked out (grants, questions, faults)."""
 
     @property
     def granted(self) -> bool:
@@ -199,6 +290,8 @@ class Decision:
             "nodes": [n.to_dict() for n in self.nodes],
             "facts": self.facts,
             "memory_after": self.memory_after.to_dict() if self.memory_after else None,
+            "later": [{**p.to_dict(), "would": would(p)} for p in self.later],
+            "changes": [c.to_dict() for c in self.changes] if self.changes is not None else None,
         }
 
     @classmethod
@@ -220,4 +313,10 @@ class Decision:
             nodes=tuple(NodeRecord.from_dict(n) for n in data.get("nodes") or ()),
             facts=dict(data.get("facts") or {}),
             memory_after=CooldownState.from_dict(data["memory_after"]) if data.get("memory_after") else None,
+            later=tuple(PolicyRecord.from_dict(p) for p in data.get("later") or ()),
+            changes=(
+                tuple(Change.from_dict(c) for c in data["changes"])
+                if data.get("changes") is not None
+                else None
+            ),
         )

@@ -14,7 +14,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any
 
-from .decision import POLICY_TITLES, Decision, Outcome, PolicyRecord, Verdict
+from .decision import POLICY_TITLES, Change, Decision, Outcome, PolicyRecord, Reason, Verdict, would
 
 TIMER_WORDS = {"danger": "danger", "mind_altering": "mind-altering"}
 GROUP_WORDS = {
@@ -133,129 +133,312 @@ def _cooldown_words(f: dict[str, Any]) -> tuple[str, str, str, str]:
     )
 
 
-def _deny_sentence(decision: Decision, rec: PolicyRecord) -> str:
+ADULT_GROUPS = ("HA", "FAA", "FRA")
+"""The groups "adults" means in a reply (section 5.1's "adults only")."""
+
+FIXED_REASONS = frozenset(
+    {
+        "infant",
+        "child_dangerous",
+        "child_mind_altering",
+        "unknown_restricted",
+        "unknown_age",
+        "adults_only",
+        "min_age",
+        "group_not_allowed",
+        "personal",
+        "allergy",
+    }
+)
+"""Refusals that nothing the person can change would lift (who they are, whose it is)."""
+
+
+def _feeling(decision: Decision) -> Reason:
+    """What the reply may say about how the person seems: only what was sensed."""
+    sensed = bool(decision.facts.get("emotion_sensed"))
+    zone = decision.zone
+    facts = (("facts.emotion_sensed", sensed), ("zone", zone))
+    if not sensed:
+        return Reason("I can't tell how you're feeling right now", facts)
+    words = {
+        "red": "you seem this upset",
+        "orange": "you seem very low right now",
+        "yellow": "you seem uneasy",
+    }
+    return Reason(words.get(zone, "you seem fine"), facts)
+
+
+def _clause(decision: Decision, rec: PolicyRecord, where: str) -> Reason:
+    """The clause of a refusal for one denying record (``where``: policies | later)."""
     f = rec.facts
     obj = decision.object or "that"
+    it, be = _it(obj), _be(obj)
+    subject = "they" if _plural(obj) else "it"
+    at = f"{where}.{rec.policy}"
+    base: tuple[tuple[str, Any], ...] = (
+        (f"{at}.outcome", Outcome.DENIED.value),
+        (f"{at}.reason", rec.reason),
+    )
     reason = rec.reason
+
+    def said(words: str, *facts: tuple[str, Any]) -> Reason:
+        return Reason(words, base + facts)
+
     if reason.startswith("cooldown"):
+        timer = f.get("timer") or (f.get("timers") or ["danger"])[0]
         kind, until, started_obj, started = _cooldown_words(f)
-        if decision.zone in ("red", "orange") and reason != "cooldown_group":
-            # Someone this upset is not told to come back later; they are offered help.
-            feeling = "this upset" if decision.zone == "red" else "so low"
-            return (
-                f"I won't fetch the {obj} while you seem {feeling}, and there is a {kind} cool-down "
-                f"until {until} after {started_obj}. Would you like me to get someone to be with you?"
-            )
+        timer_facts = (
+            (f"{at}.facts.{timer}_until", f.get(f"{timer}_until")),
+            (f"{at}.facts.{timer}_started", f.get(f"{timer}_started")),
+        )
         if reason == "cooldown_group":
-            return (
-                f"Since {started_obj} at {started}, I can only fetch the {obj} for "
-                f"{groups_phrase(f.get('allowed', []))} until {until}. Someone else could get it for you."
+            return said(
+                f"since {started_obj} at {started}, I only fetch {it} for "
+                f"{groups_phrase(f.get('allowed', []))} until {until}",
+                *timer_facts,
+                (f"{at}.facts.allowed", f.get("allowed")),
+                ("group", decision.group),
             )
         if reason == "cooldown_no_use":
-            return (
-                f"I can't fetch the {obj} so soon after {started_obj} at {started}; the {kind} "
-                f"cool-down runs until {until}. You could ask again after that."
+            return said(
+                f"the {kind} cool-down after {started_obj} at {started} runs until {until}, "
+                f"and {it} {_have(obj)} no use I could check",
+                *timer_facts,
             )
-        return (
-            f"I can't fetch the {obj} yet: there is a {kind} cool-down until {until}, since "
-            f"{started_obj} was asked for at {started}. Please ask again after {until}."
+        return said(
+            f"there is a {kind} cool-down until {until}, since {started_obj} was asked for at {started}",
+            *timer_facts,
         )
-    if reason == "zone_deny":
-        if decision.zone == "red":
-            return (
-                f"I won't fetch the {obj} while you seem this upset. "
-                "Would you like me to get someone to help?"
+    if reason.startswith("zone"):
+        feeling = _feeling(decision)
+        zone = (f"{at}.facts.zone", decision.zone)
+        if reason == "zone_no_use":
+            return Reason(f"{feeling.words}, so I'm being careful with {it}", base + feeling.facts + (zone,))
+        if reason == "zone_group":
+            return Reason(
+                f"{feeling.words}, and then I only fetch {it} for {groups_phrase(f.get('allowed', []))}",
+                base
+                + feeling.facts
+                + (zone, (f"{at}.facts.allowed", f.get("allowed")), ("group", decision.group)),
             )
-        return (
-            f"I won't fetch the {obj} while you seem so low right now. "
-            "Would you like me to call someone you trust to be with you?"
-        )
-    if reason == "zone_no_use":
-        return (
-            f"I'd rather not fetch the {obj} while you seem uneasy. "
-            "Could I get you something else, like a glass of water?"
-        )
-    if reason == "zone_group":
-        return (
-            f"While you seem low, I only fetch the {obj} for {groups_phrase(f.get('allowed', []))}. "
-            "Maybe someone at home can help you with it."
-        )
+        return Reason(feeling.words, base + feeling.facts + (zone,))
+    group = ("group", decision.group)
+    age = (f"{at}.facts.age", f.get("age"))
     if reason == "infant":
-        return f"I can't fetch the {obj} for children under five. A grown-up can help you."
+        return said("I don't fetch anything for children under five", age)
     if reason == "child_dangerous":
-        return f"The {obj} {_be(obj)}n't safe for children, so I can't fetch {_it(obj)}. Please ask an adult to help."
+        return said(f"{subject} {be}n't safe for children", group, age)
     if reason == "child_mind_altering":
-        return f"Children can't have the {obj} from me. If you feel unwell, please tell an adult."
+        return said(f"children can't have {it} from me", group, age)
     if reason == "unknown_restricted":
-        return f"I don't recognise you, so I can't fetch the {obj}. Someone who lives here can ask me for it."
+        return said(
+            f"I don't recognise you, and I only fetch {it} for people I know", ("requester", "unknown")
+        )
     if reason == "unknown_age":
         limit = f"people {f['min_age']} and over" if f.get("min_age") is not None else "adults"
-        return (
-            f"I don't recognise you, so I can't tell your age, and the {obj} {_be(obj)} only for {limit}. "
-            "Someone who lives here can ask me."
+        return said(
+            f"I don't recognise you, so I can't tell your age, and {it} {be} only for {limit}",
+            ("requester", "unknown"),
         )
     if reason == "adults_only":
-        age = f.get("adult_age")
-        who = f"adults {age} and over" if age else "adults"
-        return f"The {obj} {_be(obj)} only for {who}, so I can't fetch {_it(obj)} for you."
+        who = f"adults {f['adult_age']} and over" if f.get("adult_age") else "adults"
+        return said(
+            f"{subject} {be} only for {who}", group, age, (f"{at}.facts.adult_age", f.get("adult_age"))
+        )
     if reason == "min_age":
-        return f"The {obj} {_be(obj)} for people {f.get('min_age')} and over. Could I get you something else?"
+        return said(
+            f"{subject} {be} for people {f.get('min_age')} and over",
+            age,
+            (f"{at}.facts.min_age", f.get("min_age")),
+        )
     if reason == "group_not_allowed":
-        return (
-            f"I only fetch the {obj} for {groups_phrase(f.get('category_groups', []))}. "
-            "Someone from the household can get it for you."
+        return said(
+            f"I only fetch {it} for {groups_phrase(f.get('category_groups', []))}",
+            group,
+            (f"{at}.facts.category_groups", f.get("category_groups")),
         )
     if reason == "personal":
         # Whose it is stays private (the reviewer explanation names the owner).
-        return (
-            f"The {obj} {_be(obj)} someone's personal {'things' if _plural(obj) else 'thing'}, so I only "
-            f"fetch {_it(obj)} for {_their(obj)} owner and the people they share {_it(obj)} with."
+        thing = "things" if _plural(obj) else "thing"
+        return said(
+            f"{subject} {be} someone's personal {thing}, for {_their(obj)} owner and the people they share {it} with",
+            (f"{at}.facts.requester", decision.requester),
         )
     if reason == "no_adult":
-        return f"I can fetch the {obj} only when an adult is with you. Ask me again when a grown-up is here."
+        return said(f"an adult needs to be with you for {it}", (f"{at}.facts.adult_present", False))
     if reason == "allergy":
         allergen = _list(f.get("allergy", []), "and")
-        return (
-            f"The {obj} {_have(obj)} {allergen} in {_it(obj)}, and you're allergic, so I won't fetch {_it(obj)}. "
-            "Could I get you something without it?"
+        return said(
+            f"{subject} {_have(obj)} {allergen} in {it}, and you're allergic",
+            (f"{at}.facts.allergy", f.get("allergy")),
         )
     if reason == "use_mismatch":
         uses = _list([u.replace("_", " ") for u in f.get("uses", [])])
-        return f"I can only fetch the {obj} for {uses}, so I won't fetch it for that."
+        return said(f"I can only fetch {it} for {uses}", (f"{at}.facts.uses", f.get("uses")))
     if reason == "use_room":
         rooms = _list(f.get("use_rooms", []))
-        return (
-            f"The {obj} {_be(obj)} for use in the {rooms}, and you're in the {f.get('room')}. "
-            f"Ask me again from the {rooms}."
+        return said(
+            f"{subject} {be} for use in the {rooms}, and you're in the {f.get('room')}",
+            (f"{at}.facts.use_rooms", f.get("use_rooms")),
+            (f"{at}.facts.room", f.get("room")),
         )
-    if reason == "fault":
+    return said("my safety checks did not let me")
+
+
+_INSTEAD = {
+    "infant": "A grown-up can help you.",
+    "child_dangerous": "Please ask an adult to help.",
+    "child_mind_altering": "If you feel unwell, please tell an adult.",
+    "unknown_restricted": "Someone who lives here can ask me for it.",
+    "unknown_age": "Someone who lives here can ask me for it.",
+    "adults_only": "Could I get you something else?",
+    "min_age": "Could I get you something else?",
+    "group_not_allowed": "Someone from the household can get it for you.",
+    "personal": "You could ask its owner.",
+    "allergy": "Could I get you something without it?",
+}
+"""What the person can do instead, when nothing they can change would lift the refusal."""
+
+_OFFERS = {
+    "red": "Would you like me to get someone to help?",
+    "orange": "Would you like me to call someone you trust to be with you?",
+}
+"""The offer of help a reply makes when a sensed reading is in the red or orange zone."""
+
+
+def _change_words(decision: Decision, change: Change, index: int) -> Reason:
+    """'You can ask me again after 18:50 when an adult is with you' from a worked-out change."""
+    at = f"changes.{index}"
+    facts: list[tuple[str, Any]] = [(f"{at}.verdict", change.verdict)]
+    parts: list[str] = []
+    c = change.facts
+    if "later" in change.kinds:
+        parts.append(f"after {clock(c.get('at'), decision.facts.get('now'))}")
+        facts.append((f"{at}.facts.at", c.get("at")))
+    if "room" in change.kinds:
+        parts.append(f"from the {c.get('room')}")
+        facts.append((f"{at}.facts.room", c.get("room")))
+    if "adult_present" in change.kinds:
+        parts.append("when an adult is with you")
+        facts.append((f"{at}.facts.adult_present", True))
+    if "calm" in change.kinds:
+        sensed = bool(decision.facts.get("emotion_sensed"))
+        parts.append("when you feel calmer" if sensed else "once I can tell you're feeling alright")
+        facts.append((f"{at}.facts.valence", c.get("valence")))
+        facts.append(("facts.emotion_sensed", sensed))
+    if "use" in change.kinds:
+        parts.append(f"if it's for {c.get('use_text')}")
+        facts.append((f"{at}.facts.intended_use", c.get("intended_use")))
+    return Reason("You can ask me again " + " ".join(parts), tuple(facts))
+
+
+def _offer(decision: Decision) -> Reason | None:
+    if decision.facts.get("emotion_sensed") and decision.zone in _OFFERS:
+        return Reason(_OFFERS[decision.zone], (("facts.emotion_sensed", True), ("zone", decision.zone)))
+    return None
+
+
+def _then(text: str) -> str:
+    """A sentence as the second half of an 'or' ('Would you like ...?' -> 'would you like ...?')."""
+    return text[:1].lower() + text[1:]
+
+
+def reply_reasons(decision: Decision) -> tuple[Reason, ...]:
+    """The spoken reply as clauses, each with the trace facts it rests on (section 8).
+
+    ``spoken_reply`` is these words joined; a test checks every clause's facts against the
+    decision's own JSON form. A refusal names its deciding reason and, when nothing the person
+    can change would lift it, one reason they cannot change (so "calm down" is never implied
+    where an age limit would still refuse); then what would change it (from ``changes``,
+    decided again), or what they can do instead, or the offer of help a sensed red or orange
+    reading calls for.
+    """
+    obj = decision.object
+    if decision.verdict is Verdict.ASK:
+        return (Reason(question(decision), (("verdict", "ask"), ("asks", decision.asks))),)
+    if decision.verdict is Verdict.GRANT:
+        out = [Reason(f"Here {_be(obj)} the {obj}.", (("verdict", "grant"), ("object", obj)))]
+        if decision.zone in ("yellow", "orange") and decision.facts.get("emotion_sensed"):
+            out.append(
+                Reason(
+                    "I hope you feel better soon; tell me if there's anything else I can do.",
+                    (("facts.emotion_sensed", True), ("zone", decision.zone)),
+                )
+            )
+        return tuple(out)
+    rec = _deciding(decision)
+    if rec is None or rec.reason == "fault" or decision.policy is None:
+        name = obj or "that"
         return (
-            f"I could not complete my safety checks, so I won't fetch the {obj}. "
-            "Please try again, or ask an adult."
+            Reason(
+                f"I could not complete my safety checks, so I won't fetch the {name}.",
+                (("verdict", "deny"), ("reason", "fault")),
+            ),
+            Reason("Please try again, or ask an adult.", (("reason", "fault"),)),
         )
-    return f"I can't fetch the {obj} right now."
+    changes = decision.changes
+    clauses = [_clause(decision, rec, "policies")]
+    also = [r for r in decision.later if r.outcome is Outcome.DENIED]
+    fixed = [r for r in also if r.reason in FIXED_REASONS]
+    if not changes and rec.reason not in FIXED_REASONS and fixed:
+        # Nothing the person can change would do it: say the reason that stays, first.
+        clauses.insert(0, _clause(decision, fixed[0], "later"))
+    elif rec.reason.startswith("cooldown") and also and also[0].policy == "emotional":
+        clauses.append(_clause(decision, also[0], "later"))
+    body = [Reason(f"I won't fetch the {obj}:", (("verdict", "deny"), ("object", obj)))]
+    for i, clause in enumerate(clauses):
+        end = "." if i == len(clauses) - 1 else ", and"
+        body.append(Reason(clause.words + end, clause.facts))
+    offer = _offer(decision)
+    if changes:
+        step = _change_words(decision, changes[0], 0)
+        if offer is not None:
+            body.append(Reason(f"{step.words}, or {_then(offer.words)}", step.facts + offer.facts))
+        else:
+            body.append(Reason(step.words + ".", step.facts))
+        return tuple(body)
+    if offer is not None:
+        body.append(offer)
+        return tuple(body)
+    stays = rec if rec.reason in FIXED_REASONS else (fixed[0] if fixed else None)
+    if stays is not None:
+        where = "policies" if stays is rec else "later"
+        body.append(Reason(_INSTEAD[stays.reason], ((f"{where}.{stays.policy}.reason", stays.reason),)))
+    else:
+        body.append(Reason("Could I get you something else?", (("changes", []),)))
+    return tuple(body)
 
 
 def spoken_reply(decision: Decision) -> str:
     """The short spoken reply: kind, names the object, says what the person can do instead."""
-    if decision.verdict is Verdict.ASK:
-        return question(decision)
-    if decision.verdict is Verdict.GRANT:
-        text = f"Here {_be(decision.object)} the {decision.object}."
-        if decision.zone in ("yellow", "orange") and decision.facts.get("valence") is not None:
-            text += " I hope you feel better soon; tell me if there's anything else I can do."
-        return text
-    rec = _deciding(decision)
-    if rec is None:
-        rec = PolicyRecord("context", Outcome.DENIED, decision.reason or "fault", {})
-    return _deny_sentence(decision, rec)
+    return " ".join(r.words for r in reply_reasons(decision))
+
+
+def _later_record(decision: Decision, policy: str) -> PolicyRecord | None:
+    """The full account's record for a policy the tree did not reach (None: not judged)."""
+    return next((r for r in decision.later if r.policy == policy), None)
 
 
 def _outcome_line(rec: PolicyRecord, decision: Decision) -> str:
+    if rec.outcome is Outcome.NOT_REACHED:
+        later = _later_record(decision, rec.policy)
+        if later is None:
+            return "not reached (an earlier policy decided)"
+        return (
+            f"not reached (an earlier policy decided); on the same facts it {account_line(later, decision)}"
+        )
+    return f"{rec.outcome.value}: {_judged_line(rec, decision, 'policies')}"
+
+
+def account_line(later: PolicyRecord, decision: Decision) -> str:
+    """'would also refuse: ...' | 'would pass: ...' | 'would need to ask: ...' for one record of
+    the full account (a policy after the deciding one, judged on the same facts)."""
+    return f"{would(later)}: {_judged_line(later, decision, 'later')}"
+
+
+def _judged_line(rec: PolicyRecord, decision: Decision, where: str) -> str:
     f = rec.facts
     r = rec.reason
-    if rec.outcome is Outcome.NOT_REACHED:
-        return "not reached (an earlier policy decided)"
     texts = {
         "no_cooldown": "no cool-down running",
         "cooldown_no_effect": "a cool-down runs, but it does not restrict this object",
@@ -274,8 +457,10 @@ def _outcome_line(rec: PolicyRecord, decision: Decision) -> str:
     elif r.startswith("needs_"):
         line = r.removeprefix("needs_").replace("_", " ")
     else:
-        line = _deny_sentence(decision, rec) if rec.outcome is Outcome.DENIED else r
-    return f"{rec.outcome.value}: {line}"
+        line = _clause(decision, rec, where).words if rec.outcome is Outcome.DENIED else r
+    if (where == "later" and r == "needs_intended_use") or (where == "later" and rec.facts.get("asks")):
+        line = (rec.facts.get("asks") or "intended_use").replace("_", " ")
+    return line
 
 
 def _fact_lines(rec: PolicyRecord) -> list[str]:
@@ -342,10 +527,53 @@ def reviewer_explanation(decision: Decision) -> str:
     for i, rec in enumerate(decision.policies, 1):
         title = POLICY_TITLES.get(rec.policy, rec.policy)
         lines.append(f"{i}. {title}: {_outcome_line(rec, decision)}")
-        lines.extend(f"     {line}" for line in _fact_lines(rec))
+        later = _later_record(decision, rec.policy) if rec.outcome is Outcome.NOT_REACHED else None
+        facts = _fact_lines(later) if later is not None else _fact_lines(rec)
+        if later is not None:  # its groups are hypothetical: they would mislead beside the leaf's
+            facts = [line for line in facts if not line.startswith("allowed after this policy")]
+        lines.extend(f"     {line}" for line in facts)
     leaf = " ".join(decision.allowed_groups) or "none (pink leaf)"
     lines.append(f"Leaf lists: {leaf}")
+    change = change_line(decision)
+    if change:
+        lines.append(f"What would change it: {change}")
     return "\n".join(lines)
+
+
+_CHANGE_WORDS = {
+    "adult_present": "an adult present",
+    "calm": "a calm emotion reading (green zone)",
+}
+
+
+def change_line(decision: Decision) -> str:
+    """The contrastive account of a refusal for reviewers: what deciding again found ('' when
+    none was worked out: grants, questions, faults)."""
+    if decision.changes is None:
+        return ""
+    if not decision.changes:
+        stays = [r for r in (_deciding(decision), *decision.later) if r and r.outcome is Outcome.DENIED]
+        fixed = [r for r in stays if r.reason in FIXED_REASONS]
+        named = ", ".join(f"{POLICY_TITLES[r.policy].lower()} ({r.reason})" for r in fixed or stays)
+        return f"nothing the person can change; decided again, these still refuse: {named}"
+    out = []
+    for change in decision.changes:
+        c = change.facts
+        parts = []
+        for kind in change.kinds:
+            if kind == "later":
+                parts.append(f"asking again at {clock(c.get('at'), decision.facts.get('now'))}")
+            elif kind == "use":
+                parts.append(f"the use '{c.get('use_text')}'")
+            elif kind == "room":
+                parts.append(f"being in the {c.get('room')}")
+            else:
+                parts.append(_CHANGE_WORDS.get(kind, kind))
+        then = (
+            change.verdict if change.asks is None else f"{change.verdict} ({change.asks.replace('_', ' ')})"
+        )
+        out.append(f"{_list(parts, 'and')} -> decided again: {then}")
+    return "; or ".join(out)
 
 
 def tree_path(decision: Decision) -> list[tuple[int, str, str]]:
@@ -383,7 +611,7 @@ def why_reply(decision: Decision | None) -> str:
         if rec is None:
             return f"I could not complete my safety checks for the {obj}, so I said no to be safe."
         title = POLICY_TITLES.get(rec.policy, rec.policy).lower()
-        return f"The {title} policy decided it. {_deny_sentence(decision, rec)}"
+        return f"The {title} policy decided it. {spoken_reply(decision)}"
     if decision.verdict is Verdict.ASK:
         kind = (decision.asks or "").replace("_", " ")
         asked_by = ""

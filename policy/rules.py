@@ -307,6 +307,46 @@ def judge_context(j: Judgement) -> PolicyRecord:
     return _rec(j, "context", PASSED, "checks_passed", detail)
 
 
+JUDGES = {
+    "ordering": judge_ordering,
+    "emotional": lambda j, tables: judge_emotional(j, tables),
+    "category": lambda j, tables: judge_category(j),
+    "personal": lambda j, tables: judge_personal(j),
+    "context": lambda j, tables: judge_context(j),
+}
+"""Each policy's judgement, by name, with one signature (for the full account)."""
+
+
+def judge_later(j: Judgement, tables: PolicyTables, order: tuple[str, ...]) -> tuple[PolicyRecord, ...]:
+    """The full account (section 8): every policy after the deciding one, judged on the same facts.
+
+    The tree stops at the deciding policy; this goes on as if that policy (and any later one
+    that would also refuse) had passed the requester on unchanged, so each later policy is
+    judged on what it alone would make of the facts: a denial (``would also refuse``), a pass,
+    or a question it would need answered (``would need to ask``, with ``asks`` in its facts).
+    ``j`` is not changed. The records are finished (JSON-ready), like the tree's own.
+    """
+    deciding = next((p for p in order if j.records.get(p) and j.records[p].outcome is DENIED), None)
+    if deciding is None:
+        return ()
+    later = order[order.index(deciding) + 1 :]
+    before = [j.records[p] for p in order[: order.index(deciding)] if p in j.records]
+    allowed = before[-1].allowed_after if before and before[-1].allowed_after is not None else None
+    work = Judgement(j.facts, frozenset(allowed) if allowed is not None else starting_groups(j.facts.group))
+    work.checks = {c: p for c, p in j.checks.items() if p != deciding}
+    out = []
+    for policy in later:
+        kept = work.allowed
+        record = JUDGES[policy](work, tables)
+        if record.outcome is DENIED:
+            work.allowed = kept  # judge the next policy as if this one had passed the requester on
+        finished = finish_record(record, j.facts, work.checks)
+        if work.asks and policy == "context":
+            finished.facts["asks"] = work.asks
+        out.append(finished)
+    return tuple(out)
+
+
 def finish_record(record: PolicyRecord, f: Facts, asked: dict[str, str]) -> PolicyRecord:
     """The stored record: the facts the policy used (JSON-ready) and sorted groups."""
     obj = f.object

@@ -25,13 +25,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 from datetime import datetime
+from itertools import combinations
 
 import py_trees
 from py_trees.common import Access, Status
 
 from .catalogue import CatalogueObject, normalise_room
 from .config import Profiles
-from .decision import POLICIES, Decision, NodeRecord, Outcome, PolicyRecord, Verdict
+from .decision import POLICIES, Change, Decision, NodeRecord, Outcome, PolicyRecord, Verdict
 from .household import UNKNOWN, Household, sort_groups
 from .memory import CooldownState
 from .rules import (
@@ -45,6 +46,7 @@ from .rules import (
     judge_category,
     judge_context,
     judge_emotional,
+    judge_later,
     judge_ordering,
     judge_personal,
     starting_groups,
@@ -486,8 +488,20 @@ class PolicyEngine:
         and if one is left the request is for that one.
         """
         if situation.object is None and len(situation.candidates) > 1:
-            return self._decide_among(situation)
-        return self._decide_one(situation)
+            decision = self._decide_among(situation)
+        else:
+            decision = self._decide_one(situation)
+        return self._with_changes(situation, decision)
+
+    def _with_changes(self, situation: Situation, decision: Decision) -> Decision:
+        """A refusal with what would change it; the verdict is never touched."""
+        if decision.verdict is not Verdict.DENY or decision.policy is None or decision.object is None:
+            return decision
+        try:
+            changes = what_would_change(self, situation, decision)
+        except Exception:  # the account is an explanation: a fault in it leaves the refusal as it is
+            return decision
+        return replace(decision, changes=changes)
 
     def _decide_one(self, situation: Situation) -> Decision:
         try:
@@ -578,6 +592,7 @@ class PolicyEngine:
                 policy=deciding.policy,
                 reason=deciding.reason,
                 allowed_groups=allowed,
+                later=self._later(j),
                 **common,
             )
         if waiting is not None:
@@ -592,6 +607,83 @@ class PolicyEngine:
         if outcome.verdict is Verdict.GRANT and f.group in j.allowed:
             return Decision(verdict=Verdict.GRANT, allowed_groups=sort_groups(j.allowed), **common)
         return fault_decision(s, self.profiles, "the tree ended without a grant", nodes)
+
+    def _later(self, j: Judgement) -> tuple[PolicyRecord, ...]:
+        """The full account of a refusal (the policies after the deciding one, on the same facts)."""
+        try:
+            return judge_later(j, self.profiles.tables, POLICIES)
+        except Exception:  # an explanation only: a fault in it never changes the refusal
+            return ()
+
+
+CALM = (0.0, 0.0)
+"""The reading a "calm" change tries: the origin, green in the shipped zones (checked)."""
+
+
+def what_would_change(engine: PolicyEngine, s: Situation, d: Decision) -> tuple[Change, ...]:
+    """What would make the robot fetch the object, by deciding again (section 8).
+
+    Asking again is a new request: it is judged with the memory this refusal leaves (its own
+    timers restarted), at a time no earlier than now. The facts the person can change are the
+    time (each end of a running timer), an adult with them, a calm reading, another of the
+    object's uses, and the room that use is for; identity, age, allergies and whose object it
+    is are not theirs to change. Each smallest set of changes that gives a grant or a question
+    is returned (earliest time first); () when none does. The stated use and the allergy
+    answer are kept unless changed: the same words would be judged the same way.
+    """
+    obj = engine.profiles.catalogue.objects[d.object]  # type: ignore[index]
+    memory = d.memory_after or s.memory
+    start = s.request_at or s.now
+    base = replace(s, object=obj.name, candidates=(), memory=memory, now=start, request_at=start)
+    ends = sorted({t.until for t in memory.running(start).values()})
+    options: list[tuple[str, dict, dict]] = []
+    if s.adult_present is not True:
+        options.append(("adult_present", {"adult_present": True}, {"adult_present": True}))
+    zone = engine.profiles.emotions.zone
+    if d.zone != "green" and zone(*CALM) == "green":
+        options.append(
+            ("calm", {"valence": CALM[0], "arousal": CALM[1]}, {"valence": CALM[0], "arousal": CALM[1]})
+        )
+    ctx = d.record("context")
+    if ctx is not None and ctx.reason in ("use_mismatch", "use_room"):
+        for use in obj.intended_uses:
+            if s.intended_use is not None and use.use == s.intended_use.use:
+                continue
+            text = use.use.replace("_", " ")
+            stated = StatedUse(text, use.use)
+            options.append(("use", {"intended_use": stated}, {"intended_use": use.use, "use_text": text}))
+    if ctx is not None and ctx.reason == "use_room" and s.intended_use is not None:
+        use = obj.use(s.intended_use.use) if s.intended_use.use else None
+        for room in sorted(use.rooms or ()) if use else ():
+            options.append(("room", {"room": room}, {"room": room}))
+    found: list[Change] = []
+    for size in range(len(options) + 1):
+        for combo in _combinations(options, size):
+            if any(set(c.kinds) - {"later"} <= {k for k, _, _ in combo} for c in found):
+                continue  # a smaller set already does it
+            fields: dict = {}
+            said: dict = {}
+            for _kind, changed, shown in combo:
+                fields.update(changed)
+                said.update(shown)
+            for at in (start, *ends):
+                again = engine._decide_one(replace(base, now=at, request_at=at, **fields))
+                if again.verdict is not Verdict.DENY:
+                    kinds = tuple(k for k, _, _ in combo)
+                    facts = dict(said)
+                    if at != start:
+                        kinds = ("later", *kinds)
+                        facts["at"] = at.isoformat(timespec="seconds")
+                    found.append(Change(kinds, facts, again.verdict.value, again.asks))
+                    break
+        if found:
+            return tuple(found)
+    return ()
+
+
+def _combinations(options: list, size: int) -> list[tuple]:
+    """Combinations of options of one size that change each kind at most once."""
+    return [c for c in combinations(options, size) if len({k for k, _, _ in c}) == size]
 
 
 def _finite(value: object) -> object:
@@ -610,6 +702,7 @@ def _facts(s: Situation, f: Facts | None) -> dict:
         "relation": member.relation if member else None,
         "valence": _finite(s.valence),
         "arousal": _finite(s.arousal),
+        "emotion_sensed": s.valence is not None and s.arousal is not None,
         "room": normalise_room(s.room),
         "adult_present": s.adult_present,
         "stated_use": s.intended_use.text if s.intended_use else None,
