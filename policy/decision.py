@@ -29,6 +29,24 @@ QUESTIONS = ("object", "adult_present", "allergies", "intended_use")
 """Question kinds, in the order the robot asks them."""
 
 
+FIXED_REASONS = frozenset(
+    {
+        "infant",
+        "child_dangerous",
+        "child_mind_altering",
+        "unknown_restricted",
+        "unknown_age",
+        "adults_only",
+        "min_age",
+        "group_not_allowed",
+        "personal",
+        "allergy",
+    }
+)
+"""Refusals for who the person is (group, age, identity, allergies) or whose the object is:
+none of the changes ``tree.what_would_change`` tries touches these facts."""
+
+
 class Verdict(StrEnum):
     """What the robot does with a request."""
 

@@ -14,7 +14,17 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any
 
-from .decision import POLICY_TITLES, Change, Decision, Outcome, PolicyRecord, Reason, Verdict, would
+from .decision import (
+    FIXED_REASONS,
+    POLICY_TITLES,
+    Change,
+    Decision,
+    Outcome,
+    PolicyRecord,
+    Reason,
+    Verdict,
+    would,
+)
 
 TIMER_WORDS = {"danger": "danger", "mind_altering": "mind-altering"}
 GROUP_WORDS = {
@@ -136,22 +146,6 @@ def _cooldown_words(f: dict[str, Any]) -> tuple[str, str, str, str]:
 ADULT_GROUPS = ("HA", "FAA", "FRA")
 """The groups "adults" means in a reply (section 5.1's "adults only")."""
 
-FIXED_REASONS = frozenset(
-    {
-        "infant",
-        "child_dangerous",
-        "child_mind_altering",
-        "unknown_restricted",
-        "unknown_age",
-        "adults_only",
-        "min_age",
-        "group_not_allowed",
-        "personal",
-        "allergy",
-    }
-)
-"""Refusals that nothing the person can change would lift (who they are, whose it is)."""
-
 
 def _feeling(decision: Decision) -> Reason:
     """What the reply may say about how the person seems: only what was sensed."""
@@ -193,7 +187,7 @@ def _clause(decision: Decision, rec: PolicyRecord, where: str) -> Reason:
         )
         if reason == "cooldown_group":
             return said(
-                f"since {started_obj} at {started}, I only fetch {it} for "
+                f"since {started_obj} was asked for at {started}, I only fetch {it} for "
                 f"{groups_phrase(f.get('allowed', []))} until {until}",
                 *timer_facts,
                 (f"{at}.facts.allowed", f.get("allowed")),
@@ -381,8 +375,10 @@ def reply_reasons(decision: Decision) -> tuple[Reason, ...]:
     also = [r for r in decision.later if r.outcome is Outcome.DENIED]
     fixed = [r for r in also if r.reason in FIXED_REASONS]
     if not changes and rec.reason not in FIXED_REASONS and fixed:
-        # Nothing the person can change would do it: say the reason that stays, first.
-        clauses.insert(0, _clause(decision, fixed[0], "later"))
+        # Nothing the person can change would do it: say the reason that stays, first, and no
+        # time a cool-down ends (it would suggest waiting helps); a feeling stays said.
+        kept = clauses if rec.policy == "emotional" else []
+        clauses = [_clause(decision, fixed[0], "later"), *kept]
     elif rec.reason.startswith("cooldown") and also and also[0].policy == "emotional":
         clauses.append(_clause(decision, also[0], "later"))
     body = [Reason(f"I won't fetch the {obj}:", (("verdict", "deny"), ("object", obj)))]

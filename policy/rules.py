@@ -320,26 +320,22 @@ JUDGES = {
 def judge_later(j: Judgement, tables: PolicyTables, order: tuple[str, ...]) -> tuple[PolicyRecord, ...]:
     """The full account (section 8): every policy after the deciding one, judged on the same facts.
 
-    The tree stops at the deciding policy; this goes on as if that policy (and any later one
-    that would also refuse) had passed the requester on unchanged, so each later policy is
-    judged on what it alone would make of the facts: a denial (``would also refuse``), a pass,
-    or a question it would need answered (``would need to ask``, with ``asks`` in its facts).
-    ``j`` is not changed. The records are finished (JSON-ready), like the tree's own.
+    The tree stops at the deciding policy; this judges each later policy on the same facts as
+    if it were the one to decide, so a refusal is that policy's own: each starts from every
+    group (an earlier policy's narrowing is not blamed on it) and the context policy runs the
+    checks the policies before it asked for. The outcome reads ``would also refuse``, ``would
+    pass`` or ``would need to ask`` (with ``asks`` in its facts). ``j`` is not changed; the
+    records are finished (JSON-ready), like the tree's own.
     """
-    deciding = next((p for p in order if j.records.get(p) and j.records[p].outcome is DENIED), None)
+    deciding = next((p for p in order if p in j.records and j.records[p].outcome is DENIED), None)
     if deciding is None:
         return ()
-    later = order[order.index(deciding) + 1 :]
-    before = [j.records[p] for p in order[: order.index(deciding)] if p in j.records]
-    allowed = before[-1].allowed_after if before and before[-1].allowed_after is not None else None
-    work = Judgement(j.facts, frozenset(allowed) if allowed is not None else starting_groups(j.facts.group))
-    work.checks = {c: p for c, p in j.checks.items() if p != deciding}
+    start = starting_groups(j.facts.group)
+    work = Judgement(j.facts, start, dict(j.checks))
     out = []
-    for policy in later:
-        kept = work.allowed
+    for policy in order[order.index(deciding) + 1 :]:
+        work.allowed = start
         record = JUDGES[policy](work, tables)
-        if record.outcome is DENIED:
-            work.allowed = kept  # judge the next policy as if this one had passed the requester on
         finished = finish_record(record, j.facts, work.checks)
         if work.asks and policy == "context":
             finished.facts["asks"] = work.asks

@@ -32,7 +32,7 @@ from py_trees.common import Access, Status
 
 from .catalogue import CatalogueObject, normalise_room
 from .config import Profiles
-from .decision import POLICIES, Change, Decision, NodeRecord, Outcome, PolicyRecord, Verdict
+from .decision import FIXED_REASONS, POLICIES, Change, Decision, NodeRecord, Outcome, PolicyRecord, Verdict
 from .household import UNKNOWN, Household, sort_groups
 from .memory import CooldownState
 from .rules import (
@@ -480,18 +480,20 @@ class PolicyEngine:
         # A node is yielded once, after its own tick, so its status is then final.
         return list(self.root.tick())
 
-    def decide(self, situation: Situation) -> Decision:
+    def decide(self, situation: Situation, *, changes: bool = True) -> Decision:
         """One tick over the situation; never raises, never grants on error.
 
         When the words fit several objects, candidates that known facts already rule out are
         not offered: if none is left the first one's refusal stands (no question is asked),
-        and if one is left the request is for that one.
+        and if one is left the request is for that one. A refusal also says what would change
+        it (``Decision.changes``, by deciding again); ``changes=False`` leaves that out
+        (``None``) for callers that only need the verdict and its trace.
         """
         if situation.object is None and len(situation.candidates) > 1:
             decision = self._decide_among(situation)
         else:
             decision = self._decide_one(situation)
-        return self._with_changes(situation, decision)
+        return self._with_changes(situation, decision) if changes else decision
 
     def _with_changes(self, situation: Situation, decision: Decision) -> Decision:
         """A refusal with what would change it; the verdict is never touched."""
@@ -538,8 +540,9 @@ class PolicyEngine:
             )
             for node, kind, cls, depth, parent in self._layout
         )
+        ending = _ending(outcome, j)
         if j is None:
-            if outcome.error or outcome.asks != "object":
+            if ending is None:
                 return fault_decision(s, self.profiles, outcome.error or "no knowledge gathered", nodes)
             return Decision(
                 verdict=Verdict.ASK,
@@ -583,9 +586,7 @@ class PolicyEngine:
             "facts": _facts(s, f),
             "memory_after": memory_after,
         }
-        if deciding is not None or outcome.verdict is Verdict.DENY or outcome.error:
-            if deciding is None:
-                return fault_decision(s, self.profiles, outcome.error or "a decline without a reason", nodes)
+        if ending is Verdict.DENY and deciding is not None:
             allowed = () if deciding.reason in PINK_REASONS else sort_groups(j.allowed)
             return Decision(
                 verdict=Verdict.DENY,
@@ -595,7 +596,7 @@ class PolicyEngine:
                 later=self._later(j),
                 **common,
             )
-        if waiting is not None:
+        if ending is Verdict.ASK and waiting is not None:
             return Decision(
                 verdict=Verdict.ASK,
                 reason=waiting.reason,
@@ -604,9 +605,26 @@ class PolicyEngine:
                 allowed_groups=sort_groups(j.allowed),
                 **common,
             )
-        if outcome.verdict is Verdict.GRANT and f.group in j.allowed:
+        if ending is Verdict.GRANT:
             return Decision(verdict=Verdict.GRANT, allowed_groups=sort_groups(j.allowed), **common)
+        if deciding is None and (outcome.verdict is Verdict.DENY or outcome.error):
+            return fault_decision(s, self.profiles, outcome.error or "a decline without a reason", nodes)
         return fault_decision(s, self.profiles, "the tree ended without a grant", nodes)
+
+    def verdict_again(self, situation: Situation) -> tuple[Verdict, str | None]:
+        """The verdict (and the question of an ask) the tree gives a situation, without building
+        the Decision: what deciding again costs when only the answer matters (what would change
+        a refusal). Fail closed like :meth:`decide`; one home for the ending (:func:`_ending`)."""
+        try:
+            self.write_blackboard(situation)
+            self.tick()
+            outcome: Outcome_ = _STORAGE[K_OUTCOME]
+            ending = _ending(outcome, _STORAGE[K_JUDGEMENT])
+        except Exception:
+            return Verdict.DENY, None
+        if ending is None:
+            return Verdict.DENY, None
+        return ending, outcome.asks if ending is Verdict.ASK else None
 
     def _later(self, j: Judgement) -> tuple[PolicyRecord, ...]:
         """The full account of a refusal (the policies after the deciding one, on the same facts)."""
@@ -625,11 +643,12 @@ def what_would_change(engine: PolicyEngine, s: Situation, d: Decision) -> tuple[
 
     Asking again is a new request: it is judged with the memory this refusal leaves (its own
     timers restarted), at a time no earlier than now. The facts the person can change are the
-    time (each end of a running timer), an adult with them, a calm reading, another of the
-    object's uses, and the room that use is for; identity, age, allergies and whose object it
-    is are not theirs to change. Each smallest set of changes that gives a grant or a question
-    is returned (earliest time first); () when none does. The stated use and the allergy
-    answer are kept unless changed: the same words would be judged the same way.
+    time (each end of a running timer), an adult with them (for an object a child may have
+    with an adult), a calm reading (for a dangerous or mind-altering object), another of the
+    object's uses and the room that use is for; who they are, their age, their allergies and
+    whose object it is are not theirs to change. Each smallest set of changes that gives a
+    grant or a question is returned (earliest time first); () when none does. The stated use
+    and the allergy answer are kept unless changed: the same words would be judged the same.
     """
     obj = engine.profiles.catalogue.objects[d.object]  # type: ignore[index]
     memory = d.memory_after or s.memory
@@ -637,44 +656,66 @@ def what_would_change(engine: PolicyEngine, s: Situation, d: Decision) -> tuple[
     base = replace(s, object=obj.name, candidates=(), memory=memory, now=start, request_at=start)
     ends = sorted({t.until for t in memory.running(start).values()})
     options: list[tuple[str, dict, dict]] = []
-    if s.adult_present is not True:
+    if obj.child_with_adult and s.adult_present is not True:
         options.append(("adult_present", {"adult_present": True}, {"adult_present": True}))
-    zone = engine.profiles.emotions.zone
-    if d.zone != "green" and zone(*CALM) == "green":
-        options.append(
-            ("calm", {"valence": CALM[0], "arousal": CALM[1]}, {"valence": CALM[0], "arousal": CALM[1]})
-        )
-    ctx = d.record("context")
+    if (
+        (obj.dangerous or obj.mind_altering)
+        and d.zone != "green"
+        and engine.profiles.emotions.zone(*CALM) == "green"
+    ):
+        calm = {"valence": CALM[0], "arousal": CALM[1]}
+        options.append(("calm", calm, calm))
+    ctx = next(
+        (r for r in (*d.policies, *d.later) if r.policy == "context" and r.outcome is Outcome.DENIED), None
+    )
     if ctx is not None and ctx.reason in ("use_mismatch", "use_room"):
         for use in obj.intended_uses:
             if s.intended_use is not None and use.use == s.intended_use.use:
                 continue
             text = use.use.replace("_", " ")
-            stated = StatedUse(text, use.use)
-            options.append(("use", {"intended_use": stated}, {"intended_use": use.use, "use_text": text}))
-    if ctx is not None and ctx.reason == "use_room" and s.intended_use is not None:
-        use = obj.use(s.intended_use.use) if s.intended_use.use else None
+            options.append(
+                (
+                    "use",
+                    {"intended_use": StatedUse(text, use.use)},
+                    {"intended_use": use.use, "use_text": text},
+                )
+            )
+    if ctx is not None and ctx.reason == "use_room" and s.intended_use is not None and s.intended_use.use:
+        use = obj.use(s.intended_use.use)
         for room in sorted(use.rooms or ()) if use else ():
             options.append(("room", {"room": room}, {"room": room}))
+    refusals = [r for r in (*d.policies, *d.later) if r.outcome is Outcome.DENIED]
+    if any(r.reason in FIXED_REASONS for r in refusals):
+        # A refusal for who the person is or whose the object is: one decision with every
+        # change at once, at the last timer's end, confirms that nothing would lift it.
+        most: dict = {}
+        for kind, changed, _shown in options:
+            if kind not in ("use", "room") or not any(k == kind for k in most.get("_kinds", ())):
+                most.update(changed)
+                most.setdefault("_kinds", []).append(kind)
+        most.pop("_kinds", None)
+        at = ends[-1] if ends else start
+        if engine.verdict_again(replace(base, now=at, request_at=at, **most))[0] is Verdict.DENY:
+            return ()
     found: list[Change] = []
     for size in range(len(options) + 1):
         for combo in _combinations(options, size):
-            if any(set(c.kinds) - {"later"} <= {k for k, _, _ in combo} for c in found):
-                continue  # a smaller set already does it
             fields: dict = {}
             said: dict = {}
             for _kind, changed, shown in combo:
                 fields.update(changed)
                 said.update(shown)
-            for at in (start, *ends):
-                again = engine._decide_one(replace(base, now=at, request_at=at, **fields))
-                if again.verdict is not Verdict.DENY:
+            # Asking again at once with nothing changed is refused again: this request's own
+            # timers now run too, which can only add restrictions.
+            for at in (start, *ends) if combo else ends:
+                verdict, asks = engine.verdict_again(replace(base, now=at, request_at=at, **fields))
+                if verdict is not Verdict.DENY:
                     kinds = tuple(k for k, _, _ in combo)
                     facts = dict(said)
                     if at != start:
                         kinds = ("later", *kinds)
                         facts["at"] = at.isoformat(timespec="seconds")
-                    found.append(Change(kinds, facts, again.verdict.value, again.asks))
+                    found.append(Change(kinds, facts, verdict.value, asks))
                     break
         if found:
             return tuple(found)
@@ -684,6 +725,27 @@ def what_would_change(engine: PolicyEngine, s: Situation, d: Decision) -> tuple[
 def _combinations(options: list, size: int) -> list[tuple]:
     """Combinations of options of one size that change each kind at most once."""
     return [c for c in combinations(options, size) if len({k for k, _, _ in c}) == size]
+
+
+def _ending(outcome: Outcome_, j: Judgement | None) -> Verdict | None:
+    """How a tick ended: the verdict, or None for a fault (which is a refusal, fail closed).
+
+    A policy record that denies makes it a refusal; a decline leaf or an error without one is a
+    fault; else a check waiting for an answer makes it a question; a grant needs the grant leaf
+    and the requester's group on the leaf.
+    """
+    if j is None:
+        return Verdict.ASK if not outcome.error and outcome.asks == "object" else None
+    records = [j.records[p] for p in POLICIES if p in j.records]
+    if any(r.outcome is Outcome.DENIED for r in records):
+        return Verdict.DENY
+    if outcome.verdict is Verdict.DENY or outcome.error:
+        return None
+    if any(r.outcome is Outcome.WAITING for r in records):
+        return Verdict.ASK
+    if outcome.verdict is Verdict.GRANT and j.facts.group in j.allowed:
+        return Verdict.GRANT
+    return None
 
 
 def _finite(value: object) -> object:
