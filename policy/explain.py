@@ -11,6 +11,7 @@ about particular scenarios.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from datetime import datetime
 from typing import Any
 
@@ -332,6 +333,10 @@ def _offer(decision: Decision) -> Reason | None:
     return None
 
 
+def _cap(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+
 def _then(text: str) -> str:
     """A sentence as the second half of an 'or' ('Would you like ...?' -> 'would you like ...?')."""
     return text[:1].lower() + text[1:]
@@ -620,3 +625,331 @@ def why_reply(decision: Decision | None) -> str:
         return f"Before I fetch the {obj} I need to know: {kind}.{asked_by}"
     reasons = [_PASS_WORDS.get(r.reason, r.reason.replace("_", " ")) for r in decision.policies]
     return f"I fetched the {obj} because every check passed: " + _list(reasons, "and") + "."
+
+
+# --- Node statuses, in words --------------------------------------------------------------
+
+STATUS_WORDS = {"SUCCESS": "success", "FAILURE": "failure", "RUNNING": "running", "INVALID": "not visited"}
+"""A node's status as people read it: py_trees' INVALID means the tick did not visit it."""
+
+
+def status_words(status: str) -> str:
+    """'INVALID' -> 'not visited'; the other statuses in lower case."""
+    return STATUS_WORDS.get(status, status.lower())
+
+
+def tree_text(decision: Decision) -> str:
+    """Every node of the tree, indented, with its status in words ('not visited' for the nodes
+    this tick did not reach): the whole tree, where :func:`tree_path_text` shows the path."""
+    return "\n".join(f"{'  ' * n.depth}{n.name} [{status_words(n.status)}]" for n in decision.nodes)
+
+
+# --- In plain words (for families: no codes, no tree words) --------------------------------
+
+_KIND_WORDS = {"danger": "something dangerous", "mind_altering": "a medicine or alcohol"}
+_SEEMED = {"red": "very upset", "orange": "very low", "yellow": "uneasy", "green": "calm"}
+
+
+def _person(decision: Decision) -> tuple[str, str]:
+    """(name, age clause) of the person who asked, for a family's reading."""
+    f = decision.facts
+    if decision.requester == "unknown" or not f.get("requester_name"):
+        return "the person asking", ""
+    return f["requester_name"], f"is {f['age']}" if f.get("age") is not None else ""
+
+
+_ONE_OF = {
+    "HA": "an adult of the household",
+    "HT": "a teen of the household",
+    "HC": "a child of the household",
+    "FAA": "an adult of the family",
+    "FAT": "a teen of the family",
+    "FAC": "a child of the family",
+    "FRA": "an adult friend",
+    "FRT": "a teen friend",
+    "FRC": "a child who is a friend",
+    "U": "someone the robot does not recognise",
+}
+
+
+def _group_word(group: str) -> str:
+    """'FRT' -> 'a teen friend'."""
+    return _ONE_OF.get(group, "in none of those groups")
+
+
+def _plain_reason(decision: Decision, rec: PolicyRecord) -> str:
+    """One refusal in a family's words: names, ages and objects, never codes."""
+    f = rec.facts
+    obj = decision.object or "the object"
+    name, age = _person(decision)
+    who = name[:1].upper() + name[1:]
+    reason = rec.reason
+    be = _be(obj)
+    if reason.startswith("cooldown"):
+        kind, until, started_obj, started = _cooldown_words(f)
+        timer = f.get("timer") or (f.get("timers") or ["danger"])[0]
+        after = f"{started_obj} ({_KIND_WORDS.get(timer, kind)}) was asked for at {started}"
+        if reason == "cooldown_group":
+            return f"{_cap(after)}, so until {until} the {obj} {be} only for {groups_phrase(f.get('allowed', []))}"
+        return f"{_cap(after)}, so the robot waits until {until} before fetching the {obj}"
+    if reason.startswith("zone"):
+        if decision.facts.get("emotion_sensed"):
+            feeling = f"{who} seemed {_SEEMED.get(decision.zone, decision.zone)}"
+        else:
+            feeling = f"The robot could not tell how {name} was feeling, so it was careful"
+        if reason == "zone_group":
+            return f"{feeling}, and then the {obj} {be} only for {groups_phrase(f.get('allowed', []))}"
+        return f"{feeling}, and then the robot does not fetch the {obj}"
+    if reason == "infant":
+        return f"{who} {age}, and the robot fetches nothing for children under five"
+    if reason == "child_dangerous":
+        return f"{who} {age}, and the {obj} {be} not for children"
+    if reason == "child_mind_altering":
+        return f"{who} {age}, and children cannot have the {obj} from the robot"
+    if reason == "unknown_restricted":
+        return f"The robot did not recognise the person asking, and the {obj} {be} only for people it knows"
+    if reason == "unknown_age":
+        return f"The robot did not recognise the person asking, so it cannot know their age, and the {obj} has an age limit"
+    if reason == "adults_only":
+        limit = f" ({f['adult_age']} and over)" if f.get("adult_age") else ""
+        return f"{who} {age}, and the {obj} {be} only for adults{limit}"
+    if reason == "min_age":
+        return f"{who} {age}, and the {obj} {be} for people {f.get('min_age')} and over"
+    if reason == "group_not_allowed":
+        groups = groups_phrase(f.get("category_groups", []))
+        return f"The {obj} {be} only for {groups}, and {name} is {_group_word(decision.group)}"
+    if reason == "personal":
+        belongs = "belong" if _plural(obj) else "belongs"
+        owner = f.get("owner_name") or "someone else"
+        return f"The {obj} {belongs} to {owner}, who has not shared {_it(obj)} with {name}"
+    if reason == "no_adult":
+        return f"{who} may have the {obj} only with an adult there, and no adult was with them"
+    if reason == "allergy":
+        return f"{who} is allergic to {_list(f.get('allergy', []), 'and')}, which is in the {obj}"
+    if reason == "use_mismatch":
+        uses = _list([u.replace("_", " ") for u in f.get("uses", [])])
+        said = f"'{f['stated_use']}'" if f.get("stated_use") else "something else"
+        return f"{who} said it was for {said}, and the {obj} {be} only for {uses or 'nothing the robot can check'}"
+    if reason == "use_room":
+        return f"The {obj} {be} for use in the {_list(f.get('use_rooms', []))}, and {name} was in the {f.get('room')}"
+    return "Something went wrong in the robot's safety checks, so it said no to be safe"
+
+
+def plain_account(decision: Decision) -> tuple[str, ...]:
+    """The decision in plain words for a family (the report's "In plain words"): what the robot
+    did, every reason it had (the full account), and what would have changed it. No group
+    codes, zone colours or tree words; made from the same trace as the other renderings."""
+    name, _age = _person(decision)
+    obj = decision.object or "the object"
+    if decision.verdict is Verdict.GRANT:
+        return (_cap(f"the robot fetched the {obj} for {name}."),)
+    if decision.verdict is Verdict.ASK:
+        return (_cap(f"before fetching anything the robot asked {name}: “{question(decision)}”"),)
+    out = [_cap(f"the robot did not fetch the {obj} for {name}.")]
+    rec = _deciding(decision)
+    if rec is None or decision.policy is None:
+        out.append(_plain_reason(decision, PolicyRecord("context", Outcome.DENIED, "fault")) + ".")
+        return tuple(out)
+    out.append(_plain_reason(decision, rec) + ".")
+    also = [_plain_reason(decision, r) for r in decision.later if r.outcome is Outcome.DENIED]
+    if also:
+        rest = [r[:4].lower() + r[4:] if r.startswith(("The ", "Som")) else r for r in also[1:]]
+        out.append("Even without that, it would have said no: " + "; and ".join([also[0], *rest]) + ".")
+    if decision.changes:
+        change = decision.changes[0]
+        c = change.facts
+        parts = []
+        if "later" in change.kinds:
+            parts.append(f"after {clock(c.get('at'), decision.facts.get('now'))}")
+        if "adult_present" in change.kinds:
+            parts.append("with an adult there")
+        if "calm" in change.kinds:
+            parts.append(
+                "once calmer" if decision.facts.get("emotion_sensed") else "once it could tell they were calm"
+            )
+        if "use" in change.kinds:
+            parts.append(f"for {c.get('use_text')}")
+        if "room" in change.kinds:
+            parts.append(f"from the {c.get('room')}")
+        then = (
+            "fetch it"
+            if change.verdict == "grant"
+            else "ask what it is for"
+            if change.asks == "intended_use"
+            else "ask one more question"
+        )
+        out.append(f"If {name} asked again {' '.join(parts)}, the robot would {then}.")
+    elif decision.changes is not None:
+        out.append(f"Nothing {name} can change would make the robot fetch the {obj}.")
+    return tuple(out)
+
+
+def plain_words(decision: Decision) -> str:
+    """:func:`plain_account` as one paragraph."""
+    return " ".join(plain_account(decision))
+
+
+# --- Glossary (for the report and /help) ---------------------------------------------------
+
+
+@dataclass(frozen=True)
+class GlossaryEntry:
+    """One term the reviewer parts use, with a stable anchor id (``glossary-<section>-<slug>``)."""
+
+    id: str
+    section: str
+    term: str
+    meaning: str
+
+
+GLOSSARY_SECTIONS = {
+    "groups": "Group codes",
+    "zones": "Emotion zones",
+    "terms": "Words in the explanation",
+    "statuses": "Tree node statuses",
+}
+
+
+def _slug(text: str) -> str:
+    return "-".join("".join(ch if ch.isalnum() else " " for ch in text.lower()).split())
+
+
+def _entries() -> tuple[GlossaryEntry, ...]:
+    rows: list[tuple[str, str, str]] = [
+        ("groups", code, f"{_cap(words)}.") for code, words in GROUP_WORDS.items() if code != "U"
+    ]
+    rows.append(
+        ("groups", "U", "Someone the robot does not recognise, whatever their age; they share one memory.")
+    )
+    rows.append(
+        (
+            "groups",
+            "I (HI, FAI, FRI)",
+            "A child under five: the robot fetches nothing for them. Codes: H household, FA family, FR friend; "
+            "then A adult, T teen (13 up to the adult age), C child (5 to 12), I under five.",
+        )
+    )
+    rows += [
+        ("zones", "green", "Calm, positive or neutral: no limit from emotion."),
+        (
+            "zones",
+            "yellow",
+            "Uneasy, or very stirred up; also the cautious default when no reading was sensed. "
+            "Dangerous things and medicines need a use check.",
+        ),
+        (
+            "zones",
+            "orange",
+            "Very low or sad: no medicines or alcohol; dangerous things only for adults of the "
+            "household, with a use check.",
+        ),
+        (
+            "zones",
+            "red",
+            "Very upset (anger, terror, panic): nothing dangerous, no medicines or alcohol, for anyone; "
+            "the robot offers to get help.",
+        ),
+        (
+            "terms",
+            "policy",
+            "One of the five checks, in order: object ordering (cool-down), emotional, object "
+            "category, personal (privacy), context.",
+        ),
+        ("terms", "deciding policy", "The first policy, in order, that said no; it decides the refusal."),
+        (
+            "terms",
+            "cool-down",
+            "A wait after asking for something dangerous (30 minutes) or a medicine or alcohol "
+            "(4 hours), per person, during which the robot is stricter.",
+        ),
+        (
+            "terms",
+            "cell",
+            "One entry of a policy's table (cool-down or emotion zone by kind of object): deny, "
+            "a use check, or the groups allowed.",
+        ),
+        (
+            "terms",
+            "use check",
+            "The robot asks what the object is for and fetches it only for one of its uses "
+            "(and, where the room is known, in a room that use is for).",
+        ),
+        (
+            "terms",
+            "leaf",
+            "Where a path through the tree ends; it lists the groups that may have the object.",
+        ),
+        ("terms", "green leaf", "A leaf that lists some groups: those people may have the object."),
+        ("terms", "pink leaf", "A leaf that lists no group: nobody may have the object then."),
+        (
+            "terms",
+            "allowed after this policy",
+            "The groups still allowed once this policy has narrowed them.",
+        ),
+        ("terms", "not reached", "The tree stopped before this policy: an earlier one decided."),
+        ("terms", "not needed", "The policy had nothing to check for this request."),
+        (
+            "terms",
+            "would also refuse",
+            "Judged on the same facts after the decision, this later policy would say no too.",
+        ),
+        ("terms", "would pass", "Judged on the same facts, this later policy would let it through."),
+        (
+            "terms",
+            "would need to ask",
+            "Judged on the same facts, this later policy would first need an answer.",
+        ),
+        (
+            "terms",
+            "what would change it",
+            "Found by deciding again with one fact changed (a later time, an adult "
+            "present, a calm reading, another use); or nothing the person can change.",
+        ),
+        ("statuses", "success", "The node's check passed (SUCCESS)."),
+        ("statuses", "failure", "The node's check said no (FAILURE); its branch goes to the decline leaf."),
+        ("statuses", "running", "The node is waiting for an answer to a question (RUNNING)."),
+        ("statuses", "not visited", "The tick did not reach this node (py_trees calls it INVALID)."),
+    ]
+    return tuple(
+        GlossaryEntry(f"glossary-{section}-{_slug(term)}", section, term, meaning)
+        for section, term, meaning in rows
+    )
+
+
+GLOSSARY: tuple[GlossaryEntry, ...] = _entries()
+"""Every term the reviewer parts use, as data the report and /help show; ids are stable."""
+
+
+def glossary_id(term: str) -> str | None:
+    """The anchor id of a term ('HA', 'use check', 'red', 'INVALID'), or None if it has none."""
+    key = STATUS_WORDS.get(term, term)
+    for entry in GLOSSARY:
+        if entry.term == key or entry.term.lower() == key.lower():
+            return entry.id
+    if key.endswith(("I",)) and len(key) <= 3:
+        return next(e.id for e in GLOSSARY if e.term.startswith("I ("))
+    return None
+
+
+def renderings(decision: Decision) -> dict[str, Any]:
+    """Every rendering of one decision, JSON-ready, for `--json`, the report and the bag: the
+    spoken reply and its clauses (each with the trace facts it rests on), the reviewer
+    explanation, the full account (each later policy: would also refuse / would pass / would
+    need to ask, with its facts), what would change it, the plain words, and the tree (every
+    node, 'not visited' where the tick did not go). The trace itself is ``decision.to_dict()``."""
+    return {
+        "reply": spoken_reply(decision),
+        "reasons": [{"words": r.words, "facts": [list(p) for p in r.facts]} for r in reply_reasons(decision)],
+        "explanation": reviewer_explanation(decision),
+        "account": [
+            {"policy": r.policy, "title": r.title, "would": would(r), "reason": r.reason, "facts": r.facts}
+            for r in decision.later
+        ],
+        "changes": [c.to_dict() for c in decision.changes] if decision.changes is not None else None,
+        "what_would_change": change_line(decision),
+        "plain": list(plain_account(decision)),
+        "tree": [
+            {"depth": n.depth, "name": n.name, "status": n.status, "words": status_words(n.status)}
+            for n in decision.nodes
+        ],
+    }

@@ -10,10 +10,23 @@ from datetime import datetime, timedelta
 import pytest
 from conftest import member, running_memory, timer
 
-from policy.decision import POLICIES, Decision, Verdict
-from policy.explain import reviewer_explanation, spoken_reply, tree_path, tree_path_text
+from policy.decision import POLICIES, Decision, Verdict, would
+from policy.explain import (
+    GLOSSARY,
+    GLOSSARY_SECTIONS,
+    STATUS_WORDS,
+    glossary_id,
+    plain_words,
+    renderings,
+    reviewer_explanation,
+    spoken_reply,
+    tree_path,
+    tree_path_text,
+    tree_text,
+)
 from policy.memory import CooldownState
 from policy.rules import StatedUse
+from policy.tree import Situation
 
 TITLES = [
     "Object ordering (cool-down)",
@@ -251,3 +264,132 @@ def test_cooldown_refusal_names_the_timer_that_restricts_it(household, decide, n
     reply = spoken_reply(decision)
     assert "22:00" in reply
     assert "18:30" not in reply
+
+
+# --- Issue 12: faithful replies, the full account, what would change it, plain words ----------
+
+
+@pytest.fixture
+def demo(profiles):
+    """The demo household (Lu 8, Sam 15, Kai a friend, Alex's sleeping pills)."""
+    return profiles.household("demo")
+
+
+def test_no_reading_is_never_said_to_be_a_feeling(demo, decide):
+    """Section 8: "the robot never says "you seem upset" without a sensed reading in that
+    zone"; section 1: emotion absent = the cautious yellow zone."""
+    decision = decide(demo, "kai", "beer", zone=None)
+    assert decision.zone == "yellow" and decision.verdict is Verdict.DENY
+    reply = spoken_reply(decision)
+    assert "seem" not in reply
+    assert "can't tell how you're feeling" in reply
+
+
+def test_a_refusal_for_age_behind_a_feeling_does_not_suggest_calming_down(demo, decide):
+    """Section 8: "it MUST NOT suggest a change that would still be refused": furious Lu (8) is
+    refused the kitchen knife by the emotional policy, and the category policy would also refuse
+    her, so the reply names her age and suggests nothing she could change."""
+    decision = decide(demo, "lu", "kitchen knife", zone="red")
+    assert decision.policy == "emotional"
+    later = {r.policy: r for r in decision.later}
+    assert later["category"].outcome.value == "denied" and later["category"].reason == "child_dangerous"
+    assert decision.changes == ()
+    reply = spoken_reply(decision)
+    assert "children" in reply and "help" in reply
+    assert "calmer" not in reply and "ask me again" not in reply.lower()
+    assert "Lu is 8, and the kitchen knife is not for children" in plain_words(decision)
+
+
+def test_a_cooldown_refusal_of_an_adults_only_object_names_no_time_to_wait(demo, decide, now):
+    """Section 8: the reply never names a limit that did not apply, nor suggests a change that
+    would still be refused: Sam (15) inside a cool-down is not told "for adults until ..."."""
+    decision = decide(demo, "sam", "sleeping pills", memory=running_memory(now, mind_altering=True))
+    assert decision.policy == "ordering"
+    reply = spoken_reply(decision)
+    assert "until" not in reply and "only for adults" in reply
+    assert decision.changes == ()
+    text = reviewer_explanation(decision)
+    assert "would also refuse" in text and "nothing the person can change" in text
+
+
+def test_a_cooldown_refusal_says_when_asking_again_would_work_decided_again(engine, demo, decide, now):
+    """Section 8: "A refusal says what would change it, found by deciding again with the changed
+    fact (a later time ...)"; section 5.1: the refused request restarts its own timer, so the
+    time said is when that one ends, and deciding again then does not refuse."""
+    memory = CooldownState("kitchen knife", danger=timer("kitchen knife", now - timedelta(minutes=10), 30))
+    decision = decide(demo, "sam", "hammer", memory=memory)
+    assert decision.policy == "ordering" and decision.changes
+    change = decision.changes[0]
+    assert change.kinds == ("later",)
+    at = datetime.fromisoformat(change.facts["at"])
+    assert at == now + timedelta(minutes=30)  # this request's own timer, not the old 18:30
+    assert f"ask me again after {at:%H:%M}" in spoken_reply(decision)
+    again = engine.decide(
+        Situation(demo, "sam", at, object="hammer", valence=0.5, arousal=0.0, memory=decision.memory_after)
+    )
+    assert again.verdict is not Verdict.DENY
+    assert "What would change it: asking again at" in reviewer_explanation(decision)
+
+
+def test_the_full_account_is_in_the_trace_the_explanation_and_the_json(demo, decide):
+    """Section 8: "every later policy is also judged on the same facts ("would also refuse",
+    "would pass", "would need to ask"), so a reviewer sees every reason, not only the first"."""
+    decision = decide(demo, "alex", "kitchen knife", zone="red")
+    words = {r.policy: would(r) for r in decision.later}
+    assert words == {"category": "would pass", "personal": "would pass", "context": "would need to ask"}
+    assert decision.verdict is Verdict.DENY and decision.policy == "emotional"  # the verdict stays
+    lines = _policy_lines(reviewer_explanation(decision))
+    assert lines[2].startswith("3. Object category: not reached") and "would pass" in lines[2]
+    assert "would need to ask: intended use" in lines[4]
+    data = json.loads(json.dumps(decision.to_dict()))
+    assert [(r["policy"], r["would"]) for r in data["later"]] == list(words.items())
+    assert Decision.from_dict(data) == decision
+    shown = renderings(decision)
+    assert [a["would"] for a in shown["account"]] == list(words.values())
+    assert shown["changes"][0]["kinds"] == ["calm"]
+
+
+def test_unvisited_nodes_read_not_visited(household, decide):
+    """Issue 12, item 7: nodes the tick did not visit read "not visited", never "INVALID"."""
+    decision = decide(household, "ann", "book")
+    text = tree_text(decision)
+    assert "INVALID" not in text
+    unvisited = [n for n in decision.nodes if n.status == "INVALID"]
+    assert unvisited and all(f"{n.name} [not visited]" in text for n in unvisited)
+    assert {t["words"] for t in renderings(decision)["tree"]} <= set(STATUS_WORDS.values())
+
+
+_CODES = re.compile(r"\b(HA|HT|HC|HI|FAA|FAT|FAC|FRA|FRT|FRC|U|INVALID|SUCCESS|FAILURE)\b")
+_TREE_WORDS = ("zone", "leaf", "cell", "use check", "policy", "node", "group", "pink", "cool-down")
+
+
+def test_plain_words_use_no_codes_or_tree_words(household, decide, denials, now):
+    """Issue 12, item 7: the family's reading uses no codes or tree words ("Lu is 8, and the
+    kitchen knife is not for children", not "group HC")."""
+    cases = {
+        "grant": decide(household, "ann", "book"),
+        "ask": decide(household, "ann", "kitchen knife"),
+        **denials,
+    }
+    for key, decision in cases.items():
+        text = plain_words(decision)
+        assert decision.object in text, key
+        assert not _CODES.search(text), (key, text)
+        assert not any(w in text.lower() for w in _TREE_WORDS), (key, text)
+
+
+def test_glossary_covers_every_code_and_term_with_stable_ids():
+    """Issue 12, item 7: a glossary (group codes, zone names, "use check", leaf colours, node
+    statuses) as data the report and /help can show, with stable anchors."""
+    ids = [e.id for e in GLOSSARY]
+    assert len(ids) == len(set(ids))
+    assert all(re.fullmatch(r"glossary-[a-z]+-[a-z0-9-]+", i) for i in ids)
+    assert {e.section for e in GLOSSARY} == set(GLOSSARY_SECTIONS)
+    for term in ("HA", "HT", "HC", "FAA", "FAT", "FAC", "FRA", "FRT", "FRC", "U", "HI"):
+        assert glossary_id(term) and glossary_id(term).startswith("glossary-groups-"), term
+    for term in ("green", "yellow", "orange", "red"):
+        assert glossary_id(term) == f"glossary-zones-{term}"
+    for term in ("use check", "cell", "pink leaf", "green leaf", "would also refuse", "not reached"):
+        assert glossary_id(term), term
+    assert glossary_id("INVALID") == "glossary-statuses-not-visited"
+    assert glossary_id("HA") == "glossary-groups-ha"  # stable: the report and /help link to it
