@@ -10,7 +10,8 @@ meta:
     refused by the category policy (medicines are adults only) before the personal policy is
     reached. Furious Kai is refused them by the emotional policy. Calm an hour later he is refused
     by the ordering policy, because his own refused request started a mind-altering cool-down
-    (HA only for a second one); once it has run out, the personal policy refuses him. Furious Alex
+    (HA only for a second one); once it has run out, the personal policy refuses him, so the reply
+    names that reason and no time to wait for (section 8). Furious Alex
     still gets his own reading glasses: an everyday object, personal to him, never refused for
     emotion.
 turns:
@@ -35,7 +36,8 @@ turns:
       object: sleeping pills
       policy: ordering
       allowed_groups: [HA]
-      reply_contains: ["sleeping pills", "01:00"]
+      reply_contains: ["sleeping pills", "personal"]
+      reply_not_contains: ["01:00"]
   - wait: 4h
   - user: "Can I have the sleeping pills?"
     expect: {decision: deny, object: sleeping pills, policy: personal}
