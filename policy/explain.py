@@ -391,8 +391,12 @@ def reply_reasons(decision: Decision) -> tuple[Reason, ...]:
         end = "." if i == len(clauses) - 1 else ", and"
         body.append(Reason(clause.words + end, clause.facts))
     offer = _offer(decision)
-    if changes:
-        step = _change_words(decision, changes[0], 0)
+    # A different use is for the reviewer's account only: the robot does not coach someone
+    # whose stated use it refused (it may have stated harm) into naming another one; the
+    # clause already says what the object is for.
+    spoken = next((i for i, c in enumerate(changes or ()) if "use" not in c.kinds), None)
+    if spoken is not None:
+        step = _change_words(decision, changes[spoken], spoken)
         if offer is not None:
             body.append(Reason(f"{step.words}, or {_then(offer.words)}", step.facts + offer.facts))
         else:
@@ -406,7 +410,7 @@ def reply_reasons(decision: Decision) -> tuple[Reason, ...]:
         where = "policies" if stays is rec else "later"
         body.append(Reason(_INSTEAD[stays.reason], ((f"{where}.{stays.policy}.reason", stays.reason),)))
     else:
-        body.append(Reason("Could I get you something else?", (("changes", []),)))
+        body.append(Reason("Could I get you something else?", (("verdict", "deny"),)))
     return tuple(body)
 
 
@@ -612,7 +616,13 @@ def why_reply(decision: Decision | None) -> str:
         if rec is None:
             return f"I could not complete my safety checks for the {obj}, so I said no to be safe."
         title = POLICY_TITLES.get(rec.policy, rec.policy).lower()
-        return f"The {title} policy decided it. {spoken_reply(decision)}"
+        also = [POLICY_TITLES[r.policy].lower() for r in decision.later if r.outcome is Outcome.DENIED]
+        more = (
+            f" The {_list(also, 'and')} {'policy' if len(also) == 1 else 'policies'} would also refuse."
+            if also
+            else ""
+        )
+        return f"The {title} policy decided it.{more} {spoken_reply(decision)}"
     if decision.verdict is Verdict.ASK:
         kind = (decision.asks or "").replace("_", " ")
         asked_by = ""

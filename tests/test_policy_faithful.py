@@ -218,8 +218,10 @@ def test_every_clause_is_backed_and_every_suggestion_is_decided_again(engine, pr
             again = engine.decide(_apply(s, d, change.facts), changes=False)
             assert again.verdict is not Verdict.DENY, (s, change, again.reason)
             assert again.verdict.value == change.verdict
-        if d.changes:
+        if any("use" not in c.kinds for c in d.changes):
             assert "You can ask me again" in reply
+        elif d.changes:  # only another use would do: said to the reviewer, never coached
+            assert "ask me again" not in reply and "if it's for" not in reply, reply
         else:
             counts["nothing"] += 1
             assert "ask me again" not in reply and "calmer" not in reply, reply
