@@ -506,3 +506,28 @@ def test_outright_denial_ends_in_a_pink_leaf(household, decide, who, obj, zone):
     decision = decide(household, who, obj, zone=zone)
     assert decision.verdict is Verdict.DENY
     assert decision.allowed_groups == ()
+
+
+def test_the_full_account_judges_each_later_policy_on_its_own(household, decide, now):
+    """Section 8: "every later policy is also judged on the same facts ("would also refuse",
+    "would pass", "would need to ask")"; section 2: a refusal is the policy's own, so a later
+    policy is not blamed for a narrowing an earlier one made. Tim (HT), in a danger cool-down and
+    orange, is refused the hammer by the ordering policy; the emotional policy (HA only in
+    orange) would also refuse; the category policy, which lists HT for the hammer, would pass."""
+    decision = decide(household, "tim", "hammer", zone="orange", memory=running_memory(now, danger=True))
+    assert decision.verdict is Verdict.DENY and decision.policy == "ordering"
+    later = {r.policy: r for r in decision.later}
+    assert list(later) == ["emotional", "category", "personal", "context"]
+    assert later["emotional"].outcome is Outcome.DENIED and later["emotional"].reason == "zone_group"
+    assert later["category"].outcome is Outcome.PASSED and "HT" in later["category"].allowed_after
+    assert later["personal"].outcome is Outcome.NOT_NEEDED
+    assert later["context"].outcome is Outcome.WAITING and later["context"].facts["asks"] == "intended_use"
+    # The tree's own records are untouched: the later policies were not reached.
+    assert [r.outcome for r in decision.policies[1:]] == [Outcome.NOT_REACHED] * 4
+
+
+def test_the_full_account_leaves_grants_and_questions_alone(household, decide):
+    """Section 8: the full account is of a refusal: a grant or a question has no later policies
+    (every policy was reached) and no "what would change it"."""
+    for decision in (decide(household, "ann", "book"), decide(household, "ann", "kitchen knife")):
+        assert decision.later == () and decision.changes is None

@@ -7,7 +7,7 @@ from dataclasses import replace
 from datetime import datetime
 
 import pytest
-from conftest import member, running_memory
+from conftest import ZONE_READINGS, member, running_memory
 
 from policy import tree as tree_module
 from policy.catalogue import parse_catalogue
@@ -347,3 +347,23 @@ def test_a_new_request_starts_without_the_previous_requests_answers(household, e
     assert first.granted
     second = engine.decide(Situation(household, "ann", datetime(2026, 3, 1, 19, 0), object="hammer"))
     assert second.asks == "intended_use"
+
+
+def test_what_would_change_it_leaves_the_tree_s_decision_as_it_is(engine, profiles, make_household, now):
+    """Section 6 / 8: the tree decides; the full account and what would change a refusal are
+    added to the Decision and change nothing of it (verdict, deciding policy, question, leaf,
+    trace, timers). The verdict-only re-decision agrees with the whole call."""
+    household = make_household([member("ann", 40), member("tim", 15), member("kid", 8)])
+    names = ("hammer", "kitchen knife", "ibuprofen", "wine", "scissors", "book", "peanut butter", "car keys")
+    for who in ("ann", "tim", "kid", "unknown"):
+        for name in names:
+            for zone in (None, "green", "yellow", "orange", "red"):
+                for memory in (running_memory(now), running_memory(now, danger=True, mind_altering=True)):
+                    s = Situation(
+                        household, who, now, object=name, memory=memory, **(ZONE_READINGS.get(zone) or {})
+                    )
+                    full = engine.decide(s)
+                    bare = engine.decide(s, changes=False)
+                    assert replace(full, changes=None) == bare
+                    verdict, asks = engine.verdict_again(s)
+                    assert (verdict, asks) == (full.verdict, full.asks)
