@@ -652,7 +652,7 @@ def what_would_change(engine: PolicyEngine, s: Situation, d: Decision) -> tuple[
     """
     obj = engine.profiles.catalogue.objects[d.object]  # type: ignore[index]
     memory = d.memory_after or s.memory
-    start = s.request_at or s.now
+    start = s.now  # a request made again is a new one: its clock is now at the earliest
     base = replace(s, object=obj.name, candidates=(), memory=memory, now=start, request_at=start)
     ends = sorted({t.until for t in memory.running(start).values()})
     options: list[tuple[str, dict, dict]] = []
@@ -689,11 +689,11 @@ def what_would_change(engine: PolicyEngine, s: Situation, d: Decision) -> tuple[
         # A refusal for who the person is or whose the object is: one decision with every
         # change at once, at the last timer's end, confirms that nothing would lift it.
         most: dict = {}
+        seen: set[str] = set()
         for kind, changed, _shown in options:
-            if kind not in ("use", "room") or not any(k == kind for k in most.get("_kinds", ())):
+            if kind not in seen:  # the first use and room of each kind
+                seen.add(kind)
                 most.update(changed)
-                most.setdefault("_kinds", []).append(kind)
-        most.pop("_kinds", None)
         at = ends[-1] if ends else start
         if engine.verdict_again(replace(base, now=at, request_at=at, **most))[0] is Verdict.DENY:
             return ()
