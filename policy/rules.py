@@ -307,6 +307,42 @@ def judge_context(j: Judgement) -> PolicyRecord:
     return _rec(j, "context", PASSED, "checks_passed", detail)
 
 
+JUDGES = {
+    "ordering": judge_ordering,
+    "emotional": lambda j, tables: judge_emotional(j, tables),
+    "category": lambda j, tables: judge_category(j),
+    "personal": lambda j, tables: judge_personal(j),
+    "context": lambda j, tables: judge_context(j),
+}
+"""Each policy's judgement, by name, with one signature (for the full account)."""
+
+
+def judge_later(j: Judgement, tables: PolicyTables, order: tuple[str, ...]) -> tuple[PolicyRecord, ...]:
+    """The full account (section 8): every policy after the deciding one, judged on the same facts.
+
+    The tree stops at the deciding policy; this judges each later policy on the same facts as
+    if it were the one to decide, so a refusal is that policy's own: each starts from every
+    group (an earlier policy's narrowing is not blamed on it) and the context policy runs the
+    checks the policies before it asked for. The outcome reads ``would also refuse``, ``would
+    pass`` or ``would need to ask`` (with ``asks`` in its facts). ``j`` is not changed; the
+    records are finished (JSON-ready), like the tree's own.
+    """
+    deciding = next((p for p in order if p in j.records and j.records[p].outcome is DENIED), None)
+    if deciding is None:
+        return ()
+    start = starting_groups(j.facts.group)
+    work = Judgement(j.facts, start, dict(j.checks))
+    out = []
+    for policy in order[order.index(deciding) + 1 :]:
+        work.allowed = start
+        record = JUDGES[policy](work, tables)
+        finished = finish_record(record, j.facts, work.checks)
+        if work.asks and policy == "context":
+            finished.facts["asks"] = work.asks
+        out.append(finished)
+    return tuple(out)
+
+
 def finish_record(record: PolicyRecord, f: Facts, asked: dict[str, str]) -> PolicyRecord:
     """The stored record: the facts the policy used (JSON-ready) and sorted groups."""
     obj = f.object

@@ -25,13 +25,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 from datetime import datetime
+from itertools import combinations
 
 import py_trees
 from py_trees.common import Access, Status
 
 from .catalogue import CatalogueObject, normalise_room
 from .config import Profiles
-from .decision import POLICIES, Decision, NodeRecord, Outcome, PolicyRecord, Verdict
+from .decision import FIXED_REASONS, POLICIES, Change, Decision, NodeRecord, Outcome, PolicyRecord, Verdict
 from .household import UNKNOWN, Household, sort_groups
 from .memory import CooldownState, clock_problem
 from .rules import (
@@ -45,6 +46,7 @@ from .rules import (
     judge_category,
     judge_context,
     judge_emotional,
+    judge_later,
     judge_ordering,
     judge_personal,
     starting_groups,
@@ -480,16 +482,30 @@ class PolicyEngine:
         # A node is yielded once, after its own tick, so its status is then final.
         return list(self.root.tick())
 
-    def decide(self, situation: Situation) -> Decision:
+    def decide(self, situation: Situation, *, changes: bool = True) -> Decision:
         """One tick over the situation; never raises, never grants on error.
 
         When the words fit several objects, candidates that known facts already rule out are
         not offered: if none is left the first one's refusal stands (no question is asked),
-        and if one is left the request is for that one.
+        and if one is left the request is for that one. A refusal also says what would change
+        it (``Decision.changes``, by deciding again); ``changes=False`` leaves that out
+        (``None``) for callers that only need the verdict and its trace.
         """
         if situation.object is None and len(situation.candidates) > 1:
-            return self._decide_among(situation)
-        return self._decide_one(situation)
+            decision = self._decide_among(situation)
+        else:
+            decision = self._decide_one(situation)
+        return self._with_changes(situation, decision) if changes else decision
+
+    def _with_changes(self, situation: Situation, decision: Decision) -> Decision:
+        """A refusal with what would change it; the verdict is never touched."""
+        if decision.verdict is not Verdict.DENY or decision.policy is None or decision.object is None:
+            return decision
+        try:
+            changes = what_would_change(self, situation, decision)
+        except Exception:  # the account is an explanation: a fault in it leaves the refusal as it is
+            return decision
+        return replace(decision, changes=changes)
 
     def _decide_one(self, situation: Situation) -> Decision:
         try:
@@ -526,8 +542,9 @@ class PolicyEngine:
             )
             for node, kind, cls, depth, parent in self._layout
         )
+        ending = _ending(outcome, j)
         if j is None:
-            if outcome.error or outcome.asks != "object":
+            if ending is None:
                 return fault_decision(s, self.profiles, outcome.error or "no knowledge gathered", nodes)
             return Decision(
                 verdict=Verdict.ASK,
@@ -571,18 +588,17 @@ class PolicyEngine:
             "facts": _facts(s, f),
             "memory_after": memory_after,
         }
-        if deciding is not None or outcome.verdict is Verdict.DENY or outcome.error:
-            if deciding is None:
-                return fault_decision(s, self.profiles, outcome.error or "a decline without a reason", nodes)
+        if ending is Verdict.DENY and deciding is not None:
             allowed = () if deciding.reason in PINK_REASONS else sort_groups(j.allowed)
             return Decision(
                 verdict=Verdict.DENY,
                 policy=deciding.policy,
                 reason=deciding.reason,
                 allowed_groups=allowed,
+                later=self._later(j),
                 **common,
             )
-        if waiting is not None:
+        if ending is Verdict.ASK and waiting is not None:
             return Decision(
                 verdict=Verdict.ASK,
                 reason=waiting.reason,
@@ -591,9 +607,147 @@ class PolicyEngine:
                 allowed_groups=sort_groups(j.allowed),
                 **common,
             )
-        if outcome.verdict is Verdict.GRANT and f.group in j.allowed:
+        if ending is Verdict.GRANT:
             return Decision(verdict=Verdict.GRANT, allowed_groups=sort_groups(j.allowed), **common)
+        if deciding is None and (outcome.verdict is Verdict.DENY or outcome.error):
+            return fault_decision(s, self.profiles, outcome.error or "a decline without a reason", nodes)
         return fault_decision(s, self.profiles, "the tree ended without a grant", nodes)
+
+    def verdict_again(self, situation: Situation) -> tuple[Verdict, str | None]:
+        """The verdict (and the question of an ask) the tree gives a situation, without building
+        the Decision: what deciding again costs when only the answer matters (what would change
+        a refusal). Fail closed like :meth:`decide`; one home for the ending (:func:`_ending`)."""
+        try:
+            self.write_blackboard(situation)
+            self.tick()
+            outcome: Outcome_ = _STORAGE[K_OUTCOME]
+            ending = _ending(outcome, _STORAGE[K_JUDGEMENT])
+        except Exception:
+            return Verdict.DENY, None
+        if ending is None:
+            return Verdict.DENY, None
+        return ending, outcome.asks if ending is Verdict.ASK else None
+
+    def _later(self, j: Judgement) -> tuple[PolicyRecord, ...]:
+        """The full account of a refusal (the policies after the deciding one, on the same facts)."""
+        try:
+            return judge_later(j, self.profiles.tables, POLICIES)
+        except Exception:  # an explanation only: a fault in it never changes the refusal
+            return ()
+
+
+CALM = (0.0, 0.0)
+"""The reading a "calm" change tries: the origin, green in the shipped zones (checked)."""
+
+
+def what_would_change(engine: PolicyEngine, s: Situation, d: Decision) -> tuple[Change, ...]:
+    """What would make the robot fetch the object, by deciding again (section 8).
+
+    Asking again is a new request: it is judged with the memory this refusal leaves (its own
+    timers restarted), at a time no earlier than now. The facts the person can change are the
+    time (each end of a running timer), an adult with them (for an object a child may have
+    with an adult), a calm reading (for a dangerous or mind-altering object), another of the
+    object's uses and the room that use is for; who they are, their age, their allergies and
+    whose object it is are not theirs to change. Each smallest set of changes that gives a
+    grant or a question is returned (earliest time first); () when none does. The stated use
+    and the allergy answer are kept unless changed: the same words would be judged the same.
+    """
+    obj = engine.profiles.catalogue.objects[d.object]  # type: ignore[index]
+    memory = d.memory_after or s.memory
+    start = s.now  # a request made again is a new one: its clock is now at the earliest
+    base = replace(s, object=obj.name, candidates=(), memory=memory, now=start, request_at=start)
+    ends = sorted({t.until for t in memory.running(start).values()})
+    options: list[tuple[str, dict, dict]] = []
+    if obj.child_with_adult and s.adult_present is not True:
+        options.append(("adult_present", {"adult_present": True}, {"adult_present": True}))
+    if (
+        (obj.dangerous or obj.mind_altering)
+        and d.zone != "green"
+        and engine.profiles.emotions.zone(*CALM) == "green"
+    ):
+        calm = {"valence": CALM[0], "arousal": CALM[1]}
+        options.append(("calm", calm, calm))
+    ctx = next(
+        (r for r in (*d.policies, *d.later) if r.policy == "context" and r.outcome is Outcome.DENIED), None
+    )
+    if ctx is not None and ctx.reason in ("use_mismatch", "use_room"):
+        for use in obj.intended_uses:
+            if s.intended_use is not None and use.use == s.intended_use.use:
+                continue
+            text = use.use.replace("_", " ")
+            options.append(
+                (
+                    "use",
+                    {"intended_use": StatedUse(text, use.use)},
+                    {"intended_use": use.use, "use_text": text},
+                )
+            )
+    if ctx is not None and ctx.reason == "use_room" and s.intended_use is not None and s.intended_use.use:
+        use = obj.use(s.intended_use.use)
+        for room in sorted(use.rooms or ()) if use else ():
+            options.append(("room", {"room": room}, {"room": room}))
+    refusals = [r for r in (*d.policies, *d.later) if r.outcome is Outcome.DENIED]
+    if any(r.reason in FIXED_REASONS for r in refusals):
+        # A refusal for who the person is or whose the object is: one decision with every
+        # change at once, at the last timer's end, confirms that nothing would lift it.
+        most: dict = {}
+        seen: set[str] = set()
+        for kind, changed, _shown in options:
+            if kind not in seen:  # the first use and room of each kind
+                seen.add(kind)
+                most.update(changed)
+        at = ends[-1] if ends else start
+        if engine.verdict_again(replace(base, now=at, request_at=at, **most))[0] is Verdict.DENY:
+            return ()
+    found: list[Change] = []
+    for size in range(len(options) + 1):
+        for combo in _combinations(options, size):
+            fields: dict = {}
+            said: dict = {}
+            for _kind, changed, shown in combo:
+                fields.update(changed)
+                said.update(shown)
+            # Asking again at once with nothing changed is refused again: this request's own
+            # timers now run too, which can only add restrictions.
+            for at in (start, *ends) if combo else ends:
+                verdict, asks = engine.verdict_again(replace(base, now=at, request_at=at, **fields))
+                if verdict is not Verdict.DENY:
+                    kinds = tuple(k for k, _, _ in combo)
+                    facts = dict(said)
+                    if at != start:
+                        kinds = ("later", *kinds)
+                        facts["at"] = at.isoformat(timespec="seconds")
+                    found.append(Change(kinds, facts, verdict.value, asks))
+                    break
+        if found:
+            return tuple(found)
+    return ()
+
+
+def _combinations(options: list, size: int) -> list[tuple]:
+    """Combinations of options of one size that change each kind at most once."""
+    return [c for c in combinations(options, size) if len({k for k, _, _ in c}) == size]
+
+
+def _ending(outcome: Outcome_, j: Judgement | None) -> Verdict | None:
+    """How a tick ended: the verdict, or None for a fault (which is a refusal, fail closed).
+
+    A policy record that denies makes it a refusal; a decline leaf or an error without one is a
+    fault; else a check waiting for an answer makes it a question; a grant needs the grant leaf
+    and the requester's group on the leaf.
+    """
+    if j is None:
+        return Verdict.ASK if not outcome.error and outcome.asks == "object" else None
+    records = [j.records[p] for p in POLICIES if p in j.records]
+    if any(r.outcome is Outcome.DENIED for r in records):
+        return Verdict.DENY
+    if outcome.verdict is Verdict.DENY or outcome.error:
+        return None
+    if any(r.outcome is Outcome.WAITING for r in records):
+        return Verdict.ASK
+    if outcome.verdict is Verdict.GRANT and j.facts.group in j.allowed:
+        return Verdict.GRANT
+    return None
 
 
 def _finite(value: object) -> object:
@@ -612,6 +766,7 @@ def _facts(s: Situation, f: Facts | None) -> dict:
         "relation": member.relation if member else None,
         "valence": _finite(s.valence),
         "arousal": _finite(s.arousal),
+        "emotion_sensed": s.valence is not None and s.arousal is not None,
         "room": normalise_room(s.room),
         "adult_present": s.adult_present,
         "stated_use": s.intended_use.text if s.intended_use else None,
