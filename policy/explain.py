@@ -608,13 +608,12 @@ _PASS_WORDS = {
 
 def offers_help(decision: Decision) -> bool:
     """Whether the spoken reply to ``decision`` offers to get someone (section 8: the dialogue
-    keeps that offer). It mirrors the refusals of :func:`_deny_sentence` that end in an offer."""
-    if decision.verdict is not Verdict.DENY or decision.zone not in ("red", "orange"):
+    keeps that offer): every refusal but a fault ends in the offer a sensed red or orange
+    reading calls for (:func:`reply_reasons`)."""
+    if decision.verdict is not Verdict.DENY or _offer(decision) is None:
         return False
     rec = _deciding(decision)
-    if rec is None:
-        return False
-    return rec.reason == "zone_deny" or (rec.reason.startswith("cooldown") and rec.reason != "cooldown_group")
+    return rec is not None and rec.reason != "fault" and decision.policy is not None
 
 
 def why_reply(decision: Decision | None) -> str:

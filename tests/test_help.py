@@ -91,3 +91,25 @@ def test_a_households_own_help_line_is_named(make_household, profiles):
     data["help_line"] = "ring the family doctor on 555 0100"
     home = profiles.household_from_mapping(data, "test")
     assert help_line(home, profiles.directory) == "ring the family doctor on 555 0100"
+
+
+def test_the_dialogue_keeps_exactly_the_offers_the_reply_makes(profiles, engine, make_household, decide):
+    """Section 8: "An offer the robot makes ... is one it can keep": over every object, zone and
+    group, the dialogue opens an offer (offers_help) exactly when the spoken reply makes one."""
+    from conftest import ZONE_READINGS
+
+    from policy.explain import offers_help, spoken_reply
+
+    offers = ("get someone to help", "call someone you trust")
+    home = make_household(
+        [member("ann", 40), member("teo", 15), member("kid", 8), member("fay", 40, "family")]
+    )
+    checked = 0
+    for obj in profiles.catalogue.objects:
+        for zone in (None, *ZONE_READINGS):
+            for who in ("ann", "teo", "kid", "fay", "unknown"):
+                d = decide(home, who, obj, zone=zone)
+                said = any(o in spoken_reply(d) for o in offers)
+                assert offers_help(d) == said, (obj, zone, who, spoken_reply(d))
+                checked += 1
+    assert checked >= 1500
