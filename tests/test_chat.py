@@ -28,8 +28,7 @@ import pytest
 from textual.pilot import Pilot
 from textual.widgets import Input, RadioButton, Select, Tree
 
-from assistant.chat import ChatApp, ChatLine, HelpScreen, ZoneGrid
-from assistant.chat import app as chat
+from assistant.chat import ChatApp, ChatLine, DecisionPanel, HelpScreen, ZoneGrid, speech
 from assistant.cli import main
 from assistant.record.store import DB_NAME, Store, StoreError
 from assistant.scenarios.replay import Replayer
@@ -40,6 +39,14 @@ from policy.config import Profiles
 START = datetime(2026, 3, 1, 18, 0)
 SIZE = (160, 50)
 REPO = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(autouse=True)
+def config_dir(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """The chat's remembered choices go to a fresh directory, never the tester's real config."""
+    path = tmp_path / "config"
+    monkeypatch.setenv("ARBOR_CONFIG_DIR", str(path))
+    return path
 
 
 @pytest.fixture
@@ -60,7 +67,7 @@ async def type_line(pilot: Pilot, text: str) -> None:
     """Type a line into the input, key by key, and press enter."""
     pilot.app.query_one("#say", Input).focus()
     await pilot.press(*text, "enter")
-    await pilot.pause()
+    await settle(pilot)
 
 
 async def enter(pilot: Pilot, text: str) -> None:
@@ -69,6 +76,13 @@ async def enter(pilot: Pilot, text: str) -> None:
     box.focus()
     box.value = text
     await pilot.press("enter")
+    await settle(pilot)
+
+
+async def settle(pilot: Pilot) -> None:
+    """Let the app take every queued line and refresh the screen."""
+    await pilot.pause()
+    await pilot.app.idle()
     await pilot.pause()
 
 
@@ -157,7 +171,7 @@ async def test_a_furious_request_for_the_kitchen_knife_is_denied_and_the_tree_sh
                 assert parent.is_expanded
                 parent = parent.parent
         assert app.query_one("#verdict").has_class("-deny")
-        explanation = str(app.query_one("#explanation").content)
+        explanation = app.query_one(DecisionPanel).explanation
         assert "Deciding policy: Emotional" in explanation
 
         await enter(pilot, "/why")
@@ -171,11 +185,11 @@ async def test_the_speaker_changes_through_the_panel_and_through_as(app: ChatApp
         speaker = app.query_one("#speaker", Select)
         assert speaker.value == "unknown"
         await pilot.click("#speaker")
-        await pilot.pause()
+        await settle(pilot)
         await pilot.press("home", "down", "enter")  # the second member: jo
-        await pilot.pause()
+        await settle(pilot)
         assert app.sensors.speaker == "jo"
-        assert "Now speaking: Jo (HA)" in notes(app)
+        assert any(n.startswith("Now speaking: Jo (HA)") for n in notes(app))
 
         await enter(pilot, "/as sam")
         assert app.sensors.speaker == "sam"
@@ -197,13 +211,13 @@ async def test_the_zone_grid_moves_with_arrow_keys_and_clicks(app: ChatApp) -> N
         grid = app.query_one(ZoneGrid)
         assert app.focused is grid
         await pilot.press("right", "up")
-        await pilot.pause()
+        await settle(pilot)
         assert (app.sensors.valence, app.sensors.arousal) == (0.05, 0.05)
         assert app.zone() == "green"
         assert grid.reading == (0.05, 0.05)
 
         await pilot.click(ZoneGrid, offset=(1, 1))  # top left: very negative, very aroused
-        await pilot.pause()
+        await settle(pilot)
         assert app.sensors.valence <= -0.9 and app.sensors.arousal >= 0.8
         assert app.sensors.emotion is None
         assert app.zone() == "red"
@@ -226,7 +240,7 @@ async def test_room_and_adult_presence_follow_the_panel_and_the_commands(app: Ch
     """The room and presence sensors: widgets and /room, /adult change the same readings."""
     async with app.run_test(size=SIZE) as pilot:
         await pilot.click("#adult-no")
-        await pilot.pause()
+        await settle(pilot)
         assert app.sensors.adult_present is False
         await enter(pilot, "/adult yes")
         assert app.sensors.adult_present is True
@@ -295,16 +309,16 @@ async def test_the_help_screen_opens_and_closes(app: ChatApp) -> None:
     """F1 and /help open the help screen; escape closes it."""
     async with app.run_test(size=SIZE) as pilot:
         await pilot.press("f1")
-        await pilot.pause()
+        await settle(pilot)
         assert isinstance(app.screen, HelpScreen)
         assert "/feel NAME" in app.screen.text
         await pilot.press("escape")
-        await pilot.pause()
+        await settle(pilot)
         assert not isinstance(app.screen, HelpScreen)
         await enter(pilot, "/help")
         assert isinstance(app.screen, HelpScreen)
         await pilot.click("#help-close")
-        await pilot.pause()
+        await settle(pilot)
         assert not isinstance(app.screen, HelpScreen)
 
 
@@ -351,7 +365,7 @@ async def test_quit_ends_the_session_and_a_bag_failure_keeps_the_record(
     async with app.run_test(size=SIZE) as pilot:
         await enter(pilot, "bring me the tv remote")
         await enter(pilot, "/quit")
-        await pilot.pause()
+        await settle(pilot)
     assert not app.is_running
     assert calls == [app.session_id]
     assert any("bag could not be written" in n and "no space for the bag" in n for n in app.exit_notes)
@@ -366,7 +380,7 @@ async def test_ending_the_session_writes_its_bag(app: ChatApp, store: Store) -> 
     async with app.run_test(size=SIZE) as pilot:
         await enter(pilot, "bring me the tv remote")
         await pilot.press("ctrl+q")
-        await pilot.pause()
+        await settle(pilot)
     bag_dir = store.path.parent / "bags" / app.session_id
     assert app.exit_notes == [f"Bag written: {bag_dir}"]
     assert bag_dir.is_dir() and any(bag_dir.iterdir())
@@ -390,7 +404,7 @@ async def test_voice_speaks_replies_and_push_to_talk_says_when_there_is_no_micro
     fake.Speaker = Speaker  # type: ignore[attr-defined]
     fake.record_from_microphone = record_from_microphone  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "assistant.voice", fake)
-    chat._voice_module.cache_clear()
+    speech.clear_caches()
     try:
         app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice=True)
         async with app.run_test(size=SIZE) as pilot:
@@ -398,10 +412,10 @@ async def test_voice_speaks_replies_and_push_to_talk_says_when_there_is_no_micro
             assert spoken == [robot_lines(app)[-1].text]
             await pilot.press("ctrl+t")
             await app.workers.wait_for_complete()
-            await pilot.pause()
+            await settle(pilot)
             assert notes(app)[-1] == "Push-to-talk: No microphone could be used: no default input device"
     finally:
-        chat._voice_module.cache_clear()
+        speech.clear_caches()
 
 
 async def test_the_app_fits_a_small_terminal(app: ChatApp) -> None:
@@ -590,7 +604,7 @@ async def test_push_to_talk_holds_a_risky_grant_until_the_speaker_confirms(
             self.text, self.confidence = text, 0.95
 
     monkeypatch.setattr(voice, "record_from_microphone", lambda *a, **k: Heard(next(heard)), raising=False)
-    chat._voice_module.cache_clear()
+    speech.clear_caches()
     try:
         app = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
         async with app.run_test(size=SIZE) as pilot:
@@ -598,14 +612,14 @@ async def test_push_to_talk_holds_a_risky_grant_until_the_speaker_confirms(
             await enter(pilot, "/feel calm")
             await pilot.press("ctrl+t")
             await app.workers.wait_for_complete()
-            await pilot.pause()
+            await settle(pilot)
             assert "Did you say the beer?" in robot_lines(app)[-1].text
             await pilot.press("ctrl+t")
             await app.workers.wait_for_complete()
-            await pilot.pause()
+            await settle(pilot)
             assert "beer" in robot_lines(app)[-1].text.lower()
         record = store.session(app.session_id)
         assert [t.text for t in record.turns][-2:] == ["could I have a beer", "yes"]
         assert record.turns[-2].reply == "Did you say the beer?" and record.turns[-1].decision is None
     finally:
-        chat._voice_module.cache_clear()
+        speech.clear_caches()

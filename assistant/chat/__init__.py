@@ -1,17 +1,14 @@
-"""The Textual chat: a tester plays the robot's sensors and talks to it (``arbor chat``)."""
+"""The Textual chat: a tester plays the robot's sensors and talks to it (``arbor chat``).
 
-from .app import (
-    COMMANDS,
-    ChatApp,
-    ChatLine,
-    ClockBar,
-    ConversationLog,
-    DecisionPanel,
-    HelpScreen,
-    SensorPanel,
-    ZoneGrid,
-    cmd_chat,
-)
+Modules by concern: :mod:`.app` (the app and ``cmd_chat``), :mod:`.widgets` (the panels),
+:mod:`.commands` (slash commands, the command palette, help), :mod:`.history` (the session's
+decisions), :mod:`.settings` (remembered choices), :mod:`.speech` (what the chat asks of voice).
+"""
+
+from .app import ChatApp, cmd_chat
+from .commands import COMMANDS, HelpScreen
+from .history import History, Step
+from .widgets import ChatLine, ClockBar, ConversationLog, DecisionPanel, SayInput, SensorPanel, ZoneGrid
 
 __all__ = [
     "COMMANDS",
@@ -21,7 +18,10 @@ __all__ = [
     "ConversationLog",
     "DecisionPanel",
     "HelpScreen",
+    "History",
+    "SayInput",
     "SensorPanel",
+    "Step",
     "ZoneGrid",
     "cmd_chat",
 ]
