@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import fcntl
 import importlib.machinery
+import io
+import json
 import os
 import re
 import signal
@@ -25,15 +27,18 @@ from datetime import datetime, timedelta
 from pathlib import Path
 
 import pytest
+from rich.console import Console
+from textual import events
+from textual.geometry import Region
 from textual.pilot import Pilot
 from textual.widgets import Input, RadioButton, Select, Tree
 
-from assistant.chat import ChatApp, ChatLine, DecisionPanel, HelpScreen, ZoneGrid, speech
+from assistant.chat import COMMANDS, ChatApp, ChatLine, DecisionPanel, HelpScreen, ZoneGrid, speech
 from assistant.cli import main
 from assistant.record.store import DB_NAME, Store, StoreError
 from assistant.scenarios.replay import Replayer
 from assistant.scenarios.transcript import load_transcript
-from dialogue.manager import DialogueManager
+from dialogue.manager import DialogueManager, Sensors
 from policy.config import Profiles
 
 START = datetime(2026, 3, 1, 18, 0)
@@ -418,13 +423,355 @@ async def test_voice_speaks_replies_and_push_to_talk_says_when_there_is_no_micro
         speech.clear_caches()
 
 
-async def test_the_app_fits_a_small_terminal(app: ChatApp) -> None:
-    """At 80x24 the side panels shrink and a request still gets its reply."""
+# --- the screen as the terminal shows it -------------------------------------------------
+
+BOX = re.compile(r"[│╭╮╰╯─▊▎▔▁▏]+")
+
+
+def screen_rows(app: ChatApp) -> list[str]:
+    """The screen's rendered text, one string per row, from the compositor (what a terminal shows)."""
+    console = Console(
+        width=app.size.width,
+        height=app.size.height,
+        file=io.StringIO(),
+        force_terminal=True,
+        color_system="truecolor",
+        record=True,
+        legacy_windows=False,
+    )
+    console.print(app.screen._compositor.render_update(full=True))
+    return console.export_text().split("\n")[: app.size.height]
+
+
+def crop(rows: list[str], region: Region) -> list[str]:
+    """The rows of a screen region."""
+    return [row[region.x : region.right] for row in rows[region.y : region.bottom]]
+
+
+def words(text: str) -> str:
+    """Text without box drawing and with its whitespace collapsed (wrapped lines joined)."""
+    return " ".join(BOX.sub(" ", text).split())
+
+
+def footer_keys(app: ChatApp) -> list[str]:
+    """'key description' for every binding the footer shows."""
+    return [
+        f"{app.get_key_display(binding)} {binding.description}"
+        for _node, binding, _enabled, _tooltip in app.screen.active_bindings.values()
+        if binding.show
+    ]
+
+
+@pytest.mark.parametrize("size", [(80, 24), (120, 40), (200, 60)])
+async def test_at_each_size_the_reply_the_clock_every_key_and_the_tree_are_on_screen(
+    app: ChatApp, size: tuple[int, int]
+) -> None:
+    """Issue 14: the latest reply (two sentences) whole in its bubble, the clock's time, every
+    footer binding, and the tree from its root with node names whole, read off the rendered screen."""
+    async with app.run_test(size=size) as pilot:
+        for line in ("/as alex", "/feel furious", "/wait 7m", "can I have the kitchen knife"):
+            await enter(pilot, line)
+        await pilot.pause(0.1)
+        rows = screen_rows(app)
+        reply = robot_lines(app)[-1]
+        assert re.search(r"[.?!] \S.*[.?!]$", reply.text), reply.text  # two sentences
+        assert words(reply.text) in words(" ".join(crop(rows, reply.region)))
+        assert "18:07:00" in rows[0]
+        keys = footer_keys(app)
+        assert {"f1 Help", "f5 Why?", "^s Save", "^t Talk", "f6 Panels", "^q Quit"} <= set(keys)
+        for key in [*keys, "^p palette"]:
+            assert key in rows[-1], (key, rows[-1])
+
+        if size[0] < 120:  # one panel at a time: f6 moves on to the sensors, then the decision
+            assert not app.query_one(DecisionPanel).display
+            await pilot.press("f6", "f6")
+            await settle(pilot)
+        rows = screen_rows(app)
+        tree = app.query_one("#tree", Tree)
+        panel = app.query_one(DecisionPanel)
+        assert tree.region and tree.scroll_offset.y == 0
+        shown = crop(rows, tree.region)[: tree.scrollable_content_region.height]
+        shown = shown[: max(0, panel.content_region.bottom - tree.region.y)]
+        assert tree.root.data.name in shown[0]  # the root in view
+        for i, row in enumerate(shown):
+            node = tree.get_node_at_line(i)
+            if node is not None:
+                assert node.data.name in row, (node.data.name, row)
+        if size[0] >= 120:  # the deciding leaf is in view beside its root
+            assert any("Decline: not in this emotion zone" in row for row in shown)
+        assert any("Decision · Alex" in row for row in rows)
+
+
+def send_keys(app: ChatApp, text: str) -> None:
+    """Keys as a fast typist sends them: straight to the app, nothing waits for the one before."""
+    names = {
+        "\r": "enter",
+        " ": "space",
+        "/": "slash",
+        "?": "question_mark",
+        ",": "comma",
+        ".": "full_stop",
+        "'": "apostrophe",
+    }
+    for ch in text:
+        app._driver.send_message(events.Key(names.get(ch, ch), ch))
+
+
+async def test_lines_typed_ahead_are_each_one_turn_in_order_with_their_speaker(
+    app: ChatApp, store: Store
+) -> None:
+    """Issue 14: five lines typed without waiting (an /as in the middle) become five inputs, in
+    order: none merged, none lost, each turn under the speaker current when it was typed."""
+    lines = [
+        "/as alex",
+        "can I have the kitchen knife",
+        "/as lu",
+        "bring me the tv remote",
+        "could I have a glass of water",
+    ]
+    async with app.run_test(size=SIZE) as pilot:
+        app.query_one("#say", Input).focus()
+        await pilot.pause()
+        send_keys(app, "".join(f"{line}\r" for line in lines))
+        for _ in range(200):  # until the app has taken every key and every line
+            await settle(pilot)
+            if len(store.session(app.session_id).turns) >= 3 and not app.query_one("#say", Input).value:
+                break
+        await settle(pilot)
+        said = [line.text for line in app.conversation.lines("said")]
+        assert app.query_one("#say", Input).value == ""
+    turns = store.session(app.session_id).turns
+    assert [(t.sensors.speaker, t.text) for t in turns] == [
+        ("alex", "can I have the kitchen knife"),
+        ("lu", "bring me the tv remote"),
+        ("lu", "could I have a glass of water"),
+    ]
+    assert said == [
+        "Alex › can I have the kitchen knife",
+        "Lu › bring me the tv remote",
+        "Lu › could I have a glass of water",
+    ]
+    assert app.sensors.speaker == "lu"
+
+
+async def test_each_person_keeps_their_own_readings_and_every_panel_names_them(app: ChatApp) -> None:
+    """Issue 14: switching speaker shows that person's last readings in this session, or none;
+    the sensor panel, the decision panel and the cool-downs all name the same person."""
+    async with app.run_test(size=SIZE) as pilot:
+        for line in (
+            "/as alex",
+            "/feel furious",
+            "/room kitchen",
+            "/adult no",
+            "can I have the kitchen knife",
+        ):
+            await enter(pilot, line)
+        alex = app.sensors
+        await enter(pilot, "/as jo")
+        assert app.sensors == Sensors(speaker="jo")
+        assert notes(app)[-1] == "Now speaking: Jo (HA); no readings for Jo yet in this session"
+        assert app.query_one(ZoneGrid).reading is None
+        assert app.query_one("#room", Select).value is Select.NULL
+        assert app.query_one("#adult-unknown", RadioButton).value
+        await pilot.pause(0.1)
+        top = " ".join(row for row in screen_rows(app)[:3])
+        assert "Sensors · Jo" in top and "Decision · Jo" in top and "Alex" not in top
+        assert "No decision for Jo yet" in str(app.query_one("#verdict").content)
+        assert "Cool-downs for Jo" in str(app.query_one("#cooldown-title").content)
+
+        await enter(pilot, "/feel calm")
+        await enter(pilot, "/as alex")
+        assert app.sensors == alex
+        assert notes(app)[-1].startswith("Now speaking: Alex (HA); Alex's last readings: furious")
+        assert app.query_one("#room", Select).value == "kitchen"
+        assert app.query_one("#adult-no", RadioButton).value
+        await pilot.pause(0.1)
+        top = " ".join(row for row in screen_rows(app)[:3])
+        assert "Sensors · Alex" in top and "Decision · Alex" in top and "Jo" not in top
+        assert "Cool-downs for Alex" in str(app.query_one("#cooldown-title").content)
+        await enter(pilot, "/as jo")
+        assert app.sensors.emotion == "calm"
+
+
+async def test_the_decision_panel_steps_through_the_sessions_decisions(app: ChatApp) -> None:
+    """Issue 14: f7 and f8 (and the list) step back and forth through this session's decisions,
+    each with its own tree, explanation and the readings it read."""
+    async with app.run_test(size=SIZE) as pilot:
+        for line in (
+            "/as alex",
+            "/feel furious",
+            "can I have the kitchen knife",
+            "/feel calm",
+            "could you bring me a glass of water",
+            "/as sam",
+            "bring me the tv remote",
+        ):
+            await enter(pilot, line)
+        panel = app.query_one(DecisionPanel)
+        tree = app.query_one("#tree", Tree)
+        read = app.query_one("#read")
+        picker = app.query_one("#history", Select)
+        assert [s.decision.verdict.value for s in app.history.steps] == ["deny", "grant", "grant"]
+        assert "Sam" in panel.border_title and "tv remote" in str(app.query_one("#verdict").content)
+
+        await pilot.press("f7")
+        await settle(pilot)
+        assert "glass of water" in str(app.query_one("#verdict").content)
+        assert "read: calm" in str(read.content) and "Alex" in panel.border_title
+        assert "GRANT" in panel.explanation and picker.value == 2
+        assert "Cool-downs for Alex" in str(app.query_one("#cooldown-title").content)
+        await pilot.press("f7", "f7")  # the first, and no further
+        await settle(pilot)
+        assert "read: furious (-0.65, +0.79) red" in str(read.content)
+        assert "Deciding policy: Emotional" in panel.explanation
+        assert any(
+            n.data and n.data.name == "Decline: not in this emotion zone" and n.data.status == "FAILURE"
+            for n in tree_nodes(app)
+        )
+        assert "Decision 1 of 3 · history" in str(app.query_one("#history-bar").content)
+
+        await pilot.press("f8", "f8", "f8")  # past the last: live again, the speaker's latest
+        await settle(pilot)
+        assert app.history.live and "tv remote" in str(app.query_one("#verdict").content)
+        assert picker.value is Select.NULL
+
+        picker.value = 2  # the list
+        await settle(pilot)
+        assert "glass of water" in str(app.query_one("#verdict").content)
+        assert tree.root.data is app.history.steps[1].decision.nodes[0]
+
+
+async def test_the_command_palette_offers_every_command_and_runs_them(app: ChatApp) -> None:
+    """Issue 14: ctrl+p finds every slash command, save, why, the history steps and theme."""
+    async with app.run_test(size=SIZE) as pilot:
+        titles = [c.title for c in app.get_system_commands(app.screen)]
+        for command in COMMANDS:
+            assert any(t.startswith(f"/{command.name}") for t in titles) or command.name in ("help", "quit")
+        for wanted in (
+            "Save transcript",
+            "Why?",
+            "History: earlier",
+            "History: later",
+            "Theme",
+            "Help",
+            "Quit",
+        ):
+            assert any(t.startswith(wanted) for t in titles), wanted
+        assert "/feel calm" in titles and "/as lu: Lu speaks" in titles
+
+        await pilot.press("ctrl+p")
+        await settle(pilot)
+        await pilot.press(*"feel calm")
+        for _ in range(50):  # the palette searches in the background
+            await pilot.pause(0.05)
+            if app.screen.query("CommandList Option"):
+                break
+        await pilot.press("enter")
+        await settle(pilot)
+        assert app.sensors.emotion == "calm"
+
+
+async def test_the_theme_and_the_panel_are_remembered_in_the_config_dir(
+    profiles: Profiles, store: Store, config_dir: Path
+) -> None:
+    """Issue 14: a chosen theme and panel come back at the next start (platformdirs; the tests'
+    ARBOR_CONFIG_DIR keeps them out of the real config); a broken file names itself and its key."""
+    first = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
+    async with first.run_test(size=(80, 24)) as pilot:
+        first.theme = "nord"
+        await pilot.press("f6")
+        await settle(pilot)
+    saved = json.loads((config_dir / "chat.json").read_text())
+    assert saved["theme"] == "nord" and saved["view"] == "sensors"
+
+    again = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
+    async with again.run_test(size=(80, 24)) as pilot:
+        await settle(pilot)
+        assert again.theme == "nord" and again.view == "sensors"
+        assert "Sensors" in screen_rows(again)[3]
+
+    (config_dir / "chat.json").write_text('{"theme": "nord", "view": "upside-down"}')
+    broken = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
+    async with broken.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        assert broken.view == "talk" and broken.theme == "nord"
+        assert any(str(config_dir / "chat.json") in n and "key 'view'" in n for n in notes(broken))
+
+
+async def test_help_lists_every_command_phrase_and_key_and_scrolls_by_keys(app: ChatApp) -> None:
+    """Issue 14: /help lists every command, the phrases ("never mind", "why not?") and every key
+    (ctrl+p too), scrolls with the keyboard, and a command's usage never wraps."""
     async with app.run_test(size=(80, 24)) as pilot:
-        assert app.screen.has_class("-narrow")
-        await enter(pilot, "bring me the tv remote")
-        assert robot_lines(app)[-1].has_class("-grant")
-        assert app.conversation.size.width >= 16
+        await pilot.press("f1")
+        await settle(pilot)
+        help_screen = app.screen
+        assert isinstance(help_screen, HelpScreen)
+        for command in COMMANDS:
+            assert command.line in help_screen.text
+        for phrase in ("never mind", "why not?", "ctrl+p", "f7", "f8", "f4", "escape"):
+            assert phrase in help_screen.text
+        for binding in app.BINDINGS:
+            assert binding.key in help_screen.text  # type: ignore[union-attr]
+        assert any("/feel NAME | V A | none" in row for row in screen_rows(app))
+        scroll = help_screen.query_one("#help-scroll")
+        assert scroll.max_scroll_y > 0 and scroll.scroll_y == 0
+        await pilot.press("end")
+        await settle(pilot)
+        assert scroll.scroll_y == scroll.max_scroll_y
+        await pilot.press("pageup")
+        await settle(pilot)
+        assert scroll.scroll_y < scroll.max_scroll_y
+
+
+async def test_the_phrases_help_lists_are_understood(app: ChatApp, store: Store) -> None:
+    """The help's phrases are real: "never mind" drops an open question, "why not?" explains a refusal."""
+    async with app.run_test(size=SIZE) as pilot:
+        for line in ("/as alex", "can I have the kitchen knife", "never mind", "/feel furious",
+                     "can I have the kitchen knife", "why not?"):  # fmt: skip
+            await enter(pilot, line)
+    kinds = [t.kind for t in store.session(app.session_id).turns]
+    assert kinds == ["request", "cancel", "request", "why"]
+
+
+async def test_voice_says_plainly_when_replies_cannot_be_heard_or_there_is_no_microphone(
+    profiles: Profiles, store: Store, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Issue 14: with --voice the chat asks the voice layer whether audio can be played and
+    recorded here, and says so on screen, instead of "voice on (aplay)"."""
+
+    class Status:
+        def __init__(self, message: str) -> None:
+            self.available, self.message = False, message
+
+    class Speaker:
+        status = "voice on (aplay)"
+
+        def say(self, text: str) -> None:
+            pass
+
+    voice = types.ModuleType("assistant.voice")
+    voice.__spec__ = importlib.machinery.ModuleSpec("assistant.voice", None, is_package=True)
+    api = types.ModuleType("assistant.voice.api")
+    api.__spec__ = importlib.machinery.ModuleSpec("assistant.voice.api", None)
+    api.Speaker = Speaker  # type: ignore[attr-defined]
+    api.output_status = lambda: Status("no sound card found")  # type: ignore[attr-defined]
+    api.microphone_status = lambda: Status("no microphone found")  # type: ignore[attr-defined]
+    api.record_from_microphone = lambda: None  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "assistant.voice", voice)
+    monkeypatch.setitem(sys.modules, "assistant.voice.api", api)
+    speech.clear_caches()
+    try:
+        app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice=True)
+        async with app.run_test(size=(80, 24)) as pilot:
+            await settle(pilot)
+            said = notes(app)
+            assert "Voice: replies cannot be heard here: no sound card found" in said
+            assert "Push-to-talk: no microphone found" in said
+            assert "voice on (aplay)" not in " ".join(said)
+            rows = " ".join(screen_rows(app))
+            assert "no sound card found" in words(rows)  # on screen, not scrolled away
+    finally:
+        speech.clear_caches()
 
 
 def test_a_bad_start_time_is_a_usage_error(tmp_path: Path) -> None:
@@ -459,6 +806,7 @@ class Terminal:
         env = {**os.environ, "TERM": "xterm-256color", "COLUMNS": str(cols), "LINES": str(rows)}
         env["PYTHONPATH"] = str(REPO) + os.pathsep + env.get("PYTHONPATH", "")
         env.pop("TEXTUAL", None)
+        env["ARBOR_CONFIG_DIR"] = str(cwd / "config")  # never the tester's real settings
         self.proc = subprocess.Popen(
             argv,
             stdin=slave,

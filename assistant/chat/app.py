@@ -49,6 +49,7 @@ from .commands import HelpScreen, SlashCommands, palette_commands
 from .history import History
 from .settings import VIEWS, ChatSettings, load_settings, save_settings
 from .widgets import (
+    ADULT_WORD,
     TIMER_TITLES,
     ClockBar,
     ConversationLog,
@@ -307,8 +308,7 @@ class ChatApp(SlashCommands, App[None]):
         if new.room != old.room:
             log.note(f"Room: {new.room or 'not sensed'}", key="room")
         if new.adult_present != old.adult_present:
-            word = {True: "yes", False: "no", None: "unknown"}[new.adult_present]
-            log.note(f"Adult present: {word}", key="adult")
+            log.note(f"Adult present: {ADULT_WORD[new.adult_present]}", key="adult")
         self._refresh_views()
 
     def set_emotion(self, valence: float | None, arousal: float | None, emotion: str | None = None) -> None:

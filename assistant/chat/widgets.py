@@ -14,7 +14,7 @@ from rich.console import Group, RenderableType
 from rich.style import Style
 from rich.table import Table
 from rich.text import Text
-from textual import on
+from textual import events, on
 from textual.app import ComposeResult
 from textual.binding import Binding, BindingType
 from textual.containers import Horizontal, Vertical, VerticalScroll
@@ -558,9 +558,11 @@ class ClockBar(Horizontal):
 
 
 class SayInput(Input):
-    """The input line. Enter hands the line over and empties the box at once, in the input's own
-    turn, so keys typed while the robot is still answering start a fresh line: nothing typed
-    ahead is merged into the line before it or lost."""
+    """The input line. Enter hands the line over and empties the box in the input's own turn,
+    in order with the keys before and after it, so keys typed while the robot is still
+    answering start a fresh line: nothing typed ahead is merged into the line before or lost.
+    (Textual's own submit runs as a binding, in the app's turn, after later keys were typed.)
+    A pasted block of lines becomes one line each."""
 
     class Line(Message):
         """One submitted line, in the order it was typed."""
@@ -569,7 +571,30 @@ class SayInput(Input):
             super().__init__()
             self.text = text
 
+    async def _on_key(self, event: events.Key) -> None:
+        if event.key == "enter":
+            event.stop()
+            event.prevent_default()
+            self._hand_over()
+            return
+        await super()._on_key(event)
+
+    def _on_paste(self, event: events.Paste) -> None:
+        lines = event.text.splitlines()
+        if len(lines) <= 1 and not event.text.endswith(("\n", "\r")):
+            super()._on_paste(event)
+            return
+        event.stop()
+        rest = "" if event.text.endswith(("\n", "\r")) else lines.pop()
+        for line in lines:
+            self.insert_text_at_cursor(line)
+            self._hand_over()
+        self.insert_text_at_cursor(rest)
+
     async def action_submit(self) -> None:
+        self._hand_over()
+
+    def _hand_over(self) -> None:
         text, self.value = self.value, ""
         if text.strip():
             self.post_message(self.Line(text))
