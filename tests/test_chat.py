@@ -675,7 +675,8 @@ async def test_the_theme_and_the_panel_are_remembered_in_the_config_dir(
     profiles: Profiles, store: Store, config_dir: Path
 ) -> None:
     """Issue 14: a chosen theme and panel come back at the next start (platformdirs; the tests'
-    ARBOR_CONFIG_DIR keeps them out of the real config); a broken file names itself and its key."""
+    ARBOR_CONFIG_DIR keeps them out of the real config); a broken file names itself and its key.
+    While a panel covers the conversation, a command's answer shows as a toast."""
     first = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
     async with first.run_test(size=(80, 24)) as pilot:
         first.theme = "nord"
@@ -685,10 +686,14 @@ async def test_the_theme_and_the_panel_are_remembered_in_the_config_dir(
     assert saved["theme"] == "nord" and saved["view"] == "sensors"
 
     again = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
-    async with again.run_test(size=(80, 24)) as pilot:
+    async with again.run_test(size=(80, 24), notifications=True) as pilot:
         await settle(pilot)
         assert again.theme == "nord" and again.view == "sensors"
         assert "Sensors" in screen_rows(again)[3]
+        await enter(pilot, "/feel glad")  # the conversation is covered: the answer is a toast
+        await pilot.pause(0.2)
+        assert again.view == "sensors"
+        assert "no named emotion 'glad'" in words(" ".join(screen_rows(again)))
 
     (config_dir / "chat.json").write_text('{"theme": "nord", "view": "upside-down"}')
     broken = ChatApp(profiles, profiles.household("demo"), "demo", store, START)

@@ -373,7 +373,7 @@ class HelpScreen(ModalScreen[None]):
             with VerticalScroll(id="help-scroll", can_focus=True):
                 yield Static(help_renderable(self.keys), id="help-text")
             yield Static("↑ ↓ page up/down home end scroll · escape closes", id="help-keys")
-            yield Button("Close", id="help-close", variant="primary")
+            yield Button("Close", id="help-close", variant="primary", compact=True)
 
     def on_mount(self) -> None:
         self.query_one("#help-scroll").focus()

@@ -116,7 +116,13 @@ class ConversationLog(VerticalScroll):
         return self._add(line)
 
     def note(self, text: str, *, kind: str = "info", key: str | None = None) -> ChatLine:
-        """A note from the app (sensor changes, command results, errors)."""
+        """A note from the app (sensor changes, command results, errors).
+
+        While another panel covers the conversation (a narrow terminal), a note that is not a
+        running sensor reading also shows as a toast, so a command's answer is never unseen.
+        """
+        if key is None and not self.display:
+            self.app.notify(text, severity="error" if kind == "error" else "information", timeout=6)
         last = self.children[-1] if self.children else None
         if key is not None and isinstance(last, ChatLine) and last.role == "note" and last.key == key:
             last.set_text(text)
