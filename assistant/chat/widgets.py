@@ -480,6 +480,8 @@ class DecisionPanel(VerticalScroll):
         self.query_one("#explanation", Static).update(_indented(self.explanation))
 
     def _show_tree(self, decision: Decision) -> None:
+        """The tree with the path to the deciding node expanded and every other branch folded,
+        so the root and the deciding node are in view together (Enter unfolds a branch)."""
         tree = self.query_one("#tree", Tree)
         tree.clear()
         nodes = decision.nodes
@@ -487,27 +489,30 @@ class DecisionPanel(VerticalScroll):
             tree.reset(Text("(no tree: the checks could not run)", style="red"))
             return
         parents = {n.parent for n in nodes}
+        leaves = [i for i, n in enumerate(nodes) if i not in parents and n.status != "INVALID"]
+        # The last behaviour the tick reached is where the path ended.
+        deciding = leaves[-1] if leaves else 0
+        path: set[int] = set()
+        at: int | None = deciding
+        while at is not None and at not in path:
+            path.add(at)
+            at = nodes[at].parent
         tree.reset(_node_label(nodes[0]), nodes[0])
         made: dict[int, TreeNode[NodeRecord]] = {0: tree.root}
-        deciding = tree.root
         for i, node in enumerate(nodes[1:], 1):
             parent = made.get(node.parent if node.parent is not None else 0, tree.root)
             if i in parents:
-                made[i] = parent.add(_node_label(node), node, expand=node.status != "INVALID")
+                made[i] = parent.add(_node_label(node), node, expand=i in path)
             else:
                 made[i] = parent.add_leaf(_node_label(node), node)
-                if node.status != "INVALID":
-                    deciding = made[i]
         tree.root.expand()
-        # The last behaviour the tick reached is where the path ended: put the cursor there,
-        # and keep the root in view whenever the deciding node fits below it.
-        tree.call_after_refresh(self._place_cursor, tree, deciding)
+        tree.call_after_refresh(self._place_cursor, tree, made.get(deciding, tree.root))
 
     @staticmethod
     def _place_cursor(tree: Tree[NodeRecord], node: TreeNode[NodeRecord]) -> None:
+        """The cursor on the deciding node, the root kept in view."""
         tree.move_cursor(node, animate=False)
-        if node.line < tree.scrollable_content_region.height:
-            tree.scroll_to(0, 0, animate=False, immediate=True)
+        tree.scroll_to(0, 0, animate=False, immediate=True)
 
     def show_cooldowns(self, who: str, running: dict[str, Timer], now: datetime) -> None:
         """The person's running cool-downs with the time left at ``now``."""
