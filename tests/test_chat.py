@@ -759,8 +759,8 @@ async def test_voice_says_plainly_when_replies_cannot_be_heard_or_there_is_no_mi
     api = types.ModuleType("assistant.voice.api")
     api.__spec__ = importlib.machinery.ModuleSpec("assistant.voice.api", None)
     api.Speaker = Speaker  # type: ignore[attr-defined]
-    api.output_status = lambda: Status("no sound card found")  # type: ignore[attr-defined]
-    api.microphone_status = lambda: Status("no microphone found")  # type: ignore[attr-defined]
+    api.speech_availability = lambda speaker: Status("no sound card found")  # type: ignore[attr-defined]
+    api.microphone_availability = lambda: Status("no microphone found")  # type: ignore[attr-defined]
     api.record_from_microphone = lambda: None  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "assistant.voice", voice)
     monkeypatch.setitem(sys.modules, "assistant.voice.api", api)

@@ -47,8 +47,9 @@ def clear_caches() -> None:
 
 
 def _offer(name: str) -> Any | None:
-    """A name from the voice layer's interface module, else from the voice module itself."""
-    for module in (voice_api(), voice_module()):
+    """A name the voice layer offers: from the package (which re-exports its interface module's
+    names), else from the interface module ``assistant.voice.api`` itself."""
+    for module in (voice_module(), voice_api()):
         if module is not None and hasattr(module, name):
             return getattr(module, name)
     return None
@@ -71,7 +72,7 @@ def make_gate(manager: Any) -> Any:
 
 def microphone_problem() -> str | None:
     """Why nothing can be recorded here (the voice layer says), or None when it can (or cannot tell)."""
-    status_of = _offer("microphone_status")
+    status_of = _offer("microphone_availability") or _offer("microphone_status")
     if status_of is None:
         return None
     try:
@@ -84,7 +85,11 @@ def microphone_problem() -> str | None:
 
 
 def start_speaker() -> tuple[Any | None, str]:
-    """A speaker for the replies and one line saying plainly whether replies will be heard."""
+    """A speaker for the replies and one line saying plainly whether replies will be heard.
+
+    The voice layer is asked (``speech_availability(speaker)`` of its interface module, or an
+    ``output_status()``); when it cannot tell, the speaker's own status line is shown.
+    """
     make = _offer("Speaker")
     if make is None:
         return None, "Voice output is not available (assistant.voice is not installed)."
@@ -92,16 +97,21 @@ def start_speaker() -> tuple[Any | None, str]:
         speaker = make()
     except Exception as exc:  # a voice failure must never stop the chat
         return None, f"Voice output could not start: {exc}"
-    status_of = _offer("output_status")
-    if status_of is not None:
-        try:
-            status = status_of()
-            if not getattr(status, "available", True):
-                return (
-                    speaker,
-                    f"Voice: replies cannot be heard here: {getattr(status, 'message', '')}".rstrip(": "),
-                )
-        except Exception as exc:  # asking must not fail the chat
-            return speaker, f"Voice: audio output could not be checked: {exc}"
-    status = getattr(speaker, "status", None)
-    return speaker, f"Voice: {status}" if status else "Voice: replies are spoken."
+    availability = _offer("speech_availability")
+    output_status = _offer("output_status")
+    try:
+        if availability is not None:
+            status = availability(speaker)
+        elif output_status is not None:
+            status = output_status()
+        else:
+            status = None
+    except Exception as exc:  # asking must not fail the chat
+        return speaker, f"Voice: audio output could not be checked: {exc}"
+    if status is not None and not getattr(status, "available", True):
+        return (
+            speaker,
+            f"Voice: replies cannot be heard here: {getattr(status, 'message', 'no audio output')}",
+        )
+    line = getattr(status, "message", None) or getattr(speaker, "status", None)
+    return speaker, f"Voice: {line}" if line else "Voice: replies are spoken."
