@@ -662,10 +662,10 @@ async def test_the_command_palette_offers_every_command_and_runs_them(app: ChatA
         await pilot.press("ctrl+p")
         await settle(pilot)
         await pilot.press(*"feel calm")
-        for _ in range(50):  # the palette searches in the background
-            await pilot.pause(0.05)
-            if app.screen.query("CommandList Option"):
-                break
+        await app.workers.wait_for_complete()  # the palette searches in a worker
+        await pilot.pause()
+        options = app.screen.query_one("CommandList")
+        assert "/feel calm" in str(options.get_option_at_index(options.highlighted or 0).prompt)
         await pilot.press("enter")
         await settle(pilot)
         assert app.sensors.emotion == "calm"
