@@ -729,13 +729,15 @@ async def test_help_lists_every_command_phrase_and_key_and_scrolls_by_keys(app: 
 
 
 async def test_the_phrases_help_lists_are_understood(app: ChatApp, store: Store) -> None:
-    """The help's phrases are real: "never mind" drops an open question, "why not?" explains a refusal."""
+    """The help's phrases are real: "never mind" drops an open question, "why not?" explains a
+    refusal, "to chop onions" answers "what for?", and hello, thanks and "what can you do?" are heard."""
     async with app.run_test(size=SIZE) as pilot:
-        for line in ("/as alex", "can I have the kitchen knife", "never mind", "/feel furious",
-                     "can I have the kitchen knife", "why not?"):  # fmt: skip
+        for line in ("/as alex", "hello", "can I have the kitchen knife", "never mind", "/feel furious",
+                     "can I have the scissors", "why not?", "thanks", "what can you do?", "/feel calm",
+                     "/wait 1h", "can I have the kitchen knife", "to chop onions"):  # fmt: skip
             await enter(pilot, line)
     kinds = [t.kind for t in store.session(app.session_id).turns]
-    assert kinds == ["request", "cancel", "request", "why"]
+    assert kinds == ["greet", "request", "cancel", "request", "why", "thanks", "help", "request", "answer"]
 
 
 async def test_voice_says_plainly_when_replies_cannot_be_heard_or_there_is_no_microphone(

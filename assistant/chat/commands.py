@@ -85,7 +85,7 @@ PHRASES = (
     ("to chop onions · for a cake", "say what an object is for, when the robot asks"),
     ("hello · thanks · what can you do?", "a greeting, thanks, and the robot's own help"),
 )
-"""Things to say besides requests (each is understood by the dialogue; the tests say each one)."""
+"""Things to say besides requests (the tests say all but yes/no and check the dialogue's answer)."""
 
 
 class CommandError(Exception):
