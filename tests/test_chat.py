@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import fcntl
 import importlib.machinery
+import io
+import json
 import os
 import re
 import signal
@@ -25,21 +27,31 @@ from datetime import datetime, timedelta
 from pathlib import Path
 
 import pytest
+from rich.console import Console
+from textual import events
+from textual.geometry import Region
 from textual.pilot import Pilot
 from textual.widgets import Input, RadioButton, Select, Tree
 
-from assistant.chat import ChatApp, ChatLine, HelpScreen, ZoneGrid
-from assistant.chat import app as chat
+from assistant.chat import COMMANDS, ChatApp, ChatLine, DecisionPanel, HelpScreen, ZoneGrid, speech
 from assistant.cli import main
 from assistant.record.store import DB_NAME, Store, StoreError
 from assistant.scenarios.replay import Replayer
 from assistant.scenarios.transcript import load_transcript
-from dialogue.manager import DialogueManager
+from dialogue.manager import DialogueManager, Sensors
 from policy.config import Profiles
 
 START = datetime(2026, 3, 1, 18, 0)
 SIZE = (160, 50)
 REPO = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(autouse=True)
+def config_dir(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """The chat's remembered choices go to a fresh directory, never the tester's real config."""
+    path = tmp_path / "config"
+    monkeypatch.setenv("ARBOR_CONFIG_DIR", str(path))
+    return path
 
 
 @pytest.fixture
@@ -60,7 +72,7 @@ async def type_line(pilot: Pilot, text: str) -> None:
     """Type a line into the input, key by key, and press enter."""
     pilot.app.query_one("#say", Input).focus()
     await pilot.press(*text, "enter")
-    await pilot.pause()
+    await settle(pilot)
 
 
 async def enter(pilot: Pilot, text: str) -> None:
@@ -69,6 +81,13 @@ async def enter(pilot: Pilot, text: str) -> None:
     box.focus()
     box.value = text
     await pilot.press("enter")
+    await settle(pilot)
+
+
+async def settle(pilot: Pilot) -> None:
+    """Let the app take every queued line and refresh the screen."""
+    await pilot.pause()
+    await pilot.app.idle()
     await pilot.pause()
 
 
@@ -157,7 +176,7 @@ async def test_a_furious_request_for_the_kitchen_knife_is_denied_and_the_tree_sh
                 assert parent.is_expanded
                 parent = parent.parent
         assert app.query_one("#verdict").has_class("-deny")
-        explanation = str(app.query_one("#explanation").content)
+        explanation = app.query_one(DecisionPanel).explanation
         assert "Deciding policy: Emotional" in explanation
 
         await enter(pilot, "/why")
@@ -171,11 +190,11 @@ async def test_the_speaker_changes_through_the_panel_and_through_as(app: ChatApp
         speaker = app.query_one("#speaker", Select)
         assert speaker.value == "unknown"
         await pilot.click("#speaker")
-        await pilot.pause()
+        await settle(pilot)
         await pilot.press("home", "down", "enter")  # the second member: jo
-        await pilot.pause()
+        await settle(pilot)
         assert app.sensors.speaker == "jo"
-        assert "Now speaking: Jo (HA)" in notes(app)
+        assert any(n.startswith("Now speaking: Jo (HA)") for n in notes(app))
 
         await enter(pilot, "/as sam")
         assert app.sensors.speaker == "sam"
@@ -197,13 +216,13 @@ async def test_the_zone_grid_moves_with_arrow_keys_and_clicks(app: ChatApp) -> N
         grid = app.query_one(ZoneGrid)
         assert app.focused is grid
         await pilot.press("right", "up")
-        await pilot.pause()
+        await settle(pilot)
         assert (app.sensors.valence, app.sensors.arousal) == (0.05, 0.05)
         assert app.zone() == "green"
         assert grid.reading == (0.05, 0.05)
 
         await pilot.click(ZoneGrid, offset=(1, 1))  # top left: very negative, very aroused
-        await pilot.pause()
+        await settle(pilot)
         assert app.sensors.valence <= -0.9 and app.sensors.arousal >= 0.8
         assert app.sensors.emotion is None
         assert app.zone() == "red"
@@ -226,7 +245,7 @@ async def test_room_and_adult_presence_follow_the_panel_and_the_commands(app: Ch
     """The room and presence sensors: widgets and /room, /adult change the same readings."""
     async with app.run_test(size=SIZE) as pilot:
         await pilot.click("#adult-no")
-        await pilot.pause()
+        await settle(pilot)
         assert app.sensors.adult_present is False
         await enter(pilot, "/adult yes")
         assert app.sensors.adult_present is True
@@ -295,16 +314,16 @@ async def test_the_help_screen_opens_and_closes(app: ChatApp) -> None:
     """F1 and /help open the help screen; escape closes it."""
     async with app.run_test(size=SIZE) as pilot:
         await pilot.press("f1")
-        await pilot.pause()
+        await settle(pilot)
         assert isinstance(app.screen, HelpScreen)
         assert "/feel NAME" in app.screen.text
         await pilot.press("escape")
-        await pilot.pause()
+        await settle(pilot)
         assert not isinstance(app.screen, HelpScreen)
         await enter(pilot, "/help")
         assert isinstance(app.screen, HelpScreen)
         await pilot.click("#help-close")
-        await pilot.pause()
+        await settle(pilot)
         assert not isinstance(app.screen, HelpScreen)
 
 
@@ -351,7 +370,7 @@ async def test_quit_ends_the_session_and_a_bag_failure_keeps_the_record(
     async with app.run_test(size=SIZE) as pilot:
         await enter(pilot, "bring me the tv remote")
         await enter(pilot, "/quit")
-        await pilot.pause()
+        await settle(pilot)
     assert not app.is_running
     assert calls == [app.session_id]
     assert any("bag could not be written" in n and "no space for the bag" in n for n in app.exit_notes)
@@ -366,7 +385,7 @@ async def test_ending_the_session_writes_its_bag(app: ChatApp, store: Store) -> 
     async with app.run_test(size=SIZE) as pilot:
         await enter(pilot, "bring me the tv remote")
         await pilot.press("ctrl+q")
-        await pilot.pause()
+        await settle(pilot)
     bag_dir = store.path.parent / "bags" / app.session_id
     assert app.exit_notes == [f"Bag written: {bag_dir}"]
     assert bag_dir.is_dir() and any(bag_dir.iterdir())
@@ -390,7 +409,7 @@ async def test_voice_speaks_replies_and_push_to_talk_says_when_there_is_no_micro
     fake.Speaker = Speaker  # type: ignore[attr-defined]
     fake.record_from_microphone = record_from_microphone  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "assistant.voice", fake)
-    chat._voice_module.cache_clear()
+    speech.clear_caches()
     try:
         app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice=True)
         async with app.run_test(size=SIZE) as pilot:
@@ -398,19 +417,368 @@ async def test_voice_speaks_replies_and_push_to_talk_says_when_there_is_no_micro
             assert spoken == [robot_lines(app)[-1].text]
             await pilot.press("ctrl+t")
             await app.workers.wait_for_complete()
-            await pilot.pause()
+            await settle(pilot)
             assert notes(app)[-1] == "Push-to-talk: No microphone could be used: no default input device"
     finally:
-        chat._voice_module.cache_clear()
+        speech.clear_caches()
 
 
-async def test_the_app_fits_a_small_terminal(app: ChatApp) -> None:
-    """At 80x24 the side panels shrink and a request still gets its reply."""
+# --- the screen as the terminal shows it -------------------------------------------------
+
+BOX = re.compile(r"[│╭╮╰╯─▊▎▔▁▏]+")
+
+
+def screen_rows(app: ChatApp) -> list[str]:
+    """The screen's rendered text, one string per row, from the compositor (what a terminal shows)."""
+    console = Console(
+        width=app.size.width,
+        height=app.size.height,
+        file=io.StringIO(),
+        force_terminal=True,
+        color_system="truecolor",
+        record=True,
+        legacy_windows=False,
+    )
+    console.print(app.screen._compositor.render_update(full=True))
+    return console.export_text().split("\n")[: app.size.height]
+
+
+def crop(rows: list[str], region: Region) -> list[str]:
+    """The rows of a screen region."""
+    return [row[region.x : region.right] for row in rows[region.y : region.bottom]]
+
+
+def words(text: str) -> str:
+    """Text without box drawing and with its whitespace collapsed (wrapped lines joined)."""
+    return " ".join(BOX.sub(" ", text).split())
+
+
+def footer_keys(app: ChatApp) -> list[str]:
+    """'key description' for every binding the footer shows."""
+    return [
+        f"{app.get_key_display(binding)} {binding.description}"
+        for _node, binding, _enabled, _tooltip in app.screen.active_bindings.values()
+        if binding.show
+    ]
+
+
+@pytest.mark.parametrize("size", [(80, 24), (120, 40), (200, 60)])
+async def test_at_each_size_the_reply_the_clock_every_key_and_the_tree_are_on_screen(
+    app: ChatApp, size: tuple[int, int]
+) -> None:
+    """Issue 14: the latest reply (two sentences) whole in its bubble, the clock's time, every
+    footer binding, and the tree from its root with node names whole, read off the rendered screen."""
+    async with app.run_test(size=size) as pilot:
+        for line in ("/as alex", "/feel furious", "/wait 7m", "can I have the kitchen knife"):
+            await enter(pilot, line)
+        await pilot.pause(0.1)
+        rows = screen_rows(app)
+        reply = robot_lines(app)[-1]
+        assert re.search(r"[.?!] \S.*[.?!]$", reply.text), reply.text  # two sentences
+        assert words(reply.text) in words(" ".join(crop(rows, reply.region)))
+        assert "18:07:00" in rows[0]
+        keys = footer_keys(app)
+        assert {"f1 Help", "f5 Why?", "^s Save", "^t Talk", "f6 Panels", "^q Quit"} <= set(keys)
+        for key in [*keys, "^p palette"]:
+            assert key in rows[-1], (key, rows[-1])
+
+        if size[0] < 120:  # one panel at a time: f6 moves on to the sensors, then the decision
+            assert not app.query_one(DecisionPanel).display
+            await pilot.press("f6", "f6")
+            await settle(pilot)
+        rows = screen_rows(app)
+        tree = app.query_one("#tree", Tree)
+        panel = app.query_one(DecisionPanel)
+        assert tree.region and tree.scroll_offset.y == 0
+        shown = crop(rows, tree.region)[: tree.scrollable_content_region.height]
+        shown = shown[: max(0, panel.content_region.bottom - tree.region.y)]
+        assert tree.root.data.name in shown[0]  # the root in view
+        for i, row in enumerate(shown):
+            node = tree.get_node_at_line(i)
+            if node is not None:
+                assert node.data.name in row, (node.data.name, row)
+        if size[0] >= 120:  # the deciding leaf is in view beside its root
+            assert any("Decline: not in this emotion zone" in row for row in shown)
+        assert any("Decision · Alex" in row for row in rows)
+
+
+def send_keys(app: ChatApp, text: str) -> None:
+    """Keys as a fast typist sends them: straight to the app, nothing waits for the one before."""
+    names = {
+        "\r": "enter",
+        " ": "space",
+        "/": "slash",
+        "?": "question_mark",
+        ",": "comma",
+        ".": "full_stop",
+        "'": "apostrophe",
+    }
+    for ch in text:
+        app._driver.send_message(events.Key(names.get(ch, ch), ch))
+
+
+async def test_lines_typed_ahead_are_each_one_turn_in_order_with_their_speaker(
+    app: ChatApp, store: Store
+) -> None:
+    """Issue 14: five lines typed without waiting (an /as in the middle) become five inputs, in
+    order: none merged, none lost, each turn under the speaker current when it was typed."""
+    lines = [
+        "/as alex",
+        "can I have the kitchen knife",
+        "/as lu",
+        "bring me the tv remote",
+        "could I have a glass of water",
+    ]
+    async with app.run_test(size=SIZE) as pilot:
+        app.query_one("#say", Input).focus()
+        await pilot.pause()
+        send_keys(app, "".join(f"{line}\r" for line in lines))
+        for _ in range(200):  # until the app has taken every key and every line
+            await settle(pilot)
+            if len(store.session(app.session_id).turns) >= 3 and not app.query_one("#say", Input).value:
+                break
+        await settle(pilot)
+        said = [line.text for line in app.conversation.lines("said")]
+        assert app.query_one("#say", Input).value == ""
+    turns = store.session(app.session_id).turns
+    assert [(t.sensors.speaker, t.text) for t in turns] == [
+        ("alex", "can I have the kitchen knife"),
+        ("lu", "bring me the tv remote"),
+        ("lu", "could I have a glass of water"),
+    ]
+    assert said == [
+        "Alex › can I have the kitchen knife",
+        "Lu › bring me the tv remote",
+        "Lu › could I have a glass of water",
+    ]
+    assert app.sensors.speaker == "lu"
+
+
+async def test_each_person_keeps_their_own_readings_and_every_panel_names_them(app: ChatApp) -> None:
+    """Issue 14: switching speaker shows that person's last readings in this session, or none;
+    the sensor panel, the decision panel and the cool-downs all name the same person."""
+    async with app.run_test(size=SIZE) as pilot:
+        for line in (
+            "/as alex",
+            "/feel furious",
+            "/room kitchen",
+            "/adult no",
+            "can I have the kitchen knife",
+        ):
+            await enter(pilot, line)
+        alex = app.sensors
+        await enter(pilot, "/as jo")
+        assert app.sensors == Sensors(speaker="jo")
+        assert notes(app)[-1] == "Now speaking: Jo (HA); no readings for Jo yet in this session"
+        assert app.query_one(ZoneGrid).reading is None
+        assert app.query_one("#room", Select).value is Select.NULL
+        assert app.query_one("#adult-unknown", RadioButton).value
+        await pilot.pause(0.1)
+        top = " ".join(row for row in screen_rows(app)[:3])
+        assert "Sensors · Jo" in top and "Decision · Jo" in top and "Alex" not in top
+        assert "No decision for Jo yet" in str(app.query_one("#verdict").content)
+        assert "Cool-downs for Jo" in str(app.query_one("#cooldown-title").content)
+
+        await enter(pilot, "/feel calm")
+        await enter(pilot, "/as alex")
+        assert app.sensors == alex
+        assert notes(app)[-1].startswith("Now speaking: Alex (HA); Alex's last readings: furious")
+        assert app.query_one("#room", Select).value == "kitchen"
+        assert app.query_one("#adult-no", RadioButton).value
+        await pilot.pause(0.1)
+        top = " ".join(row for row in screen_rows(app)[:3])
+        assert "Sensors · Alex" in top and "Decision · Alex" in top and "Jo" not in top
+        assert "Cool-downs for Alex" in str(app.query_one("#cooldown-title").content)
+        await enter(pilot, "/as jo")
+        assert app.sensors.emotion == "calm"
+
+
+async def test_the_decision_panel_steps_through_the_sessions_decisions(app: ChatApp) -> None:
+    """Issue 14: f7 and f8 (and the list) step back and forth through this session's decisions,
+    each with its own tree, explanation and the readings it read."""
+    async with app.run_test(size=SIZE) as pilot:
+        for line in (
+            "/as alex",
+            "/feel furious",
+            "can I have the kitchen knife",
+            "/feel calm",
+            "could you bring me a glass of water",
+            "/as sam",
+            "bring me the tv remote",
+        ):
+            await enter(pilot, line)
+        panel = app.query_one(DecisionPanel)
+        tree = app.query_one("#tree", Tree)
+        read = app.query_one("#read")
+        picker = app.query_one("#history", Select)
+        assert [s.decision.verdict.value for s in app.history.steps] == ["deny", "grant", "grant"]
+        assert "Sam" in panel.border_title and "tv remote" in str(app.query_one("#verdict").content)
+
+        await pilot.press("f7")
+        await settle(pilot)
+        assert "glass of water" in str(app.query_one("#verdict").content)
+        assert "read: calm" in str(read.content) and "Alex" in panel.border_title
+        assert "GRANT" in panel.explanation and picker.value == 2
+        assert "Cool-downs for Alex" in str(app.query_one("#cooldown-title").content)
+        await pilot.press("f7", "f7")  # the first, and no further
+        await settle(pilot)
+        assert "read: furious (-0.65, +0.79) red" in str(read.content)
+        assert "Deciding policy: Emotional" in panel.explanation
+        assert any(
+            n.data and n.data.name == "Decline: not in this emotion zone" and n.data.status == "FAILURE"
+            for n in tree_nodes(app)
+        )
+        assert "Decision 1 of 3 · history" in str(app.query_one("#history-bar").content)
+
+        await pilot.press("f8", "f8", "f8")  # past the last: live again, the speaker's latest
+        await settle(pilot)
+        assert app.history.live and "tv remote" in str(app.query_one("#verdict").content)
+        assert picker.value is Select.NULL
+
+        picker.value = 2  # the list
+        await settle(pilot)
+        assert "glass of water" in str(app.query_one("#verdict").content)
+        assert tree.root.data is app.history.steps[1].decision.nodes[0]
+
+
+async def test_the_command_palette_offers_every_command_and_runs_them(app: ChatApp) -> None:
+    """Issue 14: ctrl+p finds every slash command, save, why, the history steps and theme."""
+    async with app.run_test(size=SIZE) as pilot:
+        titles = [c.title for c in app.get_system_commands(app.screen)]
+        for command in COMMANDS:
+            assert any(t.startswith(f"/{command.name}") for t in titles) or command.name in ("help", "quit")
+        for wanted in (
+            "Save transcript",
+            "Why?",
+            "History: earlier",
+            "History: later",
+            "Theme",
+            "Help",
+            "Quit",
+        ):
+            assert any(t.startswith(wanted) for t in titles), wanted
+        assert "/feel calm" in titles and "/as lu: Lu speaks" in titles
+
+        await pilot.press("ctrl+p")
+        await settle(pilot)
+        await pilot.press(*"feel calm")
+        await app.workers.wait_for_complete()  # the palette searches in a worker
+        await pilot.pause()
+        options = app.screen.query_one("CommandList")
+        assert "/feel calm" in str(options.get_option_at_index(options.highlighted or 0).prompt)
+        await pilot.press("enter")
+        await settle(pilot)
+        assert app.sensors.emotion == "calm"
+
+
+async def test_the_theme_and_the_panel_are_remembered_in_the_config_dir(
+    profiles: Profiles, store: Store, config_dir: Path
+) -> None:
+    """Issue 14: a chosen theme and panel come back at the next start (platformdirs; the tests'
+    ARBOR_CONFIG_DIR keeps them out of the real config); a broken file names itself and its key.
+    While a panel covers the conversation, a command's answer shows as a toast."""
+    first = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
+    async with first.run_test(size=(80, 24)) as pilot:
+        first.theme = "nord"
+        await pilot.press("f6")
+        await settle(pilot)
+    saved = json.loads((config_dir / "chat.json").read_text())
+    assert saved["theme"] == "nord" and saved["view"] == "sensors"
+
+    again = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
+    async with again.run_test(size=(80, 24), notifications=True) as pilot:
+        await settle(pilot)
+        assert again.theme == "nord" and again.view == "sensors"
+        assert "Sensors" in screen_rows(again)[3]
+        await enter(pilot, "/feel glad")  # the conversation is covered: the answer is a toast
+        await pilot.pause(0.2)
+        assert again.view == "sensors"
+        assert "no named emotion 'glad'" in words(" ".join(screen_rows(again)))
+
+    (config_dir / "chat.json").write_text('{"theme": "nord", "view": "upside-down"}')
+    broken = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
+    async with broken.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        assert broken.view == "talk" and broken.theme == "nord"
+        assert any(str(config_dir / "chat.json") in n and "key 'view'" in n for n in notes(broken))
+
+
+async def test_help_lists_every_command_phrase_and_key_and_scrolls_by_keys(app: ChatApp) -> None:
+    """Issue 14: /help lists every command, the phrases ("never mind", "why not?") and every key
+    (ctrl+p too), scrolls with the keyboard, and a command's usage never wraps."""
     async with app.run_test(size=(80, 24)) as pilot:
-        assert app.screen.has_class("-narrow")
-        await enter(pilot, "bring me the tv remote")
-        assert robot_lines(app)[-1].has_class("-grant")
-        assert app.conversation.size.width >= 16
+        await pilot.press("f1")
+        await settle(pilot)
+        help_screen = app.screen
+        assert isinstance(help_screen, HelpScreen)
+        for command in COMMANDS:
+            assert command.line in help_screen.text
+        for phrase in ("never mind", "why not?", "ctrl+p", "f7", "f8", "f4", "escape"):
+            assert phrase in help_screen.text
+        for binding in app.BINDINGS:
+            assert binding.key in help_screen.text  # type: ignore[union-attr]
+        assert any("/feel NAME | V A | none" in row for row in screen_rows(app))
+        scroll = help_screen.query_one("#help-scroll")
+        assert scroll.max_scroll_y > 0 and scroll.scroll_y == 0
+        await pilot.press("end")
+        await settle(pilot)
+        assert scroll.scroll_y == scroll.max_scroll_y
+        await pilot.press("pageup")
+        await settle(pilot)
+        assert scroll.scroll_y < scroll.max_scroll_y
+
+
+async def test_the_phrases_help_lists_are_understood(app: ChatApp, store: Store) -> None:
+    """The help's phrases are real: "never mind" drops an open question, "why not?" explains a
+    refusal, "to chop onions" answers "what for?", and hello, thanks and "what can you do?" are heard."""
+    async with app.run_test(size=SIZE) as pilot:
+        for line in ("/as alex", "hello", "can I have the kitchen knife", "never mind", "/feel furious",
+                     "can I have the scissors", "why not?", "thanks", "what can you do?", "/feel calm",
+                     "/wait 1h", "can I have the kitchen knife", "to chop onions"):  # fmt: skip
+            await enter(pilot, line)
+    kinds = [t.kind for t in store.session(app.session_id).turns]
+    assert kinds == ["greet", "request", "cancel", "request", "why", "thanks", "help", "request", "answer"]
+
+
+async def test_voice_says_plainly_when_replies_cannot_be_heard_or_there_is_no_microphone(
+    profiles: Profiles, store: Store, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Issue 14: with --voice the chat asks the voice layer whether audio can be played and
+    recorded here, and says so on screen, instead of "voice on (aplay)"."""
+
+    class Status:
+        def __init__(self, message: str) -> None:
+            self.available, self.message = False, message
+
+    class Speaker:
+        status = "voice on (aplay)"
+
+        def say(self, text: str) -> None:
+            pass
+
+    voice = types.ModuleType("assistant.voice")
+    voice.__spec__ = importlib.machinery.ModuleSpec("assistant.voice", None, is_package=True)
+    api = types.ModuleType("assistant.voice.api")
+    api.__spec__ = importlib.machinery.ModuleSpec("assistant.voice.api", None)
+    api.Speaker = Speaker  # type: ignore[attr-defined]
+    api.speech_availability = lambda speaker: Status("no sound card found")  # type: ignore[attr-defined]
+    api.microphone_availability = lambda: Status("no microphone found")  # type: ignore[attr-defined]
+    api.record_from_microphone = lambda: None  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "assistant.voice", voice)
+    monkeypatch.setitem(sys.modules, "assistant.voice.api", api)
+    speech.clear_caches()
+    try:
+        app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice=True)
+        async with app.run_test(size=(80, 24)) as pilot:
+            await settle(pilot)
+            said = notes(app)
+            assert "Voice: replies cannot be heard here: no sound card found" in said
+            assert "Push-to-talk: no microphone found" in said
+            assert "voice on (aplay)" not in " ".join(said)
+            rows = " ".join(screen_rows(app))
+            assert "no sound card found" in words(rows)  # on screen, not scrolled away
+    finally:
+        speech.clear_caches()
 
 
 def test_a_bad_start_time_is_a_usage_error(tmp_path: Path) -> None:
@@ -445,6 +813,7 @@ class Terminal:
         env = {**os.environ, "TERM": "xterm-256color", "COLUMNS": str(cols), "LINES": str(rows)}
         env["PYTHONPATH"] = str(REPO) + os.pathsep + env.get("PYTHONPATH", "")
         env.pop("TEXTUAL", None)
+        env["ARBOR_CONFIG_DIR"] = str(cwd / "config")  # never the tester's real settings
         self.proc = subprocess.Popen(
             argv,
             stdin=slave,
@@ -605,7 +974,7 @@ def test_a_cool_down_started_after_wait_holds_after_a_kill_and_a_restart(tmp_pat
     try:
         again.wait_for_text("something to the robot", timeout=30)
         again.wait_for_text("Cool-downs still running", timeout=15)
-        again.wait_for_text("Clock Tue 01 Jan 2030, 20:00:00", timeout=15)
+        again.wait_for_text("Clock 20:00:00 · Tue 01 Jan 2030", timeout=15)
     finally:
         again.close()
     store = Store.open(data)
@@ -631,7 +1000,7 @@ async def test_push_to_talk_holds_a_risky_grant_until_the_speaker_confirms(
             self.text, self.confidence = text, 0.95
 
     monkeypatch.setattr(voice, "record_from_microphone", lambda *a, **k: Heard(next(heard)), raising=False)
-    chat._voice_module.cache_clear()
+    speech.clear_caches()
     try:
         app = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
         async with app.run_test(size=SIZE) as pilot:
@@ -639,14 +1008,14 @@ async def test_push_to_talk_holds_a_risky_grant_until_the_speaker_confirms(
             await enter(pilot, "/feel calm")
             await pilot.press("ctrl+t")
             await app.workers.wait_for_complete()
-            await pilot.pause()
+            await settle(pilot)
             assert "Did you say the beer?" in robot_lines(app)[-1].text
             await pilot.press("ctrl+t")
             await app.workers.wait_for_complete()
-            await pilot.pause()
+            await settle(pilot)
             assert "beer" in robot_lines(app)[-1].text.lower()
         record = store.session(app.session_id)
         assert [t.text for t in record.turns][-2:] == ["could I have a beer", "yes"]
         assert record.turns[-2].reply == "Did you say the beer?" and record.turns[-1].decision is None
     finally:
-        chat._voice_module.cache_clear()
+        speech.clear_caches()

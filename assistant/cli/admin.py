@@ -68,7 +68,7 @@ def _flow(items: list[str]):
 def _write_validated(path: Path, data: Any, profiles: Any) -> None:
     from policy.schema import load_yaml_text
 
-    from .records import write_output
+    from ..record.files import write_output
 
     buf = io.StringIO()
     _round_trip().dump(data, buf)

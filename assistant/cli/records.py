@@ -10,13 +10,11 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
-import os
-import tempfile
 from dataclasses import asdict
-from pathlib import Path
 from typing import Any
 
 from ..errors import EXIT_FAILED, EXIT_INVALID, EXIT_OK
+from ..record.files import write_output
 
 
 def _store(args: argparse.Namespace):
@@ -30,28 +28,6 @@ def _console(stderr: bool = False):
     from rich.console import Console
 
     return Console(stderr=stderr, highlight=False, soft_wrap=True)
-
-
-def write_output(path: str | Path, text: str, *, force: bool = False) -> Path:
-    """Write ``text`` to ``path`` atomically; refuse to overwrite unless ``force``."""
-    from ..record.store import StoreError
-
-    path = Path(path)
-    if path.exists() and not force:
-        raise StoreError(f"{path} already exists; choose another name or pass --force")
-    if path.parent and not path.parent.exists():
-        raise StoreError(f"the folder {path.parent} does not exist")
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except OSError as exc:
-        Path(tmp).unlink(missing_ok=True)
-        raise StoreError(f"could not write {path}: {exc.strerror or exc}") from exc
-    return path
 
 
 def _guard(fn):

@@ -914,7 +914,8 @@ def cmd_explain(args: argparse.Namespace) -> int:
     """arbor explain SESSION [--format md|html] [-o FILE]: the session report."""
     from policy.config import load_profiles
 
-    from ..cli.records import EXIT_OK, _console, write_output
+    from ..errors import EXIT_OK
+    from .files import write_output
 
     output = Path(args.output) if getattr(args, "output", None) else None
     if output is not None and output.is_dir():
@@ -934,7 +935,7 @@ def cmd_explain(args: argparse.Namespace) -> int:
         return EXIT_OK
     path = write_output(output, text, force=bool(getattr(args, "force", False)))
     count = len(_decisions(record))
-    _console().print(f"wrote {path} ({fmt}, {len(record.turns)} turns, {count} decisions)", markup=False)
+    print(f"wrote {path} ({fmt}, {len(record.turns)} turns, {count} decisions)")
     return EXIT_OK
 
 
