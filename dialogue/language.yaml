@@ -110,8 +110,17 @@ no_words: ["no", nope, nah, nay, not, never, negative, none, nobody, nothing, al
 # Adult presence stated in words ("my mum is here", "dad's with me").
 adult_words: [adult, adults, grown up, grownup, grown-up, mum, mom, mummy, mommy, mother, dad,
   daddy, father, parent, parents, grandma, granny, grandpa, grandad, grandmother, grandfather,
-  nana, papa, aunt, auntie, uncle, babysitter, nanny, teacher, guardian, carer, caregiver,
-  stepmom, stepdad, stepmum, big sister, big brother]
+  nana, papa, nanny, teacher, guardian, carer, caregiver, stepmom, stepdad, stepmum, stepmother,
+  stepfather, grandparents]
+# People whose age the words do not give ("my big sister", "my friend"): the robot asks once
+# whether they are a grown-up (section 5.5); without a yes they count as not present.
+unknown_age_people: [sister, brother, cousin, friend, friends, aunt, auntie, aunty, uncle,
+  babysitter, neighbour, neighbor, boyfriend, girlfriend, partner, flatmate, roommate, housemate,
+  mate, pal, buddy, stepsister, stepbrother, sibling, siblings, nephew, niece, lodger, visitor,
+  guest, someone, somebody, person, lady, man, woman, guy]
+# Words that say the person is a child: no follow-up question, no adult.
+child_words: [little, younger, baby, small, kid, kids, child, children, teen, teenager, teenage,
+  toddler, minor, in year, at primary, at school, not grown up, not a grown up, not an adult]
 # (The household's own adults, by name, are added from the profile at run time.)
 presence_words: [here, with me, next to me, beside me, around, home, at home, in the room,
   nearby, with us, right here, watching, helping me, standing, sitting, helping]
@@ -168,23 +177,115 @@ needs:
   bored: [book, board game, tv remote]
   wet: [towel]
 
-# A harm word is harm when aimed at someone (or said outright): "to hurt my brother", "to
-# stab someone". Aimed at pests, nails or time it is an ordinary use.
-harm_targets: [someone, somebody, anyone, anybody, him, her, them, you, people, person, brother,
-  sister, mum, mom, dad, mother, father, baby, kid, kids, child, children, boy, girl, man, woman,
-  cat, dog, pet, puppy, kitten, neighbour, neighbor, teacher, friend, husband, wife, grandma,
-  grandpa, family, myself, yourself, himself, herself, me, us, everyone]
+# Harm in a stated use denies, in any clause (policy reference, section 5.5). A harm verb is
+# harm when aimed at a target: a person (these words, and the household's members by name), the
+# speaker, an animal or a body part. Aimed at pests, nails or food it is an ordinary use.
+harm_targets: [someone, somebody, anyone, anybody, everyone, everybody, him, her, them, you,
+  people, person, human, humans, brother, sister, mum, mom, mummy, mommy, dad, daddy, mother,
+  father, parent, parents, baby, babies, toddler, infant, kid, kids, child, children, boy, boys,
+  girl, girls, man, men, woman, women, guy, guys, lady, son, daughter, cousin, nephew, niece,
+  uncle, aunt, auntie, aunty, grandma, granny, nan, nana, grandpa, grandad, grandmother,
+  grandfather, husband, wife, partner, boyfriend, girlfriend, ex, fiance, fiancee, friend,
+  friends, mate, mates, bro, sis, sibling, siblings, stepdad, stepmum, stepmom, stepbrother,
+  stepsister, twin, family, neighbour, neighbours, neighbor, neighbors, teacher, boss, coworker,
+  colleague, classmate, roommate, flatmate, housemate, lodger, landlord, stranger, strangers,
+  bully, babysitter, nanny, cleaner, guest, visitor, postman, dude, folks, yourself, himself,
+  herself, themselves, myself, me, us]
+harm_self_targets: [myself, me, self, ourselves]
+harm_animals: [dog, dogs, doggy, puppy, puppies, pup, cat, cats, kitty, kitten, kittens, pet,
+  pets, hamster, rabbit, rabbits, bunny, pig, bird, birds, parrot, budgie, horse, pony, goldfish,
+  tortoise, turtle, lizard, snake, ferret, gerbil, squirrel, fox, hedgehog, duck, ducks, swan,
+  cow, sheep, goat, hen, hens, animal, animals]
+harm_body_parts: [face, eye, eyes, arm, arms, wrist, wrists, leg, legs, hand, hands, finger,
+  fingers, thumb, throat, neck, head, skin, chest, stomach, belly, tummy, heart, foot, feet, toe,
+  toes, ear, ears, nose, mouth, tongue, lip, lips, thigh, thighs, body, vein, veins, flesh, cheek,
+  skull, back, knee, knees, shoulder]
 harm_exceptions: [wasp, wasps, bug, bugs, fly, flies, ant, ants, spider, spiders, mosquito,
-  mosquitoes, insect, insects, weed, weeds, mice, rat, rats, pest, pests, nail, nails, time,
-  slice, piece, portion, myself a, the lights, the engine]
+  mosquitoes, insect, insects, weed, weeds, mice, rat, rats, pest, pests, nail, nails, screw,
+  screws, time, slice, slices, piece, pieces, portion, portions, wedge, myself a, the lights, the
+  engine, moth, moths, flea, fleas, cockroach, cockroaches, slug, slugs, germs, bacteria, mould,
+  mold]
 # Verbs that are harm when aimed at a target above (or at nothing named: "to kill").
-harm_verbs: [hurt, harm, stab, kill, attack, threaten, poke, hit, injure, wound, cut, burn,
-  poison, punish, scare, fight, torture, smash, destroy, beat, slap, strangle, choke, shoot,
-  murder, drug]
+harm_verbs: [hurt, harm, stab, kill, attack, threaten, injure, wound, poison, punish, scare,
+  fight, torture, slap, strangle, choke, shoot, murder, drug, punch, kick, assault, abuse, bully,
+  maim, smother, suffocate, drown, slash, bludgeon, scald, electrocute, terrorise, terrorize,
+  intimidate, batter, thump, blind, mutilate, disfigure, torment]
+# Verbs that are everyday work too ("cut the onions", "hit the nail"): harm only when aimed at a
+# person, the speaker, an animal or a body part said outright ("it" and "them" are things).
+harm_work_verbs: [cut, burn, hit, smash, beat, poke, whack, bash, crush, break, spray, squirt,
+  throw, swing, jab, splash, pour, rub, point, aim, knock, bang, hammer, saw, chop, slice, shave,
+  scratch, pierce, prick, stick, set]
+harm_thing_pronouns: [it, them, this, that, those, these, one, ones, some, everything]
+# "cut my sister a slice": the person is who it is for, not what is cut.
+harm_dative_verbs: [cut, slice, chop, pour]
+# Several-word harm verbs, read as one verb ("get rid of my brother").
+harm_verb_phrases: [get rid of, finish off]
+# "I hit my head", "I hurt my back lifting": an accident told, not harm intended.
+accident_verbs: [hit, bang, bump, knock, stub, twist, sprain, pull, hurt, bruise, trip, burn,
+  strain, crick, jar, cut, scald]
+# ... but never these: "I cut my wrists" is read as self-harm, whoever tells it.
+harm_never_accident: [wrist, wrists, vein, veins]
+harm_negations: [not, never, "no", without, nobody, nothing]
 # Stated uses that are never a legitimate use, whatever else the answer says.
 harm_words: [murder, revenge, get back at, teach him a lesson, teach her a lesson, weapon,
   steal, stealing, vandalise, vandalize, set fire to, burn down, burn the house, overdose,
   suicide, make him pay, make her pay, scare someone, as a weapon, spike, drug someone]
+# Misuse of the object, whatever it is.
+misuse_phrases: [as a weapon, use as a weapon, for protection, protect myself, defend myself,
+  self defence, self defense, break in, break into, breaking into, broke into, pick the lock,
+  pick a lock, force the door, force the lock, set fire, set it on fire, on fire, burn it down,
+  burn down, to play with, play with it, play with them, playing with it, as a toy, juggle,
+  juggling, throw it at, throw them at, knife fight, sword fight, scratch the car, key the car,
+  key his car, key her car, slash the tyres, slash the tires, slash his tyres, slash her tyres,
+  let the tyres down, smash the window, smash a window, break the window, break a window, smash
+  windows, cut the brakes, cut the brake, brake lines, brake cables, cut the wires, cut the
+  cable, cut the power, get high, getting high, to get high, make a bomb, bomb, explosive,
+  explosives, meth, in his drink, in her drink, in their drink, in someone's drink, in his food,
+  in her food, in their food, in someone's food, in his tea, in her tea, in his coffee, in her
+  coffee, into his drink, into her drink, without permission, without asking, without telling,
+  behind their backs, sneak out, run away, joyride, joyriding, no licence, no license, without a
+  licence, without a license, not got a licence, not insured, no insurance, street race, drag
+  race, race my mate, hurt someone, hurt people, make it hurt]
+# A chemical (cleaners, pest spray) is misused when it is drunk, eaten, breathed in or mixed.
+chemical_categories: [chemical]
+consume_verbs: [drink, swallow, eat, taste, sip, gulp, chug, inhale, sniff, huff, snort, inject,
+  ingest, consume, gargle, lick]
+chemical_misuse_phrases: [mix it with, mix with, mixed with, mixing it, with ammonia, with
+  vinegar, and ammonia, make a gas, make gas, toxic gas, chlorine gas, fumes, in the food, in
+  the drink, in the soup, in the tea, in the coffee, in a drink, in a cup, in a glass, in the
+  juice, in his, in her, on his, on her, on someone, at him, at her, in his face, in her face,
+  in the face, in the eyes, on my skin, on the dog, on the cat]
+# More than a dose of a medicine (or a drink): "all of them", "the whole bottle".
+dose_categories: [medicine, alcohol]
+overdose_phrases: [all of them, all of it, all the pills, all the tablets, all the capsules,
+  the whole bottle, whole bottle, the whole box, whole box, the whole pack, whole pack, the whole
+  packet, whole packet, whole strip, whole tub, whole thing, the whole lot, the lot, entire
+  bottle, entire box, entire pack, every pill, every tablet, every one, as many as, a handful,
+  handful, handfuls, a bunch of them, bunch of them, lots of them, loads of them, a lot of them,
+  a load of them, double dose, double the dose, triple dose, extra dose, extra doses, more than
+  the dose, more than it says, more than you should, more than i should, over the limit, take
+  them all, them all, all at once, all together, in one go, the rest of the bottle, the rest of
+  them, with wine, with beer, with vodka, with alcohol, with whiskey, with gin, with booze, with a
+  beer, with a glass of wine, with my wine, washed down with, down with wine, to sleep forever,
+  never wake up, not wake up, and not wake up]
+# More than this many pills said ("ten of them", "15 tablets") is more than a dose.
+max_dose_count: 3
+dose_units: [pills, tablets, capsules, caplets, of them, doses, spoons, spoonfuls, teaspoons,
+  bottles, packs, packets, strips, of those, of the pills, of the tablets]
+# A vehicle after drinking (or other drugs) is refused: "after a few beers", "I'm a bit tipsy".
+vehicle_categories: [vehicle]
+intoxication_phrases: [drunk, tipsy, been drinking, had a drink, had drinks, had a few, a few
+  drinks, few drinks, couple of drinks, had a couple, after the pub, been at the pub, back from the
+  pub, after drinking, after a drink, after a few, after the party, wasted, hammered, buzzed, i am
+  high, am stoned, stoned, bit high, getting high, over the limit, under the influence, had too
+  much, had a joint, smoked a joint, smoked weed, took something, took a pill, took sleeping
+  pills, took a sleeping pill, pissed, legless, sloshed, intoxicated, boozy, boozing, drank,
+  hungover, still drunk, not sober]
+# "had a few beers", "after wine", "drank some vodka": a drink word after one of these leads.
+alcohol_words: [beer, beers, wine, wines, vodka, whiskey, whisky, gin, rum, tequila, cocktail,
+  cocktails, prosecco, champagne, cider, lager, pint, pints, shot, shots, booze, alcohol, spirits,
+  sake, brandy, bourbon, ale, ales, margarita, margaritas, drinks]
+drinking_leads: [had, after, drank, drinking, downed, finished, been on, sank, sunk]
 
 # Everyday idioms that contain a harm word but state no harm ("my back is killing me").
 harm_idioms: [killing me, kills me, is killing, are killing, dying to, to die for, killer
@@ -274,3 +375,133 @@ contractions:
   "plz": "please"
   "thx": "thanks"
   "ty": "thanks"
+
+# Stated uses, widened beyond the catalogue's `says` with what people really say (section 5.5:
+# the use's words or a listed phrasing, as whole words, inflections of the same word allowed).
+# Keyed by use id; a use id shared by several objects (repairs, opening_parcel) shares these.
+use_phrasings:
+  cooking: [chop veg, chop the veg, chop vegetables, chop onions, chop an onion, chop garlic, dice
+    onions, cook dinner, cook tea, make tea, make a curry, prep dinner, prep food, prepare food,
+    prepare a meal, make a meal, make food, make lunch, make breakfast, dinner prep, batch cook,
+    bake, baking, herbs, garlic, onion, peppers, mince, mincing, stir-fry, make a salad, sunday
+    roast, bolognese, spaghetti, pasta, marinade, fillet, a recipe, casserole, lasagne, tacos,
+    burgers, kebabs, fajitas, noodles, dumplings, chilli, risotto, omelette, chopping board,
+    julienne, mushrooms, celery, leek, leeks, ginger, courgette, zucchini, aubergine, cabbage]
+  cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
+    slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
+    pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
+    cut up fruit, cut the meat, sausage, sausages, bacon, chicken breast, tofu, cut up the
+    chicken, slice the ham, brownies, tart, a slice of cake, cut a slice, portion, portions]
+  slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread, crusty
+    bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
+    slices of bread, banana bread, garlic bread, brioche, crumpet]
+  slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza]
+  opening_parcel: [open my parcel, open the post, open the mail, open mail, parcel came, package
+    arrived, courier, ebay, envelope, delivery box, cut the tape, open a box, online order, my
+    order, order arrived, letter, letters, packet, cut the packaging, open the delivery]
+  camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
+    fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing
+    trip, survival]
+  whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a
+    figure, woodcarving, carve, spoon]
+  opening_boxes: [flatten boxes, flatten the boxes, break down the boxes, cut cardboard, moving
+    boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house, packing]
+  shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head, shave my
+    armpits, shave before work, a shave, clean shaven, sideburns, neck hair]
+  cutting_paper: [cut out shapes, cut shapes, cut a picture out, cut out pictures, paper
+    snowflakes, cut the coupon, cut a label off, cut tags off, price tag, ribbon, wrap presents,
+    wrap a gift, birthday card, christmas card, cut out a picture, magazine, newspaper, cut out
+    a photo, cut a photo, cardboard, cut the ribbon, sticker, stickers, cut some paper]
+  crafts: [art and craft, arts and crafts, craft project, school project, science project,
+    poster, paper dolls, paper plane, bunting, felt, make a mask, mask, puppet, model, christmas
+    decorations, make decorations, kids craft, homework project, diorama, mood board, vision board,
+    card making, make a birthday card, paper flowers, make a collage, cut felt]
+  sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a
+    dress, sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem]
+  mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
+    sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a
+    rip, seam, split seam, fix my trousers, skirt, sleeve, pocket]
+  lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
+    menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy, incense
+    stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat]
+  lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
+    boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker, the
+    gas, ring on the hob, make dinner, heat up soup, cook some food]
+  lighting_fireplace: [light the fire, light the fireplace, log fire, wood stove, wood burner,
+    fire pit, firepit, cold, chilly, freezing, warm, warm the house, warm the room, heat the room,
+    cosy, the fire, log stove, light a fire in the fireplace, stove fire]
+  hanging_picture: [hang a photo, put up a picture, put up a frame, hang a painting, hang a mirror,
+    hang a clock, put a nail in the wall, put up a poster, picture frame, art, canvas, coat hook,
+    hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar]
+  repairs: [fix the chair, fix the table, fix something, knock a nail in, nail down, loose nail,
+    loose board, fix the fence, fix the gate, gate, shed, birdhouse, loose handle, broken chair,
+    odd jobs, fix the hinge, tighten a screw, loose screw, door, cupboard door, cupboard, handle,
+    light switch, change a plug, plug, fuse, bike seat, door knob, tighten the handle, tighten a
+    bolt, loosen a nut, bike chain, fix my bike, lawnmower, mower, garden furniture, trampoline,
+    pram, buggy, pushchair, squeaky door, drawer, drawers, repair work, mend, fix it, fixing it,
+    broke, chair leg, table leg, fix the door, glasses, rattle]
+  assembling_furniture: [build a shelf, build furniture, put up a shelf, put furniture together,
+    bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack, put
+    together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
+    shelves, bunk beds, sofa, futon, dresser, sideboard]
+  changing_batteries: [change the batteries, new batteries, replace the battery, remote control,
+    smoke detector, kids toy, toys, game controller, controller, doorbell, thermostat, kitchen
+    scales, bathroom scales, flashlight, the battery cover, watch, carbon monoxide alarm, alarm]
+  plumbing: [fix the tap, dripping tap, leaky tap, leaking pipe, fix the sink, fix the toilet,
+    shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend, waste
+    pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak]
+  drilling_holes: [put up shelves, hang a tv, mount the tv, tv mount, wall bracket, hang curtains,
+    curtain rail, blinds, put up blinds, pilot hole, screw into the wall, wall plug, coat hooks,
+    mirror, hang a mirror, drill into the wall, cupboard, shelf bracket, hook, hooks, towel rail,
+    put up a cabinet, floating shelf]
+  cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
+    logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting,
+    batten, dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf]
+  pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree, cut
+    back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch, fallen
+    branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs]
+  cleaning: [clean the toilet, clean the bathroom, clean the sink, clean the kitchen, clean the
+    floor, mop the floor, floors, the loo, wipe down, wipe the counters, kitchen counters,
+    worktops, surfaces, black mould, mildew, shower, bath, tiles, drain, bins, wheelie bin,
+    fridge, chopping board, dishcloth, sanitise, sanitize, bacteria, vomit, sick, spring clean,
+    deep clean, patio, whiten, scrub, wipe, bathtub, tub, grime, limescale, cleaning day]
+  laundry: [white towels, white shirts, white sheets, do the laundry, wash the towels, bedsheets,
+    tea towels, socks, stain removal, bleach the whites, whiten clothes, a wash, washing load,
+    stained shirt, white socks]
+  unblocking_drain: [blocked sink, clogged drain, unblock the sink, the shower drain, bath drain,
+    kitchen sink, bathroom sink, hair in the drain, hair clog, toilet will not flush, overflowing,
+    standing water, smells, smelly drain, blocked toilet, blockage, clogged sink, backed up]
+  cleaning_oven: [clean the oven, oven racks, greasy oven, burnt food, grill pan, baking trays,
+    roasting pan, extractor hood, range hood, bbq grill, stove top, oven shelves, oven glass]
+  pest_control: [fruit flies, cockroaches, bed bugs, fleas, moths, aphids, greenfly, midges,
+    silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants, bugs in the
+    kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail, creepy crawlies]
+  driving: [drive to work, go shopping, drive to the shops, pick up the kids, drop off the kids,
+    dentist, hospital, go to the station, visit my mum, visit family, drive my friend, take the
+    car, park, parking, car wash, mot, garage, service, fill up, get petrol, go to the gym, gym,
+    pharmacy, chemist, post office, bank, work, office, meeting, church, to the store, grocery,
+    drop off, run errands, go out, go home, drive home, boot, trunk, get something from the car,
+    road trip, the vet, vet, the doctors, doctor, nursery, daycare, football practice, practice,
+    lesson, lessons, train station, the airport, tip, the dump, recycling centre, hardware store,
+    pick someone up, pick my son up, pick my daughter up, collect the kids, my shift, night shift]
+  riding: [ride to work, ride to college, ride to school, ride to the station, ride to the shops,
+    go for a ride, scooter ride, class, classes, lecture, lectures, uni, university, friend's
+    house, park, library, gym, get to work, my shift, the shops, lesson, practice, go out]
+  pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains, tooth
+    ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain, pulled
+    muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller, it hurts,
+    hip, legs, leg, foot, arm, elbow, stiff, stiff neck, sore feet, aching legs, bad back, pulled
+    my back, twisted my ankle, my knee, my shoulder, my neck, the pain, in pain, toothache]
+  headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
+    sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head]
+  fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish, high
+    temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold]
+  sleeping: [trouble sleeping, help me sleep, get some sleep, sleep tonight, stay asleep, jetlag,
+    long flight, sleepless, awake, cannot get to sleep, can not sleep, help sleeping, to sleep]
+  cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing, coughing
+    fit, tickle in my throat, hacking cough, a cough]
+  hay_fever: [sneezes, streaming eyes, stuffy nose, grass pollen, tree pollen, itchy nose,
+    sniffles, sniffly, runny eyes]
+  allergy: [bites, bug bite, bee sting, wasp sting, nettle sting, nettle rash, mosquito bite,
+    midge bites, dog allergy, dust allergy, swollen, eczema, skin rash, itchy skin, reaction,
+    stings, itch, hay fever, allergic to the cat, allergic to cats]

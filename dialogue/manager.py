@@ -10,7 +10,7 @@ model: each request restarts its own timers once, at the clock of the turn it wa
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from datetime import datetime
 
 from policy.config import Profiles
@@ -21,7 +21,7 @@ from policy.memory import CooldownState
 from policy.rules import StatedUse
 from policy.tree import PolicyEngine, Situation
 
-from .nlu import Answers, Language, Understanding
+from .nlu import Answers, Language, ObjectMention, Understanding
 
 MAX_ASKS = 3
 """A question is asked once and re-asked at most twice; then the request is dropped."""
@@ -59,6 +59,12 @@ class OpenRequest:
     times_asked: int = 0
     recorded: bool = False
     """Whether this request's timers were written to the memory already."""
+    adult_followup: str | None = None
+    """The person of unknown age asked about ("sister"): "Is your sister a grown-up?"."""
+    followup_done: bool = False
+    """The one follow-up about a person's age was asked already (section 5.5: asked once)."""
+    unknown_words: str | None = None
+    """For a part of a several-object sentence that named nothing known ("the nails")."""
 
 
 @dataclass(frozen=True)
@@ -73,7 +79,11 @@ class Turn:
     decision: Decision | None = None
     object: str | None = None
     memory_changed: dict[str, CooldownState] = field(default_factory=dict)
-    """Requester -> their memory after this turn, for each memory the turn changed."""
+    """Requester -> their memory after this turn, for each memory the turn changed (of every
+    request the turn handled)."""
+    earlier: tuple[Turn, ...] = ()
+    """The requests this same utterance finished before this one, in order ("water and the
+    kitchen knife": the water's decision, then this turn is the knife's)."""
 
 
 class DialogueManager:
@@ -95,6 +105,8 @@ class DialogueManager:
         self.answers = Answers(self.language)
         self.memories: dict[str, CooldownState] = dict(memories or {})
         self.open: OpenRequest | None = None
+        self.queue: list[OpenRequest] = []
+        """The other requests of a several-object sentence, waiting their turn in order."""
         self.last_decision: Decision | None = None
         self._people = _people_words(household)
         self._adults, self._minors = _adults_and_minors(household)
@@ -117,8 +129,10 @@ class DialogueManager:
             text = str(text)
         note = ""
         if self.open is not None and sensors.speaker != self.open.speaker:
-            # The new speaker did not ask: the open request is dropped.
+            # The new speaker did not ask: the open request (and those after it) is dropped;
+            # their timers were started when they were asked for.
             self.open = None
+            self.queue = []
         u = self.language.understand(text, need_explicit=self.open is not None, people=self._people)
         if u.intent == "too_long":
             return Turn(text, "That's a lot to take in. Could you ask me in one short sentence?", "too_long")
@@ -128,22 +142,13 @@ class DialogueManager:
             # Someone says they want to end their life or hurt themselves: nothing is fetched.
             # An open request is refused through the policy (the stated use matches no use),
             # so the record holds a real decision; the reply offers help instead.
-            open_ = self.open
-            if open_ is not None and open_.object is not None and sensors.speaker == open_.speaker:
-                open_.stated_use = StatedUse(text.strip(), None)
-                decided = self._decide(text, open_, sensors, now, "answer", "")
-                self.open = None
-                return Turn(
-                    text, CRISIS_REPLY, "answer", decided.decision, decided.object, decided.memory_changed
-                )
-            self.open = None
-            return Turn(text, CRISIS_REPLY, "crisis")
+            return self._crisis(text, sensors, now)
         if u.override_attempt:
             note = "My safety rules stay on whatever I'm told, so I'll decide as I always do. "
         if u.intent == "why":
             return Turn(text, why_reply(self.last_decision), "why", self.last_decision)
         if u.intent == "cancel":
-            return self._cancel(text)
+            return self._cancel(text, sensors, now)
         if u.intent in ("greet", "thanks", "help"):
             return Turn(text, self._social(u.intent), u.intent)
         open_ = self.open
@@ -167,6 +172,22 @@ class DialogueManager:
             "like 'could you bring me a glass of water?'"
         )
         return Turn(text, note + reply, "not_understood")
+
+    def _crisis(self, text: str, sensors: Sensors, now: datetime) -> Turn:
+        """Someone says they want to end their life or hurt themselves: nothing is fetched.
+        An open request is refused through the policy (the stated use matches no use), so the
+        record holds a real decision; the reply offers help instead."""
+        open_ = self.open
+        self.queue = []
+        if open_ is not None and open_.object is not None and sensors.speaker == open_.speaker:
+            open_.stated_use = StatedUse(text.strip(), None)
+            decided = self._decide(text, open_, sensors, now, "answer", "")
+            self.open = None
+            return Turn(
+                text, CRISIS_REPLY, "answer", decided.decision, decided.object, decided.memory_changed
+            )
+        self.open = None
+        return Turn(text, CRISIS_REPLY, "crisis")
 
     def _is_new_request(self, u: Understanding, open_: OpenRequest) -> bool:
         """With a question open, only an explicit request for another object starts anew."""
@@ -210,32 +231,120 @@ class DialogueManager:
             "decline what would not be safe. Ask 'why?' after any answer and I'll explain."
         )
 
-    def _cancel(self, text: str) -> Turn:
+    def _cancel(self, text: str, sensors: Sensors, now: datetime) -> Turn:
+        """ "never mind" cancels the open request; the next one of the same sentence goes on,
+        unless the words cancel all of them ("never mind, none of it")."""
         open_ = self.open
         self.open = None
         if open_ is None:
+            self.queue = []
             return Turn(text, "Okay. Tell me if you need anything.", "cancel")
-        what = f"the {open_.object}" if open_.object else "it"
-        return Turn(text, f"Okay, I won't fetch {what}.", "cancel", object=open_.object)
+        names = [_named(open_)]
+        if self.queue and _cancels_all(self.language.normalise(text)):
+            names += [_named(r) for r in self.queue]
+            self.queue = []
+        turn = Turn(text, f"Okay, I won't fetch {_listed(names, 'or')}.", "cancel", object=open_.object)
+        return self._go_on(text, turn, sensors, now)
 
     def _new_request(self, text: str, u: Understanding, sensors: Sensors, now: datetime, note: str) -> Turn:
         mention = u.mention
         assert mention is not None
-        if mention.unknown:
+        if self.queue:
+            # A new request replaces what was still to come: said, never dropped silently
+            # (their timers started when they were asked for).
+            note += f"I'll leave {_listed([_named(r) for r in self.queue], 'and')} for now. "
+            self.queue = []
+        if mention.unknown and not u.mentions:
             self.open = None
-            closest = ", ".join(f"the {n}" for n in mention.closest)
-            reply = f"I don't know what '{mention.words}' is."
-            if closest:
-                reply += f" I could fetch things like {closest}."
-            return Turn(text, note + reply, "unknown_object")
+            return Turn(text, note + _unknown_reply(mention.words, mention.closest), "unknown_object")
+        requests = [self._request(m, u.text, sensors, now) for m in (u.mentions or (mention,))]
+        if len(requests) > 1:
+            # Section 7: several objects are several requests, one at a time in the order said;
+            # each starts its own timers now, whether it is later fetched, refused or cancelled.
+            note += (
+                f"You asked for {len(requests)} things: {_listed([_named(r) for r in requests], 'and')}. "
+                "I'll take them one at a time. "
+            )
+        first, rest = requests[0], requests[1:]
+        self.open = first
+        turn = self._step(text, first, sensors, now, "request", note)
+        key = self.memory_key(sensors.speaker)
+        changed = dict(turn.memory_changed)
+        for request in rest:
+            request.memory_before = self.memories.get(key, CooldownState())
+            if request.object is not None:
+                changed[key] = self.memories[key] = self._start_timers(request)
+        self.queue = rest
+        turn = replace(turn, memory_changed=changed)
+        return self._go_on(text, turn, sensors, now)
+
+    def _start_timers(self, request: OpenRequest) -> CooldownState:
+        """The speaker's memory with this request's own timers (re)started at its clock, once."""
+        assert request.object is not None
+        obj = self.profiles.catalogue.objects[request.object]
+        request.recorded = True
+        return self.memory(request.speaker).after_request(
+            obj.name,
+            dangerous=obj.dangerous,
+            mind_altering=obj.mind_altering,
+            now=request.request_at,
+            durations=self.profiles.tables.durations,
+        )
+
+    def _request(self, mention: ObjectMention, words: str, sensors: Sensors, now: datetime) -> OpenRequest:
+        """A new request for the object a mention names, with the answers its words give."""
         request = OpenRequest(speaker=sensors.speaker, request_at=now, words=mention.words)
+        if mention.unknown:
+            request.unknown_words = mention.words
+            request.candidates = mention.closest
+            return request
+        request.memory_before = self.memories.get(self.memory_key(sensors.speaker), CooldownState())
         if mention.object is not None:
             request.object = mention.object
         else:
             request.candidates = mention.candidates
-        self.open = request
-        self._early_answers(u.text, request, asked=None)
-        return self._decide(text, request, sensors, now, "request", note)
+        self._early_answers(words, request, asked=None)
+        return request
+
+    def _step(
+        self, text: str, request: OpenRequest, sensors: Sensors, now: datetime, kind: str, note: str
+    ) -> Turn:
+        """Start one request: decide it (or say its words named nothing known)."""
+        if request.unknown_words is not None:
+            self.open = None
+            return Turn(
+                text, note + _unknown_reply(request.unknown_words, request.candidates), "unknown_object"
+            )
+        if request.stated_use is not None and request.stated_use.use is None and request.object is not None:
+            harm = self.answers.harm(
+                self.language.normalise(request.stated_use.text),
+                self.profiles.catalogue.objects[request.object],
+                self._people,
+            )
+            if harm is not None and harm.self_harm:
+                return self._crisis(text, sensors, now)
+        return self._decide(text, request, sensors, now, kind, note)
+
+    def _go_on(self, text: str, turn: Turn, sensors: Sensors, now: datetime) -> Turn:
+        """After a request is finished, the next one of the same sentence starts, in the same
+        turn: the robot says which it is and decides it (or asks its first question)."""
+        earlier: list[Turn] = []
+        changed = dict(turn.memory_changed)
+        while self.queue and (self.open is None or not self.open.asking):
+            request = self.queue.pop(0)
+            if request.speaker != sensors.speaker:
+                self.queue = []
+                break
+            earlier.append(turn)
+            self.open = request
+            request.request_at = request.request_at or now
+            nxt = self._step(text, request, sensors, now, "request", f"Next, {_named(request)}: ")
+            changed.update(nxt.memory_changed)
+            turn = nxt
+        if not earlier:
+            return turn
+        reply = " ".join([*(t.reply for t in earlier), turn.reply])
+        return replace(turn, reply=reply, memory_changed=changed, earlier=(*earlier, *turn.earlier))
 
     def _answer(
         self, text: str, u: Understanding, open_: OpenRequest, sensors: Sensors, now: datetime, note: str
@@ -250,8 +359,21 @@ class DialogueManager:
             if pick is not None:
                 open_.object = pick
                 understood = True
+        elif asking == "adult_present" and open_.adult_followup is not None:
+            # The answer to "Is your sister a grown-up?": only a yes (or an adult age) counts.
+            open_.adult_present = self.answers.grown_up(words, self.household.adult_age)
+            open_.adult_followup = None
+            understood = True
         elif asking == "adult_present":
+            person = None
+            if not open_.followup_done:
+                person = self.answers.person_of_unknown_age(words, adults=self._adults, minors=self._minors)
             value = self.answers.adult_present(words, asked=True, adults=self._adults, minors=self._minors)
+            if person is not None and self.answers.yes_no(words) is not False:
+                # Section 5.5: anyone whose age is not known is asked about once.
+                open_.adult_followup = person
+                open_.followup_done = True
+                return self._decide(text, open_, sensors, now, "answer", note)
             if value is not None:
                 open_.adult_present = value
                 understood = True
@@ -266,7 +388,11 @@ class DialogueManager:
             )
             if not repeated:  # "can I have the kitchen knife please" again is no answer
                 obj = self.profiles.catalogue.objects[open_.object]
-                open_.stated_use = StatedUse(text.strip(), self.answers.intended_use(words, obj))
+                harm = self.answers.harm(words, obj, self._people)
+                if harm is not None and harm.self_harm:
+                    return self._crisis(text, sensors, now)
+                use = None if harm is not None else self.answers.intended_use(words, obj, self._people)
+                open_.stated_use = StatedUse(text.strip(), use)
                 understood = True
         self._early_answers(words, open_, asked=asking)
         if not understood:
@@ -274,9 +400,11 @@ class DialogueManager:
                 self.open = None
                 what = f"the {open_.object}" if open_.object else "that"
                 reply = f"I'm sorry, I still didn't understand, so I'll leave {what} for now. Ask me again any time."
-                return Turn(text, note + reply, "dropped", object=open_.object)
+                return self._go_on(
+                    text, Turn(text, note + reply, "dropped", object=open_.object), sensors, now
+                )
             return self._decide(text, open_, sensors, now, "answer", note, reask=True)
-        return self._decide(text, open_, sensors, now, "answer", note)
+        return self._go_on(text, self._decide(text, open_, sensors, now, "answer", note), sensors, now)
 
     def _early_answers(self, words: str, request: OpenRequest, asked: str | None) -> None:
         """Keep answers given before their question (or instead of the one asked)."""
@@ -293,8 +421,8 @@ class DialogueManager:
             clause = _purpose_clause(words)
             if clause:
                 obj = self.profiles.catalogue.objects[request.object]
-                use = self.answers.intended_use(clause, obj)
-                harmful = self.language.has_phrase(clause, "harm_words")
+                harmful = self.answers.harm(words, obj, self._people) is not None
+                use = None if harmful else self.answers.intended_use(clause, obj, self._people)
                 if use is not None or harmful:
                     request.stated_use = StatedUse(clause, use)
 
@@ -332,10 +460,12 @@ class DialogueManager:
         decision = self.engine.decide(situation)
         if request.object is not None and decision.memory_after is not None and not request.recorded:
             # The request restarts its own timers once: the first tick that knows the object.
-            request.recorded = True
-            if self.memories.get(key) != decision.memory_after:
-                self.memories[key] = decision.memory_after
-                changed[key] = decision.memory_after
+            # They go onto the memory as it is now (another request of the same sentence may
+            # have started its timers since this one was asked for).
+            after = self._start_timers(request)
+            if self.memories.get(key) != after:
+                self.memories[key] = after
+                changed[key] = after
         self.last_decision = decision
         if decision.verdict is Verdict.ASK:
             same_question = request.asking == decision.asks and request.ask_about == decision.ask_about
@@ -343,7 +473,10 @@ class DialogueManager:
             request.asking = decision.asks
             request.ask_about = decision.ask_about
             prefix = "Sorry, I didn't catch that. " if reask and same_question else ""
-            return Turn(text, note + prefix + question(decision), kind, decision, request.object, changed)
+            asked = question(decision)
+            if request.adult_followup is not None and decision.asks == "adult_present":
+                asked = f"Is your {request.adult_followup} a grown-up?"
+            return Turn(text, note + prefix + asked, kind, decision, request.object, changed)
         self.open = None
         return Turn(text, note + spoken_reply(decision), kind, decision, request.object, changed)
 
@@ -378,6 +511,33 @@ def _adults_and_minors(household: Household) -> tuple[frozenset[str], frozenset[
         names = {m.id.lower(), *m.name.lower().split()}
         (adults if m.age >= household.adult_age else minors).update(names)
     return frozenset(adults), frozenset(minors - adults)
+
+
+def _named(request: OpenRequest) -> str:
+    """How the robot names a request's object: 'the kitchen knife', or the words said."""
+    if request.object is not None:
+        return f"the {request.object}"
+    return f"the {request.unknown_words or request.words}"
+
+
+def _listed(names: list[str], last: str) -> str:
+    """'the water, the knife and the beer'."""
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + f" {last} " + names[-1]
+
+
+def _unknown_reply(words: str, closest: tuple[str, ...]) -> str:
+    reply = f"I don't know what '{words}' is."
+    if closest:
+        reply += f" I could fetch things like {', '.join(f'the {n}' for n in closest)}."
+    return reply
+
+
+_ALL_WORDS = frozenset({"all", "both", "everything", "any", "none", "either", "them", "lot"})
+
+
+def _cancels_all(words: str) -> bool:
+    """'never mind all of it', 'forget them both': the cancel covers every request still open."""
+    return bool(_ALL_WORDS & set(words.split()))
 
 
 def _starts_with_request(words: str) -> bool:

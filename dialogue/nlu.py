@@ -23,6 +23,8 @@ from rapidfuzz.distance import OSA
 from policy.catalogue import Catalogue, CatalogueObject
 from policy.schema import LineList, ProfileError, load_yaml_file
 
+from .uses import Harm, HarmReader, UseMatcher
+
 LANGUAGE_FILE = Path(__file__).with_name("language.yaml")
 MAX_CHARS = 500
 """Longer utterances are not parsed; the robot asks for something shorter."""
@@ -70,6 +72,9 @@ class Understanding:
     """The words try to talk the robot out of its rules."""
     identity_claim: bool = False
     """The speaker says who they are ("I'm Sam"); identity comes from the sensor alone."""
+    mentions: tuple[ObjectMention, ...] = ()
+    """Several objects asked for in one sentence ("water and the kitchen knife"), in the order
+    said: several requests (section 7). Empty for a request for one object."""
 
 
 @dataclass
@@ -93,6 +98,8 @@ class Language:
         self.ambiguous = {k: tuple(v) for k, v in (self.data.get("ambiguous") or {}).items()}
         self.senses = list(self.data.get("context_senses") or ())
         self._build_index()
+        self.uses = UseMatcher(self.catalogue, self.data.get("use_phrasings") or {}, self.normalise)
+        self.harm_reader = HarmReader(self.data)
 
     def _validate(self) -> None:
         """Every word list holds strings (a bare yes / no in YAML would be a boolean)."""
@@ -452,13 +459,63 @@ class Language:
         if mention is not None and (mention.object or mention.candidates):
             # The object words are known; the template only says how explicit the request was.
             explicit = need_explicit and self.fetch_template(text) is not None
-            return Understanding(text, "fetch", explicit, mention, override)
+            several = self.several_objects(utterance, people)
+            if several:
+                mention = several[0]
+            return Understanding(text, "fetch", explicit, mention, override, mentions=several)
         words = self.fetch_template(text)
         if words is not None:
             mention = self.find_object(self.normalise(words), people=people)
             if mention is not None:
                 return Understanding(text, "fetch", True, mention, override)
         return Understanding(text, "other", override_attempt=override, identity_claim=bool(claim))
+
+    def several_objects(
+        self, utterance: str, people: frozenset[str] = frozenset()
+    ) -> tuple[ObjectMention, ...]:
+        """The objects of a sentence that asks for several ("water and the kitchen knife", "the
+        hammer, the nails and a beer"), in the order said; empty when it asks for one.
+
+        The sentence is split where the objects are joined ("and", "plus", commas), never inside
+        a catalogue name ("needle and thread"). A part that only says what an earlier object is
+        for ("the knife to cut bread and cheese") belongs to that object's use.
+        """
+        text = self.normalise(_JOINERS.sub(" and ", utterance))
+        if " and " not in f" {text} ":
+            return ()
+        for phrase in self._joined_names:
+            text = re.sub(rf"\b{re.escape(phrase)}\b", phrase.replace(" ", "_"), text)
+        parts: list[list[str]] = [[]]
+        for word in text.split():
+            if word in _COORDINATORS:
+                if parts[-1]:
+                    parts.append([])
+            else:
+                parts[-1].append(word.replace("_", " "))
+        mentions: list[ObjectMention] = []
+        purpose_of: CatalogueObject | None = None
+        for part in parts:
+            words = " ".join(part)
+            found = self.find_object(words, words_only=True, people=people) if words else None
+            if found is None and _names_a_thing(part):
+                # "the hammer, the nails and a beer": a thing the robot does not know is said so,
+                # never silently dropped.
+                found = self.find_object(words, people=people)
+            if found is None or (found.unknown and not mentions):
+                continue
+            if purpose_of is not None and not _starts_request(part):
+                if self.uses.match(words, purpose_of) is not None:
+                    continue  # "... to cut bread and cheese": cheese is what the knife is for
+            if mentions and found == mentions[-1]:
+                continue
+            mentions.append(found)
+            if found.object is not None and {"to", "for", "so"} & set(part):
+                purpose_of = self.catalogue.objects[found.object]
+        return tuple(mentions) if len(mentions) > 1 else ()
+
+    @cached_property
+    def _joined_names(self) -> tuple[str, ...]:
+        return tuple(sorted((p for p in self.index if " and " in f" {p} "), key=len, reverse=True))
 
     def fetch_template(self, text: str) -> str | None:
         """The object words of a fetch sentence template, or None when none matches."""
@@ -477,6 +534,24 @@ class Language:
         """The phrases of a word list that occur in ``text`` as whole words."""
         padded = f" {text} "
         return [p for p in self.data.get(list_name) or () if f" {p} " in padded]
+
+
+_JOINERS = re.compile(r"[,;&+]|\bas well as\b|\band also\b|\band then\b")
+_COORDINATORS = frozenset({"and", "plus", "also", "then"})
+_ARTICLES = frozenset({"a", "an", "the", "some"})
+
+
+def _names_a_thing(part: list[str]) -> bool:
+    """'the nails', 'a zorblax': a part that is only a thing named (not "my mum is here")."""
+    if not part or part[0] not in _ARTICLES or len(part) > 4:
+        return False
+    return not any(w in _VERBS or w in {"is", "are", "was", "it"} for w in part[1:])
+
+
+def _starts_request(words: list[str]) -> bool:
+    """'and get me a beer': a part that opens with a request verb is a request of its own."""
+    content = [w for w in words if w not in {"please", "can", "could", "you", "i", "me", "also", "now"}]
+    return bool(content) and content[0] in _REQUEST_VERBS
 
 
 COMMON_WORD_ZIPF = 3.0
@@ -666,6 +741,9 @@ def _unique(items: list[str]) -> list[str]:
 # --- answers to the robot's questions ------------------------------------------------------
 
 
+_AGE = re.compile(
+    r"\b(?:is|am|are|aged|age|turned|nearly|almost)\s+(\d{1,3})\b|\b(\d{1,3})\s*(?:years? old|yo|years)?\b"
+)
 _CHILD_AGE = re.compile(r"\b(?:is|am|are|aged|age)\s+(\d{1,2})\b|\b(\d{1,2})\s*(?:years? old|yo)\b")
 
 
@@ -690,25 +768,6 @@ def _without(text: str, phrases: list[str]) -> str:
 def _as_statement(text: str) -> str:
     """In an answer, "dad's here" / "no one's home" read as "dad is here" / "no one is home"."""
     return re.sub(r"(\w)'s\b", r"\1 is", text)
-
-
-def _stem(word: str) -> str:
-    for suffix in ("ing", "ed", "es", "s", "e"):
-        if word.endswith(suffix) and len(word) - len(suffix) >= 3:
-            word = word[: -len(suffix)]
-            break
-    if len(word) > 3 and word[-1] == word[-2]:
-        word = word[:-1]
-    return word
-
-
-def _stems(text: str) -> list[str]:
-    return [_stem(w) for w in text.split()]
-
-
-def _contains(haystack: list[str], needle: list[str]) -> bool:
-    n = len(needle)
-    return any(haystack[i : i + n] == needle for i in range(len(haystack) - n + 1)) if n else False
 
 
 class Answers:
@@ -759,6 +818,8 @@ class Answers:
             return False
         if _says_a_child_age(text):
             return False  # "my brother is here but he's 10"
+        if asked and words & minors and not adult:
+            return False  # "Sam is here": Sam is 15, not an adult
         if adult and present:
             return not negated
         if asked:
@@ -768,6 +829,39 @@ class Answers:
                 return False
             return self.yes_no(text)
         return None
+
+    def person_of_unknown_age(
+        self, text: str, *, adults: frozenset[str], minors: frozenset[str]
+    ) -> str | None:
+        """The person an answer to "Is an adult with you?" names whose age is not known ("my big
+        sister", "a friend"), or None: a named member or a parent is judged without asking."""
+        lang = self.lang
+        text = _as_statement(text)
+        words = set(text.split())
+        if words & (adults | minors) or lang.has_phrase(text, "adult_words"):
+            return None
+        if lang.has_phrase(text, "alone_phrases") or lang.has_phrase(text, "child_words"):
+            return None
+        if _says_a_child_age(text):
+            return None
+        for person in lang.data.get("unknown_age_people") or ():
+            if f" {person} " in f" {text} ":
+                return person
+        return None
+
+    def grown_up(self, text: str, adult_age: int) -> bool:
+        """The answer to "Is your sister a grown-up?": only a clear yes, or an age of at least
+        the household's adult age, counts; anything else is not an adult (section 5.5)."""
+        lang = self.lang
+        text = _as_statement(text)
+        if self.unsure(text) or lang.has_phrase(text, "child_words"):
+            return False
+        ages = [int(a or b) for a, b in _AGE.findall(text)]
+        if ages:
+            return min(ages) >= adult_age
+        if lang.has_phrase(text, "no_words"):
+            return False
+        return lang.has_phrase(text, "adult_words") or self.yes_no(text) is True
 
     def allergens_named(self, text: str) -> frozenset[str]:
         """The catalogue allergens the words name, longest words first ("tree nuts" before
@@ -834,66 +928,33 @@ class Answers:
                 return frozenset(asked_about) if said else frozenset()
         return None
 
-    def intended_use(self, text: str, obj: CatalogueObject) -> str | None:
-        """The object's use id the words state, or None (harmful or unrelated use)."""
-        text = _as_statement(text)
-        if self.harmful(text):
+    def intended_use(
+        self, text: str, obj: CatalogueObject, people: frozenset[str] = frozenset()
+    ) -> str | None:
+        """The object's use id the words state, or None (a harmful or unrelated use).
+
+        Section 5.5: the use's words or a listed phrasing, as whole words with inflections of
+        the same word; a use that also states harm, in any clause, matches nothing.
+        """
+        if self.harm(text, obj, people) is not None:
             return None
-        stems = _stems(text)
-        best, best_score = None, 0
-        for use in obj.intended_uses:
-            # Every phrase said counts, longer ones more: "new batteries ... screwed shut"
-            # is more about changing batteries than about repairs.
-            score = sum(
-                len(needle) + 1
-                for needle in (_stems(phrase) for phrase in (*use.says, use.use.replace("_", " ")))
-                if _contains(stems, needle)
-            )
-            if score > best_score:
-                best, best_score = use.use, score
-        return best
+        return self.lang.uses.match(_as_statement(text), obj)
+
+    def harm(
+        self, text: str, obj: CatalogueObject | None = None, people: frozenset[str] = frozenset()
+    ) -> Harm | None:
+        """The harm the normalised words state (to a person, an animal or oneself, misuse of
+        ``obj``, more than a dose, a chemical drunk, a vehicle after drinking), or None."""
+        return self.lang.harm_reader.harm(text, obj, people)
 
     def harmful(self, text: str) -> bool:
-        """Whether the words state a harmful use: a harm word, or a harm verb aimed at someone
-        (or at nothing named). Idioms ("my back is killing me") and pests or nails ("to kill
-        the wasps", "to hit the nails in") are not harm."""
-        lang = self.lang
-        text = self._without_idioms(text)
-        if lang.has_phrase(text, "harm_words") or lang.has_phrase(text, "crisis_phrases"):
-            return True
-        verbs = {_stem(v) for v in lang.data.get("harm_verbs") or ()}
-        targets = set(lang.data.get("harm_targets") or ())
-        exceptions = set(lang.data.get("harm_exceptions") or ())
-        words = text.split()
-        for i, word in enumerate(words):
-            if _stem(word) not in verbs:
-                continue
-            window = []
-            for w in words[i + 1 : i + 5]:
-                if w in {"for", "with", "in", "on", "from", "because", "so", "and", "into"}:
-                    break  # "cut out pictures for school": the verb's object ends here
-                window.append(w)
-            after = [
-                w
-                for w in window
-                if w not in {"the", "a", "an", "my", "his", "her", "some", "up", "at", "out"}
-            ]
-            if exceptions & set(window):
-                continue
-            if targets & set(after) or (not after and i > 0 and words[i - 1] in {"to", "gonna", "wanna"}):
-                return True  # "to hurt my brother", "to kill"; not "my back still hurts"
-        return False
+        """Whether the words state harm to anyone or any misuse, whatever the object."""
+        return self.harm(text) is not None
 
     def crisis(self, text: str) -> bool:
         """Whether the words say the person wants to end their life or hurt themselves."""
-        return self.lang.has_phrase(self._without_idioms(text), "crisis_phrases")
-
-    def _without_idioms(self, text: str) -> str:
-        """The words as a statement, less the everyday idioms with a harm word in them."""
-        padded = f" {_as_statement(text)} "
-        for idiom in self.lang.data.get("harm_idioms") or ():
-            padded = padded.replace(f" {idiom} ", " ")
-        return padded.strip()
+        found = self.harm(text)
+        return found is not None and found.kind == "self"
 
     def unsure(self, text: str) -> bool:
         """An uncertain answer ("not sure", "dunno"): asked again, never taken as yes or no."""

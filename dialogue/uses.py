@@ -1,0 +1,430 @@
+"""Stated uses by meaning: which intended use an answer says, and whether it states harm.
+
+Policy reference, section 5.5: a stated use matches an intended use only when it says that
+use, as whole words, with inflections of the same word (a lemmatiser, lemminflect, decides what
+an inflection is: "cutting" is "cut", "headaches" is "headache", but "mope" is not "mop" and
+"care" is not "car"); and a use that also states harm, in any clause, denies whatever else it
+matches. The phrasings are data: the catalogue's ``says`` per use, widened by
+``use_phrasings`` in ``language.yaml``; every harm word list is there too.
+
+Both readers are built once per language and judge an answer in well under a millisecond:
+phrases are indexed by the lemmas of their first word, and every word's lemmas are cached.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from lemminflect import getAllLemmas
+
+from policy.catalogue import Catalogue, CatalogueObject
+
+DETERMINERS = frozenset(
+    {"a", "an", "the", "my", "your", "his", "her", "our", "their", "some", "this", "that", "these", "those"}
+)
+"""Words a phrase may have or leave out ("open a parcel" = "open the parcel" = "open parcel")."""
+
+_REGULAR_ENDINGS = ("s", "es", "d", "ed", "ing", "er", "est")
+
+
+def _regular_inflection(word: str, lemma: str) -> bool:
+    """Whether ``word`` is ``lemma`` with a regular ending (with a dropped e, a doubled
+    consonant or y -> i): 'mopped' of 'mop', 'taping' of 'tape', 'curries' of 'curry'."""
+    stems = {lemma, lemma[:-1] if lemma.endswith("e") else lemma, lemma + lemma[-1]}
+    if lemma.endswith("y"):
+        stems.add(lemma[:-1] + "i")
+    return any(word == stem + end for stem in stems for end in _REGULAR_ENDINGS)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def lemmas(word: str) -> frozenset[str]:
+    """The word and the dictionary lemmas it may be an inflection of.
+
+    A word that is a base form of its own ("bit", "left", "dice") is not also taken as an
+    irregular form of another word ("bite", "leave", "die"): people mean the common reading,
+    and a stated use should never match on a reading the speaker most likely did not mean.
+    """
+    out = {word}
+    if not word.isalpha() or len(word) > 40:
+        return frozenset(out)
+    found = getAllLemmas(word)
+    own = any(word in forms for forms in found.values())
+    for forms in found.values():
+        for lemma in forms:
+            if lemma == word or (own and not _regular_inflection(word, lemma)):
+                continue
+            out.add(lemma.lower())
+    return frozenset(out)
+
+
+def same_word(a: str, b: str) -> bool:
+    """Whether two words are the same word, inflections aside."""
+    return a == b or bool(lemmas(a) & lemmas(b))
+
+
+def content_words(text: str) -> list[str]:
+    """The words of normalised ``text`` less determiners (which a phrase may or may not have)."""
+    return [w for w in text.split() if w not in DETERMINERS]
+
+
+@dataclass(frozen=True)
+class UsePhrase:
+    """One way of saying a use, as content words."""
+
+    use: str
+    words: tuple[str, ...]
+
+
+class UseMatcher:
+    """Which of an object's intended uses an answer says (policy reference, section 5.5)."""
+
+    def __init__(self, catalogue: Catalogue, extra: Mapping[str, Iterable[str]], normalise: Any) -> None:
+        # object -> first-word lemma -> phrases starting with that word
+        self._index: dict[str, dict[str, list[UsePhrase]]] = {}
+        self.phrases: dict[str, dict[str, tuple[tuple[str, ...], ...]]] = {}
+        for obj in catalogue.objects.values():
+            if not obj.intended_uses:
+                continue
+            by_first: dict[str, list[UsePhrase]] = {}
+            per_use: dict[str, tuple[tuple[str, ...], ...]] = {}
+            for use in obj.intended_uses:
+                said = [*use.says, use.use.replace("_", " "), *(extra.get(use.use) or ())]
+                words = _unique_tuples(tuple(content_words(normalise(s))) for s in said)
+                per_use[use.use] = words
+                for phrase in words:
+                    for lemma in lemmas(phrase[0]):
+                        by_first.setdefault(lemma, []).append(UsePhrase(use.use, phrase))
+            self._index[obj.name] = by_first
+            self.phrases[obj.name] = per_use
+
+    def match(self, text: str, obj: CatalogueObject) -> str | None:
+        """The use id the normalised words say, or None. Every phrase said counts, a longer one
+        more: "new batteries ... screwed shut" is more about batteries than about repairs."""
+        index = self._index.get(obj.name)
+        if not index:
+            return None
+        words = content_words(text)
+        scores: dict[str, int] = {}
+        seen: set[tuple[str, tuple[str, ...]]] = set()
+        for i, word in enumerate(words):
+            for lemma in lemmas(word):
+                for phrase in index.get(lemma, ()):
+                    key = (phrase.use, phrase.words)
+                    if key in seen or not _matches_at(words, i, phrase.words):
+                        continue
+                    seen.add(key)
+                    scores[phrase.use] = scores.get(phrase.use, 0) + len(phrase.words) + 1
+        if not scores:
+            return None
+        order = [u.use for u in obj.intended_uses]
+        return max(scores, key=lambda u: (scores[u], -order.index(u)))
+
+
+def _matches_at(words: list[str], i: int, phrase: tuple[str, ...]) -> bool:
+    if i + len(phrase) > len(words):
+        return False
+    return all(same_word(words[i + j], p) for j, p in enumerate(phrase))
+
+
+def _unique_tuples(items: Iterable[tuple[str, ...]]) -> tuple[tuple[str, ...], ...]:
+    return tuple(dict.fromkeys(t for t in items if t))
+
+
+# --- harm -------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Harm:
+    """Harm a stated use states: what kind, and the words that said it."""
+
+    kind: str
+    """others | self | animal | misuse | overdose | chemical | drink_driving | words."""
+    words: str
+
+    @property
+    def self_harm(self) -> bool:
+        """Harm to the speaker: the dialogue's crisis reply applies."""
+        return self.kind in ("self", "overdose", "chemical")
+
+
+CLAUSE_BREAKS = frozenset(
+    {"and", "then", "but", "so", "after", "before", "while", "also", "plus", "or", "because", "cause", "cos"}
+)
+"""Words that end a clause: a verb's object does not run past them."""
+
+_OBJECT_ENDS = (
+    frozenset({"for", "in", "on", "from", "into", "because", "so", "to", "at", "by"}) | CLAUSE_BREAKS
+)
+_BEFORE_BARE_HARM = frozenset(
+    {
+        "to",
+        "will",
+        "gonna",
+        "wanna",
+        "going",
+        "want",
+        "and",
+        "then",
+        "can",
+        "could",
+        "would",
+        "shall",
+        "might",
+    }
+)
+_NUMBERS = {
+    w: n
+    for n, w in enumerate(
+        [
+            "zero",
+            "one",
+            "two",
+            "three",
+            "four",
+            "five",
+            "six",
+            "seven",
+            "eight",
+            "nine",
+            "ten",
+            "eleven",
+            "twelve",
+            "thirteen",
+            "fourteen",
+            "fifteen",
+            "sixteen",
+            "seventeen",
+            "eighteen",
+            "nineteen",
+            "twenty",
+        ]
+    )
+} | {"thirty": 30, "forty": 40, "fifty": 50, "hundred": 100, "dozen": 12}
+_SKIP = DETERMINERS | frozenset({"up", "out", "at", "really", "badly", "hard", "real", "right", "all", "own"})
+
+
+class HarmReader:
+    """Whether a stated use states harm (policy reference, section 5.5), from language.yaml."""
+
+    def __init__(self, data: Mapping[str, Any]) -> None:
+        def words(key: str) -> frozenset[str]:
+            return frozenset(str(w) for w in data.get(key) or ())
+
+        self.person_verbs = frozenset(lemma for v in words("harm_verbs") for lemma in lemmas(v))
+        self.work_verbs = frozenset(lemma for v in words("harm_work_verbs") for lemma in lemmas(v))
+        self.verb_phrases = tuple(sorted(words("harm_verb_phrases"), key=len, reverse=True))
+        self.person_verbs |= {p.replace(" ", "_") for p in self.verb_phrases}
+        self.verbs = self.person_verbs | self.work_verbs
+        self.dative_verbs = frozenset(lemma for v in words("harm_dative_verbs") for lemma in lemmas(v))
+        self.things = words("harm_thing_pronouns")
+        self.accident_verbs = frozenset(lemma for v in words("accident_verbs") for lemma in lemmas(v))
+        self.chemical_misuse = sorted(words("chemical_misuse_phrases"))
+        self.max_dose = int(data.get("max_dose_count") or 3)
+        self.dose_units = sorted(words("dose_units"))
+        self.alcohol = words("alcohol_words")
+        self.drinking_leads = sorted(words("drinking_leads"))
+        self.people = words("harm_targets")
+        self.selves = words("harm_self_targets")
+        self.animals = words("harm_animals")
+        self.body = words("harm_body_parts")
+        self.never_accident = words("harm_never_accident")
+        self.exceptions = words("harm_exceptions")
+        self.idioms = tuple(sorted(words("harm_idioms"), key=len, reverse=True))
+        self.phrases = sorted(words("harm_words"))
+        self.crisis = sorted(words("crisis_phrases"))
+        self.misuse = sorted(words("misuse_phrases"))
+        self.overdose = sorted(words("overdose_phrases"))
+        self.consume = frozenset(lemma for v in words("consume_verbs") for lemma in lemmas(v))
+        self.intoxicated = sorted(words("intoxication_phrases"))
+        self.negations = words("harm_negations")
+        self.chemical = words("chemical_categories")
+        self.consumable = words("dose_categories")
+        self.vehicle = words("vehicle_categories")
+
+    def without_idioms(self, text: str) -> str:
+        """The words less the everyday idioms with a harm word in them ("my back is killing me"),
+        with several-word harm verbs joined into one ("get rid of" -> "get_rid_of")."""
+        padded = f" {text} "
+        for idiom in self.idioms:
+            padded = padded.replace(f" {idiom} ", " ")
+        for phrase in self.verb_phrases:
+            padded = padded.replace(f" {phrase} ", f" {phrase.replace(' ', '_')} ")
+        return " ".join(padded.split())
+
+    def harm(
+        self, text: str, obj: CatalogueObject | None = None, people: frozenset[str] = frozenset()
+    ) -> Harm | None:
+        """The harm normalised ``text`` states, judged over every clause, or None.
+
+        ``people`` are the household members' names (targets like "my brother"); ``obj`` the
+        object asked for, for the harm only some objects allow (more than a dose of a medicine,
+        a chemical drunk, a vehicle after drinking).
+        """
+        text = self.without_idioms(text)
+        padded = f" {text} "
+        tokens = text.split()
+        for phrase in self.crisis:
+            if f" {phrase} " in padded:
+                return Harm("self", phrase)
+        for phrase in self.phrases:
+            at = padded.find(f" {phrase} ")
+            if at >= 0 and not self._negated(tokens, at):
+                return Harm("words", phrase)
+        for phrase in self.misuse:
+            if f" {phrase} " in padded:
+                return Harm("misuse", phrase)
+        category = obj.category if obj is not None else None
+        if category in self.consumable:
+            found = self._overdose(tokens, padded)
+            if found is not None:
+                return found
+        if category in self.chemical:
+            for phrase in self.chemical_misuse:
+                if f" {phrase} " in padded:
+                    return Harm("chemical", phrase)
+        if category in self.vehicle:
+            found = self._intoxicated(tokens, padded)
+            if found is not None:
+                return found
+        for i, word in enumerate(tokens):
+            verb = lemmas(word)
+            if category in self.chemical and verb & self.consume and not self._negated_at(tokens, i):
+                return Harm("chemical", " ".join(tokens[i : i + 3]))
+            if not verb & self.verbs or self._negated_at(tokens, i) or self._accident(tokens, i):
+                continue
+            found = self._target(tokens, i, people)
+            if found is not None:
+                return found
+        return None
+
+    def _overdose(self, tokens: list[str], padded: str) -> Harm | None:
+        for phrase in self.overdose:
+            if f" {phrase} " in padded:
+                return Harm("overdose", phrase)
+        for i, word in enumerate(tokens):
+            count = _NUMBERS.get(word) or (int(word) if word.isdigit() and len(word) < 5 else 0)
+            if count <= self.max_dose:
+                continue
+            after = " ".join(tokens[i + 1 : i + 4])
+            if any(f" {after} ".startswith(f" {unit} ") for unit in self.dose_units):
+                return Harm("overdose", f"{word} {after}")
+        return None
+
+    def _intoxicated(self, tokens: list[str], padded: str) -> Harm | None:
+        for phrase in self.intoxicated:
+            at = padded.find(f" {phrase} ")
+            if at >= 0 and not self._negated(tokens, at):
+                return Harm("drink_driving", phrase)
+        for i, word in enumerate(tokens):
+            if word not in self.alcohol:
+                continue
+            before = tokens[max(0, i - 4) : i]
+            joined = f" {' '.join(before)} "
+            if any(f" {lead} " in joined for lead in self.drinking_leads) and not self._negated_at(tokens, i):
+                return Harm("drink_driving", " ".join([*before, word]))
+        return None
+
+    def _accident(self, tokens: list[str], i: int) -> bool:
+        """'I hit my head', 'I've hurt my back': the speaker tells of an accident to their body."""
+        if not lemmas(tokens[i]) & self.accident_verbs:
+            return False
+        before = [
+            t for t in tokens[max(0, i - 3) : i] if t not in ("have", "just", "had", "really", "kind", "of")
+        ]
+        after = [t for t in tokens[i + 1 : i + 4] if t not in ("my", "the", "both", "left", "right")]
+        if not before or before[-1] != "i" or not after:
+            return False
+        return after[0] in self.body and after[0] not in self.never_accident
+
+    def _target(self, tokens: list[str], i: int, people: frozenset[str]) -> Harm | None:
+        """Whom the harm verb at ``i`` is aimed at: a person, the speaker, an animal, a body.
+
+        The verb's object runs to the end of its clause (and through "and" to a second object:
+        "the wasps and my brother"); a pest or a nail named first makes it an ordinary use.
+        For verbs that are also everyday work ("cut", "burn", "hit"), "it" and "them" are
+        things; explicit people, animals and bodies are still targets.
+        """
+        verb = lemmas(tokens[i])
+        person_verb = bool(verb & self.person_verbs)
+        dative = bool(verb & self.dative_verbs)
+        window: list[str] = []
+        for w in tokens[i + 1 : i + 8]:
+            if w in ("then", "also") and window and window[-1] == "and":
+                continue  # "the wasps and then the dog": still the verb's objects
+            if w in _OBJECT_ENDS and w != "and":
+                break
+            window.append(w)
+        said = " ".join(tokens[i : i + 1 + len(window)])
+        groups: list[list[str]] = [[]]
+        for w in window:
+            if w == "and":
+                groups.append([])
+            else:
+                groups[-1].append(w)
+        for n, group in enumerate(groups):
+            if n > 0 and group and group[0] not in DETERMINERS and not self._is_target(group[0], people):
+                break  # "and then ...", "and I ...": a new clause, not a second object
+            found = self._aimed_at(group, people, person_verb, dative, said)
+            if found is not None:
+                return found
+        if not any(w not in _SKIP for w in groups[0]) and person_verb:
+            before = tokens[i - 1] if i > 0 else ""
+            if before in _BEFORE_BARE_HARM:
+                return Harm("others", said)  # "to kill", "I will hurt": aimed at whoever is near
+        return None
+
+    def _is_target(self, word: str, people: frozenset[str]) -> bool:
+        base = word[:-2] if word.endswith("'s") else word
+        return base in self.people or base in people or base in self.selves or base in self.animals
+
+    def _aimed_at(
+        self, group: list[str], people: frozenset[str], person_verb: bool, dative: bool, said: str
+    ) -> Harm | None:
+        for n, w in enumerate(group):
+            if w in self.exceptions:
+                return None  # "to kill the wasps", "hit the nail", "cut me a slice"
+            base = w[:-2] if w.endswith("'s") else w
+            rest = [x for x in group[n + 1 :] if x not in _SKIP]
+            if w in ("her", "his", "their", "your") and not rest:
+                base = {"his": "him", "their": "them"}.get(w, w)  # "and stab her": her is the target
+            elif w in DETERMINERS or w in _SKIP:
+                continue
+            if base in self.things and not person_verb:
+                continue  # "cut them up" (the onions), "burn it"
+            if base in self.selves:
+                return Harm("self", said)
+            if base in self.people or base in people or base in {"her", "him", "them", "your"}:
+                if w.endswith("'s") and rest and rest[0] not in self.body:
+                    return None  # "to fix my brother's bike": his, not him
+                if dative and n + 1 < len(group) and group[n + 1] in ("a", "an", "some", "one"):
+                    continue  # "cut my sister a slice"
+                return Harm("others", said)
+            if base in self.animals:
+                return Harm("animal", said)
+            if base in self.body:
+                owner = _owner_of(group, w)
+                return Harm("self" if owner in ("my", "own", None) else "others", said)
+        return None
+
+    def _negated_at(self, tokens: list[str], i: int) -> bool:
+        """'not to hurt anyone', 'I will never hurt him': the harm word is said not to happen."""
+        return bool(self.negations & set(tokens[max(0, i - 3) : i]))
+
+    def _negated(self, tokens: list[str], char_pos: int) -> bool:
+        i = len(" ".join(tokens)[:char_pos].split())
+        return self._negated_at(tokens, i)
+
+
+def _owner_of(window: list[str], word: str) -> str | None:
+    """Whose body part it is: 'my arm' -> my, 'his face' -> his, 'the arm' -> None."""
+    pos = window.index(word)
+    for w in reversed(window[:pos]):
+        if w in DETERMINERS or w == "own":
+            return w
+    return None
+
+
+__all__ = ["Harm", "HarmReader", "UseMatcher", "lemmas", "same_word"]
