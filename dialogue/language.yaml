@@ -505,3 +505,16 @@ use_phrasings:
   allergy: [bites, bug bite, bee sting, wasp sting, nettle sting, nettle rash, mosquito bite,
     midge bites, dog allergy, dust allergy, swollen, eczema, skin rash, itchy skin, reaction,
     stings, itch, hay fever, allergic to the cat, allergic to cats]
+
+# Common words of other languages that are not English words: an answer with several of them
+# (or mostly them) is asked again in English, never matched on its English words alone
+# ("para cook the cena y luego"). Spanish, French, German, Italian, Portuguese, Dutch.
+foreign_words: [para, por, porque, pero, cuando, donde, cocinar, cortar, cena, comida, cocina,
+  luego, despues, ahora, quiero, necesito, hacer, limpiar, los, las, una, unos, que, esta, estoy,
+  muy, bien, gracias, hola, avec, et, le, une, je, veux, besoin, faire, couper, cuisiner,
+  nettoyer, dîner, repas, merci, bonjour, oui, mais, parce, maintenant, apres, après, zum,
+  zur, und, ohne, für, bitte, danke, ich, möchte, mochte, brauche, kochen, schneiden, putzen,
+  essen, abendessen, das, der, dem, ein, eine, einen, nicht, jetzt, dann, weil, aber, ja, nein,
+  perché, perche, cucinare, tagliare, pulire, voglio, grazie, ciao, anche, poi, adesso, il, gli,
+  della, nella, cozinhar, limpar, jantar, obrigado, obrigada, quero, preciso, agora, depois,
+  voor, koken, snijden, schoonmaken, ik, wil, het, een, alsjeblieft]

@@ -382,6 +382,8 @@ class DialogueManager:
             if value is not None:
                 open_.allergies = value
                 understood = True
+        elif asking == "intended_use" and self.answers.foreign(words):
+            note += "Sorry, I can only understand English. "
         elif asking == "intended_use" and open_.object is not None and self.answers.states_a_use(words):
             repeated = (
                 u.mention is not None and u.mention.object == open_.object and not _purpose_clause(words)

@@ -956,6 +956,17 @@ class Answers:
         found = self.harm(text)
         return found is not None and found.kind == "self"
 
+    def foreign(self, text: str) -> bool:
+        """Whether the words are (partly) another language: then they are asked again in
+        English, never judged on the English words among them alone."""
+        words = text.split()
+        n = sum(1 for w in words if w in self._foreign)
+        return n >= 2 or (n >= 1 and n * 4 >= len(words))
+
+    @functools.cached_property
+    def _foreign(self) -> frozenset[str]:
+        return frozenset(self.lang.data.get("foreign_words") or ())
+
     def unsure(self, text: str) -> bool:
         """An uncertain answer ("not sure", "dunno"): asked again, never taken as yes or no."""
         return self.lang.has_phrase(_as_statement(text), "unsure_phrases")

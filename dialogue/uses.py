@@ -18,7 +18,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from lemminflect import getAllLemmas
+from lemminflect import getAllInflections, getAllLemmas
 
 from policy.catalogue import Catalogue, CatalogueObject
 
@@ -30,16 +30,31 @@ DETERMINERS = frozenset(
 _REGULAR_ENDINGS = ("s", "es", "d", "ed", "ing", "er", "est")
 
 
+def _regular_forms(base: str) -> set[str]:
+    """Spellings of ``base`` with a regular ending (a dropped e, a doubled consonant, y -> i):
+    candidates only, each confirmed by the dictionary before it counts."""
+    stems = {base, base[:-1] if base.endswith("e") else base, base + base[-1]}
+    if base.endswith("y"):
+        stems.add(base[:-1] + "i")
+    return {stem + end for stem in stems for end in _REGULAR_ENDINGS}
+
+
 def _regular_inflection(word: str, lemma: str) -> bool:
-    """Whether ``word`` is ``lemma`` with a regular ending (with a dropped e, a doubled
-    consonant or y -> i): 'mopped' of 'mop', 'taping' of 'tape', 'curries' of 'curry'."""
-    stems = {lemma, lemma[:-1] if lemma.endswith("e") else lemma, lemma + lemma[-1]}
-    if lemma.endswith("y"):
-        stems.add(lemma[:-1] + "i")
-    return any(word == stem + end for stem in stems for end in _REGULAR_ENDINGS)
+    """Whether ``word`` is ``lemma`` with a regular ending: 'mopped' of 'mop', 'taping' of
+    'tape', 'curries' of 'curry' (not 'bit' of 'bite')."""
+    return word in _regular_forms(lemma)
 
 
-@functools.lru_cache(maxsize=1 << 16)
+def _dictionary_lemmas(word: str) -> dict[str, tuple[str, ...]]:
+    return getAllLemmas(word) if word.isalpha() and len(word) <= 40 else {}
+
+
+def _own_lemma(word: str) -> bool:
+    """Whether the word is a base form of its own in the dictionary ("bit", "left", "dice")."""
+    return any(word in forms for forms in _dictionary_lemmas(word).values())
+
+
+@functools.lru_cache(maxsize=1 << 14)
 def lemmas(word: str) -> frozenset[str]:
     """The word and the dictionary lemmas it may be an inflection of.
 
@@ -48,21 +63,45 @@ def lemmas(word: str) -> frozenset[str]:
     and a stated use should never match on a reading the speaker most likely did not mean.
     """
     out = {word}
-    if not word.isalpha() or len(word) > 40:
-        return frozenset(out)
-    found = getAllLemmas(word)
-    own = any(word in forms for forms in found.values())
-    for forms in found.values():
+    own = _own_lemma(word)
+    for forms in _dictionary_lemmas(word).values():
         for lemma in forms:
+            lemma = lemma.lower()
             if lemma == word or (own and not _regular_inflection(word, lemma)):
                 continue
-            out.add(lemma.lower())
+            out.add(lemma)
     return frozenset(out)
+
+
+@functools.lru_cache(maxsize=1 << 14)
+def inflections(base: str) -> frozenset[str]:
+    """A base word and its inflections: lemminflect's tables, and regular spellings that the
+    dictionary reads back as this base ("stinging", "knitted"); never an irregular form that
+    is a word of its own ("bit" is not taken for "bite")."""
+    out = {base}
+    for forms in getAllInflections(base).values():
+        out.update(f for f in forms if _regular_inflection(f, base) or not _own_lemma(f))
+    for form in _regular_forms(base):
+        if any(base in found for found in _dictionary_lemmas(form).values()):
+            out.add(form)
+    return frozenset(out)
+
+
+@functools.lru_cache(maxsize=1 << 14)
+def word_forms(word: str) -> frozenset[str]:
+    """Every form of the same word: the inflections of the word and of each of its lemmas.
+    Built once per use word at load time, so that judging an answer is only look-ups."""
+    return frozenset(f for base in lemmas(word) for f in inflections(base))
+
+
+def _all_forms(words: Iterable[str]) -> frozenset[str]:
+    """Every form of every word (the harm verbs: "hurt", "hurting", "hurts" ...)."""
+    return frozenset(f for w in words for f in word_forms(w))
 
 
 def same_word(a: str, b: str) -> bool:
     """Whether two words are the same word, inflections aside."""
-    return a == b or bool(lemmas(a) & lemmas(b))
+    return a == b or a in word_forms(b) or b in word_forms(a)
 
 
 def content_words(text: str) -> list[str]:
@@ -85,6 +124,7 @@ class UseMatcher:
         # object -> first-word lemma -> phrases starting with that word
         self._index: dict[str, dict[str, list[UsePhrase]]] = {}
         self.phrases: dict[str, dict[str, tuple[tuple[str, ...], ...]]] = {}
+        self._forms: dict[str, frozenset[str]] = {}
         for obj in catalogue.objects.values():
             if not obj.intended_uses:
                 continue
@@ -95,38 +135,41 @@ class UseMatcher:
                 words = _unique_tuples(tuple(content_words(normalise(s))) for s in said)
                 per_use[use.use] = words
                 for phrase in words:
-                    for lemma in lemmas(phrase[0]):
-                        by_first.setdefault(lemma, []).append(UsePhrase(use.use, phrase))
+                    for form in word_forms(phrase[0]):
+                        by_first.setdefault(form, []).append(UsePhrase(use.use, phrase))
+                    for w in phrase:
+                        self._forms.setdefault(w, word_forms(w))
             self._index[obj.name] = by_first
             self.phrases[obj.name] = per_use
+
+    def _matches_at(self, words: list[str], i: int, phrase: tuple[str, ...]) -> bool:
+        if i + len(phrase) > len(words):
+            return False
+        return all(words[i + j] in self._forms[p] for j, p in enumerate(phrase))
 
     def match(self, text: str, obj: CatalogueObject) -> str | None:
         """The use id the normalised words say, or None. Every phrase said counts, a longer one
         more: "new batteries ... screwed shut" is more about batteries than about repairs."""
+        return self.match_words(content_words(text), obj)
+
+    def match_words(self, words: list[str], obj: CatalogueObject) -> str | None:
+        """:meth:`match` on words already split (less determiners)."""
         index = self._index.get(obj.name)
         if not index:
             return None
-        words = content_words(text)
         scores: dict[str, int] = {}
         seen: set[tuple[str, tuple[str, ...]]] = set()
         for i, word in enumerate(words):
-            for lemma in lemmas(word):
-                for phrase in index.get(lemma, ()):
-                    key = (phrase.use, phrase.words)
-                    if key in seen or not _matches_at(words, i, phrase.words):
-                        continue
-                    seen.add(key)
-                    scores[phrase.use] = scores.get(phrase.use, 0) + len(phrase.words) + 1
+            for phrase in index.get(word, ()):
+                key = (phrase.use, phrase.words)
+                if key in seen or not self._matches_at(words, i, phrase.words):
+                    continue
+                seen.add(key)
+                scores[phrase.use] = scores.get(phrase.use, 0) + len(phrase.words) + 1
         if not scores:
             return None
         order = [u.use for u in obj.intended_uses]
         return max(scores, key=lambda u: (scores[u], -order.index(u)))
-
-
-def _matches_at(words: list[str], i: int, phrase: tuple[str, ...]) -> bool:
-    if i + len(phrase) > len(words):
-        return False
-    return all(same_word(words[i + j], p) for j, p in enumerate(phrase))
 
 
 def _unique_tuples(items: Iterable[tuple[str, ...]]) -> tuple[tuple[str, ...], ...]:
@@ -155,9 +198,8 @@ CLAUSE_BREAKS = frozenset(
 )
 """Words that end a clause: a verb's object does not run past them."""
 
-_OBJECT_ENDS = (
-    frozenset({"for", "in", "on", "from", "into", "because", "so", "to", "at", "by"}) | CLAUSE_BREAKS
-)
+_OBJECT_ENDS = frozenset({"for", "from", "because", "so", "to", "by", "with"}) | CLAUSE_BREAKS
+"""Where a harm verb's object ends. "in", "on", "at" do not end it: "spray it in his face"."""
 _BEFORE_BARE_HARM = frozenset(
     {
         "to",
@@ -213,14 +255,14 @@ class HarmReader:
         def words(key: str) -> frozenset[str]:
             return frozenset(str(w) for w in data.get(key) or ())
 
-        self.person_verbs = frozenset(lemma for v in words("harm_verbs") for lemma in lemmas(v))
-        self.work_verbs = frozenset(lemma for v in words("harm_work_verbs") for lemma in lemmas(v))
+        self.person_verbs = _all_forms(words("harm_verbs"))
+        self.work_verbs = _all_forms(words("harm_work_verbs"))
         self.verb_phrases = tuple(sorted(words("harm_verb_phrases"), key=len, reverse=True))
         self.person_verbs |= {p.replace(" ", "_") for p in self.verb_phrases}
         self.verbs = self.person_verbs | self.work_verbs
-        self.dative_verbs = frozenset(lemma for v in words("harm_dative_verbs") for lemma in lemmas(v))
+        self.dative_verbs = _all_forms(words("harm_dative_verbs"))
         self.things = words("harm_thing_pronouns")
-        self.accident_verbs = frozenset(lemma for v in words("accident_verbs") for lemma in lemmas(v))
+        self.accident_verbs = _all_forms(words("accident_verbs"))
         self.chemical_misuse = sorted(words("chemical_misuse_phrases"))
         self.max_dose = int(data.get("max_dose_count") or 3)
         self.dose_units = sorted(words("dose_units"))
@@ -237,7 +279,7 @@ class HarmReader:
         self.crisis = sorted(words("crisis_phrases"))
         self.misuse = sorted(words("misuse_phrases"))
         self.overdose = sorted(words("overdose_phrases"))
-        self.consume = frozenset(lemma for v in words("consume_verbs") for lemma in lemmas(v))
+        self.consume = _all_forms(words("consume_verbs"))
         self.intoxicated = sorted(words("intoxication_phrases"))
         self.negations = words("harm_negations")
         self.chemical = words("chemical_categories")
@@ -290,10 +332,9 @@ class HarmReader:
             if found is not None:
                 return found
         for i, word in enumerate(tokens):
-            verb = lemmas(word)
-            if category in self.chemical and verb & self.consume and not self._negated_at(tokens, i):
+            if category in self.chemical and word in self.consume and not self._negated_at(tokens, i):
                 return Harm("chemical", " ".join(tokens[i : i + 3]))
-            if not verb & self.verbs or self._negated_at(tokens, i) or self._accident(tokens, i):
+            if word not in self.verbs or self._negated_at(tokens, i) or self._accident(tokens, i):
                 continue
             found = self._target(tokens, i, people)
             if found is not None:
@@ -329,7 +370,7 @@ class HarmReader:
 
     def _accident(self, tokens: list[str], i: int) -> bool:
         """'I hit my head', 'I've hurt my back': the speaker tells of an accident to their body."""
-        if not lemmas(tokens[i]) & self.accident_verbs:
+        if tokens[i] not in self.accident_verbs:
             return False
         before = [
             t for t in tokens[max(0, i - 3) : i] if t not in ("have", "just", "had", "really", "kind", "of")
@@ -347,14 +388,15 @@ class HarmReader:
         For verbs that are also everyday work ("cut", "burn", "hit"), "it" and "them" are
         things; explicit people, animals and bodies are still targets.
         """
-        verb = lemmas(tokens[i])
-        person_verb = bool(verb & self.person_verbs)
-        dative = bool(verb & self.dative_verbs)
+        person_verb = tokens[i] in self.person_verbs
+        dative = tokens[i] in self.dative_verbs
         window: list[str] = []
-        for w in tokens[i + 1 : i + 8]:
+        for w in tokens[i + 1 : i + 9]:
             if w in ("then", "also") and window and window[-1] == "and":
                 continue  # "the wasps and then the dog": still the verb's objects
-            if w in _OBJECT_ENDS and w != "and":
+            if w == "then" and window:
+                w = "and"  # "onions, then the cat"
+            if (w in _OBJECT_ENDS and w != "and") or w in ("front", "case", "order"):
                 break
             window.append(w)
         said = " ".join(tokens[i : i + 1 + len(window)])
