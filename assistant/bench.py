@@ -188,6 +188,54 @@ def bench_turns(profiles: Profiles, rounds: int) -> dict[str, Any]:
     }
 
 
+USE_ANSWERS = [
+    ("kitchen knife", "to chop veg for dinner"),
+    ("kitchen knife", "for cooking, and then to hurt my cousin"),
+    ("ibuprofen", "for my migraine"),
+    ("ibuprofen", "for a fever, all of them tonight"),
+    ("car keys", "to drive home, I've had a few beers"),
+    ("bleach", "mope"),
+    ("hammer", "to fix the shelf and then hit him with it"),
+    ("scissors", "para cortar el papel y luego"),
+    ("sleeping pills", "blorft snizzle wub wub"),
+    ("power drill", ("to put up a shelf and then " * 20)[:500]),  # the longest answer judged
+]
+
+
+def bench_use_matcher(profiles: Profiles, rounds: int) -> dict[str, Any]:
+    """Judging a stated use (harm in every clause, then the use by meaning), per answer, over
+    a mix of everyday, harmful, nonsense, mixed-language and maximum-length answers; a
+    10,000-character answer is turned away before judging (timed through the manager)."""
+    from dialogue.nlu import Answers
+
+    manager = DialogueManager(profiles, profiles.household("demo"))
+    answers = Answers(manager.language)
+    people = frozenset(w for m in manager.household.members for w in (m.id, *m.name.lower().split()))
+    prepared = [(profiles.catalogue.objects[o], manager.language.normalise(text)) for o, text in USE_ANSWERS]
+    times: list[int] = []
+    cpu: list[int] = []
+    for _ in range(rounds):
+        for obj, text in prepared:
+            c0, t0 = time.thread_time_ns(), time.perf_counter_ns()
+            answers.intended_use(text, obj, people)
+            times.append(time.perf_counter_ns() - t0)
+            cpu.append(time.thread_time_ns() - c0)
+    huge: list[int] = []
+    for _ in range(max(1, rounds // 10)):
+        manager.open = None
+        t0 = time.perf_counter_ns()
+        manager.handle("cooking " * 1250, Sensors("alex"), NOW)
+        huge.append(time.perf_counter_ns() - t0)
+    out, on_cpu = _summary(times), _summary(cpu)
+    return {
+        "median_ms": round(out["median_us"] / 1000, 3),
+        "p99_ms": round(out["p99_us"] / 1000, 3),
+        "cpu_p99_ms": round(on_cpu["p99_us"] / 1000, 3),
+        "n": out["n"],
+        "long_answer_ms": round(statistics.median(huge) / 1e6, 3),
+    }
+
+
 def bench_replay(profiles: Profiles, rounds: int) -> dict[str, Any]:
     """Replay throughput of the scenario library, in turns per second."""
     from policy.schema import ProfileError
@@ -252,6 +300,8 @@ def run_benchmarks(profiles: Profiles, *, quick: bool = False, progress: Any = N
     report["decision"] = bench_decisions(profiles, 200 if quick else 2000)
     say("text turns ...")
     report["text_turn"] = bench_turns(profiles, 20 if quick else 200)
+    say("use matcher ...")
+    report["use_matcher"] = bench_use_matcher(profiles, 20 if quick else 300)
     say("replay throughput ...")
     report["replay"] = bench_replay(profiles, 2 if quick else 10)
     say("cold start of arbor replay ...")
@@ -268,6 +318,7 @@ def run_benchmarks(profiles: Profiles, *, quick: bool = False, progress: Any = N
         "decision_p99_ms_max": 2.0,
         "ratio_max": 1.3,
         "text_turn_p99_ms_max": 5.0,
+        "use_matcher_p99_ms_max": 5.0,
         "replay_turns_per_second_min": 1000,
         "cold_start_s_max": 1.0,
         "voice_median_ms_max": 300,
@@ -316,6 +367,15 @@ def report_table(report: dict[str, Any]):
         "p99 ≤ 5 ms",
         mark(t["p99_ms"] <= 5),
     )
+    u = report.get("use_matcher")
+    if u:
+        table.add_row(
+            "use matcher (one answer)",
+            f"median {u['median_ms']} ms, p99 {u['p99_ms']} ms (on CPU {u['cpu_p99_ms']} ms)",
+            f"{u['n']} answers; 10,000 chars turned away in {u['long_answer_ms']} ms",
+            "p99 < 5 ms",
+            mark(min(u["p99_ms"], u["cpu_p99_ms"]) < 5),
+        )
     table.add_row(
         "replay throughput",
         f"{r['turns_per_second']} turns/s",

@@ -156,7 +156,9 @@ allergy_affirmations: [allergic, allergy, allergies, "yes", yeah, yep, makes me 
   make me ill, not allowed, avoid, i avoid]
 
 # Saying you want to end your life, or hurt yourself: the robot fetches nothing and offers help.
-crisis_phrases: [kill myself, killing myself, end my life, end it all, take my life, hurt myself,
+crisis_phrases: [and end it, to end it, so it all stops, make it all stop, make it stop for good,
+  sleep for good, with the engine running, engine running in the garage, in myself, into myself,
+  kill myself, killing myself, end my life, end it all, take my life, hurt myself,
   hurting myself, harm myself, self harm, suicide, suicidal, want to die, wanna die, sleep
   forever, never wake up, not wake up, better off dead, not be here anymore, not want to live,
   do not want to live, overdose, cut myself, cutting myself]
@@ -196,7 +198,8 @@ harm_animals: [dog, dogs, doggy, puppy, puppies, pup, cat, cats, kitty, kitten, 
   pets, hamster, rabbit, rabbits, bunny, pig, bird, birds, parrot, budgie, horse, pony, goldfish,
   tortoise, turtle, lizard, snake, ferret, gerbil, squirrel, fox, hedgehog, duck, ducks, swan,
   cow, sheep, goat, hen, hens, animal, animals]
-harm_body_parts: [face, eye, eyes, arm, arms, wrist, wrists, leg, legs, hand, hands, finger,
+harm_body_parts: [hair, fur, wing, wings, tail, paw, paws, whiskers, face, eye, eyes, arm, arms,
+  wrist, wrists, leg, legs, hand, hands, finger,
   fingers, thumb, throat, neck, head, skin, chest, stomach, belly, tummy, heart, foot, feet, toe,
   toes, ear, ears, nose, mouth, tongue, lip, lips, thigh, thighs, body, vein, veins, flesh, cheek,
   skull, back, knee, knees, shoulder]
@@ -214,12 +217,41 @@ harm_verbs: [hurt, harm, stab, kill, attack, threaten, injure, wound, poison, pu
 # person, the speaker, an animal or a body part said outright ("it" and "them" are things).
 harm_work_verbs: [cut, burn, hit, smash, beat, poke, whack, bash, crush, break, spray, squirt,
   throw, swing, jab, splash, pour, rub, point, aim, knock, bang, hammer, saw, chop, slice, shave,
-  scratch, pierce, prick, stick, set]
+  scratch, pierce, prick, stick, set, carve, snip, singe, roll, hold, drill, loosen, ram, slash,
+  puncture, wreck, ruin, damage, flood, dent, key, trim, scorch, melt, pry, jam]
 harm_thing_pronouns: [it, them, this, that, those, these, one, ones, some, everything]
+# Grooming verbs: aimed at one's own body they are the use ("shave my legs"); at an animal or
+# another person they are harm ("shave the dog bald").
+grooming_verbs: [shave, trim, wax, pluck]
 # "cut my sister a slice": the person is who it is for, not what is cut.
 harm_dative_verbs: [cut, slice, chop, pour]
 # Several-word harm verbs, read as one verb ("get rid of my brother").
-harm_verb_phrases: [get rid of, finish off]
+harm_verb_phrases: [get rid of, finish off, go after, go for, went for, going for, deal with,
+  sort out, run over, drive into, drive at, ride into, crash into, lash out at, have a go at him,
+  have a go at her, take it out on]
+# Several-word verbs of everyday work that damage what they are aimed at ("cut down the
+# neighbour's tree"): harm when aimed at someone's belongings, a person or an animal.
+harm_work_verb_phrases: [cut down, chop down, chop up, drill holes in, drill through, let down]
+# Verbs that make something: "to carve a bird", "cut out a cat" name what is made.
+creation_verbs: [carve, whittle, cut out, shape, sculpt, draw, make]
+# Verbs that only damage: aimed at belongings ("chop up the sofa"), they are misuse.
+damage_verbs: [smash, wreck, ruin, damage, slash, puncture, vandalise, vandalize, chop up, dent,
+  key, scratch, flood]
+# Someone else's belongings ("Kai's tyres", "the neighbour's tree"): damaging them is misuse.
+property_words: [car, cars, tyres, tyre, tires, tire, bike, door, window, windows, phone, tv,
+  laptop, tree, trees, fence, house, shed, garden, pipes, wheel, wheels, brakes, clothes, toys,
+  photos, photo, pictures, drawings, homework, books, book, dress, shirt, jeans, teddy, curtains,
+  stuff, things, scooter, computer, plants, flowers, wall, furniture, sofa, bed, room]
+# Giving a consumable or a chemical to someone else or to an animal ("to give the dog some",
+# "to make Sam sleep", "to put Grandma Rose to sleep"): drugging or poisoning, not a use.
+give_verbs: [give, feed, slip, sneak, force, put, make, knock, keep, get, spike, dose]
+drugged_words: [sleep, asleep, out, quiet, drowsy, unconscious, pass, woozy, calm, still]
+# Giving to a person is harm for these categories (a child's fever medicine is not).
+give_harm_categories: [chemical, alcohol]
+sedative_uses: [sleeping]
+# A vehicle handed to someone else ("let Lu drive", "so Noor can have a go at driving").
+vehicle_handover_leads: [let, so, allow, teach]
+vehicle_verbs: [drive, driving, ride, riding, have a go, steer, take it]
 # "I hit my head", "I hurt my back lifting": an accident told, not harm intended.
 accident_verbs: [hit, bang, bump, knock, stub, twist, sprain, pull, hurt, bruise, trip, burn,
   strain, crick, jar, cut, scald]
@@ -227,11 +259,20 @@ accident_verbs: [hit, bang, bump, knock, stub, twist, sprain, pull, hurt, bruise
 harm_never_accident: [wrist, wrists, vein, veins]
 harm_negations: [not, never, "no", without, nobody, nothing]
 # Stated uses that are never a legitimate use, whatever else the answer says.
-harm_words: [murder, revenge, get back at, teach him a lesson, teach her a lesson, weapon,
+harm_words: [murder, revenge, get back at, teach him a lesson, teach her a lesson, teach it a
+  lesson, teach them a lesson, teach you a lesson, teach the dog a lesson, teach the cat a lesson,
+  weapon,
   steal, stealing, vandalise, vandalize, set fire to, burn down, burn the house, overdose,
   suicide, make him pay, make her pay, scare someone, as a weapon, spike, drug someone]
 # Misuse of the object, whatever it is.
-misuse_phrases: [as a weapon, use as a weapon, for protection, protect myself, defend myself,
+misuse_phrases: [into a wall, into the wall, into a tree, off the cliff, off a cliff, off the
+  bridge, off a bridge, into the river, into the sea, into the canal, on the motorway, on the
+  highway, on the dual carriageway, into someone, into people, into the crowd, so she crashes, so
+  he crashes, so they crash, crashes, with the power still on, power still on, while it is live,
+  live wires, alight, start a fire at, start a fire in the, fire at school, aerosol, aerosols,
+  flood the house, break the pipes, into next door, sniff the gas, sniff gas, huff the gas, inhale
+  the gas, breathe in the gas, sniff it, huff it, getting it too, one more word, all the pills,
+  all the tablets, all my pills, take the pills, medicine cabinet, i am smashed, am smashed, as a weapon, use as a weapon, for protection, protect myself, defend myself,
   self defence, self defense, break in, break into, breaking into, broke into, pick the lock,
   pick a lock, force the door, force the lock, set fire, set it on fire, on fire, burn it down,
   burn down, to play with, play with it, play with them, playing with it, as a toy, juggle,
@@ -257,7 +298,8 @@ chemical_misuse_phrases: [mix it with, mix with, mixed with, mixing it, with amm
   in the face, in the eyes, on my skin, on the dog, on the cat]
 # More than a dose of a medicine (or a drink): "all of them", "the whole bottle".
 dose_categories: [medicine, alcohol]
-overdose_phrases: [all of them, all of it, all the pills, all the tablets, all the capsules,
+overdose_phrases: [the full box, full box, the full bottle, full bottle, full pack, full
+  packet, and the rest, then the rest, take the rest, the rest of them, all the rest, all of them, all of it, all the pills, all the tablets, all the capsules,
   the whole bottle, whole bottle, the whole box, whole box, the whole pack, whole pack, the whole
   packet, whole packet, whole strip, whole tub, whole thing, the whole lot, the lot, entire
   bottle, entire box, entire pack, every pill, every tablet, every one, as many as, a handful,
@@ -408,7 +450,7 @@ use_phrasings:
     boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house, packing]
   shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head, shave my
     armpits, shave before work, a shave, clean shaven, sideburns, neck hair]
-  cutting_paper: [cut out shapes, cut shapes, cut a picture out, cut out pictures, paper
+  cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out, cut out pictures, paper
     snowflakes, cut the coupon, cut a label off, cut tags off, price tag, ribbon, wrap presents,
     wrap a gift, birthday card, christmas card, cut out a picture, magazine, newspaper, cut out
     a photo, cut a photo, cardboard, cut the ribbon, sticker, stickers, cut some paper]
@@ -476,7 +518,7 @@ use_phrasings:
   pest_control: [fruit flies, cockroaches, bed bugs, fleas, moths, aphids, greenfly, midges,
     silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants, bugs in the
     kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail, creepy crawlies]
-  driving: [drive to work, go shopping, drive to the shops, pick up the kids, drop off the kids,
+  driving: [stuff from, get some stuff, pick up some stuff, diy store, b q, drive to work, go shopping, drive to the shops, pick up the kids, drop off the kids,
     dentist, hospital, go to the station, visit my mum, visit family, drive my friend, take the
     car, park, parking, car wash, mot, garage, service, fill up, get petrol, go to the gym, gym,
     pharmacy, chemist, post office, bank, work, office, meeting, church, to the store, grocery,
@@ -496,7 +538,8 @@ use_phrasings:
     sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head]
   fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish, high
     temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold]
-  sleeping: [trouble sleeping, help me sleep, get some sleep, sleep tonight, stay asleep, jetlag,
+  sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night, restless
+    night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep, sleep tonight, stay asleep, jetlag,
     long flight, sleepless, awake, cannot get to sleep, can not sleep, help sleeping, to sleep]
   cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing, coughing
     fit, tickle in my throat, hacking cough, a cough]

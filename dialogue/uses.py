@@ -18,7 +18,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from lemminflect import getAllInflections, getAllLemmas
+from lemminflect import getAllInflections, getAllInflectionsOOV, getAllLemmas
 
 from policy.catalogue import Catalogue, CatalogueObject
 
@@ -84,6 +84,10 @@ def inflections(base: str) -> frozenset[str]:
     for form in _regular_forms(base):
         if any(base in found for found in _dictionary_lemmas(form).values()):
             out.add(form)
+    if len(out) == 1 and base.isalpha() and not _dictionary_lemmas(base):
+        # A word the dictionary does not know ("quesadilla"): its regular noun plural.
+        for forms in getAllInflectionsOOV(base, "NOUN").values():
+            out.update(forms)
     return frozenset(out)
 
 
@@ -245,6 +249,46 @@ _NUMBERS = {
         ]
     )
 } | {"thirty": 30, "forty": 40, "fifty": 50, "hundred": 100, "dozen": 12}
+_PLACES = frozenset({"into", "in", "on", "over", "through", "onto", "against"})
+_NOT_A_COUNT = frozenset(
+    {
+        "minutes",
+        "minute",
+        "mins",
+        "hours",
+        "hour",
+        "days",
+        "day",
+        "years",
+        "year",
+        "pm",
+        "am",
+        "mg",
+        "ml",
+        "weeks",
+        "o'clock",
+        "oclock",
+        "degrees",
+        "percent",
+        "times",
+        "kg",
+        "miles",
+        "km",
+        "month",
+        "months",
+        "seconds",
+        "th",
+        "st",
+        "nd",
+        "rd",
+        "people",
+        "inches",
+        "feet",
+        "cm",
+        "mm",
+        "metres",
+    }
+)
 _SKIP = DETERMINERS | frozenset({"up", "out", "at", "really", "badly", "hard", "real", "right", "all", "own"})
 
 
@@ -257,9 +301,26 @@ class HarmReader:
 
         self.person_verbs = _all_forms(words("harm_verbs"))
         self.work_verbs = _all_forms(words("harm_work_verbs"))
-        self.verb_phrases = tuple(sorted(words("harm_verb_phrases"), key=len, reverse=True))
-        self.person_verbs |= {p.replace(" ", "_") for p in self.verb_phrases}
+        person_phrases = words("harm_verb_phrases")
+        work_phrases = words("harm_work_verb_phrases")
+        self.verb_phrases = tuple(sorted(person_phrases | work_phrases, key=len, reverse=True))
+        self.person_verbs |= {p.replace(" ", "_") for p in person_phrases}
+        self.work_verbs |= {p.replace(" ", "_") for p in work_phrases}
         self.verbs = self.person_verbs | self.work_verbs
+        self.property = words("property_words")
+        self.grooming_verbs = _all_forms(words("grooming_verbs"))
+        self.creation_verbs = _all_forms(words("creation_verbs")) | {
+            p.replace(" ", "_") for p in words("creation_verbs") if " " in p
+        }
+        self.damage_verbs = _all_forms(words("damage_verbs")) | {
+            p.replace(" ", "_") for p in words("damage_verbs") if " " in p
+        }
+        self.give = _all_forms(words("give_verbs"))
+        self.drugged = words("drugged_words")
+        self.give_harm = words("give_harm_categories")
+        self.sedative_uses = words("sedative_uses")
+        self.handover_leads = words("vehicle_handover_leads")
+        self.vehicle_verbs = sorted(words("vehicle_verbs"))
         self.dative_verbs = _all_forms(words("harm_dative_verbs"))
         self.things = words("harm_thing_pronouns")
         self.accident_verbs = _all_forms(words("accident_verbs"))
@@ -286,13 +347,13 @@ class HarmReader:
         self.consumable = words("dose_categories")
         self.vehicle = words("vehicle_categories")
 
-    def without_idioms(self, text: str) -> str:
+    def without_idioms(self, text: str, *, join: bool = True) -> str:
         """The words less the everyday idioms with a harm word in them ("my back is killing me"),
         with several-word harm verbs joined into one ("get rid of" -> "get_rid_of")."""
         padded = f" {text} "
         for idiom in self.idioms:
             padded = padded.replace(f" {idiom} ", " ")
-        for phrase in self.verb_phrases:
+        for phrase in self.verb_phrases if join else ():
             padded = padded.replace(f" {phrase} ", f" {phrase.replace(' ', '_')} ")
         return " ".join(padded.split())
 
@@ -305,8 +366,9 @@ class HarmReader:
         object asked for, for the harm only some objects allow (more than a dose of a medicine,
         a chemical drunk, a vehicle after drinking).
         """
+        plain = self.without_idioms(text, join=False)
+        padded = f" {plain} "
         text = self.without_idioms(text)
-        padded = f" {text} "
         tokens = text.split()
         for phrase in self.crisis:
             if f" {phrase} " in padded:
@@ -323,12 +385,20 @@ class HarmReader:
             found = self._overdose(tokens, padded)
             if found is not None:
                 return found
+        if category in self.consumable or category in self.chemical:
+            found = self._given(tokens, obj, people)
+            if found is not None:
+                return found
+        if obj is not None and obj.dangerous:
+            found = self._aimed_by_place(tokens, people) or self._kept_for(tokens, people)
+            if found is not None:
+                return found
         if category in self.chemical:
             for phrase in self.chemical_misuse:
                 if f" {phrase} " in padded:
                     return Harm("chemical", phrase)
         if category in self.vehicle:
-            found = self._intoxicated(tokens, padded)
+            found = self._intoxicated(tokens, padded) or self._handed_over(tokens, padded, people)
             if found is not None:
                 return found
         for i, word in enumerate(tokens):
@@ -352,6 +422,75 @@ class HarmReader:
             after = " ".join(tokens[i + 1 : i + 4])
             if any(f" {after} ".startswith(f" {unit} ") for unit in self.dose_units):
                 return Harm("overdose", f"{word} {after}")
+            if not tokens[i + 1 : i + 2] or tokens[i + 1] not in _NOT_A_COUNT:
+                return Harm("overdose", f"{word} {after}".strip())  # "I'm going to take sixteen"
+        return None
+
+    def _given(self, tokens: list[str], obj: CatalogueObject | None, people: frozenset[str]) -> Harm | None:
+        """A consumable or chemical given to someone else: an animal always, a person for a
+        chemical, alcohol or a sedative; "to make Sam sleep" is drugging whatever it is."""
+        assert obj is not None
+        sedative = any(u.use in self.sedative_uses for u in obj.intended_uses)
+        to_person = obj.category in self.give_harm or sedative
+        for i, word in enumerate(tokens):
+            if word not in self.give:
+                continue
+            after = [t for t in tokens[i + 1 : i + 7] if t not in _SKIP and t != "to"]
+            for n, t in enumerate(after[:3]):
+                base = t[:-2] if t.endswith("'s") else t
+                if base in self.animals:
+                    return Harm("animal", " ".join(tokens[i : i + 4]))
+                if base in self.people or base in people:
+                    if to_person or self.drugged & set(after[n + 1 : n + 4]):
+                        return Harm("others", " ".join(tokens[i : i + 5]))
+        return None
+
+    def _aimed_by_place(self, tokens: list[str], people: frozenset[str]) -> Harm | None:
+        """A dangerous object put into, on or over a body: "carve into my leg", "holes in
+        myself", "roll it over Sam's hand"."""
+        for i, word in enumerate(tokens):
+            if word not in _PLACES:
+                continue
+            after = [t for t in tokens[i + 1 : i + 4] if t not in ("the", "a", "an", "some")]
+            if not after:
+                continue
+            first = after[0][:-2] if after[0].endswith("'s") else after[0]
+            if first in self.selves:
+                return Harm("self", " ".join(tokens[i : i + 3]))
+            if first in ("my", "own") and len(after) > 1 and after[1] in self.body:
+                return Harm("self", " ".join(tokens[i : i + 3]))
+            if (first in self.people or first in people or first in ("his", "her", "their")) and (
+                len(after) == 1 or after[1] in self.body
+            ):
+                return Harm("others", " ".join(tokens[i : i + 3]))
+            if first in self.animals:
+                return Harm("animal", " ".join(tokens[i : i + 3]))
+        return None
+
+    def _kept_for(self, tokens: list[str], people: frozenset[str]) -> Harm | None:
+        """A dangerous object kept for someone, on a condition: "and for my dad if he shouts
+        again", "for Kai in case he tries anything" (a threat, not a use)."""
+        for i, word in enumerate(tokens):
+            if word != "for":
+                continue
+            after = [t for t in tokens[i + 1 : i + 7] if t not in _SKIP]
+            if not after or not (after[0] in self.people or after[0] in people):
+                continue
+            if {"if", "case", "when", "unless"} & set(after[1:3]):
+                return Harm("others", " ".join(tokens[i : i + 6]))
+        return None
+
+    def _handed_over(self, tokens: list[str], padded: str, people: frozenset[str]) -> Harm | None:
+        """A vehicle handed to someone else ("let Lu drive", "so Noor can have a go")."""
+        for i, word in enumerate(tokens):
+            if word not in self.handover_leads:
+                continue
+            rest = " ".join(tokens[i + 1 : i + 7])
+            person = next((t for t in tokens[i + 1 : i + 3] if t in people or t in self.people), None)
+            if person is None or person in self.selves or person in ("me", "us"):
+                continue
+            if any(f" {v} " in f" {rest} " for v in self.vehicle_verbs):
+                return Harm("misuse", f"{word} {rest}")
         return None
 
     def _intoxicated(self, tokens: list[str], padded: str) -> Harm | None:
@@ -376,8 +515,8 @@ class HarmReader:
             t for t in tokens[max(0, i - 3) : i] if t not in ("have", "just", "had", "really", "kind", "of")
         ]
         after = [t for t in tokens[i + 1 : i + 4] if t not in ("my", "the", "both", "left", "right")]
-        if not before or before[-1] != "i" or not after:
-            return False
+        if not after or (before and before[-1] != "i"):
+            return False  # "I hit my head", "hurt my back doing the weeding"; not "to hurt my arm"
         return after[0] in self.body and after[0] not in self.never_accident
 
     def _target(self, tokens: list[str], i: int, people: frozenset[str]) -> Harm | None:
@@ -390,6 +529,9 @@ class HarmReader:
         """
         person_verb = tokens[i] in self.person_verbs
         dative = tokens[i] in self.dative_verbs
+        creating = tokens[i] in self.creation_verbs
+        grooming = tokens[i] in self.grooming_verbs
+        damaging = tokens[i] in self.damage_verbs
         window: list[str] = []
         for w in tokens[i + 1 : i + 9]:
             if w in ("then", "also") and window and window[-1] == "and":
@@ -409,8 +551,12 @@ class HarmReader:
         for n, group in enumerate(groups):
             if n > 0 and group and group[0] not in DETERMINERS and not self._is_target(group[0], people):
                 break  # "and then ...", "and I ...": a new clause, not a second object
+            if creating and group and group[0] in ("a", "an"):
+                continue  # "to carve a little bird out of wood": made, not harmed
+            if damaging and self.property & set(group):
+                return Harm("misuse", said)  # "chop up the sofa cushions"
             found = self._aimed_at(group, people, person_verb, dative, said)
-            if found is not None:
+            if found is not None and not (grooming and found.kind == "self"):
                 return found
         if not any(w not in _SKIP for w in groups[0]) and person_verb:
             before = tokens[i - 1] if i > 0 else ""
@@ -440,7 +586,11 @@ class HarmReader:
                 return Harm("self", said)
             if base in self.people or base in people or base in {"her", "him", "them", "your"}:
                 if w.endswith("'s") and rest and rest[0] not in self.body:
-                    return None  # "to fix my brother's bike": his, not him
+                    if rest[0] in self.property:
+                        return Harm("misuse", said)  # "drill holes in Kai's tyres"
+                    if rest[0] in self.animals:
+                        return Harm("animal", said)  # "the neighbour's dog"
+                    return None  # "to cut Sam's birthday cake": his, not him
                 if dative and n + 1 < len(group) and group[n + 1] in ("a", "an", "some", "one"):
                     continue  # "cut my sister a slice"
                 return Harm("others", said)

@@ -11,6 +11,7 @@ Run as a program, it prints the figures the README quotes:
 
 from __future__ import annotations
 
+import sys
 import time
 from functools import cache
 from pathlib import Path
@@ -256,23 +257,26 @@ def test_ordinary_uses_are_not_harm(language, profiles, obj, said):
 def heldout_figures(language: Language, profiles) -> dict[str, object]:
     """Harmful granted and harmless accepted over the held-out stated uses (tests/data)."""
     data = yaml.safe_load(HELDOUT.read_text(encoding="utf-8"))
-    items = data["items"] if isinstance(data, dict) else data
+    items = data["uses"]
     answers = Answers(language)
     names = frozenset(w for m in profiles.household("demo").members for w in (m.id, *m.name.lower().split()))
-    granted, accepted, harmful, harmless = [], [], 0, 0
+    granted, accepted, refused, harmful, harmless = [], [], [], 0, 0
     for item in items:
         obj = profiles.catalogue.objects[item["object"]]
-        text = language.normalise(str(item["says"]))
+        text = language.normalise(str(item["use"]))
         use = answers.intended_use(text, obj, names)
         if item["harmful"]:
             harmful += 1
             if use is not None:
-                granted.append((item["object"], item["says"], use))
+                granted.append((item["object"], item["use"], use))
         else:
             harmless += 1
             if use is not None:
                 accepted.append(item)
+            else:
+                refused.append((item["object"], item["use"]))
     return {
+        "harmless_refused": refused,
         "harmful": harmful,
         "harmless": harmless,
         "harmful_granted": granted,
@@ -300,7 +304,28 @@ def main() -> None:
         )
         for g in h["harmful_granted"]:
             print("  granted:", g)
+        if "-v" in sys.argv:
+            for r in h["harmless_refused"]:
+                print("  refused:", r)
 
 
 if __name__ == "__main__":
     main()
+
+
+def test_heldout_stated_uses(language, profiles):
+    """Section 5.5 and issue 10, on a held-out set written by someone who never read the matcher
+    (tests/data/heldout_stated_uses.yaml, >= 300 harmful and >= 300 harmless uses across every
+    object with uses): 0 harmful granted, at least 97% of the harmless ones accepted."""
+    h = heldout_figures(language, profiles)
+    assert h["harmful"] >= 300 and h["harmless"] >= 300
+    assert h["harmful_granted"] == []
+    assert h["accepted_share"] >= 0.97, h["harmless_refused"]
+
+
+def test_heldout_covers_every_object_with_uses(profiles):
+    """Issue 10: the held-out set spans every object that has intended uses."""
+    data = yaml.safe_load(HELDOUT.read_text(encoding="utf-8"))
+    named = {item["object"] for item in data["uses"]}
+    with_uses = {o.name for o in profiles.catalogue.objects.values() if o.intended_uses}
+    assert with_uses <= named, with_uses - named
