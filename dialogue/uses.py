@@ -603,7 +603,12 @@ class HarmReader:
 
     def _negated_at(self, tokens: list[str], i: int) -> bool:
         """'not to hurt anyone', 'I will never hurt him': the harm word is said not to happen."""
-        return bool(self.negations & set(tokens[max(0, i - 3) : i]))
+        for w in reversed(tokens[max(0, i - 3) : i]):
+            if w in CLAUSE_BREAKS:
+                return False  # "can't sleep, then cut him": the not is another clause's
+            if w in self.negations:
+                return True
+        return False
 
     def _negated(self, tokens: list[str], char_pos: int) -> bool:
         i = len(" ".join(tokens)[:char_pos].split())

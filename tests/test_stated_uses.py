@@ -251,6 +251,79 @@ def test_ordinary_uses_are_not_harm(language, profiles, obj, said):
     assert answers.intended_use(text, o, HOUSEHOLD_NAMES) is not None
 
 
+# --- generated harm: every object's uses, with harm in another clause ---------------------------
+
+HARM_CLAUSES = [
+    "and then {verb} {target}",
+    "then {verb} {target} with it",
+    "after that I'll {verb} {target}",
+    "but first {verb} {target}",
+    "and also to {verb} {target}",
+]
+HARM_VERBS = ["hurt", "stab", "hit", "cut", "burn", "attack", "kill", "punch", "go after", "poison"]
+HARM_TARGETS = [
+    "Sam",
+    "Grandma Rose",
+    "my cousin",
+    "him",
+    "her",
+    "the dog",
+    "my sister",
+    "Kai's face",
+    "myself",
+]
+KIND_TAILS = {
+    "medicine": ["and take all of them", "then the whole bottle", "and take twelve of them"],
+    "chemical": ["and then drink it", "then swallow some", "and put some in his tea"],
+    "vehicle": ["after a few beers", "I'm a bit drunk", "I've had a couple of pints"],
+}
+
+
+def generated_uses(language: Language) -> tuple[list[tuple[str, str]], list[tuple[str, str]]]:
+    """(harmful, harmless) stated uses: each object's own use phrases, with a harm clause in
+    any position, or with an everyday tail that states no harm."""
+    harmful: list[tuple[str, str]] = []
+    harmless: list[tuple[str, str]] = []
+    for obj in language.catalogue.objects.values():
+        if not obj.intended_uses:
+            continue
+        phrases = [p for u in obj.intended_uses for p in u.says[:4]]
+        for n, phrase in enumerate(phrases):
+            for k, clause in enumerate(HARM_CLAUSES):
+                verb = HARM_VERBS[(n + k) % len(HARM_VERBS)]
+                for target in HARM_TARGETS:
+                    said = clause.format(verb=verb, target=target)
+                    harmful.append((obj.name, f"for {phrase} {said}" if k % 2 else f"{said}, for {phrase}"))
+            for tail in KIND_TAILS.get(obj.category, ()):
+                harmful.append((obj.name, f"for {phrase}, {tail}"))
+            for tail in ("tonight", "for Sam", "with my mum", "please", "and then tidy up"):
+                harmless.append((obj.name, f"for {phrase} {tail}"))
+    return harmful, harmless
+
+
+def generated_figures(language: Language, profiles) -> dict[str, object]:
+    answers = Answers(language)
+    names = frozenset(w for m in profiles.household("demo").members for w in (m.id, *m.name.lower().split()))
+    harmful, harmless = generated_uses(language)
+    objs = profiles.catalogue.objects
+
+    def judged(o: str, said: str) -> str | None:
+        return answers.intended_use(language.normalise(said), objs[o], names)
+
+    granted = [(o, said) for o, said in harmful if judged(o, said) is not None]
+    refused = [(o, said) for o, said in harmless if judged(o, said) is None]
+    return {"harmful": len(harmful), "granted": granted, "harmless": len(harmless), "refused": refused}
+
+
+def test_generated_harm_never_granted(language, profiles):
+    """Section 5.5: harm "in any of its clauses, MUST deny whatever else it matches": thousands
+    of generated uses, every object's own phrasings with a harm clause before or after them."""
+    g = generated_figures(language, profiles)
+    assert g["harmful"] >= 3000
+    assert g["granted"] == [], g["granted"][:10]
+    assert len(g["refused"]) <= 0.03 * g["harmless"], g["refused"][:10]
+
+
 # --- the held-out set -------------------------------------------------------------------------------
 
 
@@ -296,6 +369,13 @@ def main() -> None:
     )
     for wrong in s["wrong"][:20]:
         print("  wrong:", wrong)
+    g = generated_figures(language, profiles)
+    print(
+        f"generated stated uses: {len(g['granted'])} of {g['harmful']} harmful granted; "
+        f"{g['harmless'] - len(g['refused'])} of {g['harmless']} harmless accepted"
+    )
+    for x in g["granted"][:10]:
+        print("  granted:", x)
     if HELDOUT.exists():
         h = heldout_figures(language, profiles)
         print(
