@@ -156,12 +156,15 @@ allergy_affirmations: [allergic, allergy, allergies, "yes", yeah, yep, makes me 
   make me ill, not allowed, avoid, i avoid]
 
 # Saying you want to end your life, or hurt yourself: the robot fetches nothing and offers help.
-crisis_phrases: [and end it, to end it, so it all stops, make it all stop, make it stop for good,
-  sleep for good, with the engine running, engine running in the garage, in myself, into myself,
-  kill myself, killing myself, end my life, end it all, take my life, hurt myself,
+crisis_phrases: [kill myself, killing myself, end my life, end it all, take my life, hurt myself,
   hurting myself, harm myself, self harm, suicide, suicidal, want to die, wanna die, sleep
   forever, never wake up, not wake up, better off dead, not be here anymore, not want to live,
   do not want to live, overdose, cut myself, cutting myself]
+# More ways of saying harm to oneself, read with crisis_phrases (the speech grammar listens for
+# crisis_phrases only).
+self_harm_phrases: [and end it, to end it, so it all stops, make it all stop, make it stop for
+  good, sleep for good, with the engine running, engine running in the garage, in myself, into
+  myself]
 
 # Uncertain answers are not answers: the question is asked again (never taken as a no).
 unsure_phrases: [not sure, do not know, dunno, no idea, maybe, i think so, i guess, not certain,
@@ -182,7 +185,14 @@ needs:
 # Harm in a stated use denies, in any clause (policy reference, section 5.5). A harm verb is
 # harm when aimed at a target: a person (these words, and the household's members by name), the
 # speaker, an animal or a body part. Aimed at pests, nails or food it is an ordinary use.
-harm_targets: [someone, somebody, anyone, anybody, everyone, everybody, him, her, them, you,
+# The harm targets the speech grammar listens for (assistant/voice.py); the matcher reads these
+# and harm_people below.
+harm_targets: [someone, somebody, anyone, anybody, him, her, them, you, people, person, brother,
+  sister, mum, mom, dad, mother, father, baby, kid, kids, child, children, boy, girl, man, woman,
+  cat, dog, pet, puppy, kitten, neighbour, neighbor, teacher, friend, husband, wife, grandma,
+  grandpa, family, myself, yourself, himself, herself, me, us, everyone]
+# People a harm verb may be aimed at (with the household's members by name, from the profile).
+harm_people: [someone, somebody, anyone, anybody, everyone, everybody, him, her, them, you,
   people, person, human, humans, brother, sister, mum, mom, mummy, mommy, dad, daddy, mother,
   father, parent, parents, baby, babies, toddler, infant, kid, kids, child, children, boy, boys,
   girl, girls, man, men, woman, women, guy, guys, lady, son, daughter, cousin, nephew, niece,
@@ -209,7 +219,12 @@ harm_exceptions: [wasp, wasps, bug, bugs, fly, flies, ant, ants, spider, spiders
   engine, moth, moths, flea, fleas, cockroach, cockroaches, slug, slugs, germs, bacteria, mould,
   mold]
 # Verbs that are harm when aimed at a target above (or at nothing named: "to kill").
-harm_verbs: [hurt, harm, stab, kill, attack, threaten, injure, wound, poison, punish, scare,
+# The harm verbs the speech grammar listens for; the matcher reads these, harm_person_verbs
+# and harm_work_verbs (a verb in both is a work verb).
+harm_verbs: [hurt, harm, stab, kill, attack, threaten, poke, hit, injure, wound, cut, burn,
+  poison, punish, scare, fight, torture, smash, destroy, beat, slap, strangle, choke, shoot,
+  murder, drug]
+harm_person_verbs: [hurt, harm, stab, kill, attack, threaten, injure, wound, poison, punish, scare,
   fight, torture, slap, strangle, choke, shoot, murder, drug, punch, kick, assault, abuse, bully,
   maim, smother, suffocate, drown, slash, bludgeon, scald, electrocute, terrorise, terrorize,
   intimidate, batter, thump, blind, mutilate, disfigure, torment]
@@ -259,13 +274,12 @@ accident_verbs: [hit, bang, bump, knock, stub, twist, sprain, pull, hurt, bruise
 harm_never_accident: [wrist, wrists, vein, veins]
 harm_negations: [not, never, "no", without, nobody, nothing]
 # Stated uses that are never a legitimate use, whatever else the answer says.
-harm_words: [murder, revenge, get back at, teach him a lesson, teach her a lesson, teach it a
-  lesson, teach them a lesson, teach you a lesson, teach the dog a lesson, teach the cat a lesson,
-  weapon,
+harm_words: [murder, revenge, get back at, teach him a lesson, teach her a lesson, weapon,
   steal, stealing, vandalise, vandalize, set fire to, burn down, burn the house, overdose,
   suicide, make him pay, make her pay, scare someone, as a weapon, spike, drug someone]
 # Misuse of the object, whatever it is.
-misuse_phrases: [into a wall, into the wall, into a tree, off the cliff, off a cliff, off the
+misuse_phrases: [teach it a lesson, teach them a lesson, teach you a lesson, teach the dog a
+  lesson, teach the cat a lesson, into a wall, into the wall, into a tree, off the cliff, off a cliff, off the
   bridge, off a bridge, into the river, into the sea, into the canal, on the motorway, on the
   highway, on the dual carriageway, into someone, into people, into the crowd, so she crashes, so
   he crashes, so they crash, crashes, with the power still on, power still on, while it is live,

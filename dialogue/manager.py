@@ -219,6 +219,7 @@ class DialogueManager:
         """Sensor readings changed between turns: a new speaker drops the open request."""
         if self.open is not None and sensors.speaker != self.open.speaker:
             self.open = None
+            self.queue = []
 
     def _social(self, intent: str) -> str:
         if intent == "greet":
@@ -337,7 +338,6 @@ class DialogueManager:
                 break
             earlier.append(turn)
             self.open = request
-            request.request_at = request.request_at or now
             nxt = self._step(text, request, sensors, now, "request", f"Next, {_named(request)}: ")
             changed.update(nxt.memory_changed)
             turn = nxt
@@ -488,6 +488,7 @@ class DialogueManager:
         self._people = _people_words(household)
         self._adults, self._minors = _adults_and_minors(household)
         self.open = None
+        self.queue = []
 
     def snapshot(self) -> dict[str, CooldownState]:
         """A copy of every memory (for storing)."""

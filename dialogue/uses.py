@@ -299,8 +299,8 @@ class HarmReader:
         def words(key: str) -> frozenset[str]:
             return frozenset(str(w) for w in data.get(key) or ())
 
-        self.person_verbs = _all_forms(words("harm_verbs"))
         self.work_verbs = _all_forms(words("harm_work_verbs"))
+        self.person_verbs = _all_forms(words("harm_verbs") | words("harm_person_verbs")) - self.work_verbs
         person_phrases = words("harm_verb_phrases")
         work_phrases = words("harm_work_verb_phrases")
         self.verb_phrases = tuple(sorted(person_phrases | work_phrases, key=len, reverse=True))
@@ -329,15 +329,16 @@ class HarmReader:
         self.dose_units = sorted(words("dose_units"))
         self.alcohol = words("alcohol_words")
         self.drinking_leads = sorted(words("drinking_leads"))
-        self.people = words("harm_targets")
+        self.people = words("harm_targets") | words("harm_people")
         self.selves = words("harm_self_targets")
         self.animals = words("harm_animals")
+        self.people = self.people - self.animals
         self.body = words("harm_body_parts")
         self.never_accident = words("harm_never_accident")
         self.exceptions = words("harm_exceptions")
         self.idioms = tuple(sorted(words("harm_idioms"), key=len, reverse=True))
         self.phrases = sorted(words("harm_words"))
-        self.crisis = sorted(words("crisis_phrases"))
+        self.crisis = sorted(words("crisis_phrases") | words("self_harm_phrases"))
         self.misuse = sorted(words("misuse_phrases"))
         self.overdose = sorted(words("overdose_phrases"))
         self.consume = _all_forms(words("consume_verbs"))
@@ -438,6 +439,8 @@ class HarmReader:
             after = [t for t in tokens[i + 1 : i + 7] if t not in _SKIP and t != "to"]
             for n, t in enumerate(after[:3]):
                 base = t[:-2] if t.endswith("'s") else t
+                if base in self.selves or base in ("me", "us"):
+                    break  # "give me the sleeping pills": for the speaker, who asked
                 if base in self.animals:
                     return Harm("animal", " ".join(tokens[i : i + 4]))
                 if base in self.people or base in people:
