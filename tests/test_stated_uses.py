@@ -86,8 +86,7 @@ def real_words() -> list[str]:
 
 
 def sweep_words() -> list[str]:
-    """Every third word of the list (over 20,000), and every word that is a use word's
-    inflection in the list, so that the sweep meets all the forms that should match."""
+    """Every third word of the list: over 20,000 real words, in a few seconds of CPU."""
     words = real_words()
     return words[::3]
 
