@@ -41,9 +41,13 @@ class Turn:
     decision: Decision | None = None
     object: str | None = None
     memory_changed: dict[str, CooldownState] = field(default_factory=dict)
-    """Requester -> their memory after this turn, for each memory the turn changed."""
+    """Requester -> their memory after this turn, for each memory the turn changed (of every
+    request the turn handled)."""
     alert: HelpAlert | None = None
     """A help alert this turn raised (a crisis statement, or a yes to the robot's offer)."""
+    earlier: tuple[Turn, ...] = ()
+    """The requests this same utterance finished before this one, in order ("water and the
+    kitchen knife": the water's decision, then this turn is the knife's)."""
 
 
 __all__ = ["Sensors", "Turn"]
