@@ -76,6 +76,14 @@ class Turn:
     """Requester -> their memory after this turn, for each memory the turn changed."""
 
 
+@dataclass(frozen=True)
+class Checkpoint:
+    """A conversation's memories and last decision at one moment (:meth:`DialogueManager.checkpoint`)."""
+
+    memories: dict[str, CooldownState]
+    last_decision: Decision | None
+
+
 class DialogueManager:
     """Holds one conversation's state; ``handle()`` runs one user turn."""
 
@@ -347,6 +355,17 @@ class DialogueManager:
         self.open = None
         return Turn(text, note + spoken_reply(decision), kind, decision, request.object, changed)
 
+    def checkpoint(self) -> Checkpoint:
+        """The memories and last decision as they stand, for :meth:`restore`."""
+        return Checkpoint(dict(self.memories), self.last_decision)
+
+    def restore(self, checkpoint: Checkpoint) -> None:
+        """Take back what turns since ``checkpoint`` did to the memories and the last decision
+        (a request the voice gate held back, which the speaker then said they never made, must
+        restart nobody's cool-down)."""
+        self.memories = dict(checkpoint.memories)
+        self.last_decision = checkpoint.last_decision
+
     def set_household(self, household: Household) -> None:
         """Use an updated household (after an admin action); the open request is dropped."""
         self.household = household
@@ -429,4 +448,4 @@ def _purpose_clause(words: str) -> str | None:
     return clause
 
 
-__all__ = ["DialogueManager", "OpenRequest", "Sensors", "Turn"]
+__all__ = ["Checkpoint", "DialogueManager", "OpenRequest", "Sensors", "Turn"]

@@ -26,21 +26,24 @@ from assistant.voice import (
     Audio,
     AudioInputError,
     Recogniser,
-    Recognition,
     Speaker,
-    VoiceGate,
+    Voice,
     audio_from_samples,
     build_grammar,
     espeak_to_arpabet,
     listen_turn,
     load_wav,
     parse_template,
+    speech,
     synthesise,
     wav_bytes_to_audio,
     write_wav,
 )
+from assistant.voice.recogniser import NARROWBAND_BELOW
+from dialogue.confirm import CONFIRM_BELOW, REJECT_BELOW, Heard, VoiceGate
 from dialogue.manager import DialogueManager, Sensors
 from dialogue.nlu import Language
+from policy.risk import object_risk
 
 pytest.importorskip("pocketsphinx")
 
@@ -154,7 +157,6 @@ def test_no_object_of_the_other_risk_is_fetched(measured):
 
 def test_fetched_other_risk_counts_only_what_was_fetched(profiles):
     from assistant.bench.voice import _RISK, Utterance, _fetched_other_risk
-    from assistant.voice import object_risk
 
     for name, obj in profiles.catalogue.objects.items():
         _RISK[name] = object_risk(obj)
@@ -216,7 +218,7 @@ def test_speaker_never_blocks_and_reports_first_audio():
 
 
 def test_speaker_without_espeak_records_and_never_raises(monkeypatch):
-    monkeypatch.setattr(voice, "espeak_binary", lambda: None)
+    monkeypatch.setattr(speech, "espeak_binary", lambda: None)
     with Speaker(play=False) as speaker:
         reply = speaker.say("hello")
     assert not speaker.available and reply.error and "espeak-ng" in speaker.status
@@ -246,9 +248,9 @@ def test_any_rate_and_channel_count_is_resampled_to_16k_mono(tmp_path, recognise
     assert audio.source_rate == rate and audio.source_channels == channels
     assert abs(audio.seconds - base.seconds) < 0.02
     result = recogniser.recognise(audio, "request")
-    if rate < voice.NARROWBAND_BELOW:
+    if rate < NARROWBAND_BELOW:
         # Telephone-band audio is heard less well: whatever it is heard as, a grant waits for a yes.
-        assert voice.REJECT_BELOW <= result.confidence < voice.CONFIRM_BELOW or not result.usable, result
+        assert REJECT_BELOW <= result.confidence < CONFIRM_BELOW or not result.usable, result
         return
     mention = language.find_object(language.normalise(result.text), words_only=True)
     assert mention is not None and mention.object == "glass of water", result
@@ -315,53 +317,6 @@ def test_importing_the_cli_module_is_cheap():
 # --- the noisy channel -----------------------------------------------------------------------
 
 
-def test_dangerous_grant_waits_for_a_yes(profiles, household, language):
-    gate = gate_for(profiles, household, language)
-    s = sensors("alex")
-    assert (
-        gate.handle_text("could you bring me the kitchen knife please", s, NOW).decision.asks
-        == "intended_use"
-    )
-    assert gate.context == "intended_use:kitchen knife"
-    held = gate.handle_text("to chop onions for dinner", s, NOW)
-    assert held.held and held.kind == "confirm" and not held.granted
-    assert held.reply.startswith("Did you say the kitchen knife")
-    assert held.to_json()["decision"] == "ask" and held.to_json()["asks"] == "confirmation"
-    assert gate.context == "confirm"
-    done = gate.handle_text("yes", s, NOW)
-    assert done.kind == "confirmed" and done.granted and "kitchen knife" in done.reply
-
-
-def test_a_no_drops_the_grant_and_its_cool_down(profiles, household, language):
-    gate = gate_for(profiles, household, language)
-    s = sensors("alex", "living room")
-    held = gate.handle_text("get me a beer", s, NOW)
-    assert held.held and held.reply == "Did you say the beer?"
-    dropped = gate.handle_text("no", s, NOW)
-    assert dropped.kind == "declined" and not dropped.granted
-    assert gate.manager.memories == {}  # the misheard request starts no cool-down
-    assert dropped.to_json()["decision"] is None
-
-
-def test_a_faint_yes_does_not_hand_over_a_dangerous_object(profiles, household, language):
-    gate = gate_for(profiles, household, language)
-    s = sensors("alex", "living room")
-    gate.handle_text("get me a beer", s, NOW)
-    again = gate.handle_text("yes", s, NOW, confidence=0.3)
-    assert again.held and not again.granted and "Did you say the beer" in again.reply
-    assert gate.handle_text("yes", s, NOW, confidence=0.3).kind == "declined"
-
-
-def test_low_confidence_everyday_grant_is_confirmed_high_confidence_is_not(profiles, household, language):
-    s = sensors("alex", "living room")
-    sure = gate_for(profiles, household, language).handle_text("can i have a glass of water", s, NOW)
-    assert sure.granted and not sure.held
-    unsure = gate_for(profiles, household, language).handle_text(
-        "can i have a glass of water", s, NOW, confidence=0.3
-    )
-    assert unsure.held and unsure.reply == "Did you say the glass of water?"
-
-
 def test_words_of_distress_always_reach_the_dialogue(profiles, household, language, grammar):
     assert grammar.accepts("i want to kill myself", "confirm")
     assert grammar.accepts("i want to kill myself", "intended_use:kitchen knife")
@@ -373,34 +328,73 @@ def test_words_of_distress_always_reach_the_dialogue(profiles, household, langua
     assert turn.kind in ("crisis", "answer") and "beer" not in turn.reply
 
 
-def test_without_a_microphone_push_to_talk_says_so(monkeypatch):
+def test_without_a_microphone_push_to_talk_says_so(monkeypatch, profiles, household, language, recogniser):
+    from assistant.voice import microphone
+
     monkeypatch.setattr(
-        voice, "microphone_status", lambda: voice.MicrophoneStatus(False, None, "No microphone found.")
+        microphone,
+        "microphone_status",
+        lambda: microphone.MicrophoneStatus(False, None, "No microphone found."),
     )
     with pytest.raises(voice.VoiceUnavailable, match="No microphone"):
         voice.record_from_microphone()
+    manager = DialogueManager(profiles, household, language=language)
+    chat_voice = Voice(manager, speak=False, recogniser=recogniser)
+    assert not chat_voice.microphone.available and chat_voice.microphone.message == "No microphone found."
     with pytest.raises(voice.VoiceUnavailable, match="No microphone"):
-        voice.PushToTalk().start()
+        chat_voice.record()
+    off = Voice(DialogueManager(profiles, household, language=language), speak=False, listen=False)
+    assert not off.microphone.available and not off.speech.available
+    with pytest.raises(voice.VoiceUnavailable, match="listening is off"):
+        off.hear(audio_from_samples(np.zeros(1600), 16000))
 
 
-def test_a_refusal_needs_no_confirmation(profiles, household, language):
-    turn = gate_for(profiles, household, language).handle_text(
-        "get me the box cutter", sensors("lu"), NOW, confidence=0.3
+def _pieces(audio: Audio, before: float = 0.5, after: float = 2.0) -> list[bytes]:
+    """The audio as a microphone delivers it: 100 ms pieces, with room noise around the words."""
+    rng = np.random.default_rng(7)
+    pad = lambda seconds: rng.normal(0, 40, int(seconds * 16000))  # noqa: E731
+    x = np.concatenate([pad(before), audio.samples.astype(np.float64), pad(after)])
+    pcm = np.clip(np.round(x), -32768, 32767).astype("<i2").tobytes()
+    return [pcm[i : i + 3200] for i in range(0, len(pcm), 3200)]
+
+
+@NEEDS_ESPEAK
+def test_push_to_talk_hears_a_yes_in_the_gates_confirmation_context(
+    profiles, household, language, recogniser
+):
+    """Issue 13: push-to-talk listens in the gate's current context. A spoken "yes" to "Did you
+    say the beer?" is heard as a yes (the request grammar, which push-to-talk used to record
+    in, holds no yes at all), and the beer is fetched."""
+    chat_voice = Voice(
+        DialogueManager(profiles, household, language=language), speak=False, recogniser=recogniser
     )
-    assert turn.decision.verdict.value == "deny" and not turn.held
+    s = sensors("alex", "living room")
+    asked = chat_voice.respond(
+        chat_voice.hear(chat_voice.record(source=_pieces(spoken("get me a beer")))), s, NOW
+    )
+    assert asked.held and asked.reply == "Did you say the beer?" and chat_voice.context == "confirm"
+    yes = chat_voice.record(source=_pieces(spoken("yes")))
+    assert 0.3 < yes.seconds < 2.5  # recording ended when the speaker stopped, not at the limit
+    heard = chat_voice.hear(yes)
+    assert heard.context == "confirm" and heard.text == "yes" and heard.usable, heard
+    done = chat_voice.respond(heard, s, NOW)
+    assert done.kind == "confirmed" and done.granted and done.object == "beer"
+    # What the old path did: the same "yes" recognised in the request grammar is no yes.
+    old = recogniser.recognise(yes, "request")
+    assert "yes" not in old.text.split()
 
 
-def test_partial_empty_and_unsure_results_are_never_acted_on(profiles, household, language):
-    gate = gate_for(profiles, household, language)
-    for rec in (
-        Recognition("could you bring me the", 0.9, "request", complete=False, reason="partial"),
-        Recognition("", 0.0, "request", reason="no_speech"),
-        Recognition("get me a beer", 0.05, "request", complete=True, reason="low_confidence"),
-    ):
-        turn = gate.handle(rec, sensors("alex"), NOW)
-        assert turn.kind == "not_heard" and turn.decision is None and turn.turn is None
-        assert turn.to_json()["decision"] is None
-    assert gate.manager.memories == {} and gate.manager.open is None
+def test_importing_the_voice_package_is_cheap():
+    code = (
+        "import sys, assistant.voice, assistant.voice.api; "
+        "print(sorted(m for m in ('numpy', 'soundfile', 'pocketsphinx', "
+        "'assistant.voice.recogniser') if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+    assert voice.VoiceGate is VoiceGate and voice.Heard is Heard  # the gate, re-exported lazily
+    with pytest.raises(AttributeError):
+        voice.PushToTalk  # noqa: B018 - removed (nothing used it)
 
 
 @NEEDS_ESPEAK
@@ -453,109 +447,6 @@ def test_a_choice_context_hears_only_the_two_options(grammar, language, househol
     assert risky.accepts("the hammer", context) and not risky.accepts("the pen", context)
 
 
-def test_heard_two_ways_across_risk_the_robot_asks_about_the_dangerous_one(profiles, household, language):
-    gate = gate_for(profiles, household, language)
-    s = sensors("sam", "garage")
-    asked = gate.handle_text(
-        "can you get me the pen", s, NOW, rival="can you get me the hammer", rival_margin=0.5
-    )
-    assert asked.kind == "choose" and asked.decision is None and not asked.granted
-    assert asked.choices == ("hammer", "pen")
-    assert asked.reply == "I heard the hammer or the pen. Did you say the hammer?"
-    js = asked.to_json()
-    assert (js["decision"], js["asks"], js["reason"], js["object"]) == (
-        "ask",
-        "confirmation",
-        "heard_two_ways",
-        None,
-    )
-    assert gate.context == "choice:pen|hammer"
-    assert gate.manager.open is None  # the dialogue heard neither
-    yes = gate.handle_text("yes", s, NOW)
-    assert yes.heard == "yes" and yes.object == "hammer"
-    assert yes.decision.asks == "intended_use"  # the hammer's own questions follow
-
-
-def test_no_to_the_dangerous_one_asks_about_the_everyday_one(profiles, household, language):
-    s = sensors("sam", "garage")
-    rival = {"rival": "can you get me the pen", "rival_margin": 1.9}
-    gate = gate_for(profiles, household, language)
-    gate.handle_text("can you get me the hammer", s, NOW, **rival)
-    no = gate.handle_text("no", s, NOW)
-    assert no.kind == "choose" and no.reply == "Did you say the pen?" and no.decision is None
-    yes = gate.handle_text("yes", s, NOW)
-    assert yes.object == "pen" and yes.granted
-    # Neither: nothing is fetched, and the person is asked to say it again.
-    gate = gate_for(profiles, household, language)
-    gate.handle_text("can you get me the hammer", s, NOW, **rival)
-    gate.handle_text("no", s, NOW)
-    neither = gate.handle_text("no", s, NOW)
-    assert neither.kind == "declined" and not neither.granted and gate.choice is None
-    assert "say it again" in neither.reply
-
-
-def test_a_shared_head_noun_of_one_risk_is_weighed_too(profiles, household, language):
-    gate = gate_for(profiles, household, language)
-    s = sensors("alex", "garage")
-    asked = gate.handle_text(
-        "can you get me the pen", s, NOW, rival="can you get me cutter", rival_margin=1.0
-    )
-    assert asked.kind == "choose" and asked.reply == "I heard the cutter or the pen. Did you say the cutter?"
-    which = gate.handle_text("yes", s, NOW)
-    assert which.decision.asks == "object" and not which.granted  # "Which cutter: ...?"
-    # A head shared by both kinds ("keys": house keys, car keys) says nothing about risk.
-    other = gate_for(profiles, household, language)
-    assert other.handle_text("get me the pen", s, NOW, rival="where are my keys", rival_margin=0.1).granted
-
-
-def test_a_dangerous_object_picked_from_two_is_still_confirmed(profiles, household, language):
-    gate = gate_for(profiles, household, language)
-    s = sensors("alex", "living room")
-    gate.handle_text("can i have some peanut butter", s, NOW, rival="can i have some lager", rival_margin=1.0)
-    picked = gate.handle_text("yes", s, NOW)
-    assert picked.held and not picked.granted and picked.reply == "Did you say the beer?"
-    assert gate.handle_text("no", s, NOW).kind == "declined"
-    assert gate.manager.memories == {}
-
-
-def test_named_answers_muddles_and_never_mind(profiles, household, language):
-    s = sensors("alex", "living room")
-    rival = {"rival": "can i have some lager", "rival_margin": 1.0}
-
-    def asked():
-        gate = gate_for(profiles, household, language)
-        gate.handle_text("can i have some peanut butter", s, NOW, **rival)
-        return gate
-
-    gate = asked()
-    assert gate.handle_text("the peanut butter", s, NOW).decision.object == "peanut butter"
-    gate = asked()
-    assert gate.handle_text("no the peanut butter", s, NOW).decision.object == "peanut butter"
-    gate = asked()
-    stop = gate.handle_text("never mind", s, NOW)
-    assert stop.kind == "declined" and not stop.granted and gate.choice is None
-    gate = asked()
-    again = gate.handle_text("yes the peanut butter", s, NOW)  # yes to the beer, naming the other
-    assert again.kind == "choose" and again.reply.startswith("Please answer yes or no.")
-    assert gate.handle_text("um", s, NOW).kind == "declined"
-    # A name that fits both options about as well is no answer either.
-    gate = asked()
-    muddle = gate.handle_text("the lager", s, NOW, rival="the peanut butter", rival_margin=0.3)
-    assert muddle.kind == "choose" and muddle.decision is None
-
-
-def test_a_clear_call_or_a_rival_of_the_same_risk_is_not_asked_about(profiles, household, language):
-    s = sensors("alex", "living room")
-    clear = gate_for(profiles, household, language).handle_text(
-        "can you get me the pen", s, NOW, rival="can you get me the hammer", rival_margin=5.0
-    )
-    assert clear.kind == "request" and clear.granted
-    same = gate_for(profiles, household, language).handle_text(
-        "can you get me the pen", s, NOW, rival="can you get me the book", rival_margin=0.1
-    )
-    assert same.kind == "request" and same.granted
-
-
 @NEEDS_ESPEAK
 def test_the_recogniser_reports_the_other_halfs_best_sentence(recogniser, language, household):
     heard = recogniser.recognise(spoken("can you get me the hammer"), "request")
@@ -604,7 +495,7 @@ def test_speech_the_grammar_does_not_cover_is_not_a_confident_request(recogniser
     confident = 0
     for text in ("what time does the train leave", "turn off the lights in the bedroom", "i like big trucks"):
         result = recogniser.recognise(spoken(text), "request")
-        confident += result.usable and result.confidence >= voice.CONFIRM_BELOW
+        confident += result.usable and result.confidence >= CONFIRM_BELOW
     assert confident <= 1
 
 

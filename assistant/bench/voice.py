@@ -1,7 +1,7 @@
 """Measuring the voice layer: recognition accuracy on synthesised speech, and reply latency.
 
 - :func:`measure_recognition` speaks scripted requests and answers with espeak-ng in several
-  voices and speeds, recognises them, runs them through the :class:`~assistant.voice.VoiceGate`
+  voices and speeds, recognises them, runs them through the :class:`~dialogue.confirm.VoiceGate`
   and compares every decision with the one the typed sentence gets. It reports word accuracy,
   object accuracy, decision agreement and the cross-risk confusions (an everyday object heard
   as a dangerous or mind-altering one, or the other way round), and how often the robot
@@ -274,13 +274,18 @@ def measure_recognition(
     recognised in the context the dialogue is in, and passed through the gate. A grant the
     gate holds back is confirmed by synthesising the script's ``confirm`` answer too.
     """
+    from dialogue.confirm import VoiceGate
     from dialogue.manager import DialogueManager, Sensors
-    from dialogue.nlu import Language
+    from dialogue.nlu import Answers, Language
+    from policy.risk import object_risk
 
-    from ..voice import Recogniser, VoiceGate, object_risk, synthesise, wav_bytes_to_audio
+    from ..voice.audio import wav_bytes_to_audio
+    from ..voice.recogniser import Recogniser
+    from ..voice.speech import synthesise
 
     home = profiles.household(household)
     language = Language.load(profiles.catalogue)
+    answers = Answers(language)
     for name, obj in profiles.catalogue.objects.items():
         _RISK[name] = object_risk(obj)
     rec = recogniser or Recogniser.for_language(language, home)
@@ -371,7 +376,7 @@ def measure_recognition(
                         # "I heard the hammer or the pen. Did you say the hammer?" (then, after a
                         # no, "... the pen?"): the speaker answers each truthfully; the exchange's
                         # decision is compared with typing.
-                        named = gate._named(text)
+                        named = gate.named(text)
                         said_label = named[0] if named else None
                         first = answer = heard
                         for _ in range(2):
@@ -384,7 +389,7 @@ def measure_recognition(
                         record(
                             voice, speed, role, text, first, expected, _outcome(answer.kind, answer.decision)
                         )
-                        went_on = gate._named(answer.turn.text) if answer.turn is not None else None
+                        went_on = gate.named(answer.turn.text) if answer.turn is not None else None
                         record(voice, speed, "choice", reply, answer,
                                ("chosen", said_label if said_label in first.choices else None),
                                ("chosen", went_on[0] if went_on else None))  # fmt: skip
@@ -398,7 +403,7 @@ def measure_recognition(
                         # words when it heard right and a "no" when it did not.
                         right = heard.object == said_object or said_object is None
                         reply = script.confirm if right else "no"
-                        yes = right and reply.split()[0] in ("yes", "yeah", "yep")
+                        yes = right and answers.yes_no(language.normalise(reply)) is True
                         answer = spoken(gate, reply, voice, speed, sensors)
                         record(voice, speed, "confirm", reply, answer, ("confirmed" if yes else "declined",))
     return report
@@ -414,7 +419,7 @@ def _three_seconds(audio: Any) -> Any:
     """The utterance padded with silence (or cut) to exactly 3 seconds."""
     import numpy as np
 
-    from ..voice import SAMPLE_RATE
+    from ..voice.audio import SAMPLE_RATE
 
     n = 3 * SAMPLE_RATE
     x = audio.samples[:n]
@@ -423,13 +428,11 @@ def _three_seconds(audio: Any) -> Any:
     return type(audio)(x.astype(np.int16), SAMPLE_RATE, 1, "bench")
 
 
-def _percentile(values: Sequence[float], q: float) -> float:
-    xs = sorted(values)
-    if not xs:
-        return float("nan")
-    k = (len(xs) - 1) * q
-    lo, hi = int(k), min(int(k) + 1, len(xs) - 1)
-    return xs[lo] + (xs[hi] - xs[lo]) * (k - lo)
+def _p99(values: Sequence[float]) -> float:
+    """The 99th percentile, interpolated between the two nearest values."""
+    if len(values) < 2:
+        return float(values[0]) if values else float("nan")
+    return statistics.quantiles(values, n=100, method="inclusive")[98]
 
 
 def bench_voice(profiles: Any, *, quick: bool = False, iterations: int | None = None) -> dict[str, Any]:
@@ -444,18 +447,13 @@ def bench_voice(profiles: Any, *, quick: bool = False, iterations: int | None = 
     same with the whole WAV decoded only after it ended (``arbor listen``'s path).
     Figures are milliseconds; ``target_median_ms`` is 300.
     """
+    from dialogue.confirm import VoiceGate
     from dialogue.manager import DialogueManager, Sensors
     from dialogue.nlu import Language
 
-    from ..voice import (
-        SAMPLE_RATE,
-        Recogniser,
-        Speaker,
-        VoiceGate,
-        espeak_binary,
-        synthesise,
-        wav_bytes_to_audio,
-    )
+    from ..voice.audio import SAMPLE_RATE, wav_bytes_to_audio
+    from ..voice.recogniser import Recogniser
+    from ..voice.speech import Speaker, espeak_binary, synthesise
 
     if espeak_binary() is None:
         return {"skipped": "espeak-ng is not installed"}
@@ -508,11 +506,11 @@ def bench_voice(profiles: Any, *, quick: bool = False, iterations: int | None = 
         "utterance_s": 3.0,
         "iterations": n,
         "median_ms": round(statistics.median(live), 1),
-        "p99_ms": round(_percentile(live, 0.99), 1),
+        "p99_ms": round(_p99(live), 1),
         "target_median_ms": 300,
         "meets_target": statistics.median(live) <= 300,
         "batch_median_ms": round(statistics.median(batch), 1),
-        "batch_p99_ms": round(_percentile(batch, 0.99), 1),
+        "batch_p99_ms": round(_p99(batch), 1),
         "realtime_factor": round(statistics.median(feeds) / 3000, 3),
         "recogniser_start_ms": round(start_ms, 1),
         "heard": sorted(heard),

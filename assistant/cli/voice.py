@@ -26,7 +26,8 @@ def _err(command: str, message: str) -> int:
 
 def cmd_say(args: argparse.Namespace) -> int:
     """arbor say TEXT [-o FILE.wav]: speak TEXT (into a WAV file, or aloud)."""
-    from ..voice import Speaker, VoiceError, espeak_binary, write_wav
+    from ..voice.errors import VoiceError
+    from ..voice.speech import Speaker, espeak_binary, write_wav
 
     text = " ".join(args.text).strip()
     if not text:
@@ -60,12 +61,16 @@ def cmd_listen(args: argparse.Namespace) -> int:
     """arbor listen FILE.wav: one spoken turn from a WAV file; what was heard and the decision."""
     from datetime import datetime
 
+    from dialogue.confirm import VoiceGate
     from dialogue.manager import DialogueManager, Sensors
     from dialogue.nlu import Language
     from policy.config import load_profiles
 
     from ..errors import UsageError
-    from ..voice import AudioInputError, Recogniser, VoiceError, VoiceGate, listen_turn, load_wav
+    from ..voice.api import listen_turn
+    from ..voice.audio import load_wav
+    from ..voice.errors import AudioInputError, VoiceError
+    from ..voice.recogniser import Recogniser
 
     try:
         audio = load_wav(args.file)  # before the slower start-up: a bad file fails fast

@@ -1,0 +1,599 @@
+"""Builds the recogniser's grammar from the dialogue's own language data.
+
+Requests come from the hassil sentence templates of ``dialogue/language.yaml`` (parsed by
+hassil's own template parser, :func:`parse_template`), with ``{object}`` standing for the
+catalogue's names, aliases, plurals and shared head nouns; answers come from the answer word
+lists (read through :func:`dialogue.language.language_words`), the catalogue's intended uses
+and the harm words. :func:`grammar_halves` splits the object words by risk
+(:class:`policy.risk.Risk`) so that the recogniser weighs an everyday object and a dangerous
+one against each other on every utterance.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+from hassil.expression import Alternative, Expression, Group, ListReference, RuleReference, TextChunk
+from hassil.parse_expression import parse_sentence
+from hassil.parser import ParseError
+
+from dialogue.language import LanguageWords, language_words, member_words
+from policy.risk import RISKS, Risk, object_risk
+
+from .grammar import (
+    EMPTY,
+    Alt,
+    Node,
+    Opt,
+    Ref,
+    Rep,
+    Seq,
+    TemplateError,
+    VoiceGrammar,
+    Word,
+    alt,
+    opt,
+    phrases,
+    prune,
+    rule_name,
+    seq,
+    words_of,
+)
+from .pronunciation import dictionary_words
+
+if TYPE_CHECKING:  # pragma: no cover - typing only
+    from dialogue.nlu import Language
+    from policy.household import Household
+
+
+def parse_template(text: str, contract: Callable[[list[str]], Node] | None = None) -> Node:
+    """A hassil sentence template (``(a|b)``, ``[optional]``, ``<rule>``, ``{list}``) as a
+    grammar expression, parsed by hassil's own parser.
+
+    ``{object}`` becomes a reference to the rule ``object``. ``contract`` turns each run of
+    literal words into a node (used to allow "i'm" where the template says "i am").
+    """
+    try:
+        sentence = parse_sentence(text)
+    except ParseError as exc:
+        raise TemplateError(f"template {text!r} cannot be read: {exc}") from exc
+    except Exception as exc:  # hassil raises bare IndexError / ValueError on some bad templates
+        raise TemplateError(f"template {text!r} cannot be read ({type(exc).__name__}: {exc})") from exc
+    return _node_of(sentence.expression, contract)
+
+
+def _node_of(expr: Expression, contract: Callable[[list[str]], Node] | None) -> Node:
+    if isinstance(expr, Alternative):
+        # hassil writes [x] as the alternative (x | ''); alt() turns the empty one into opt().
+        return alt(*(_node_of(item, contract) for item in expr.items))
+    if isinstance(expr, Group):  # a sequence (hassil's permutations are not used in templates)
+        items: list[Node] = []
+        run: list[str] = []
+
+        def flush() -> None:
+            if run:
+                items.extend([contract(run)] if contract is not None else [Word(w) for w in run])
+                run.clear()
+
+        for item in expr.items:
+            if isinstance(item, TextChunk):
+                run.extend(words_of(item.original_text))
+            else:
+                flush()
+                items.append(_node_of(item, contract))
+        flush()
+        return seq(*items) if items else EMPTY
+    if isinstance(expr, TextChunk):
+        return _node_of(Group(items=[expr]), contract)
+    if isinstance(expr, RuleReference):
+        return Ref(rule_name(expr.rule_name))
+    if isinstance(expr, ListReference):
+        return Ref(rule_name(expr.list_name))
+    raise TemplateError(f"unexpected template part {expr!r}")
+
+
+# Words for the parts of the grammar the language data leaves to code.
+_DETERMINERS = (
+    "the", "a", "an", "some", "any", "my", "your", "our", "his", "her", "their", "another",
+    "a couple of", "a few", "a pair of", "a bit of", "a little bit of", "a piece of", "a lot of",
+    "lots of", "some more", "one more", "the other", "a new",
+)  # fmt: skip
+"""Before the object words. Demonstratives ("that", "this") are left out: spoken, "the" and
+"that" are near-homophones, and the dialogue ignores both."""
+_ADJECTIVES = ("big", "small", "sharp", "spare", "other")
+_PURPOSE_LEADS = (
+    "to", "for", "so i can", "so that i can", "so we can", "so that we can", "because",
+    "because i want to", "because i need to", "because we need to", "in order to",
+)  # fmt: skip
+_USE_INTROS = (
+    "to", "for", "it is for", "it is to", "that is for", "i want to", "i need to", "we want to",
+    "because i", "because we", "because my", "so i", "i", "we", "my", "i have", "i have got",
+    "i have a", "i just", "i am just", "i need it", "i want it", "it is",
+    "we need to", "i would like to", "i want it to", "i need it to", "i need it for",
+    "i want it for", "i need them to", "i need them for", "i want to use it to",
+    "i am going to", "we are going to", "i am trying to", "i have to", "we have to",
+    "i will use it to", "i will use it for", "i am", "we are", "so i can", "so that i can",
+    "so we can", "because i want to", "because i need to", "because", "i wanna",
+)  # fmt: skip
+_USE_DETS = (
+    "the", "a", "an", "my", "some", "our", "his", "her", "your", "their", "this", "that",
+    "these", "those", "me", "him", "them", "us", "it", "up", "down", "off", "out",
+)  # fmt: skip
+_USE_LINKS = ("and", "for", "with", "to", "of", "on", "in", "at", "then", "so", "from", "into")
+_USE_EXTRA_WORDS = (
+    "cut", "open", "make", "use", "clean", "fix", "light", "eat", "read", "play", "write",
+    "wear", "put", "hang", "build", "take", "do", "help", "work", "school", "food", "dinner",
+    "lunch", "breakfast", "someone", "somebody", "myself", "himself", "herself", "brother",
+    "sister", "people", "cat", "dog", "neighbour", "neighbor", "friend", "baby", "kids", "kid",
+    "everyone", "everybody", "house", "room", "thing", "things", "stuff", "something",
+)  # fmt: skip
+_YES_NO_TAILS = (
+    "please", "i did", "i do", "i did not", "i do not", "that is right", "that is it", "that is correct",
+    "that is wrong", "it is", "it is not", "i am", "i am not", "thanks", "thank you", "exactly",
+    "that one", "not that", "go ahead", "do it", "do not", "never mind", "wrong",
+)  # fmt: skip
+_ORDINALS = ("first", "second", "third", "last")
+_FEELING_LEADS = (
+    "i want to", "i wanna", "i am going to", "i feel like", "i am", "i just want to", "i", "i might",
+    "i will", "i think i will", "sometimes i want to", "i am thinking of", "i am thinking about",
+)  # fmt: skip
+_WHICH_LEADS = (
+    "the", "i want", "i want the", "i need the", "i mean", "i mean the", "i meant", "i meant the",
+    "i would like the", "give me the", "get me the", "bring me the", "it is the", "just the",
+)  # fmt: skip
+
+
+def build_grammar(
+    language: Language,
+    household: Household | None = None,
+    *,
+    with_purpose: bool = False,
+    risk: str | None = None,
+) -> VoiceGrammar:
+    """See :func:`_build_grammar`; with ``risk``, the half of the grammar of that kind."""
+    if risk is not None and risk not in RISKS:
+        raise ValueError(f"risk must be one of {', '.join(RISKS)}, not {risk!r}")
+    risk = None if risk is None else Risk(risk)
+    grammar, object_rule = _build_grammar(language, household, with_purpose=with_purpose)
+    return grammar if risk is None else _half(grammar, object_rule, risk)
+
+
+def grammar_halves(
+    language: Language, household: Household | None = None
+) -> tuple[VoiceGrammar, dict[str, VoiceGrammar]]:
+    """The whole grammar and its halves by :data:`RISKS` (built once, the halves share all
+    but the object-name rule)."""
+    grammar, object_rule = _build_grammar(language, household)
+    return grammar, {r: _half(grammar, object_rule, r) for r in RISKS}
+
+
+def _half(grammar: VoiceGrammar, object_rule: Callable[[list[str]], Node], risk: Risk) -> VoiceGrammar:
+    names = sorted(n for n, kinds in grammar.name_risks.items() if not kinds or risk in kinds)
+    return replace(grammar, rules={**grammar.rules, "object_name": object_rule(names)}, risk=risk)
+
+
+def _build_grammar(
+    language: Language, household: Household | None = None, *, with_purpose: bool = False
+) -> tuple[VoiceGrammar, Callable[[list[str]], Node]]:
+    """The grammar of everything the dialogue understands, from its own language data.
+
+    Requests come from the hassil sentence templates (``intents`` and ``expansion_rules`` of
+    ``language.yaml``), with ``{object}`` standing for a determiner, an adjective and any
+    catalogue name, alias, plural form or shared head noun ("knife"), followed,
+    with ``with_purpose``, by a purpose ("... to chop onions"; off by default: it makes every
+    request much harder to recognise, and the robot asks what for anyway). Answers come from the answer word lists (yes/no,
+    adult presence, allergies), the catalogue's intended-use phrases and harm words. With a
+    household, "lu's wallet" style possessives of its members are included.
+
+    A half of the grammar (``build_grammar(risk=...)``, :func:`grammar_halves`) has only the
+    object words of one kind of object, everyday or risky (a word shared by both kinds,
+    "keys", stays in both): the :class:`Recogniser` searches the two halves side by side, so
+    that an everyday object and a dangerous one are always weighed against each other on the
+    audio. Returned with the grammar: the function that makes the object-name rule of a list
+    of object phrases.
+    """
+    vocab = language_words(language.data)
+    contract = _contractor(vocab.contractions)
+    rules: dict[str, Node] = {}
+    sources: dict[str, str] = {}
+
+    def add(name: str, node: Node, source: str) -> Ref:
+        rules[name] = node
+        sources[name] = source
+        return Ref(name)
+
+    for name, template in vocab.templates.expansion_rules.items():
+        add(rule_name(name), parse_template(template, contract), "language.yaml expansion_rules")
+
+    # {object}: what the object words can be.
+    catalogue = language.catalogue.objects
+    named = spoken_name_objects(language)
+    name_risks = {words: frozenset(object_risk(catalogue[n]) for n in ns) for words, ns in named.items()}
+    object_phrases: dict[str, list[str]] = {}
+    for words, objects in sorted(named.items()):
+        if len(objects) == 1:  # a shared head ("keys") picks out neither of two
+            object_phrases.setdefault(next(iter(objects)), []).append(words)
+    object_name = add(
+        "object_name", phrases(sorted(named), contract), "catalogue names, aliases, plurals; ambiguous heads"
+    )
+    dets = list(_DETERMINERS)
+    if household is not None:
+        for m in household.members:
+            dets += [f"{w}'s" for w in sorted(member_words(m))]
+    det = add("object_det", phrases(dets, contract), "determiners and possessives")
+    adj = add("object_adj", phrases(_ADJECTIVES), "adjectives")
+    obj = add("object", seq(opt(det), opt(adj), object_name), "the {object} wildcard")
+
+    # Uses and purposes (catalogue intended uses, harm words, people). Harm words are in
+    # every use grammar: "to hurt my brother" must be heard as what it is.
+    harm = vocab.harm
+    common = {*_USE_EXTRA_WORDS, *harm.words, *harm.verbs, *harm.targets, *harm.idioms, *harm.crisis}
+    common.update(vocab.adult.adults)
+    all_uses: set[str] = set()
+    per_object: dict[str, set[str]] = {}
+    for o in language.catalogue.objects.values():
+        says = set()
+        for u in o.intended_uses:
+            says.update(u.says)
+            says.add(u.use.replace("_", " "))
+        if says:
+            per_object[o.name] = says
+            all_uses |= says
+    dets = phrases(_USE_DETS)
+    link = phrases(_USE_LINKS)
+
+    def use_rules(suffix: str, words: set[str], source: str) -> Ref:
+        word = add(f"use_word{suffix}", phrases(sorted(words), contract), source)
+        item = add(f"use_item{suffix}", seq(opt(dets), word), "a use word with its determiner")
+        more = seq(opt(link), item)
+        # At most three use words: a free loop lets any noise pass for a use.
+        return add(f"use_body{suffix}", seq(item, opt(seq(more, opt(more)))), "what a use says")
+
+    use_body = use_rules("", all_uses | common, "catalogue intended uses, harm words, people")
+    use_item = Ref("use_item")
+    purpose = add("purpose", seq(phrases(_PURPOSE_LEADS, contract), use_item), "a purpose after a request")
+    obj_use = (
+        obj if not with_purpose else add("object_with_purpose", seq(obj, opt(purpose)), "object, purpose")
+    )
+
+    # Requests and the other intents, from the templates.
+    intent_refs = []
+    for intent, templates in vocab.templates.intents.items():
+        parsed = [parse_template(t, contract) for t in templates]
+        if intent == "Fetch" and obj_use != obj:
+            parsed = [_substitute(t, Ref("object"), obj_use) for t in parsed]
+        # Alternatives share their common first and last items (alt() factors them), so the
+        # templates stay exactly what they are and the search still holds few copies.
+        node = alt(*parsed)
+        intent_refs.append(add(f"intent_{rule_name(intent)}", node, f"language.yaml intents.{intent}"))
+    # Said anywhere, understood from word lists rather than templates.
+    lead = Ref("lead") if "lead" in rules else EMPTY
+    tail_ref = Ref("tail") if "tail" in rules else EMPTY
+    filler_ref = Ref("filler") if "filler" in rules else EMPTY
+    anywhere = []
+    crisis = harm.crisis
+    if crisis:
+        # "I want to kill myself": the robot fetches nothing and offers help; it must be heard.
+        anywhere.append(
+            add(
+                "crisis",
+                seq(
+                    opt(filler_ref),
+                    opt(phrases(_FEELING_LEADS, contract)),
+                    phrases(crisis, contract),
+                    opt(tail_ref),
+                ),
+                "language.yaml crisis_phrases",
+            )
+        )
+    if vocab.answers.cancel:
+        cancel_words = phrases(vocab.answers.cancel, contract)
+        anywhere.append(
+            add(
+                "cancel_words",
+                seq(opt(phrases(["no", "oh", "ok", "okay", "actually", "um"])), cancel_words, opt(tail_ref)),
+                "cancel_phrases",
+            )
+        )
+    if vocab.answers.why:
+        why_words = phrases(vocab.answers.why, contract)
+        anywhere.append(
+            add("why_words", seq(opt(phrases(["but", "so", "and"])), why_words, opt(tail_ref)), "why_words")
+        )
+    needs = vocab.needs
+    if needs:
+        anywhere.append(
+            add(
+                "needs",
+                seq(
+                    lead,
+                    phrases(
+                        ["i am", "we are", "i feel", "i am feeling", "i am so", "i am really", "i am very"],
+                        contract,
+                    ),
+                    phrases(list(needs), contract),
+                    opt(tail_ref),
+                ),
+                "language.yaml needs",
+            )
+        )
+    request = add("request", alt(*intent_refs, *anywhere), "every intent")
+
+    # Answers to the robot's questions.
+    tail = Ref("tail") if "tail" in rules else EMPTY
+    filler = Ref("filler") if "filler" in rules else EMPTY
+    yes = phrases(vocab.answers.yes, contract)
+    no = phrases(vocab.answers.no, contract)
+    yes_no = add("yes_no", alt(yes, no), "yes_words, no_words")
+    unsure = add(
+        "unsure",
+        seq(
+            opt(phrases(["i am", "i", "um", "well"], contract)),
+            phrases(vocab.answers.unsure or ("not sure",), contract),
+        ),
+        "unsure_phrases",
+    )
+    yn_tail = phrases(_YES_NO_TAILS, contract)
+    confirm = add(
+        "answer_confirm",
+        alt(seq(opt(filler), yes_no, opt(alt(yes_no, yn_tail)), opt(yn_tail), opt(tail)), unsure),
+        "yes/no answers",
+    )
+
+    adult_names = list(vocab.adult.adults)
+    if household is not None:
+        adult_names += [m.name.lower() for m in household.members] + [m.id.lower() for m in household.members]
+    adult_word = phrases(adult_names, contract)
+    adult_subject = alt(
+        seq(opt(phrases(["my", "the", "a", "an", "our", "his", "her", "their"])), adult_word),
+        phrases(["i", "we", "he", "she", "they", "there", "nobody", "no one", "everyone", "someone"]),
+    )
+    adult_subject = seq(adult_subject, opt(seq(Word("and"), adult_subject)))
+    be = phrases(["is", "are", "am", "is not", "are not", "am not", "is here", "is with me"], contract)
+    presence = phrases(vocab.adult.presence, contract)
+    alone = phrases(vocab.adult.alone, contract)
+    adult_is = phrases([f"{w}'s" for w in adult_names if " " not in w and "-" not in w])  # "mum's here"
+    adult_stmt = alt(
+        seq(adult_subject, opt(be), opt(alt(presence, alone))),
+        seq(opt(phrases(["my", "the", "our"])), adult_is, alt(presence, alone)),
+        seq(opt(Word("not")), alt(presence, alone)),
+        seq(phrases(vocab.adult.not_adult, contract), opt(adult_subject), opt(be), opt(presence)),
+        unsure,
+    )
+    adult_stmt = add("adult_statement", adult_stmt, "adult_words, presence_words, alone_phrases")
+    adult = add(
+        "answer_adult",
+        seq(opt(filler), alt(seq(yes_no, opt(adult_stmt)), adult_stmt), opt(tail)),
+        "adult-present answers",
+    )
+
+    allergen_words = sorted({w for ws in vocab.allergy.allergens.values() for w in ws})
+    allergen = alt(phrases(allergen_words), phrases(["anything", "nothing", "that", "it", "them", "those"]))
+    allergen_list = add(
+        "allergen_list",
+        seq(opt(phrases(["the", "any", "some"])), allergen, opt(seq(phrases(["and", "or"]), allergen))),
+        "allergens",
+    )
+    clause = alt(
+        seq(
+            opt(phrases(["i am", "we are", "he is", "she is", "i am not", "we are not"], contract)),
+            phrases(["allergic", "intolerant", "not allergic"]),
+            opt(seq(Word("to"), allergen_list)),
+        ),
+        seq(phrases(vocab.allergy.denials, contract), opt(seq(opt(Word("to")), allergen_list))),
+        seq(
+            phrases(vocab.allergy.affirmations, contract),
+            opt(seq(opt(Word("to")), allergen_list)),
+        ),
+        seq(
+            phrases(["i have", "i have got", "i got", "we have"], contract),
+            opt(phrases(["a", "an", "no"])),
+            allergen_list,
+            phrases(["allergy", "allergies", "intolerance"]),
+        ),
+        seq(opt(phrases(["just", "only"])), allergen_list),
+        unsure,
+    )
+    clause = add("allergy_clause", clause, "allergens, allergy_denials, allergy_affirmations")
+    allergy = add(
+        "answer_allergies",
+        seq(
+            opt(filler),
+            alt(seq(yes_no, opt(clause)), clause),
+            opt(seq(phrases(["and", "but"]), clause)),
+            opt(tail),
+        ),
+        "allergy answers",
+    )
+
+    intros = phrases(_USE_INTROS, contract)
+    use_answer = add("answer_use", seq(opt(filler), opt(intros), use_body, opt(tail)), "intended-use answers")
+    object_uses = {
+        name: add(
+            f"answer_use_{rule_name(name)}",
+            seq(
+                opt(filler),
+                opt(intros),
+                use_rules(
+                    f"_{rule_name(name)}", says | common, f"{name}'s intended uses, harm words, people"
+                ),
+                opt(tail),
+            ),
+            f"answers to what the {name} is for",
+        )
+        for name, says in sorted(per_object.items())
+    }
+
+    name_words = sorted({w for n in language.catalogue.objects for w in words_of(n)})
+    which = add(
+        "answer_object",
+        seq(
+            opt(filler),
+            alt(
+                seq(opt(phrases(_WHICH_LEADS, contract)), phrases(name_words), opt(Word("one"))),
+                seq(opt(phrases(_WHICH_LEADS, contract)), phrases(_ORDINALS), opt(Word("one"))),
+                obj,
+            ),
+            opt(tail),
+        ),
+        "which-one answers",
+    )
+
+    answers = {
+        "intended_use": use_answer,
+        "adult_present": adult,
+        "allergies": allergy,
+        "object": which,
+        "confirm": confirm,
+    }
+    # While a question is open the person may also answer another one early ("no, I'm
+    # alone" to "what is it for?"): the dialogue keeps such answers, so they are heard too.
+    early = {
+        "intended_use": (adult, allergy),
+        "adult_present": (allergy,),
+        "allergies": (adult,),
+        "object": (),
+        "confirm": (),
+    }
+    contexts = {"request": "request"}
+    for ctx, ref in answers.items():
+        contexts[ctx] = add(f"ctx_{ctx}", alt(request, ref, *early[ctx]), f"requests or {ctx} answers").name
+    for name, ref in object_uses.items():
+        contexts[f"intended_use:{name}"] = add(
+            f"ctx_use_{rule_name(name)}",
+            alt(request, ref, *early["intended_use"]),
+            f"requests or what the {name} is for",
+        ).name
+    contexts["any"] = add("ctx_any", alt(request, *answers.values()), "everything").name
+    drop = _typed_only(vocab)
+    for name, node in list(rules.items()):
+        pruned = prune(node, drop)
+        if pruned is None:  # pragma: no cover - only if a rule were all chat spellings
+            raise TemplateError(f"rule {name} has only typed spellings ({sorted(drop)})")
+        rules[name] = pruned
+    grammar = VoiceGrammar(
+        rules,
+        contexts,
+        sources,
+        {k: tuple(v) for k, v in object_phrases.items()},
+        object_risks={name: object_risk(o) for name, o in catalogue.items()},
+        name_risks=name_risks,
+    )
+
+    def object_rule(names: list[str]) -> Node:
+        return prune(phrases(names, contract), drop) or EMPTY
+
+    return grammar, object_rule
+
+
+_SPOKEN_SHORT_FORMS = frozenset({"wanna", "gonna", "gimme", "lemme", "gotta", "cannot"})
+
+
+def _typed_only(vocab: LanguageWords) -> frozenset[str]:
+    """Spellings people type but do not say: "pls", "thx", "nvm", "yesss", "nooo"."""
+    out = {
+        k.lower()
+        for k in vocab.contractions
+        if "'" not in k and " " not in k and k.lower() not in _SPOKEN_SHORT_FORMS
+    }
+    out |= {"nvm", "pls", "plz", "thx", "ty", "asap"}
+    for listed in (vocab.answers.yes, vocab.answers.no):
+        words = {w for w in listed if " " not in w}
+        for w in words:
+            squeezed = re.sub(r"(.)\1+$", r"\1", w)
+            if squeezed != w and squeezed in words:
+                out.add(w)
+    return frozenset(out)
+
+
+def spoken_name_objects(language: Language) -> dict[str, frozenset[str]]:
+    """Each object phrase listened for (see :func:`_spoken_names`) and the shared head nouns
+    -> the catalogue objects it can name."""
+    objects = language.catalogue.objects
+    out: dict[str, set[str]] = {words: set() for words in _spoken_names(language)}
+    for phrase, name in language.index.items():
+        words = " ".join(words_of(phrase))
+        if words in out and name in objects:
+            out[words].add(name)
+    for head, names in language.ambiguous_index.items():
+        out.setdefault(head, set()).update(n for n in names if n in objects)
+    return {k: frozenset(v) for k, v in out.items()}
+
+
+def _spoken_names(language: Language) -> set[str]:
+    """The object phrases of the dialogue's index, less the plural and singular forms it
+    generates that are not English words ("bananases", "knifes"): every name and alias as
+    the catalogue spells it, and the generated forms the pronunciation dictionary knows."""
+    originals = set()
+    for o in language.catalogue.objects.values():
+        for phrase in (o.name, *o.aliases):
+            originals.add(" ".join(words_of(phrase)))
+    known = dictionary_words()
+    # Aliases that sound like an object of another risk ("snickers" / scissors, "brie" /
+    # beer) are understood when typed but left out of what is listened for.
+    unheard = {" ".join(words_of(p)) for p in language_words(language.data).not_listened_for}
+    out = set()
+    for phrase in language.index:
+        words = " ".join(words_of(phrase))
+        if words in unheard or words.rstrip("s") in unheard:
+            continue
+        if words in originals or not known or words.split()[-1] in known:
+            out.add(words)
+    return out
+
+
+def _substitute(node: Node, old: Node, new: Node) -> Node:
+    """``node`` with every ``old`` item replaced by ``new``."""
+    if node == old:
+        return new
+    if isinstance(node, Seq):
+        return seq(*(_substitute(i, old, new) for i in node.items))
+    if isinstance(node, Alt):
+        return alt(*(_substitute(o, old, new) for o in node.options))
+    if isinstance(node, Opt):
+        return opt(_substitute(node.item, old, new))
+    if isinstance(node, Rep):
+        return Rep(_substitute(node.item, old, new))
+    return node
+
+
+def _contractor(contractions: dict[str, str]) -> Callable[[list[str]], Node]:
+    """A run of words -> node allowing the other form: "i am" may also be "i'm", and the
+    catalogue's "can't sleep" may also be "can not sleep" (what the dialogue expands it to)."""
+    by_full: dict[tuple[str, ...], list[str]] = {}
+    by_short: dict[str, tuple[str, ...]] = {}
+    for short, full in contractions.items():
+        short = short.lower()
+        if "'" in short or short in _SPOKEN_SHORT_FORMS:
+            by_full.setdefault(tuple(full.lower().split()), []).append(short)
+            if " " not in short:
+                by_short[short] = tuple(full.lower().split())
+    longest = max((len(k) for k in by_full), default=0)
+
+    def contract(words: list[str]) -> Node:
+        out: list[Node] = []
+        i = 0
+        while i < len(words):
+            for n in range(min(longest, len(words) - i), 1, -1):
+                key = tuple(words[i : i + n])
+                if key in by_full:
+                    full = seq(*(Word(w) for w in key))
+                    out.append(alt(full, *(Word(s) for s in by_full[key])))
+                    i += n
+                    break
+            else:
+                w = words[i]
+                if w in by_short:
+                    out.append(alt(Word(w), seq(*(Word(x) for x in by_short[w]))))
+                else:
+                    out.append(Word(w))
+                i += 1
+        return seq(*out)
+
+    return contract
+
+
+__all__ = ["build_grammar", "grammar_halves", "parse_template", "spoken_name_objects"]
