@@ -199,6 +199,8 @@ class VoiceGate:
       you say the pen?", and a second no drops both. An answer naming one of the two is that
       one, unless the name fits either again. Yes and no are far apart on any channel; two
       object names may not be.
+    - A question answered with neither yes nor no (or a faint yes) is asked again, as the
+      dialogue asks its own: :data:`MAX_ASKS` times in all, then the request is let go.
     """
 
     def __init__(
