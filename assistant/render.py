@@ -35,6 +35,13 @@ def decision_tree(decision: Decision) -> Tree:
     return root
 
 
+DECISION_KEYS = (
+    "decision", "object", "group", "zone", "policy", "reason", "asks", "allowed_groups", "reply",
+    "explanation", "path",
+)  # fmt: skip
+"""The keys of :func:`decision_json`, in order (a spoken turn without a decision has them all, null)."""
+
+
 def decision_json(decision: Decision) -> dict[str, Any]:
     """A decision as plain data: the keys ``arbor decide --json`` (and ``arbor listen``) print."""
     return {
@@ -50,6 +57,24 @@ def decision_json(decision: Decision) -> dict[str, Any]:
         "explanation": reviewer_explanation(decision),
         "path": [{"depth": d, "name": n, "status": s} for d, n, s in tree_path(decision)],
     }
+
+
+def voice_turn_json(turn: Any) -> dict[str, Any]:
+    """One spoken turn (``dialogue.confirm.VoiceTurn``) as ``arbor listen --json`` prints it:
+    :func:`decision_json`'s keys (null without a decision) plus ``heard``."""
+    if turn.decision is not None and turn.kind != "declined":
+        out = decision_json(turn.decision)
+    else:
+        out = dict.fromkeys(DECISION_KEYS)
+        out["allowed_groups"], out["path"] = [], []
+        out["object"] = turn.object
+    if turn.held:
+        out["decision"], out["asks"], out["reason"] = "ask", "confirmation", "confirm_what_was_heard"
+    if turn.kind == "choose":
+        out["decision"], out["asks"], out["reason"] = "ask", "confirmation", "heard_two_ways"
+    out["reply"] = turn.reply
+    out["heard"] = turn.heard
+    return out
 
 
 class DecisionView:

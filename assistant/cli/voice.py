@@ -16,6 +16,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from ..render import DecisionView, voice_turn_json
+
 EXIT_OK, EXIT_NOTHING_HEARD, EXIT_INVALID = 0, 1, 2
 
 
@@ -26,7 +28,8 @@ def _err(command: str, message: str) -> int:
 
 def cmd_say(args: argparse.Namespace) -> int:
     """arbor say TEXT [-o FILE.wav]: speak TEXT (into a WAV file, or aloud)."""
-    from ..voice import Speaker, VoiceError, espeak_binary, write_wav
+    from ..voice.errors import VoiceError
+    from ..voice.speech import Speaker, espeak_binary, write_wav
 
     text = " ".join(args.text).strip()
     if not text:
@@ -60,12 +63,16 @@ def cmd_listen(args: argparse.Namespace) -> int:
     """arbor listen FILE.wav: one spoken turn from a WAV file; what was heard and the decision."""
     from datetime import datetime
 
+    from dialogue.confirm import VoiceGate
     from dialogue.manager import DialogueManager, Sensors
     from dialogue.nlu import Language
     from policy.config import load_profiles
 
     from ..errors import UsageError
-    from ..voice import AudioInputError, Recogniser, VoiceError, VoiceGate, listen_turn, load_wav
+    from ..voice.api import listen_turn
+    from ..voice.audio import load_wav
+    from ..voice.errors import AudioInputError, VoiceError
+    from ..voice.recogniser import Recogniser
 
     try:
         audio = load_wav(args.file)  # before the slower start-up: a bad file fails fast
@@ -92,7 +99,7 @@ def cmd_listen(args: argparse.Namespace) -> int:
     now = datetime.fromisoformat(args.at) if args.at else datetime.now().replace(second=0, microsecond=0)
     turn = listen_turn(audio, recogniser=recogniser, gate=VoiceGate(manager), sensors=sensors, now=now)
     if args.json:
-        print(json.dumps(turn.to_json(), indent=2))
+        print(json.dumps(voice_turn_json(turn), indent=2))
     else:
         _show(turn)
     return EXIT_NOTHING_HEARD if turn.kind == "not_heard" else EXIT_OK
@@ -108,8 +115,6 @@ def _show(turn: Any) -> None:
         out.print("heard: nothing", markup=False)
     out.print(f"robot: {turn.reply}", markup=False)
     if turn.decision is not None and turn.kind != "declined":
-        from ..render import DecisionView
-
         if turn.held:
             out.print("(held back until the speaker confirms)", markup=False)
         out.print(DecisionView(turn.decision))
