@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib.metadata
 import os
+import re
 import shutil
 import socket
 import sys
@@ -151,18 +152,43 @@ def test_corrupted_cached_model_is_refused_and_not_loaded(
     bad = tmp_path / "model.bin"
     with bad.open("r+b") as fh:
         fh.seek(50_000_000)
-        byte = fh.read(1)
+        byte = fh.read(1)[0]
         fh.seek(50_000_000)
-        fh.write(bytes([byte[0] ^ 0xFF]))
-    bad_hash = sha256_of(bad)
+        fh.write(bytes([byte ^ 0xFF]))
     calls: list[Any] = []
     monkeypatch.setattr(faster_whisper, "WhisperModel", lambda *a, **k: calls.append(a))
     with pytest.raises(WhisperIntegrityError) as err:
         WhisperRecogniser(cache_dir=tmp_path)
     message = str(err.value)
-    assert str(bad) in message and bad_hash in message and FILE_SHA256["model.bin"] in message
+    found = re.search(r"SHA-256 is ([0-9a-f]{64}), expected ([0-9a-f]{64})", message)
+    assert found and str(bad) in message, message
+    assert found.group(1) != FILE_SHA256["model.bin"] and found.group(2) == FILE_SHA256["model.bin"]
     assert calls == []
-    assert sha256_of(bad) == bad_hash  # refused, not silently replaced
+    with bad.open("rb") as fh:  # refused, not silently replaced
+        fh.seek(50_000_000)
+        assert fh.read(1)[0] == byte ^ 0xFF
+
+
+def test_corrupted_installed_part_is_named_and_nothing_is_written(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A wrong second part in the installed wheel: the joined file is refused before its rename,
+    the error names the part, and the cache holds no model.bin and no temporary file."""
+    _require_extra()
+    real = whisper.installed_files()
+    part2 = tmp_path / "wheel" / "model.bin.part2"
+    part2.parent.mkdir()
+    shutil.copyfile(real["model.bin.part2"], part2)
+    with part2.open("r+b") as fh:
+        fh.seek(1000)
+        fh.write(b"\0\0\0\0")
+    monkeypatch.setattr(whisper, "installed_files", lambda: {**real, "model.bin.part2": part2})
+    cache = tmp_path / "cache"
+    with pytest.raises(WhisperIntegrityError) as err:
+        prepare_model(cache)
+    assert str(part2) in str(err.value) and FILE_SHA256["model.bin.part2"] in str(err.value)
+    assert not (cache / "model.bin").exists()
+    assert not [p for p in cache.iterdir() if p.name.endswith(".tmp")]
 
 
 def test_corrupted_tokenizer_is_refused(
