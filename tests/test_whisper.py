@@ -241,7 +241,7 @@ def test_hears_the_hammer(loaded: tuple[WhisperRecogniser, Path, _NoNetwork], pr
     heard = rec.transcribe(_spoken("can you get me the hammer"), prompt=prompt)
     assert "hammer" in heard.words, heard.text
     assert heard.prompted and heard.elapsed_ms > 0 and heard.avg_logprob < 0
-    assert 0.0 <= heard.no_speech_prob <= 1.0
+    assert 0.0 <= heard.no_speech_prob <= 1.0 and not heard.repetitive
 
 
 def test_hears_yes_without_the_prompt(loaded: tuple[WhisperRecogniser, Path, _NoNetwork]) -> None:
@@ -250,6 +250,16 @@ def test_hears_yes_without_the_prompt(loaded: tuple[WhisperRecogniser, Path, _No
     heard = rec.transcribe(_spoken("yes please"))
     assert heard.words[:1] == ("yes",), heard.text
     assert not heard.prompted and "no" not in heard.words
+
+
+def test_a_looping_transcript_is_marked() -> None:
+    """A decoder loop ("f f f f ...", heard once on the held-out set) is marked repetitive."""
+    from assistant.voice.whisper import WhisperHearing, _compression_ratio
+
+    loop = " ".join(["f"] * 90)
+    assert WhisperHearing(loop, (), -1.0, 0.0, 1.0, compression_ratio=_compression_ratio(loop)).repetitive
+    said = "Could you bring me a glass of water please?"
+    assert not WhisperHearing(said, (), -0.2, 0.0, 1.0, compression_ratio=_compression_ratio(said)).repetitive
 
 
 def test_silence_names_nothing(loaded: tuple[WhisperRecogniser, Path, _NoNetwork], profiles: Any) -> None:

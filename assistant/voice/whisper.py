@@ -41,6 +41,7 @@ import importlib.util
 import os
 import tempfile
 import time
+import zlib
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -99,9 +100,13 @@ HOP = 160
 LONG_WINDOW_FRAMES = 3000
 """Whisper's own 30 s window, for the rare utterance longer than 10 s (longer ones are cut)."""
 BEAM_SIZE = 1
-"""Greedy decoding: 240 ms median against 374 ms for beam 5 with the same words (issue 15)."""
+"""Greedy decoding: 240 ms median against 374 ms for beam 5 (issue 15), inside the 300 ms budget.
+Beam 5 heard 3 more of 60 requests (0.933 against 0.883 objects with the prompt, ``--bench``);
+a disagreement with pocketsphinx costs a question, a slow reply every turn, so beam 1."""
 MAX_NEW_TOKENS = 96
 """More than a 10 s request needs; bounds the cost of a decode that runs on."""
+LOOP_RATIO = 2.4
+"""Compression ratio above which a transcript is a loop (faster-whisper's threshold)."""
 PROMPT_TOKENS = 200
 """Whisper reads at most 223 prompt tokens; a longer catalogue prompt is cut to this many."""
 
@@ -320,15 +325,30 @@ class WhisperHearing:
     """Features, encoder and decoder, as measured around the call."""
     prompted: bool = False
     """Whether a prompt (the catalogue's object names) steered the decoder."""
+    compression_ratio: float = 0.0
+    """Text length over its zlib-compressed length: high when the decoder looped."""
+
+    @property
+    def repetitive(self) -> bool:
+        """The decoder looped ("f f f f ..." on one held-out box cutter): take it as unheard.
+        faster-whisper's own threshold; here it never triggers re-decoding."""
+        return self.compression_ratio > LOOP_RATIO
 
 
 def request_prompt(names: Iterable[str]) -> str:
     """The prompt for a spoken request: the catalogue's object names, as a sentence.
 
     Whisper continues the prompt's vocabulary, so naming every object lifts object accuracy on
-    requests (0.68 -> 0.79 on 332 requests in 10 voices, issue 15). Never pass it for answers.
+    requests (0.667 -> 0.883 on 60 requests in 3 voices, ``--bench``; 0.68 -> 0.79 on 332 in
+    10 voices, issue 15; the bare list of names scored 0.850). Never pass it for answers: it
+    hurts yes/no and lures object names.
     """
     return "Fetch requests to a home robot. Objects: " + ", ".join(sorted(set(names))) + "."
+
+
+def _compression_ratio(text: str) -> float:
+    data = text.encode("utf-8")
+    return len(data) / len(zlib.compress(data)) if data else 0.0
 
 
 def _words(text: str) -> tuple[str, ...]:
@@ -430,6 +450,7 @@ class WhisperRecogniser:
             no_speech_prob=float(result.no_speech_prob),
             elapsed_ms=(time.perf_counter() - started) * 1000.0,
             prompted=bool(prompt),
+            compression_ratio=_compression_ratio(text),
         )
 
 
