@@ -68,6 +68,10 @@ def loaded(tmp_path_factory: pytest.TempPathFactory) -> Iterator[tuple[WhisperRe
         mp.setattr(socket.socket, "connect_ex", lambda self, address: guard.connect(self, address))
         rec = WhisperRecogniser(cache_dir=cache)
         guard.offline = os.environ.get("HF_HUB_OFFLINE")
+        tried = len(guard.attempts)
+        with pytest.raises(OSError, match="network is off"):  # the guard was armed
+            socket.create_connection(("127.0.0.1", 9), timeout=1)
+        del guard.attempts[tried:]
     yield rec, cache, guard
 
 

@@ -94,7 +94,8 @@ WINDOW_FRAMES = 1000
 LEAD_SECONDS = 0.2
 """Silence put before the utterance. Speech that starts on the window's first frame loses its
 first word ("no thank you" -> "Thank you.", "no i did not" -> "I did that."): with 0.2 s of
-lead-in, 15 of 15 short answers in three voices kept it, against 10 of 15 without."""
+lead-in, 15 of 15 short answers in three voices kept it (yes/no right 15 of 15, against 8 of 15
+without; the bench's 18 answers: 1.0 against 0.61)."""
 HOP = 160
 """Samples per feature frame (10 ms at 16 kHz)."""
 LONG_WINDOW_FRAMES = 3000
