@@ -55,10 +55,7 @@ def test_a_record_command_loads_no_language_voice_or_chat(imported: dict[str, di
     assert not [m for m in probe["modules"] if m.split(".")[0] in HEAVY or m in HEAVY], probe
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="sqlite_utils imports numpy whenever it is installed (sqlite_utils/db.py); the record "
-    "(assistant/record/store.py) must read through sqlite3, or import sqlite_utils only to write",
-)
 def test_a_record_command_loads_no_numpy(imported: dict[str, dict]) -> None:
+    """sqlite-utils imports numpy whenever numpy is installed, so the record reads through the
+    standard ``sqlite3`` module and imports sqlite-utils only to write."""
     assert not [c for c, p in imported.items() if any(m.split(".")[0] == "numpy" for m in p["modules"])]

@@ -1,4 +1,4 @@
-"""The durable session record: one SQLite file (sqlite-utils, WAL mode).
+"""The durable session record: one SQLite file (WAL mode), read with ``sqlite3``, written with sqlite-utils.
 
 Every user turn is stored with its clock, sensor readings, reply, cool-down changes and
 decision (full trace) in one transaction that commits before the reply is shown. Everything a
@@ -13,6 +13,11 @@ The cool-down memory is derived from the chain (the turns' changes, then memory 
 ``memory`` table is a cache of it, checked at every chat start (:meth:`Store.check_memory`):
 where the two disagree the stricter holds and a chained memory row records it. Files are
 readable by their owner only. Schema 2; a record of schema 1 is refused with a message.
+
+Opening and reading (``arbor sessions``, ``show``, ``audit verify``, ``export``) use the
+standard ``sqlite3`` connection :attr:`Store.conn` alone; :attr:`Store.db`, the sqlite-utils
+view of the same connection, is made on the first write, because sqlite-utils imports numpy
+whenever numpy is installed, and a command that only reads should not pay for it.
 
 Example::
 
@@ -35,16 +40,18 @@ import tempfile
 import uuid
 from dataclasses import asdict, dataclass, field
 from datetime import datetime, timedelta
+from functools import cached_property
 from pathlib import Path
-from typing import Any
-
-import sqlite_utils
+from typing import TYPE_CHECKING, Any
 
 from dialogue.turn import Sensors, Turn
 from policy.decision import Decision
 from policy.explain import reviewer_explanation
 from policy.household import Household
 from policy.memory import CooldownState, Timer
+
+if TYPE_CHECKING:
+    import sqlite_utils
 
 SCHEMA_VERSION = 2
 APP_ID = "arbor-session-record"
@@ -377,7 +384,16 @@ class Store:
         self._households: dict[str, str] = {}
         self._appended = False
         self._lock_fd: int | None = None
-        self.db = self._connect(create)
+        self.conn = self._connect(create)
+        """The connection every read goes through (standard ``sqlite3``)."""
+
+    @cached_property
+    def db(self) -> sqlite_utils.Database:
+        """The sqlite-utils view of :attr:`conn`, for writing and the schema (made on first use:
+        importing sqlite-utils imports numpy, which no reading command needs)."""
+        import sqlite_utils
+
+        return sqlite_utils.Database(self.conn)
 
     @classmethod
     def open(cls, data_dir: str | Path | None = None, *, create: bool = True) -> Store:
@@ -398,7 +414,7 @@ class Store:
             raise StoreError(f"cannot create the data directory {directory}: {exc.strerror}") from exc
         return cls(directory / DB_NAME)
 
-    def _connect(self, create: bool) -> sqlite_utils.Database:
+    def _connect(self, create: bool) -> sqlite3.Connection:
         # Private household data: everything this process creates is owner-only.
         os.umask(os.umask(0) | 0o077)
         existed = self.path.exists()
@@ -415,9 +431,8 @@ class Store:
             except OSError as exc:
                 raise StoreError(f"cannot create {self.path}: {exc.strerror}") from exc
         try:
-            conn = sqlite3.connect(str(self.path), timeout=10)
-            db = sqlite_utils.Database(conn)
-            tables = set(db.table_names())
+            db = self.conn = sqlite3.connect(str(self.path), timeout=10)
+            tables = _table_names(db)
         except sqlite3.DatabaseError as exc:
             raise StoreError(f"{self.path} is not an Arbor database (damaged or not SQLite: {exc})") from exc
         if existed and tables and "arbor_meta" not in tables:
@@ -448,8 +463,8 @@ class Store:
             db.execute("PRAGMA foreign_keys=ON")
             if "arbor_meta" not in tables:
                 with self._locked():  # two processes starting on a new record make it once
-                    if "arbor_meta" not in set(db.table_names()):
-                        self._create_schema(db)
+                    if "arbor_meta" not in _table_names(db):
+                        self._create_schema(self.db)
         except sqlite3.DatabaseError as exc:
             raise StoreError(_db_message(self.path, exc)) from exc
         return db
@@ -547,7 +562,7 @@ class Store:
 
     def close(self) -> None:
         """Close the connection (checkpoints the WAL)."""
-        self.db.close()
+        self.conn.close()
         if self._lock_fd is not None:
             os.close(self._lock_fd)
             self._lock_fd = None
@@ -557,7 +572,7 @@ class Store:
     def head(self) -> tuple[int, str]:
         """The chain's length and head hash as the database holds them."""
         meta = dict(
-            self.db.execute(
+            self.conn.execute(
                 "select key, value from arbor_meta where key in ('chain_head', 'chain_length')"
             ).fetchall()
         )
@@ -819,7 +834,7 @@ class Store:
         """When the lock on ``speaker``'s admin actions ends, if it holds at ``now`` (wall clock)."""
         now = now or datetime.now()
         failures, until = 0, None
-        for at, body in self.db.execute(
+        for at, body in self.conn.execute(
             "select at, body from events where kind = 'admin' and household = ? order by chain_seq",
             [household],
         ).fetchall():
@@ -842,7 +857,7 @@ class Store:
 
     def cached_memories(self, household: str) -> dict[str, CooldownState]:
         """The memory table's copy for the household (a cache of :meth:`derived_memories`)."""
-        rows = self.db.execute(
+        rows = self.conn.execute(
             "select requester, state from memory where household = ?", [household]
         ).fetchall()
         return {
@@ -854,7 +869,7 @@ class Store:
 
     def derived_memories(self, household: str) -> dict[str, CooldownState]:
         """The household's cool-down memory as the chained turns and memory rows make it."""
-        rows = self.db.execute(
+        rows = self.conn.execute(
             """
             select t.chain_seq, 'turn', t.id, t.memory_changed from turns t
               join sessions s on s.id = t.session_id
@@ -929,7 +944,7 @@ class Store:
     def clock_floor(self, household: Household | str) -> datetime | None:
         """The latest simulated clock the record holds for the household (a chat never starts before it)."""
         name = household if isinstance(household, str) else household.name
-        row = self.db.execute(
+        row = self.conn.execute(
             """
             select max(c) from (
               select t.clock as c from turns t join sessions s on s.id = t.session_id where s.household = ?
@@ -946,7 +961,7 @@ class Store:
 
     def sessions(self) -> list[SessionSummary]:
         """Every session, oldest first, with counts."""
-        rows = self.db.execute(
+        rows = self.conn.execute(
             """
             select s.id, s.household, s.started_at, s.clock_start, s.ended_at, s.app,
               (select count(*) from turns t where t.session_id = s.id),
@@ -961,12 +976,12 @@ class Store:
     def resolve(self, ref: str) -> str:
         """A session id from an id, a unique id prefix, or 'last'."""
         if ref == "last":
-            row = self.db.execute("select id from sessions order by rowid desc limit 1").fetchone()
+            row = self.conn.execute("select id from sessions order by rowid desc limit 1").fetchone()
             if row is None:
                 raise StoreError("there are no sessions yet")
             return row[0]
         escaped = ref.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_")
-        rows = self.db.execute(
+        rows = self.conn.execute(
             "select id from sessions where id like ? || '%' escape '\\'", [escaped]
         ).fetchall()
         if len(rows) == 1:
@@ -978,9 +993,13 @@ class Store:
     def session(self, ref: str) -> SessionRecord:
         """A whole session with its turns and decisions; an undecodable row is RecordUnreadable."""
         sid = self.resolve(ref)
-        s = self.db["sessions"].get(sid)
+        s = self.conn.execute(
+            "select household, household_ref, app, started_at, ended_at, clock_start, memory_at_start "
+            "from sessions where id = ?",
+            [sid],
+        ).fetchone()
         turns = []
-        for row in self.db.execute(
+        for row in self.conn.execute(
             """
             select t.id, t.seq, t.clock, t.speaker, t.text, t.sensors, t.reply, t.kind, t.object,
                    d.trace, d.hash, d.id
@@ -1017,24 +1036,22 @@ class Store:
                     chain_hash=row[10],
                 )
             )
-        at_start = _decode(
-            s["memory_at_start"] or "{}", f"the memory at the start of session {sid}", self.path
-        )
+        at_start = _decode(s[6] or "{}", f"the memory at the start of session {sid}", self.path)
         try:
             memory = {k: _state(v, f"session {sid}", self.path) for k, v in dict(at_start).items()}
-            household_ref = json.loads(s["household_ref"])
-            clock_start = datetime.fromisoformat(s["clock_start"])
+            household_ref = json.loads(s[1])
+            clock_start = datetime.fromisoformat(s[5])
         except RecordUnreadable:
             raise
         except (TypeError, ValueError) as exc:
             raise RecordUnreadable(f"{self.path}: session {sid} cannot be read ({exc}); {INSPECT}") from exc
         return SessionRecord(
             id=sid,
-            household=s["household"],
+            household=s[0],
             household_ref=household_ref,
-            app=s["app"],
-            started_at=s["started_at"],
-            ended_at=s["ended_at"],
+            app=s[2],
+            started_at=s[3],
+            ended_at=s[4],
             clock_start=clock_start,
             memory_at_start=memory,
             turns=tuple(turns),
@@ -1044,7 +1061,7 @@ class Store:
     # --- audit -------------------------------------------------------------------------
 
     def _chain_hashes(self) -> dict[int, str]:
-        return dict(self.db.execute("select seq, hash from chain").fetchall())
+        return dict(self.conn.execute("select seq, hash from chain").fetchall())
 
     def verify(self) -> AuditReport:
         """Check the whole record: the chain, every chained row, the head file, the heads the
@@ -1056,13 +1073,13 @@ class Store:
 
         prev, expected, decisions = GENESIS, 1, 0
         hashes: dict[int, str] = {}
-        rows = self.db.execute(
+        rows = self.conn.execute(
             "select seq, kind, ref, digest, prev_hash, hash from chain order by seq"
         ).fetchall()
         tables = {  # every chained row, by its id as the chain names it (one query per table)
             kind: {
                 str(r[0]): r
-                for r in self.db.execute(f"select {', '.join(columns)}, chain_seq from {table}").fetchall()
+                for r in self.conn.execute(f"select {', '.join(columns)}, chain_seq from {table}").fetchall()
             }
             for kind, (table, columns) in CHAINED.items()
         }
@@ -1126,11 +1143,11 @@ class Store:
 
     def _verify_ends(self, problem) -> None:
         ends = dict(
-            self.db.execute(
+            self.conn.execute(
                 "select session_id, body from events where kind = 'session_end' order by chain_seq"
             ).fetchall()
         )
-        for sid, ended_at in self.db.execute("select id, ended_at from sessions").fetchall():
+        for sid, ended_at in self.conn.execute("select id, ended_at from sessions").fetchall():
             recorded = ends.get(sid)
             try:
                 want = json.loads(recorded)["ended_at"] if recorded else None
@@ -1176,7 +1193,8 @@ class Store:
 
     def _verify_memory(self, problem) -> None:
         names = {
-            r[0] for r in self.db.execute("select household from sessions union select household from memory")
+            r[0]
+            for r in self.conn.execute("select household from sessions union select household from memory")
         }
         for name in sorted(n for n in names if n is not None):
             try:
@@ -1283,6 +1301,10 @@ def salvage(db_path: Path, household: str) -> tuple[dict[str, CooldownState], da
     finally:
         conn.close()
     return memories, floor
+
+
+def _table_names(conn: sqlite3.Connection) -> set[str]:
+    return {r[0] for r in conn.execute("select name from sqlite_master where type = 'table'")}
 
 
 def _db_message(path: Path, exc: sqlite3.DatabaseError) -> str:
