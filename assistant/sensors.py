@@ -19,6 +19,7 @@ from datetime import datetime
 from policy.catalogue import ROOMS, normalise_room
 from policy.emotion import EmotionGrid, NamedEmotion
 from policy.household import UNKNOWN, Household
+from policy.memory import clock_problem
 
 from .errors import InputError
 
@@ -45,22 +46,28 @@ ADULT_WORDS: dict[str, bool | None] = {
 def parse_speaker(household: Household, word: str) -> str:
     """A member id (by id or name, any case) or ``unknown``."""
     wanted = " ".join(word.lower().split())
+    members = ", ".join(m.id for m in household.members) + ", or unknown"
+    if not wanted:
+        raise InputError(f"say who is speaking (members: {members})")
     if wanted == UNKNOWN:
         return UNKNOWN
     for m in household.members:
         if wanted in (m.id.lower(), m.name.lower()):
             return m.id
-    ids = ", ".join(m.id for m in household.members)
-    raise InputError(f"{word!r} is not a member of {household.name} (members: {ids}, or unknown)")
+    raise InputError(f"no member {word.strip()!r} (members: {members})")
 
 
-def parse_emotion(grid: EmotionGrid, name: str) -> NamedEmotion | None:
-    """A named emotion of the grid; None for a word that clears the reading."""
+def parse_emotion(grid: EmotionGrid, name: str, *, or_else: str = "") -> NamedEmotion | None:
+    """A named emotion of the grid; None for a word that clears the reading. ``or_else`` ends
+    the message for a name nothing knows (what else the caller takes, e.g. "or give V A")."""
     if name.strip().lower() in NO_VALUE_WORDS:
         return None
     named = grid.named(name)
     if named is None:
-        raise InputError(f"no named emotion {name!r} (named emotions: {', '.join(sorted(grid.emotions))})")
+        names = ", ".join(sorted(grid.emotions))
+        raise InputError(
+            f"no named emotion {name!r} (named emotions: {names}{'; ' + or_else if or_else else ''})"
+        )
     return named
 
 
@@ -70,9 +77,8 @@ def parse_reading(valence: float | None, arousal: float | None) -> tuple[float, 
         return None
     if valence is None or arousal is None:
         raise InputError("valence and arousal go together")
-    for name, v in (("valence", valence), ("arousal", arousal)):
-        if not -1 <= v <= 1:
-            raise InputError(f"{name} must be between -1 and 1, not {v}")
+    if not (-1 <= valence <= 1 and -1 <= arousal <= 1):
+        raise InputError("valence and arousal must be between -1 and 1")
     return float(valence), float(arousal)
 
 
@@ -93,7 +99,7 @@ def parse_feeling(grid: EmotionGrid, text: str) -> tuple[float | None, float | N
             reading = parse_reading(valence, arousal)
             assert reading is not None
             return reading[0], reading[1], None
-    named = parse_emotion(grid, " ".join(parts))
+    named = parse_emotion(grid, " ".join(parts), or_else="or give V A")
     if named is None:
         return None, None, None
     return named.valence, named.arousal, named.name
@@ -101,11 +107,14 @@ def parse_feeling(grid: EmotionGrid, text: str) -> tuple[float | None, float | N
 
 def parse_room(word: str) -> str | None:
     """A room of the house (normalised, "Living Room" -> "living room"); None clears it."""
+    rooms = ", ".join(sorted(ROOMS))
+    if not word.strip():
+        raise InputError(f"say which room ({rooms}, or none)")
     if word.strip().lower() in NO_VALUE_WORDS:
         return None
     room = normalise_room(word)
     if room not in ROOMS:
-        raise InputError(f"unknown room {word!r} (rooms: {', '.join(sorted(ROOMS))}, or none)")
+        raise InputError(f"no room {word.strip()!r} (rooms: {rooms}, or none)")
     return room
 
 
@@ -113,7 +122,7 @@ def parse_adult(word: str) -> bool | None:
     """Whether an adult is present: yes, no or unknown (and their short forms)."""
     wanted = word.strip().lower()
     if wanted not in ADULT_WORDS:
-        raise InputError(f"an adult present is yes, no or unknown, not {word!r}")
+        raise InputError("say yes, no or unknown")
     return ADULT_WORDS[wanted]
 
 
@@ -126,11 +135,17 @@ def parse_allergies(text: str) -> frozenset[str]:
 
 
 def parse_time(text: str) -> datetime:
-    """An ISO time like ``2026-03-01T18:00``."""
+    """An ISO time like ``2026-03-01T18:00``, within the clocks a request may carry
+    (:func:`policy.memory.clock_problem`: far from datetime's limits, so a cool-down before or
+    after it is always a time)."""
     try:
-        return datetime.fromisoformat(text)
+        when = datetime.fromisoformat(text)
     except ValueError as exc:
         raise InputError(f"{text!r} is not a time like 2026-03-01T18:00") from exc
+    problem = clock_problem(when)
+    if problem:
+        raise InputError(problem)
+    return when
 
 
 __all__ = [

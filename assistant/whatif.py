@@ -18,7 +18,7 @@ from rapidfuzz import fuzz, process
 from dialogue.nlu import Answers, Language
 from policy.config import Profiles
 from policy.decision import Decision
-from policy.memory import CooldownState, Timer
+from policy.memory import CooldownState, Timer, clock_problem
 from policy.rules import StatedUse
 from policy.tree import PolicyEngine, Situation
 
@@ -70,6 +70,8 @@ def what_if(
         named = parse_emotion(profiles.emotions, emotion)
         reading = (named.valence, named.arousal) if named is not None else None
     now = at if at is not None else datetime.now().replace(second=0, microsecond=0)
+    if problem := clock_problem(now):  # so a cool-down counted back from it is a time
+        raise InputError(problem)
     durations = profiles.tables.durations
     timers: dict[str, Timer] = {}
     for ago, kind, what in (

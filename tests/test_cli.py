@@ -75,13 +75,29 @@ def test_what_if_names_the_closest_objects_for_an_unknown_one(profiles: Profiles
 def test_decide_exits_2_naming_the_members_for_an_unknown_speaker(capsys) -> None:
     code, _, err = _run(capsys, "decide", "book", "--speaker", "alx")
     assert code == EXIT_INVALID
-    assert "'alx' is not a member" in err and "alex" in err, err
+    assert "no member 'alx'" in err and "alex" in err, err
 
 
 def test_decide_exits_2_for_a_reading_out_of_range(capsys) -> None:
     code, _, err = _run(capsys, "decide", "book", "--valence", "2", "--arousal", "0")
     assert code == EXIT_INVALID
-    assert "valence must be between -1 and 1" in err, err
+    assert "valence and arousal must be between -1 and 1" in err, err
+
+
+@pytest.mark.parametrize(
+    "at", ["0001-01-01T00:05", "9999-12-31T23:59", "1969-12-31T23:59", "2200-01-01T00:00"]
+)
+def test_decide_exits_2_for_a_clock_no_cool_down_can_be_counted_from(at: str, capsys) -> None:
+    """A clock near datetime's limits (a cool-down 10 minutes before it, or one running after it,
+    is no time) is bad usage naming the range, never an OverflowError."""
+    code, _, err = _run(capsys, "decide", "kitchen knife", "--at", at, "--since-dangerous", "10m")
+    assert code == EXIT_INVALID
+    assert f"--at: {at}" in err and "out of range" in err and "Traceback" not in err, err
+
+
+def test_what_if_refuses_a_clock_out_of_range_from_python(profiles: Profiles) -> None:
+    with pytest.raises(InputError, match="out of range"):
+        what_if(profiles, "book", at=datetime(1, 1, 1, 0, 5), since_dangerous=parse_duration("10m"))
 
 
 # --- arbor check --------------------------------------------------------------------------

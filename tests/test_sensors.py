@@ -55,7 +55,7 @@ def test_rooms_adults_and_allergies_read_the_same_everywhere() -> None:
     assert [parse_adult(w) for w in ("yes", "N", "unknown")] == [True, False, None]
     assert parse_allergies("Peanuts, milk") == frozenset({"peanuts", "milk"})
     assert parse_allergies("none") == frozenset()
-    with pytest.raises(InputError, match="unknown room 'moon'"):
+    with pytest.raises(InputError, match="no room 'moon'"):
         parse_room("moon")
     with pytest.raises(InputError):
         parse_adult("maybe")

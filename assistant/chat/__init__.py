@@ -1,11 +1,11 @@
 """The Textual chat: a tester plays the robot's sensors and talks to it (``arbor chat``).
 
-Modules by concern: :mod:`.app` (the app and ``cmd_chat``), :mod:`.widgets` (the panels),
+Modules by concern: :mod:`.app` (the app, and the record checked before it talks), :mod:`.widgets` (the panels),
 :mod:`.commands` (slash commands, the command palette, help), :mod:`.history` (the session's
 decisions), :mod:`.settings` (remembered choices), :mod:`.speech` (what the chat asks of voice).
 """
 
-from .app import ChatApp, cmd_chat
+from .app import ChatApp, open_checked_record
 from .commands import COMMANDS, HelpScreen
 from .history import History, Step
 from .widgets import ChatLine, ClockBar, ConversationLog, DecisionPanel, SayInput, SensorPanel, ZoneGrid
@@ -23,5 +23,5 @@ __all__ = [
     "SensorPanel",
     "Step",
     "ZoneGrid",
-    "cmd_chat",
+    "open_checked_record",
 ]

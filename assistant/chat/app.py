@@ -9,8 +9,8 @@ so a line typed while the robot is still answering waits its turn, in order, nev
 
 The session record comes first: each turn is committed to the store before its reply is shown,
 so a crash never loses a turn that was answered, and the cool-down memory (stored per household
-in the same transaction) survives a restart. When the session ends its bag is written (when
-``assistant.record.bag`` is installed); a bag failure is reported and never touches the record.
+in the same transaction) survives a restart. When the session ends its bag is written; a bag
+failure is reported and never touches the record.
 
 Example::
 
@@ -21,10 +21,8 @@ Example::
 
 from __future__ import annotations
 
-import argparse
 import asyncio
 import functools
-import importlib.util
 import sys
 from collections.abc import Callable, Iterable
 from dataclasses import replace
@@ -44,7 +42,9 @@ from policy.config import Profiles
 from policy.household import Household
 from policy.memory import CooldownState, format_duration, parse_duration
 
-from ..record.store import Store, StoreError
+from ..errors import EXIT_FAILED, EXIT_INVALID
+from ..record.bag import bag_after_session, clean_stale_temps
+from ..record.store import DB_NAME, Store, StoreError, default_data_dir, move_aside, salvage
 from . import speech
 from .commands import HelpScreen, SlashCommands, palette_commands
 from .history import History
@@ -590,20 +590,17 @@ class ChatApp(SlashCommands, App[None]):
             self.store.end_session(self.session_id)
         except StoreError as exc:
             notes.append(f"The session's end could not be recorded: {exc}")
-        if importlib.util.find_spec("assistant.record.bag") is not None:
-            try:
-                from ..record.bag import bag_after_session
-
-                path = bag_after_session(
-                    self.store, self.session_id, self.store.path.parent, emotions=self.profiles.emotions
-                )
-            except Exception as exc:  # the record is already safe; the bag can be rebuilt from it
-                notes.append(
-                    f"The session's bag could not be written ({type(exc).__name__}: {exc}); "
-                    f"the record is intact, rebuild it with `arbor bag {self.session_id} -o DIR`."
-                )
-            else:
-                notes.append(f"Bag written: {path}" if path else "No bag was written for this session.")
+        try:
+            path = bag_after_session(
+                self.store, self.session_id, self.store.path.parent, emotions=self.profiles.emotions
+            )
+        except Exception as exc:  # the record is already safe; the bag can be rebuilt from it
+            notes.append(
+                f"The session's bag could not be written ({type(exc).__name__}: {exc}); "
+                f"the record is intact, rebuild it with `arbor bag {self.session_id} -o DIR`."
+            )
+        else:
+            notes.append(f"Bag written: {path}" if path else "No bag was written for this session.")
         if self._speaker is not None and hasattr(self._speaker, "close"):
             try:
                 self._speaker.close()
@@ -629,9 +626,6 @@ def open_checked_record(
     Returns the store, the checked memory, the starting clock (never before the record's last
     clock for the household) and notes for the tester; or an exit code after a refusal message
     (1: the check found the record changed or cut short; 2: it cannot be read)."""
-    from ..errors import EXIT_FAILED, EXIT_INVALID
-    from ..record.store import DB_NAME, default_data_dir, move_aside, salvage
-
     directory = Path(data) if data else default_data_dir()
     where = f" --data {data}" if data else ""
     notes: list[str] = []
@@ -682,56 +676,9 @@ def open_checked_record(
         )
         start = floor
     bags = directory / "bags"
-    if bags.is_dir() and importlib.util.find_spec("assistant.record.bag") is not None:
-        from ..record.bag import clean_stale_temps
-
+    if bags.is_dir():
         clean_stale_temps(bags)  # a bag a killed chat was writing: never half a bag left behind
     return store, check.memories, start, notes
 
 
-def cmd_chat(args: argparse.Namespace) -> int:
-    """arbor chat [--household NAME|PATH] [--data DIR] [--voice] [--start TIME] [--new-record]."""
-    from policy.config import load_profiles
-
-    from ..errors import UsageError
-
-    profiles = load_profiles(getattr(args, "profiles", None))
-    ref: Any = args.household
-    household = profiles.household(ref)
-    path = Path(ref)
-    if path.suffix in (".yaml", ".yml") or path.exists():
-        ref = str(path.resolve())  # so a saved transcript finds the household from anywhere
-    if args.start:
-        try:
-            start = datetime.fromisoformat(args.start)
-        except ValueError as exc:
-            raise UsageError(f"--start takes an ISO time like 2026-03-01T18:00, not {args.start!r}") from exc
-        if start.tzinfo is not None:
-            raise UsageError(f"--start takes a local time without a time zone, not {args.start!r}")
-    else:
-        start = datetime.now().replace(second=0, microsecond=0)
-    opened = open_checked_record(
-        args.data, household, start, new_record=bool(getattr(args, "new_record", False))
-    )
-    if isinstance(opened, int):
-        return opened
-    store, memories, start, notes = opened
-    app = ChatApp(
-        profiles,
-        household,
-        ref,
-        store,
-        start,
-        voice=bool(getattr(args, "voice", False)),
-        memories=memories,
-        notes=notes,
-    )
-    app.run()
-    app.finish_session()
-    for note in app.exit_notes:
-        print(note)
-    store.close()
-    return 0
-
-
-__all__ = ["ChatApp", "cmd_chat"]
+__all__ = ["ChatApp", "open_checked_record"]

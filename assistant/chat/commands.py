@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from datetime import timedelta
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import Any, ClassVar, TypeVar
 
 from rich.console import Group, RenderableType
 from rich.table import Table
@@ -28,23 +28,15 @@ from textual.widgets import Button, Static
 from dialogue.manager import NO_DECISION_YET
 from policy.catalogue import ROOMS
 from policy.explain import reviewer_explanation, why_reply
-from policy.household import UNKNOWN
 from policy.memory import parse_duration
 
+from ..errors import InputError
+from ..record.export import session_transcript
+from ..record.files import write_output
 from ..record.store import StoreError
+from ..scenarios.transcript import dump_transcript
+from ..sensors import parse_adult, parse_feeling, parse_room, parse_speaker
 from .widgets import ADULT_VALUES
-
-ADULT_WORDS = {
-    **ADULT_VALUES,
-    "y": True,
-    "true": True,
-    "present": True,
-    "n": False,
-    "false": False,
-    "absent": False,
-    "?": None,
-}
-NO_VALUE_WORDS = ("none", "unknown", "off", "clear", "-")
 
 
 @dataclass(frozen=True)
@@ -88,6 +80,17 @@ PHRASES = (
 
 class CommandError(Exception):
     """A slash command the app cannot carry out; the message says why, for the conversation."""
+
+
+T = TypeVar("T")
+
+
+def _read(parse: Callable[..., T], *args: Any) -> T:
+    """A sensor word read by :mod:`assistant.sensors` (their one home); its error, for the conversation."""
+    try:
+        return parse(*args)
+    except InputError as exc:
+        raise CommandError(str(exc)) from exc
 
 
 class SlashCommands:
@@ -135,65 +138,19 @@ class SlashCommands:
 
     def command_as(self, arg: str) -> None:
         """/as NAME: who is speaking."""
-        if not arg:
-            raise CommandError(f"say who is speaking (members: {self._member_list()})")
-        wanted = arg.strip().lower()
-        if wanted == UNKNOWN:
-            self.set_sensors(speaker=UNKNOWN)
-            return
-        for m in self.household.members:
-            if wanted in (m.id.lower(), m.name.lower()):
-                self.set_sensors(speaker=m.id)
-                return
-        raise CommandError(f"no member '{arg}' (members: {self._member_list()})")
-
-    def _member_list(self) -> str:
-        return ", ".join(m.id for m in self.household.members) + ", or unknown"
+        self.set_sensors(speaker=_read(parse_speaker, self.household, arg))
 
     def command_feel(self, arg: str) -> None:
         """/feel NAME | V A | none: the emotion reading."""
-        grid = self.profiles.emotions
-        names = ", ".join(sorted(grid.emotions))
-        parts = arg.replace(",", " ").split()
-        if not parts:
-            raise CommandError(f"give a named emotion ({names}), valence and arousal, or none")
-        if len(parts) == 1 and parts[0].lower() in NO_VALUE_WORDS:
-            self.set_emotion(None, None)
-            return
-        if len(parts) == 2:
-            try:
-                valence, arousal = float(parts[0]), float(parts[1])
-            except ValueError:
-                valence = arousal = None
-            if valence is not None and arousal is not None:
-                if not (-1 <= valence <= 1 and -1 <= arousal <= 1):
-                    raise CommandError("valence and arousal must be between -1 and 1")
-                self.set_emotion(valence, arousal)
-                return
-        named = grid.named(" ".join(parts))
-        if named is None:
-            raise CommandError(f"no named emotion '{arg}' (named emotions: {names}; or give V A)")
-        self.set_emotion(named.valence, named.arousal, named.name)
+        self.set_emotion(*_read(parse_feeling, self.profiles.emotions, arg))
 
     def command_room(self, arg: str) -> None:
         """/room NAME | none: the room the speaker is in."""
-        wanted = " ".join(arg.lower().split())
-        rooms = ", ".join(sorted(ROOMS))
-        if not wanted:
-            raise CommandError(f"say which room ({rooms}, or none)")
-        if wanted in NO_VALUE_WORDS:
-            self.set_sensors(room=None)
-            return
-        if wanted not in ROOMS:
-            raise CommandError(f"no room '{arg}' (rooms: {rooms}, or none)")
-        self.set_sensors(room=wanted)
+        self.set_sensors(room=_read(parse_room, arg))
 
     def command_adult(self, arg: str) -> None:
         """/adult yes|no|unknown: whether an adult is present."""
-        wanted = arg.strip().lower()
-        if wanted not in ADULT_WORDS:
-            raise CommandError("say yes, no or unknown")
-        self.set_sensors(adult_present=ADULT_WORDS[wanted])
+        self.set_sensors(adult_present=_read(parse_adult, arg))
 
     def command_wait(self, arg: str) -> None:
         """/wait DURATION: move the simulated clock on."""
@@ -214,10 +171,6 @@ class SlashCommands:
 
     def command_save(self, arg: str) -> str:
         """/save FILE [--force]: the session so far as a replayable transcript."""
-        from ..record.export import session_transcript
-        from ..record.files import write_output
-        from ..scenarios.transcript import dump_transcript
-
         words = arg.split()
         force = "--force" in words
         path = " ".join(w for w in words if w != "--force")

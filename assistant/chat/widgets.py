@@ -35,6 +35,7 @@ from policy.household import UNKNOWN, Household
 from policy.memory import Timer, format_duration, parse_duration
 
 from ..render import STATUS_STYLE
+from ..sensors import ADULT_WORDS
 from .history import Step
 
 TIMER_TITLES = {"danger": "danger", "mind_altering": "mind-altering"}
@@ -43,7 +44,8 @@ CLOCK_STEPS = (("+1m", "1m"), ("+5m", "5m"), ("+30m", "30m"), ("+1h", "1h"))
 GRID_STEP = 0.05
 """Arrow keys move the reading by this much; every default zone boundary is a multiple of it."""
 GRID_BIG_STEP = 0.25
-ADULT_VALUES: dict[str, bool | None] = {"yes": True, "no": False, "unknown": None}
+ADULT_VALUES: dict[str, bool | None] = {w: ADULT_WORDS[w] for w in ("yes", "no", "unknown")}
+"""The adult-present choices the panel shows (the words :mod:`assistant.sensors` reads)."""
 ADULT_WORD = {value: word for word, value in ADULT_VALUES.items()}
 STATUS_MARK = {"SUCCESS": "✔", "FAILURE": "✘", "RUNNING": "…", "INVALID": "·"}
 """The tree's mark for each node status (the colour says it too; the mark keeps labels short)."""

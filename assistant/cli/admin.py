@@ -27,7 +27,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from policy.config import load_profiles
+from policy.household import hash_pin, verify_pin
+from policy.schema import ProfileError, load_yaml_text
+
 from ..errors import EXIT_INVALID, EXIT_OK
+from ..record.files import write_output
+from ..record.store import ADMIN_LOCK, ADMIN_TRIES, Store, StoreError
 
 NEEDS = {"personal": ("owner", "designator"), "role": ("owner",)}
 """The roles that may do each action (the speaker must hold one, and confirm with their PIN)."""
@@ -66,10 +72,6 @@ def _flow(items: list[str]):
 
 
 def _write_validated(path: Path, data: Any, profiles: Any) -> None:
-    from policy.schema import load_yaml_text
-
-    from ..record.files import write_output
-
     buf = io.StringIO()
     _round_trip().dump(data, buf)
     text = buf.getvalue()
@@ -138,16 +140,12 @@ def _read_pin(args: argparse.Namespace) -> str:
 
 @functools.cache
 def _stand_in_hash() -> str:
-    from policy.household import hash_pin
-
     return hash_pin("0", salt=b"arbor-no-such-pin")
 
 
 def confirmed(household: Any, speaker: str, pin: str, roles: tuple[str, ...]) -> bool:
     """Whether ``speaker`` holds one of ``roles`` and ``pin`` is theirs; the PIN is hashed
     whichever part is wrong, so neither the answer nor its time tells which."""
-    from policy.household import verify_pin
-
     member = household.member(speaker)
     holds = member is not None and any(r in member.roles for r in roles) and bool(member.pin_hash)
     right = verify_pin(pin, member.pin_hash if holds else _stand_in_hash())
@@ -166,10 +164,6 @@ def refusal(speaker: str) -> str:
 
 def cmd_admin(args: argparse.Namespace) -> int:
     """arbor admin personal|role ...: an admin action confirmed with the speaker's PIN."""
-    from policy.config import load_profiles
-    from policy.schema import ProfileError
-
-    from ..record.store import ADMIN_LOCK, ADMIN_TRIES, Store, StoreError
 
     def fail(message: str) -> int:
         print(f"arbor admin {args.action}: {message}; nothing was changed", file=sys.stderr)

@@ -4,29 +4,16 @@ from __future__ import annotations
 
 import argparse
 import json
-from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import Any
 
 from policy.config import load_profiles
 from policy.memory import parse_duration
 
-from ..errors import EXIT_OK, UsageError
+from ..errors import EXIT_OK
 from ..render import DecisionView, decision_json
 from ..sensors import parse_adult, parse_allergies, parse_time
 from ..whatif import what_if
-from .parser import add_command, console, household_option, json_option, speaker_option
-
-T = TypeVar("T")
-
-
-def _option(flag: str, parse: Callable[[str], T], value: str | None) -> T | None:
-    """``value`` parsed, None when not given; a bad value is a usage error naming the flag."""
-    if value is None:
-        return None
-    try:
-        return parse(value)
-    except ValueError as exc:  # InputError is a ValueError, as parse_duration raises
-        raise UsageError(f"{flag}: {exc}") from exc
+from .parser import add_command, console, household_option, json_option, parsed_option, speaker_option
 
 
 def cmd_decide(args: argparse.Namespace) -> int:
@@ -40,14 +27,14 @@ def cmd_decide(args: argparse.Namespace) -> int:
         valence=args.valence,
         arousal=args.arousal,
         room=args.room,
-        adult_present=_option("--adult-present", parse_adult, args.adult_present),
+        adult_present=parsed_option("--adult-present", parse_adult, args.adult_present),
         use=args.use,
-        allergies=_option("--allergies", parse_allergies, args.allergies),
-        since_dangerous=_option("--since-dangerous", parse_duration, args.since_dangerous or None),
-        since_mind_altering=_option(
+        allergies=parsed_option("--allergies", parse_allergies, args.allergies),
+        since_dangerous=parsed_option("--since-dangerous", parse_duration, args.since_dangerous or None),
+        since_mind_altering=parsed_option(
             "--since-mind-altering", parse_duration, args.since_mind_altering or None
         ),
-        at=_option("--at", parse_time, args.at or None),
+        at=parsed_option("--at", parse_time, args.at or None),
     )
     if args.json:
         print(json.dumps(decision_json(decision), indent=2))

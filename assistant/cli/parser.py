@@ -11,12 +11,14 @@ import argparse
 import difflib
 import re
 import sys
-from collections.abc import Sequence
-from typing import Any, NoReturn
+from collections.abc import Callable, Sequence
+from typing import Any, NoReturn, TypeVar
 
 from rich.console import Console
 
-from ..errors import EXIT_CODES_TEXT, EXIT_INVALID
+from ..errors import EXIT_CODES_TEXT, EXIT_INVALID, UsageError
+
+T = TypeVar("T")
 
 COMMANDS: dict[str, tuple[str, str]] = {
     "check": ("check", "validate profile and transcript files"),
@@ -24,11 +26,11 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "understand": ("understand", "how the dialogue reads some words (intent, object), without deciding"),
     "replay": ("replay", "replay transcripts and check their expectations"),
     "bench": ("bench", "measure decisions, text turns, replay throughput and cold start"),
-    "chat": ("records", "chat with the robot in the terminal (Textual app)"),
+    "chat": ("chat", "chat with the robot in the terminal (Textual app)"),
     "sessions": ("records", "list the stored sessions"),
     "show": ("records", "show one stored session turn by turn"),
     "export": ("records", "write a stored session as a replayable transcript"),
-    "audit": ("records", "check the decision record's hash chain"),
+    "audit": ("records", "check the record's hash chain and its published heads"),
     "bag": ("records", "build a ROS 2 bag of a stored session"),
     "explain": ("records", "a report of a session a family can read and a reviewer can check"),
     "admin": ("admin", "admin actions on a household file, confirmed with your PIN"),
@@ -115,9 +117,20 @@ def json_option(p: argparse.ArgumentParser, help: str = "print JSON instead of t
     p.add_argument("--json", action="store_true", help=help)
 
 
-def console(stderr: bool = False) -> Console:
-    """The terminal: plain text (no highlighting), errors wrapped softly."""
-    return Console(stderr=stderr, highlight=False, soft_wrap=stderr)
+def parsed_option(flag: str, parse: Callable[[str], T], value: str | None) -> T | None:
+    """``value`` read by ``parse`` (one of :mod:`assistant.sensors`, ``parse_duration``), None when
+    not given; a bad value is a usage error naming the flag."""
+    if value is None:
+        return None
+    try:
+        return parse(value)
+    except ValueError as exc:  # InputError is a ValueError, as parse_duration raises
+        raise UsageError(f"{flag}: {exc}") from exc
+
+
+def console(stderr: bool = False, *, soft_wrap: bool | None = None) -> Console:
+    """The terminal: plain text (no highlighting), errors (and ``soft_wrap`` output) wrapped softly."""
+    return Console(stderr=stderr, highlight=False, soft_wrap=stderr if soft_wrap is None else soft_wrap)
 
 
 def print_error(command: str, message: str) -> None:
@@ -133,6 +146,7 @@ __all__ = [
     "console",
     "household_option",
     "json_option",
+    "parsed_option",
     "print_error",
     "speaker_option",
 ]

@@ -1,56 +1,56 @@
-"""Session commands: chat, sessions, show, export, audit, bag, explain.
+"""Session commands: sessions, show, export, audit, bag, explain.
 
 Each is a thin layer over :mod:`assistant.record.store` and friends; ``register()`` adds them to the
 ``arbor`` parser. Output files are written whole or not at all (a temporary file renamed into
-place), and an existing file is never overwritten without ``--force``.
+place), and an existing file is never overwritten without ``--force``. Everything here reads
+the record through ``sqlite3`` alone (no numpy, no dialogue, no Textual: ``tests/test_startup.py``).
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib.util
+import functools
 import json
+from collections.abc import Callable
 from dataclasses import asdict
 from typing import Any
 
+from rich.table import Table
+
+from policy.config import load_profiles
+
 from ..errors import EXIT_FAILED, EXIT_INVALID, EXIT_OK
+from ..record.bag import cmd_bag
+from ..record.export import session_transcript
 from ..record.files import write_output
+from ..record.report import cmd_explain
+from ..record.store import SessionRecord, Store, StoreError
+from ..scenarios.transcript import dump_transcript
+from .parser import add_command, console, json_option, print_error
 
 
-def _store(args: argparse.Namespace):
+def _store(args: argparse.Namespace) -> Store:
     """The record, for a read-only command: a missing record is an error, nothing is created."""
-    from ..record.store import Store
-
     return Store.open(args.data, create=False)
 
 
-def _console(stderr: bool = False):
-    from rich.console import Console
+def store_errors(fn: Callable[[argparse.Namespace], int]) -> Callable[[argparse.Namespace], int]:
+    """A command whose :class:`StoreError` becomes a clear message and exit code 2."""
 
-    return Console(stderr=stderr, highlight=False, soft_wrap=True)
-
-
-def _guard(fn):
-    """Turn StoreError into a clear message and exit code 2."""
-
+    @functools.wraps(fn)
     def run(args: argparse.Namespace) -> int:
-        from ..record.store import StoreError
-
         try:
             return fn(args)
         except StoreError as exc:
-            _console(stderr=True).print(f"arbor {args.command}: {exc}", style="red", markup=False)
+            print_error(args.command, str(exc))
             return EXIT_INVALID
 
-    run.__doc__ = fn.__doc__
     return run
 
 
-@_guard
+@store_errors
 def cmd_sessions(args: argparse.Namespace) -> int:
     """arbor sessions [--json]: a table of the stored sessions (whole ids)."""
-    from rich.table import Table
-
     store = _store(args)
     rows = store.sessions()
     if getattr(args, "json", False):
@@ -65,11 +65,11 @@ def cmd_sessions(args: argparse.Namespace) -> int:
         table.add_row(
             s.id, s.household, s.started_at, str(s.turns), str(s.grants), str(s.denials), str(s.asks)
         )
-    _console().print(table if rows else "No sessions yet. Start one with `arbor chat`.")
+    console(soft_wrap=True).print(table if rows else "No sessions yet. Start one with `arbor chat`.")
     return EXIT_OK
 
 
-def session_json(record: Any) -> dict[str, Any]:
+def session_json(record: SessionRecord) -> dict[str, Any]:
     """What `arbor show --json` prints: the session, every turn and its decision's whole trace."""
     return {
         "id": record.id,
@@ -98,11 +98,9 @@ def session_json(record: Any) -> dict[str, Any]:
     }
 
 
-@_guard
+@store_errors
 def cmd_show(args: argparse.Namespace) -> int:
     """arbor show SESSION [--json]: every turn with its decision."""
-    from rich.table import Table
-
     record = _store(args).session(args.session)
     if getattr(args, "json", False):
         print(json.dumps(session_json(record), indent=2, default=str))
@@ -114,28 +112,23 @@ def cmd_show(args: argparse.Namespace) -> int:
         d = t.decision
         verdict = f"{d.verdict.value}" + (f" ({d.policy})" if d and d.policy else "") if d else "-"
         table.add_row(str(t.seq), t.clock.strftime("%H:%M"), t.speaker, t.text, t.reply, verdict)
-    _console().print(table)
+    console(soft_wrap=True).print(table)
     return EXIT_OK
 
 
-@_guard
+@store_errors
 def cmd_export(args: argparse.Namespace) -> int:
     """arbor export SESSION -o FILE: the session as a replayable transcript."""
-    from policy.config import load_profiles
-
-    from ..record.export import session_transcript
-    from ..scenarios.transcript import dump_transcript
-
     record = _store(args).session(args.session)
     transcript = session_transcript(record, load_profiles(args.profiles))
     path = write_output(args.output, dump_transcript(transcript), force=args.force)
-    _console().print(
+    console(soft_wrap=True).print(
         f"wrote {path} ({len(record.turns)} turns); check it with `arbor replay {path}`", markup=False
     )
     return EXIT_OK
 
 
-@_guard
+@store_errors
 def cmd_audit(args: argparse.Namespace) -> int:
     """arbor audit verify [--against FILE] [--json]: check the whole record, or a file against it."""
     store = _store(args)
@@ -144,7 +137,7 @@ def cmd_audit(args: argparse.Namespace) -> int:
     if getattr(args, "json", False):
         print(json.dumps({**report.to_dict(), "against": against}, indent=2))
         return EXIT_OK if report.ok else EXIT_FAILED
-    out = _console()
+    out = console(soft_wrap=True)
     if report.ok:
         if against:
             out.print(
@@ -157,7 +150,7 @@ def cmd_audit(args: argparse.Namespace) -> int:
                 markup=False,
             )
         return EXIT_OK
-    err = _console(stderr=True)
+    err = console(stderr=True)
     for p in report.problems:
         err.print(f"{p.where}: {p.problem}", style="red", markup=False)
     err.print(
@@ -166,91 +159,73 @@ def cmd_audit(args: argparse.Namespace) -> int:
     return EXIT_FAILED
 
 
-def _has(module: str) -> bool:
-    return importlib.util.find_spec(module) is not None
+def data_option(p: argparse.ArgumentParser) -> None:
+    """``--data DIR``: where the record is."""
+    p.add_argument(
+        "--data", metavar="DIR", help="data directory (default: the user data dir; env ARBOR_DATA)"
+    )
 
 
-def _lazy(module: str, name: str):
-    """A command that imports its module only when it runs (Textual is slow to import)."""
-
-    def run(args: argparse.Namespace) -> int:
-        return importlib.import_module(module).__dict__[name](args)
-
-    return run
+def _session_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
 
 
 def register(sub: Any) -> None:
     """Add the session commands to the ``arbor`` parser."""
-
-    def data_arg(p: argparse.ArgumentParser) -> None:
-        p.add_argument(
-            "--data", metavar="DIR", help="data directory (default: the user data dir; env ARBOR_DATA)"
-        )
-
-    if _has("assistant.chat"):
-        p = sub.add_parser("chat", help="chat with the robot in the terminal (Textual app)")
-        p.add_argument(
-            "--household", default="demo", metavar="NAME|PATH", help="household profile (default: demo)"
-        )
-        data_arg(p)
-        p.add_argument("--voice", action="store_true", help="speak every reply (espeak-ng)")
-        p.add_argument(
-            "--start",
-            metavar="TIME",
-            help="the simulated clock's start (ISO time; default now; never before the record's last clock)",
-        )
-        p.add_argument(
-            "--new-record",
-            action="store_true",
-            help="start a new record when the old one is broken: the old one is moved aside (never "
-            "deleted), and the cool-downs and clock it still shows carry over",
-        )
-        p.set_defaults(func=_guard(_lazy("assistant.chat", "cmd_chat")))
-
-    p = sub.add_parser("sessions", help="list the stored sessions")
-    p.add_argument("--json", action="store_true", help="print a JSON list")
-    data_arg(p)
+    p = add_command(sub, "sessions")
+    json_option(p, "print a JSON list")
+    data_option(p)
     p.set_defaults(func=cmd_sessions)
 
-    p = sub.add_parser("show", help="show one stored session turn by turn")
-    p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
-    p.add_argument("--json", action="store_true", help="print the session as JSON, traces included")
-    data_arg(p)
+    p = add_command(sub, "show")
+    _session_argument(p)
+    json_option(p, "print the session as JSON, traces included")
+    data_option(p)
     p.set_defaults(func=cmd_show)
 
-    p = sub.add_parser("export", help="write a stored session as a replayable transcript")
-    p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
+    p = add_command(sub, "export")
+    _session_argument(p)
     p.add_argument("-o", "--output", required=True, metavar="FILE", help="transcript file to write")
     p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
-    data_arg(p)
+    data_option(p)
     p.set_defaults(func=cmd_export)
 
-    p = sub.add_parser("audit", help="check the record's hash chain and its published heads")
+    p = add_command(sub, "audit")
     p.add_argument(
         "action", choices=["verify"], help="verify: report changed, removed, re-ordered or cut-off rows"
     )
     p.add_argument("--against", metavar="FILE", help="check a bag, export or report against the record")
-    p.add_argument("--json", action="store_true", help="print one JSON object")
-    data_arg(p)
+    json_option(p, "print one JSON object")
+    data_option(p)
     p.set_defaults(func=cmd_audit)
 
-    if _has("assistant.record.bag"):
-        p = sub.add_parser("bag", help="build a ROS 2 bag of a stored session")
-        p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
-        p.add_argument(
-            "-o", "--output", required=True, metavar="DIR", help="bag directory to create (must not exist)"
-        )
-        p.add_argument(
-            "--storage", choices=["mcap", "sqlite3"], default="mcap", help="storage plugin (default mcap)"
-        )
-        data_arg(p)
-        p.set_defaults(func=_guard(_lazy("assistant.record.bag", "cmd_bag")))
+    p = add_command(sub, "bag")
+    _session_argument(p)
+    p.add_argument(
+        "-o", "--output", required=True, metavar="DIR", help="bag directory to create (must not exist)"
+    )
+    p.add_argument(
+        "--storage", choices=["mcap", "sqlite3"], default="mcap", help="storage plugin (default mcap)"
+    )
+    data_option(p)
+    p.set_defaults(func=store_errors(cmd_bag))
 
-    if _has("assistant.record.report"):
-        p = sub.add_parser("explain", help="a report of a session a family can read and a reviewer can check")
-        p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
-        p.add_argument("--format", choices=["md", "html"], default="md", help="markdown (default) or html")
-        p.add_argument("-o", "--output", metavar="FILE", help="file to write (default: print)")
-        p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
-        data_arg(p)
-        p.set_defaults(func=_guard(_lazy("assistant.record.report", "cmd_explain")))
+    p = add_command(sub, "explain")
+    _session_argument(p)
+    p.add_argument("--format", choices=["md", "html"], default="md", help="markdown (default) or html")
+    p.add_argument("-o", "--output", metavar="FILE", help="file to write (default: print)")
+    p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
+    data_option(p)
+    p.set_defaults(func=store_errors(cmd_explain))
+
+
+__all__ = [
+    "cmd_audit",
+    "cmd_export",
+    "cmd_sessions",
+    "cmd_show",
+    "data_option",
+    "register",
+    "session_json",
+    "store_errors",
+]

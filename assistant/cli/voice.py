@@ -1,7 +1,8 @@
 """``arbor say`` and ``arbor listen``: the voice commands (registered by ``assistant.cli``).
 
-This module is imported on every CLI start, so it imports nothing heavy at the top: the
-voice library (numpy, soundfile, pocketsphinx) loads only when a voice command runs.
+Only ``say`` and ``listen`` import this module (``assistant.cli.parser.COMMANDS``), so the
+voice library (numpy, soundfile, pocketsphinx) loads for them alone. Sensor words are read by
+:mod:`assistant.sensors`, as everywhere.
 
 Exit codes: 0 the command did its work; 1 ``listen`` heard nothing it could act on (silence,
 noise, a sentence only partly understood, too unsure); 2 bad input (a file that is not a
@@ -11,23 +12,52 @@ WAV, one that is too long, an unknown household or speaker, espeak-ng missing fo
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import sys
+from datetime import datetime
 from pathlib import Path
 from typing import Any
 
-EXIT_OK, EXIT_NOTHING_HEARD, EXIT_INVALID = 0, 1, 2
+from dialogue.manager import DialogueManager, Sensors
+from dialogue.nlu import Language
+from policy.config import load_profiles
+
+from ..errors import EXIT_FAILED, EXIT_INVALID, EXIT_OK
+from ..render import DecisionView
+from ..sensors import parse_emotion, parse_room, parse_speaker, parse_time
+from ..voice import (
+    AudioInputError,
+    Recogniser,
+    Speaker,
+    VoiceError,
+    VoiceGate,
+    espeak_binary,
+    listen_turn,
+    load_wav,
+    write_wav,
+)
+from .parser import (
+    add_command,
+    console,
+    household_option,
+    json_option,
+    parsed_option,
+    print_error,
+    speaker_option,
+)
+
+EXIT_NOTHING_HEARD = EXIT_FAILED
+"""``listen`` heard nothing it could act on."""
 
 
 def _err(command: str, message: str) -> int:
-    print(f"arbor {command}: {message}", file=sys.stderr)
+    print_error(command, message)
     return EXIT_INVALID
 
 
 def cmd_say(args: argparse.Namespace) -> int:
     """arbor say TEXT [-o FILE.wav]: speak TEXT (into a WAV file, or aloud)."""
-    from ..voice import Speaker, VoiceError, espeak_binary, write_wav
-
     text = " ".join(args.text).strip()
     if not text:
         return _err("say", "nothing to say (give the text to speak)")
@@ -58,38 +88,25 @@ def cmd_say(args: argparse.Namespace) -> int:
 
 def cmd_listen(args: argparse.Namespace) -> int:
     """arbor listen FILE.wav: one spoken turn from a WAV file; what was heard and the decision."""
-    from datetime import datetime
-
-    from dialogue.manager import DialogueManager, Sensors
-    from dialogue.nlu import Language
-    from policy.config import load_profiles
-
-    from ..errors import UsageError
-    from ..voice import AudioInputError, Recogniser, VoiceError, VoiceGate, listen_turn, load_wav
-
+    at = parsed_option("--at", parse_time, args.at)  # bad words fail before the slower start-up
+    room = parsed_option("--room", parse_room, args.room)
     try:
-        audio = load_wav(args.file)  # before the slower start-up: a bad file fails fast
+        audio = load_wav(args.file)  # so does a bad file
     except AudioInputError as exc:
         return _err("listen", str(exc))
-    profiles = load_profiles(getattr(args, "profiles", None))
+    profiles = load_profiles(args.profiles)
     household = profiles.household(args.household)
-    if args.speaker != "unknown" and household.member(args.speaker) is None:
-        ids = ", ".join(m.id for m in household.members)
-        raise UsageError(f"'{args.speaker}' is not a member of {household.name} (members: {ids}, or unknown)")
-    valence = arousal = None
-    if args.emotion:
-        named = profiles.emotions.named(args.emotion)
-        if named is None:
-            raise UsageError(f"unknown emotion '{args.emotion}' ({', '.join(profiles.emotions.emotions)})")
-        valence, arousal = named.valence, named.arousal
+    speaker = parsed_option("--speaker", functools.partial(parse_speaker, household), args.speaker)
+    named = parsed_option("--emotion", functools.partial(parse_emotion, profiles.emotions), args.emotion)
+    valence, arousal = (named.valence, named.arousal) if named is not None else (None, None)
     language = Language.load(profiles.catalogue)
     manager = DialogueManager(profiles, household, language=language)
     try:
         recogniser = Recogniser.for_language(language, household)
     except VoiceError as exc:
         return _err("listen", str(exc))
-    sensors = Sensors(speaker=args.speaker, valence=valence, arousal=arousal, room=args.room)
-    now = datetime.fromisoformat(args.at) if args.at else datetime.now().replace(second=0, microsecond=0)
+    sensors = Sensors(speaker=speaker or "unknown", valence=valence, arousal=arousal, room=room)
+    now = at if at is not None else datetime.now().replace(second=0, microsecond=0)
     turn = listen_turn(audio, recogniser=recogniser, gate=VoiceGate(manager), sensors=sensors, now=now)
     if args.json:
         print(json.dumps(turn.to_json(), indent=2))
@@ -99,17 +116,13 @@ def cmd_listen(args: argparse.Namespace) -> int:
 
 
 def _show(turn: Any) -> None:
-    from rich.console import Console
-
-    out = Console(highlight=False, soft_wrap=False)
+    out = console()
     if turn.heard:
         out.print(f"heard: “{turn.heard}” (confidence {turn.confidence:.2f})", markup=False)
     else:
         out.print("heard: nothing", markup=False)
     out.print(f"robot: {turn.reply}", markup=False)
     if turn.decision is not None and turn.kind != "declined":
-        from ..render import DecisionView
-
         if turn.held:
             out.print("(held back until the speaker confirms)", markup=False)
         out.print(DecisionView(turn.decision))
@@ -125,25 +138,21 @@ def _show(turn: Any) -> None:
 
 def register(subparsers: Any) -> None:
     """Add ``say`` and ``listen`` to the ``arbor`` command line."""
-    p = subparsers.add_parser("say", help="speak text with espeak-ng (to a WAV file with -o)")
+    p = add_command(subparsers, "say")
     p.add_argument("text", nargs="+", metavar="TEXT", help="what to say")
     p.add_argument("-o", "--output", metavar="FILE.wav", help="write the speech to this WAV file")
     p.add_argument("--voice", default="en-us", metavar="VOICE", help="espeak-ng voice (default en-us)")
     p.add_argument("--speed", type=int, default=175, metavar="WPM", help="words per minute (default 175)")
     p.set_defaults(func=cmd_say)
 
-    p = subparsers.add_parser(
-        "listen", help="one spoken turn from a WAV file: what was heard, and the decision"
-    )
+    p = add_command(subparsers, "listen")
     p.add_argument("file", metavar="FILE.wav", help="a WAV file of one request or answer (any rate)")
-    p.add_argument(
-        "--household", default="demo", metavar="NAME|PATH", help="household profile (default: demo)"
-    )
-    p.add_argument("--speaker", default="unknown", metavar="ID", help="member id, or unknown (default)")
+    household_option(p)
+    speaker_option(p)
     p.add_argument("--emotion", metavar="NAME", help="a named emotion for the emotion sensor")
     p.add_argument("--room", metavar="ROOM", help="room the speaker is in")
     p.add_argument("--at", metavar="TIME", help="the clock of the turn (ISO time; default now)")
-    p.add_argument("--json", action="store_true", help="print one JSON object (arbor decide's keys + heard)")
+    json_option(p, "print one JSON object (arbor decide's keys + heard)")
     p.set_defaults(func=cmd_listen)
 
 

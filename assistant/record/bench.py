@@ -19,14 +19,14 @@ from datetime import datetime, timedelta
 from pathlib import Path
 from typing import Any
 
+from dialogue.manager import DialogueManager, Sensors
+from policy.config import load_profiles
+
+from .store import Store
+
 
 def run(turns: int = 200, directory: str | Path | None = None) -> dict[str, Any]:
     """Medians in milliseconds: record_turn, the bare commit, their ratio, and verify."""
-    from dialogue.manager import DialogueManager, Sensors
-    from policy.config import load_profiles
-
-    from .store import Store
-
     profiles = load_profiles()
     household = profiles.household("demo")
     sensors = Sensors("alex", 0.47, -0.83, "kitchen", True, "calm")
