@@ -34,6 +34,7 @@ from textual.pilot import Pilot
 from textual.widgets import Input, RadioButton, Select, Tree
 
 from assistant.chat import COMMANDS, ChatApp, ChatLine, DecisionPanel, HelpScreen, ZoneGrid, speech
+from assistant.chat import app as chat_app
 from assistant.cli import main
 from assistant.record.store import DB_NAME, Store, StoreError
 from assistant.scenarios.replay import Replayer
@@ -363,10 +364,7 @@ async def test_quit_ends_the_session_and_a_bag_failure_keeps_the_record(
         calls.append(session_id)
         raise RuntimeError("no space for the bag")
 
-    fake = types.ModuleType("assistant.record.bag")
-    fake.__spec__ = importlib.machinery.ModuleSpec("assistant.record.bag", None)
-    fake.bag_after_session = bag_after_session  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, "assistant.record.bag", fake)
+    monkeypatch.setattr(chat_app, "bag_after_session", bag_after_session)  # a disk that fills up
     async with app.run_test(size=SIZE) as pilot:
         await enter(pilot, "bring me the tv remote")
         await enter(pilot, "/quit")
@@ -381,7 +379,6 @@ async def test_quit_ends_the_session_and_a_bag_failure_keeps_the_record(
 
 async def test_ending_the_session_writes_its_bag(app: ChatApp, store: Store) -> None:
     """A chat session writes its bag (built from the record) when it ends."""
-    pytest.importorskip("assistant.record.bag")
     async with app.run_test(size=SIZE) as pilot:
         await enter(pilot, "bring me the tv remote")
         await pilot.press("ctrl+q")

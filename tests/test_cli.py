@@ -95,6 +95,21 @@ def test_decide_exits_2_for_a_clock_no_cool_down_can_be_counted_from(at: str, ca
     assert f"--at: {at}" in err and "out of range" in err and "Traceback" not in err, err
 
 
+@pytest.mark.parametrize(
+    ("option", "value", "said"),
+    [
+        ("--at", "bad", "is not a time like"),
+        ("--at", "9999-12-31T23:59", "out of range"),
+        ("--room", "moon", "no room"),
+    ],
+)
+def test_listen_reads_its_sensor_words_as_decide_does(tmp_path: Path, option, value, said, capsys) -> None:
+    """A bad --at or --room of ``arbor listen`` is a usage error naming the option, before any audio is read."""
+    code, _, err = _run(capsys, "listen", str(tmp_path / "none.wav"), option, value)
+    assert code == EXIT_INVALID
+    assert f"{option}: " in err and said in err and "Traceback" not in err, err
+
+
 def test_what_if_refuses_a_clock_out_of_range_from_python(profiles: Profiles) -> None:
     with pytest.raises(InputError, match="out of range"):
         what_if(profiles, "book", at=datetime(1, 1, 1, 0, 5), since_dangerous=parse_duration("10m"))

@@ -431,7 +431,7 @@ class Store:
             except OSError as exc:
                 raise StoreError(f"cannot create {self.path}: {exc.strerror}") from exc
         try:
-            db = self.conn = sqlite3.connect(str(self.path), timeout=10)
+            db = self.conn = sqlite3.connect(str(self.path), timeout=10)  # self.db (the schema) wraps it
             tables = _table_names(db)
         except sqlite3.DatabaseError as exc:
             raise StoreError(f"{self.path} is not an Arbor database (damaged or not SQLite: {exc})") from exc
@@ -993,11 +993,8 @@ class Store:
     def session(self, ref: str) -> SessionRecord:
         """A whole session with its turns and decisions; an undecodable row is RecordUnreadable."""
         sid = self.resolve(ref)
-        s = self.conn.execute(
-            "select household, household_ref, app, started_at, ended_at, clock_start, memory_at_start "
-            "from sessions where id = ?",
-            [sid],
-        ).fetchone()
+        found = self.conn.execute("select * from sessions where id = ?", [sid])
+        s = dict(zip([c[0] for c in found.description], found.fetchone(), strict=True))
         turns = []
         for row in self.conn.execute(
             """
@@ -1036,22 +1033,24 @@ class Store:
                     chain_hash=row[10],
                 )
             )
-        at_start = _decode(s[6] or "{}", f"the memory at the start of session {sid}", self.path)
+        at_start = _decode(
+            s["memory_at_start"] or "{}", f"the memory at the start of session {sid}", self.path
+        )
         try:
             memory = {k: _state(v, f"session {sid}", self.path) for k, v in dict(at_start).items()}
-            household_ref = json.loads(s[1])
-            clock_start = datetime.fromisoformat(s[5])
+            household_ref = json.loads(s["household_ref"])
+            clock_start = datetime.fromisoformat(s["clock_start"])
         except RecordUnreadable:
             raise
         except (TypeError, ValueError) as exc:
             raise RecordUnreadable(f"{self.path}: session {sid} cannot be read ({exc}); {INSPECT}") from exc
         return SessionRecord(
             id=sid,
-            household=s[0],
+            household=s["household"],
             household_ref=household_ref,
-            app=s[2],
-            started_at=s[3],
-            ended_at=s[4],
+            app=s["app"],
+            started_at=s["started_at"],
+            ended_at=s["ended_at"],
             clock_start=clock_start,
             memory_at_start=memory,
             turns=tuple(turns),
