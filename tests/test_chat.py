@@ -8,7 +8,6 @@ command in a pseudo-terminal and kills it with SIGKILL mid-session (policy refer
 from __future__ import annotations
 
 import fcntl
-import importlib.machinery
 import io
 import json
 import os
@@ -21,7 +20,6 @@ import sys
 import termios
 import threading
 import time
-import types
 from collections.abc import Iterator
 from datetime import datetime, timedelta
 from pathlib import Path
@@ -33,12 +31,14 @@ from textual.geometry import Region
 from textual.pilot import Pilot
 from textual.widgets import Input, RadioButton, Select, Tree
 
-from assistant.chat import COMMANDS, ChatApp, ChatLine, DecisionPanel, HelpScreen, ZoneGrid, speech
+from assistant.chat import COMMANDS, ChatApp, ChatLine, DecisionPanel, HelpScreen, ZoneGrid
 from assistant.chat import app as chat_app
 from assistant.cli import main
 from assistant.record.store import DB_NAME, Store, StoreError
 from assistant.scenarios.replay import Replayer
 from assistant.scenarios.transcript import load_transcript
+from assistant.voice.api import Availability, Voice, VoiceUnavailable
+from dialogue.confirm import Heard
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import Profiles
 
@@ -388,36 +388,47 @@ async def test_ending_the_session_writes_its_bag(app: ChatApp, store: Store) -> 
     assert bag_dir.is_dir() and any(bag_dir.iterdir())
 
 
+class QuietVoice(Voice):
+    """The real voice layer (gate, availability, speaking) with no recogniser built, no audio
+    played, and a scripted microphone: ``said`` collects the replies, ``utterances`` are heard."""
+
+    def __init__(self, manager, *, speak=True, utterances=(), no_microphone=None, **kw):
+        super().__init__(manager, speak=speak, listen=False, play=False, **kw)
+        self.said: list[str] = []
+        self.utterances = list(utterances)
+        self.no_microphone = no_microphone
+
+    def speak(self, text: str) -> None:
+        self.said.append(text)
+        super().speak(text)
+
+    def record(self, **kw):
+        if self.no_microphone:
+            raise VoiceUnavailable(self.no_microphone)
+        return self.utterances.pop(0)
+
+    def hear(self, audio):
+        return Heard(audio, confidence=0.95)
+
+
 async def test_voice_speaks_replies_and_push_to_talk_says_when_there_is_no_microphone(
-    profiles: Profiles, store: Store, monkeypatch: pytest.MonkeyPatch
+    profiles: Profiles, store: Store
 ) -> None:
-    """--voice speaks every reply through assistant.voice; push-to-talk without a microphone says so."""
-    spoken: list[str] = []
+    """--voice speaks every reply through the voice layer; push-to-talk without a microphone says so."""
+    layers: list[QuietVoice] = []
 
-    class Speaker:
-        def say(self, text: str) -> None:
-            spoken.append(text)
+    def layer(manager, **kw):
+        layers.append(QuietVoice(manager, no_microphone="no default input device", **kw))
+        return layers[-1]
 
-    def record_from_microphone():
-        raise OSError("no default input device")
-
-    fake = types.ModuleType("assistant.voice")
-    fake.__spec__ = importlib.machinery.ModuleSpec("assistant.voice", None)
-    fake.Speaker = Speaker  # type: ignore[attr-defined]
-    fake.record_from_microphone = record_from_microphone  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, "assistant.voice", fake)
-    speech.clear_caches()
-    try:
-        app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice=True)
-        async with app.run_test(size=SIZE) as pilot:
-            await enter(pilot, "bring me the tv remote")
-            assert spoken == [robot_lines(app)[-1].text]
-            await pilot.press("ctrl+t")
-            await app.workers.wait_for_complete()
-            await settle(pilot)
-            assert notes(app)[-1] == "Push-to-talk: No microphone could be used: no default input device"
-    finally:
-        speech.clear_caches()
+    app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice=True, voice_layer=layer)
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "bring me the tv remote")
+        assert layers[0].said == [robot_lines(app)[-1].text]
+        await pilot.press("ctrl+t")
+        await app.workers.wait_for_complete()
+        await settle(pilot)
+        assert notes(app)[-1] == "Push-to-talk: no default input device"
 
 
 # --- the screen as the terminal shows it -------------------------------------------------
@@ -743,39 +754,43 @@ async def test_voice_says_plainly_when_replies_cannot_be_heard_or_there_is_no_mi
     """Issue 14: with --voice the chat asks the voice layer whether audio can be played and
     recorded here, and says so on screen, instead of "voice on (aplay)"."""
 
-    class Status:
-        def __init__(self, message: str) -> None:
-            self.available, self.message = False, message
+    class NoDevices(QuietVoice):
+        @property
+        def speech(self):
+            return Availability(False, "no sound card found")
 
-    class Speaker:
-        status = "voice on (aplay)"
+        @property
+        def microphone(self):
+            return Availability(False, "no microphone found")
 
-        def say(self, text: str) -> None:
-            pass
+    app = ChatApp(
+        profiles, profiles.household("demo"), "demo", store, START, voice=True, voice_layer=NoDevices
+    )
+    async with app.run_test(size=(80, 24)) as pilot:
+        await settle(pilot)
+        said = notes(app)
+        assert "Voice: replies cannot be heard here: no sound card found" in said
+        assert "Push-to-talk: no microphone found" in said
+        assert "voice on (aplay)" not in " ".join(said)
+        rows = " ".join(screen_rows(app))
+        assert "no sound card found" in words(rows)  # on screen, not scrolled away
 
-    voice = types.ModuleType("assistant.voice")
-    voice.__spec__ = importlib.machinery.ModuleSpec("assistant.voice", None, is_package=True)
-    api = types.ModuleType("assistant.voice.api")
-    api.__spec__ = importlib.machinery.ModuleSpec("assistant.voice.api", None)
-    api.Speaker = Speaker  # type: ignore[attr-defined]
-    api.speech_availability = lambda speaker: Status("no sound card found")  # type: ignore[attr-defined]
-    api.microphone_availability = lambda: Status("no microphone found")  # type: ignore[attr-defined]
-    api.record_from_microphone = lambda: None  # type: ignore[attr-defined]
-    monkeypatch.setitem(sys.modules, "assistant.voice", voice)
-    monkeypatch.setitem(sys.modules, "assistant.voice.api", api)
-    speech.clear_caches()
-    try:
-        app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice=True)
-        async with app.run_test(size=(80, 24)) as pilot:
-            await settle(pilot)
-            said = notes(app)
-            assert "Voice: replies cannot be heard here: no sound card found" in said
-            assert "Push-to-talk: no microphone found" in said
-            assert "voice on (aplay)" not in " ".join(said)
-            rows = " ".join(screen_rows(app))
-            assert "no sound card found" in words(rows)  # on screen, not scrolled away
-    finally:
-        speech.clear_caches()
+
+def test_without_a_sound_card_the_voice_layer_says_replies_cannot_be_heard(monkeypatch, tmp_path) -> None:
+    """Issue 14: a player being installed is not a device to play on: with ALSA reporting no
+    card, speech availability says so (the real check, not a stand-in)."""
+    from assistant.voice.speech import audio_output_problem
+
+    assert audio_output_problem(None) is not None
+    cards = tmp_path / "cards"
+    cards.write_text("--- no soundcards ---\n")
+    real_path = Path
+
+    def fake_path(*parts):
+        return cards if parts == ("/proc/asound/cards",) else real_path(*parts)
+
+    monkeypatch.setattr("assistant.voice.speech.Path", fake_path)
+    assert "no sound card" in audio_output_problem(["/usr/bin/aplay", "-q", "-"])
 
 
 def test_a_bad_start_time_is_a_usage_error(tmp_path: Path) -> None:
@@ -985,34 +1000,46 @@ def test_a_cool_down_started_after_wait_holds_after_a_kill_and_a_restart(tmp_pat
 
 
 async def test_push_to_talk_holds_a_risky_grant_until_the_speaker_confirms(
-    profiles: Profiles, store: Store, monkeypatch: pytest.MonkeyPatch
+    profiles: Profiles, store: Store
 ) -> None:
     """Issue 5: a spoken grant of a mind-altering object is confirmed first ("Did you say the
     beer?"); the chat's push-to-talk goes through the voice gate, not straight to the dialogue."""
-    voice = pytest.importorskip("assistant.voice")
-    heard = iter(["could I have a beer", "yes"])
 
-    class Heard:
-        def __init__(self, text: str) -> None:
-            self.text, self.confidence = text, 0.95
+    def layer(manager, **kw):
+        return QuietVoice(manager, utterances=["could I have a beer", "yes"], **kw)
 
-    monkeypatch.setattr(voice, "record_from_microphone", lambda *a, **k: Heard(next(heard)), raising=False)
-    speech.clear_caches()
-    try:
-        app = ChatApp(profiles, profiles.household("demo"), "demo", store, START)
-        async with app.run_test(size=SIZE) as pilot:
-            await enter(pilot, "/as alex")
-            await enter(pilot, "/feel calm")
-            await pilot.press("ctrl+t")
-            await app.workers.wait_for_complete()
-            await settle(pilot)
-            assert "Did you say the beer?" in robot_lines(app)[-1].text
-            await pilot.press("ctrl+t")
-            await app.workers.wait_for_complete()
-            await settle(pilot)
-            assert "beer" in robot_lines(app)[-1].text.lower()
-        record = store.session(app.session_id)
-        assert [t.text for t in record.turns][-2:] == ["could I have a beer", "yes"]
-        assert record.turns[-2].reply == "Did you say the beer?" and record.turns[-1].decision is None
-    finally:
-        speech.clear_caches()
+    app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice_layer=layer)
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "/as alex")
+        await enter(pilot, "/feel calm")
+        await pilot.press("ctrl+t")
+        await app.workers.wait_for_complete()
+        await settle(pilot)
+        assert "Did you say the beer?" in robot_lines(app)[-1].text
+        await pilot.press("ctrl+t")
+        await app.workers.wait_for_complete()
+        await settle(pilot)
+        assert "beer" in robot_lines(app)[-1].text.lower()
+    record = store.session(app.session_id)
+    assert [t.text for t in record.turns][-2:] == ["could I have a beer", "yes"]
+    assert record.turns[-2].reply == "Did you say the beer?" and record.turns[-1].decision is None
+
+
+async def test_a_typed_yes_answers_the_gates_question(profiles: Profiles, store: Store) -> None:
+    """Issue 13: while the gate asks "Did you say the beer?", a typed yes goes through the gate
+    too (the held grant is released), not to the dialogue as a new turn."""
+
+    def layer(manager, **kw):
+        return QuietVoice(manager, utterances=["could I have a beer"], **kw)
+
+    app = ChatApp(profiles, profiles.household("demo"), "demo", store, START, voice_layer=layer)
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "/as alex")
+        await enter(pilot, "/feel calm")
+        await pilot.press("ctrl+t")
+        await app.workers.wait_for_complete()
+        await settle(pilot)
+        assert "Did you say the beer?" in robot_lines(app)[-1].text
+        await enter(pilot, "yes")
+        assert "beer" in robot_lines(app)[-1].text.lower()
+        assert "Did you say" not in robot_lines(app)[-1].text

@@ -2,7 +2,8 @@
 
 Modules by concern: :mod:`.app` (the app, and the record checked before it talks), :mod:`.widgets` (the panels),
 :mod:`.commands` (slash commands, the command palette, help), :mod:`.history` (the session's
-decisions), :mod:`.settings` (remembered choices), :mod:`.speech` (what the chat asks of voice).
+decisions), :mod:`.settings` (remembered choices); the voice is reached through
+:mod:`assistant.voice.api` alone.
 """
 
 from .app import ChatApp, open_checked_record

@@ -45,7 +45,7 @@ from policy.memory import CooldownState, format_duration, parse_duration
 from ..errors import EXIT_FAILED, EXIT_INVALID
 from ..record.bag import bag_after_session, clean_stale_temps
 from ..record.store import DB_NAME, Store, StoreError, default_data_dir, move_aside, salvage
-from . import speech
+from ..voice.api import Voice, VoiceUnavailable
 from .commands import HelpScreen, SlashCommands, palette_commands
 from .history import History
 from .settings import VIEWS, ChatSettings, load_settings, save_settings
@@ -114,6 +114,7 @@ class ChatApp(SlashCommands, App[None]):
         *,
         memories: dict[str, CooldownState] | None = None,
         notes: list[str] | tuple[str, ...] = (),
+        voice_layer: Callable[..., Any] = Voice,
     ) -> None:
         super().__init__()
         self.start_notes = tuple(notes)
@@ -144,8 +145,10 @@ class ChatApp(SlashCommands, App[None]):
         """Which panel a narrow terminal shows."""
         self._queue: asyncio.Queue[Callable[[], Any]] = asyncio.Queue()
         self._draining = False
-        self._speaker: Any | None = None
-        self._gate: Any | None = None
+        self._make_voice = voice_layer
+        """Builds the voice layer (``assistant.voice.api.Voice``) for this conversation; tests
+        pass their own with the same interface."""
+        self._voice: Any | None = None
         self._finished = False
         self._choices_live = False
 
@@ -192,13 +195,27 @@ class ChatApp(SlashCommands, App[None]):
             self._start_voice()
         self._choices_live = True
 
+    def _voice_layer(self) -> Any:
+        """The voice layer in front of this conversation's dialogue (built on first use; it
+        speaks only with ``--voice``)."""
+        if self._voice is None:
+            self._voice = self._make_voice(self.manager, speak=self.voice)
+        return self._voice
+
     def _start_voice(self) -> None:
-        self._speaker, message = speech.start_speaker()
-        self._tell(message, error=self._speaker is None or "cannot" in message)
-        if self._speaker is not None and speech.microphone() is not None:
-            problem = speech.microphone_problem()
-            if problem:
-                self._tell(f"Push-to-talk: {problem}", error=True)
+        try:
+            voice = self._voice_layer()
+        except Exception as exc:  # a voice failure must never stop the chat
+            self._tell(f"Voice could not start: {exc}", error=True)
+            return
+        out = voice.speech
+        if out.available:
+            self._tell(f"Voice: {out.message}")
+        else:
+            self._tell(f"Voice: replies cannot be heard here: {out.message}", error=True)
+        mic = voice.microphone
+        if not mic.available:
+            self._tell(f"Push-to-talk: {mic.message}", error=True)
 
     def _tell(self, message: str, *, error: bool = False, key: str | None = None) -> None:
         """A note in the conversation that is also shown on screen at once (a toast)."""
@@ -341,16 +358,14 @@ class ChatApp(SlashCommands, App[None]):
         if self.view != "talk":
             self.set_view("talk", keep=False)  # a narrow terminal shows the reply
         sensors, now = self.sensors, self.clock
-        if spoken is not None:
-            gate = self._voice_gate()
-            heard = gate.handle_text(
-                text,
-                sensors,
-                now,
-                confidence=float(getattr(spoken, "confidence", 1.0)),
-                rival=str(getattr(spoken, "rival", "") or ""),
-                rival_margin=getattr(spoken, "rival_margin", None),
-            )
+        voice = self._voice
+        asking = voice is not None and (voice.gate.held is not None or voice.gate.choice is not None)
+        if spoken is not None or asking:
+            # Heard words, or typed words while the gate asks "Did you say ...?", go through the gate.
+            if spoken is not None:
+                heard = voice.respond(spoken, sensors, now)
+            else:
+                heard = voice.respond_text(text, sensors, now)
             if heard.turn is not None and heard.kind not in ("confirmed", "declined", "not_heard"):
                 turn = replace(heard.turn, text=text, reply=heard.reply)
             else:  # a "yes"/"no" to "Did you say ...?": the decision was recorded with the request
@@ -374,19 +389,9 @@ class ChatApp(SlashCommands, App[None]):
         else:
             log.reply(turn.reply, verdict="info", title="Robot")
         self._refresh_views()
-        if self._speaker is not None:
-            try:
-                self._speaker.say(turn.reply)
-            except Exception as exc:  # speaking is a courtesy; the record and the screen hold the reply
-                log.note(f"Voice output failed: {exc}", kind="error")
-                self._speaker = None
+        if self.voice and voice is not None:
+            voice.speak(turn.reply)  # never raises, never blocks; the record and the screen hold it
         return turn
-
-    def _voice_gate(self) -> Any:
-        """The voice layer's confirmation gate in front of this session's dialogue manager."""
-        if self._gate is None:
-            self._gate = speech.make_gate(self.manager)
-        return self._gate
 
     def _refresh_views(self) -> None:
         """Send the state down to the widgets that show it; every panel names the same person."""
@@ -495,8 +500,6 @@ class ChatApp(SlashCommands, App[None]):
         yield from palette_commands(self)
 
     def check_action(self, action: str, parameters: tuple[object, ...]) -> bool | None:
-        if action == "talk":  # push-to-talk exists only where assistant.voice offers a microphone
-            return speech.microphone() is not None
         return True
 
     def help_keys(self) -> list[tuple[str, str]]:
@@ -538,22 +541,23 @@ class ChatApp(SlashCommands, App[None]):
 
     def action_talk(self) -> None:
         """Push-to-talk: record one utterance from the microphone and say it (when voice is installed)."""
-        record = speech.microphone()
-        if record is None:
-            self._tell("Push-to-talk is not available (assistant.voice is not installed).", error=True)
+        try:
+            voice = self._voice_layer()
+        except Exception as exc:  # a voice failure must never stop the chat
+            self._tell(f"Push-to-talk: voice could not start: {exc}", error=True, key="talk")
             return
         self.conversation.note("Listening…", key="talk")
-        self.run_worker(lambda: self._listen(record), thread=True, exclusive=True, group="talk")
+        self.run_worker(lambda: self._listen(voice), thread=True, exclusive=True, group="talk")
 
-    def _listen(self, record: Callable[[], Any]) -> None:
+    def _listen(self, voice: Any) -> None:
+        """Record one utterance and hear it in the gate's current context (a worker thread)."""
         try:
-            result = record()
-        except Exception as exc:  # no microphone, no audio stack: say so in the conversation
-            unavailable = getattr(speech.voice_module(), "VoiceUnavailable", None)
-            if isinstance(unavailable, type) and isinstance(exc, unavailable):
-                self.call_from_thread(self._heard, None, str(exc))  # the voice layer's own words
-            else:
-                self.call_from_thread(self._heard, None, f"No microphone could be used: {exc}")
+            result = voice.hear(voice.record())
+        except VoiceUnavailable as exc:  # the voice layer's own words: no microphone, no recogniser
+            self.call_from_thread(self._heard, None, str(exc))
+            return
+        except Exception as exc:  # no audio stack: say so in the conversation
+            self.call_from_thread(self._heard, None, f"No microphone could be used: {exc}")
             return
         text = getattr(result, "text", result)
         self.call_from_thread(self._heard, str(text).strip() if text else None, None, result)
@@ -563,12 +567,6 @@ class ChatApp(SlashCommands, App[None]):
             self._tell(f"Push-to-talk: {problem}", error=True, key="talk")
         elif not text:
             self._tell("Push-to-talk: nothing was heard (is there a microphone?).", error=True, key="talk")
-        elif not speech.has_gate():
-            self._tell(
-                "Push-to-talk: the voice layer has no confirmation gate, so nothing heard is acted on.",
-                error=True,
-                key="talk",
-            )
         else:
             self.conversation.note("Push-to-talk: heard you.", key="talk")
             self.enqueue(text, spoken=result)
@@ -601,12 +599,12 @@ class ChatApp(SlashCommands, App[None]):
             )
         else:
             notes.append(f"Bag written: {path}" if path else "No bag was written for this session.")
-        if self._speaker is not None and hasattr(self._speaker, "close"):
+        if self._voice is not None:
             try:
-                self._speaker.close()
+                self._voice.close()
             except Exception as exc:  # leaving must not fail for the voice's sake
                 notes.append(f"Voice output did not close cleanly: {exc}")
-            self._speaker = None
+            self._voice = None
         self.exit_notes.extend(notes)
         if self.is_running:
             for note in notes:

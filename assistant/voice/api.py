@@ -30,7 +30,7 @@ from dialogue.confirm import Heard, VoiceGate, VoiceTurn
 from dialogue.manager import DialogueManager, Sensors
 
 from .errors import VoiceUnavailable
-from .speech import DEFAULT_SPEED, DEFAULT_VOICE, Speaker, espeak_binary
+from .speech import DEFAULT_SPEED, DEFAULT_VOICE, Speaker, audio_output_problem, espeak_binary
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from collections.abc import Iterable
@@ -50,11 +50,16 @@ class Availability:
 
 def speech_availability(speaker: Speaker | None = None) -> Availability:
     """Whether replies can be spoken (espeak-ng installed), and how they will be heard."""
-    if speaker is not None:
-        return Availability(speaker.available, speaker.status)
-    if espeak_binary() is None:
-        return Availability(False, "voice off: espeak-ng is not installed (apt-get install espeak-ng)")
-    return Availability(True, "voice on")
+    if speaker is None:
+        if espeak_binary() is None:
+            return Availability(False, "voice off: espeak-ng is not installed (apt-get install espeak-ng)")
+        return Availability(True, "voice on")
+    if not speaker.available:
+        return Availability(False, speaker.status)
+    problem = audio_output_problem(speaker.player)
+    if problem is not None:
+        return Availability(False, f"{problem}; replies are synthesised but not heard")
+    return Availability(True, speaker.status)
 
 
 def microphone_availability() -> Availability:

@@ -9,6 +9,7 @@ espeak-ng's start (the reply-latency benchmark's last step).
 from __future__ import annotations
 
 import contextlib
+import os
 import queue
 import shutil
 import subprocess
@@ -113,6 +114,26 @@ def audio_player() -> list[str] | None:
         path = shutil.which(name)
         if path:
             return [path, *args]
+    return None
+
+
+def audio_output_problem(player: list[str] | None) -> str | None:
+    """Why ``player`` cannot be heard here (no sound card, no sound server), or None when it can
+    (or this cannot tell). A player being installed is not the same as a device to play on."""
+    if player is None:
+        return "no audio player is installed (alsa-utils' aplay or pulseaudio-utils' paplay)"
+    name = Path(player[0]).name
+    if name == "paplay":
+        runtime = os.environ.get("XDG_RUNTIME_DIR")
+        if os.environ.get("PULSE_SERVER") or (runtime and Path(runtime, "pulse", "native").exists()):
+            return None
+        return "no PulseAudio sound server is running"
+    try:
+        cards = Path("/proc/asound/cards").read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return "no sound card found (ALSA reports none)"
+    if not cards.strip() or "no soundcards" in cards.lower():
+        return "no sound card found (ALSA reports none)"
     return None
 
 
