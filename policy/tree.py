@@ -135,8 +135,9 @@ class Context:
 
 
 @dataclass(frozen=True)
-class Answers:
-    """Blackboard ``answers``: what the requester said in reply to questions."""
+class KnownAnswers:
+    """Blackboard ``answers``: what the requester said in reply to questions (the dialogue's
+    :class:`dialogue.nlu.Answers` reads them out of words; this is what the tree is given)."""
 
     intended_use: StatedUse | None
     allergies: frozenset[str] | None
@@ -193,7 +194,7 @@ class GatherKnowledge(py_trees.behaviour.Behaviour):
         household: Household = _STORAGE[K_HOUSEHOLD]
         emotion: Emotion = _STORAGE[K_EMOTION]
         context: Context = _STORAGE[K_CONTEXT]
-        answers: Answers = _STORAGE[K_ANSWERS]
+        answers: KnownAnswers = _STORAGE[K_ANSWERS]
         now = _STORAGE[K_CLOCK]
         request_at = _STORAGE[K_REQUEST].at
         if type(now) is not datetime or type(request_at) is not datetime:
@@ -468,7 +469,7 @@ class PolicyEngine:
         allergies = s.allergies
         if isinstance(allergies, frozenset | set | list | tuple):
             allergies = frozenset(" ".join(str(a).lower().split()) for a in allergies)
-        bb.answers = Answers(s.intended_use, allergies)
+        bb.answers = KnownAnswers(s.intended_use, allergies)
         bb.memory = s.memory
         bb.clock = s.now
         bb.judgement = None

@@ -16,8 +16,7 @@ from dialogue.turn import Sensors
 from policy.config import Profiles
 from policy.household import Household
 
-from ..scenarios.transcript import Expect, SenseTurn, Transcript, UserTurn, WaitTurn
-from ..scenarios.transcript import Turn as TranscriptTurn
+from ..scenarios.transcript import Expect, ScriptStep, SenseTurn, Transcript, UserTurn, WaitTurn
 from .store import SessionRecord
 
 
@@ -55,7 +54,7 @@ def _sense_changes(before: Sensors | None, now: Sensors) -> tuple[tuple[str, Any
     return tuple(changes)
 
 
-def _prelude(record: SessionRecord, household: Household) -> tuple[list[TranscriptTurn], datetime]:
+def _prelude(record: SessionRecord, household: Household) -> tuple[list[ScriptStep], datetime]:
     """Turns that re-create the timers still running when the session started."""
     events = []
     for requester, state in record.memory_at_start.items():
@@ -64,7 +63,7 @@ def _prelude(record: SessionRecord, household: Household) -> tuple[list[Transcri
                 speaker = requester if household.member(requester) is not None else "unknown"
                 events.append((timer.started, speaker, timer.object))
     events.sort()
-    turns: list[TranscriptTurn] = []
+    turns: list[ScriptStep] = []
     if not events:
         return turns, record.clock_start
     start = events[0][0]

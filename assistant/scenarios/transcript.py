@@ -90,7 +90,8 @@ class WaitTurn:
     line: int = 0
 
 
-Turn = SenseTurn | UserTurn | WaitTurn
+ScriptStep = SenseTurn | UserTurn | WaitTurn
+"""One step of a transcript: a sensor change, a line said, or a wait (not a dialogue ``Turn``)."""
 
 
 @dataclass(frozen=True)
@@ -102,7 +103,7 @@ class Transcript:
     household_ref: Any
     """As written: a profile name, a path, or the inline mapping."""
     start: datetime
-    turns: tuple[Turn, ...]
+    turns: tuple[ScriptStep, ...]
     source: str = "<inline>"
     meta: dict[str, Any] = field(default_factory=dict)
 
@@ -231,7 +232,7 @@ def parse_transcript(data: Any, source: str, profiles: Profiles) -> Transcript:
         if f.has("start") and data["start"] is not None
         else DEFAULT_START
     )
-    turns: list[Turn] = []
+    turns: list[ScriptStep] = []
     clock = start
     for _i, item, where in f.items("turns", required=True):
         if not isinstance(item, dict):
