@@ -562,11 +562,9 @@ million words) are real words, never taken as typos: "wife" is not "wine", "chop
 
 @functools.cache
 def is_common_word(word: str) -> bool:
-    """Whether ``word`` is a common English word (wordfreq, bundled data, no network)."""
-    try:
-        from wordfreq import zipf_frequency
-    except ImportError:  # without wordfreq every word may be a typo (the old, looser rule)
-        return False
+    """Whether ``word`` is a common English word (wordfreq, a dependency; bundled data, no network)."""
+    from wordfreq import zipf_frequency  # loaded on the first fuzzy look-up, not at start-up
+
     return zipf_frequency(word, "en") >= COMMON_WORD_ZIPF
 
 
