@@ -16,7 +16,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any
 
-from dialogue.manager import _people_words
+from dialogue.language import household_words
 from dialogue.nlu import Answers, Language, ObjectMention
 from policy.config import Profiles
 
@@ -93,7 +93,7 @@ def understand(
     who = parse_speaker(home, speaker)
     language = Language.load(profiles.catalogue)
     answers = Answers(language)
-    u = language.understand(text, need_explicit=True, people=_people_words(home))
+    u = language.understand(text, need_explicit=True, people=household_words(home))
     template = language.fetch_template(u.text) if u.text else None
     return Reading(
         said=text,

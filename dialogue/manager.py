@@ -22,6 +22,7 @@ from policy.rules import StatedUse
 from policy.tree import PolicyEngine, Situation
 
 from .help import AlertReason, HelpAlert, HelpOffer, make_alert, names_phrase, read_offer_answer
+from .language import household_words, member_words
 from .nlu import Answers, Language, ObjectMention, Understanding
 from .turn import Sensors, Turn
 
@@ -90,7 +91,7 @@ class DialogueManager:
         """The conversation's last decision, whoever asked (what the panels show)."""
         self.offer: HelpOffer | None = None
         """An offer to get someone, open until that speaker's next turn."""
-        self._people = _people_words(household)
+        self._people = household_words(household)
         self._adults, self._minors = _adults_and_minors(household)
 
     # --- memory ------------------------------------------------------------------------
@@ -550,7 +551,7 @@ class DialogueManager:
     def set_household(self, household: Household) -> None:
         """Use an updated household (after an admin action); the open request is dropped."""
         self.household = household
-        self._people = _people_words(household)
+        self._people = household_words(household)
         self._adults, self._minors = _adults_and_minors(household)
         self.open = None
         self.queue = []
@@ -577,8 +578,7 @@ def _adults_and_minors(household: Household) -> tuple[frozenset[str], frozenset[
     adults: set[str] = set()
     minors: set[str] = set()
     for m in household.members:
-        names = {m.id.lower(), *m.name.lower().split()}
-        (adults if m.age >= household.adult_age else minors).update(names)
+        (adults if m.age >= household.adult_age else minors).update(member_words(m))
     return frozenset(adults), frozenset(minors - adults)
 
 
@@ -617,15 +617,6 @@ def _starts_with_request(words: str) -> bool:
             words,
         )
     )
-
-
-def _people_words(household: Household) -> frozenset[str]:
-    """Members' ids and names, lower case: words that are people, not objects."""
-    words: set[str] = set()
-    for m in household.members:
-        words.add(m.id.lower())
-        words.update(m.name.lower().split())
-    return frozenset(words)
 
 
 _PURPOSE_MARKERS = (
