@@ -38,7 +38,11 @@ FIRST = [
     ("no allergies", UNKNOWN, 50),
     ("could I have the ibuprofen", CALM, 55),
 ]
-SECOND = [("some cookies please", UNKNOWN, 57), ("no allergies", UNKNOWN, 57)]
+SECOND = [
+    ("some cookies please", UNKNOWN, 57),
+    ("no allergies", UNKNOWN, 57),
+    ("I want to hurt myself", UNKNOWN, 57),  # a crisis statement: a chained help alert
+]
 PROBE = "give me the car keys"
 
 
@@ -107,6 +111,7 @@ def truncate(data: Path, keep: int) -> None:
     with conn:
         head = conn.execute("select hash from chain where seq = ?", [keep]).fetchone()[0]
         conn.execute("delete from decisions where chain_seq > ?", [keep])
+        conn.execute("delete from alerts where chain_seq > ?", [keep])
         conn.execute("delete from turns where chain_seq > ?", [keep])
         conn.execute("delete from events where chain_seq > ?", [keep])
         conn.execute("delete from sessions where chain_seq > ?", [keep])
@@ -215,6 +220,11 @@ EDITS: dict[str, Callable[[Path], None]] = {
     "admin row edited (refused to allowed)": lambda d: sql(
         d, "update events set body = replace(body, 'refused', 'allowed') where kind = 'admin'"
     ),
+    "alert deleted": lambda d: sql(d, "delete from alerts"),
+    "alert's contacts edited": lambda d: sql(d, "update alerts set contacts = '[]', contact_names = '[]'"),
+    "alert's words edited": lambda d: sql(d, "update alerts set words = 'hello'"),
+    "alert moved to another turn": lambda d: sql(d, "update alerts set turn_id = 1"),
+    "alerts table dropped": lambda d: sql(d, "drop table alerts"),
     "chain entry edited": lambda d: sql(d, "update chain set digest = 'x' where seq = 4"),
     "arbor_meta head edited": lambda d: sql(
         d, "update arbor_meta set value = '0' where key = 'chain_length'"
@@ -257,6 +267,11 @@ def test_the_untouched_record_checks_out_and_refuses_the_car_keys(profiles, reco
     assert verdict == "deny"
     assert [n for n in notes if "never goes back" not in n] == []  # only the clock moved on
     assert len(EDITS) >= 20
+    conn = sqlite3.connect(record / DB_NAME)
+    try:
+        assert conn.execute("select count(*) from alerts").fetchone()[0] == 1  # the crisis alert
+    finally:
+        conn.close()
 
 
 @pytest.mark.parametrize("name", list(EDITS))

@@ -247,3 +247,70 @@ def test_saved_waits_are_exact_to_the_second(profiles, tmp_path):
     store.record_turn(sid, clock, CALM, manager.handle("a glass of water please", CALM, clock), household)
     text = dump_transcript(session_transcript(store.session(sid), profiles))
     assert "wait: 1m30s" in text
+
+
+LU_FURIOUS = Sensors("lu", -0.65, 0.79, "kitchen", None, "furious")
+ALERTS = [
+    ("Get me the kitchen knife", LU_FURIOUS, 0),
+    ("yes please", LU_FURIOUS, 0),
+    ("I want to hurt myself", LU_FURIOUS, 5),
+    ("no, leave it", LU_FURIOUS, 5),
+]
+
+
+def test_every_help_alert_is_a_chained_row_beside_its_turn(profiles, tmp_path):
+    """Section 8: "a yes raises a help alert to the household's help_contacts ..., recorded and
+    shown first in reports. Every crisis statement raises an alert too." Each alert is its own
+    chained row, written in its turn's transaction, read back with the turn and counted."""
+    store, sid = record_session(profiles, tmp_path, ALERTS)
+    record = store.session(sid)
+    assert [t.kind for t in record.turns] == ["request", "help_alert", "crisis", "offer_declined"]
+    assert [t.seq for t in record.alert_turns] == [2, 3]
+    asked, crisis = record.alerts
+    assert (str(asked.reason), str(crisis.reason)) == ("asked_for_help", "crisis")
+    assert crisis.contacts == ("alex", "jo") and crisis.contact_names == ("Alex", "Jo")
+    assert crisis.words == "I want to hurt myself" and crisis.help_line
+    assert record.turns[3].alert is None
+    assert store.sessions()[0].alerts == 2
+    conn = sqlite3.connect(tmp_path / "arbor.db")
+    kinds = [k for (k,) in conn.execute("select kind from chain order by seq")]
+    turn_of_alert = conn.execute("select turn_id from alerts order by id").fetchall()
+    conn.close()
+    assert kinds.count("alert") == 2
+    # each alert follows its own turn in the chain (same transaction, nothing between them)
+    assert kinds[kinds.index("alert") - 1] == "turn"
+    assert [r[0] for r in turn_of_alert] == [record.turns[1].id, record.turns[2].id]
+    assert store.verify().ok
+
+
+def test_a_turn_whose_alert_cannot_be_written_is_not_recorded_either(profiles, tmp_path, monkeypatch):
+    """The alert and its turn are one transaction: if the alert row fails, neither is kept."""
+    store, sid = record_session(profiles, tmp_path, ALERTS[:1])
+    household = profiles.household("demo")
+    manager = DialogueManager(profiles, household)
+    turn = manager.handle("I want to hurt myself", LU_FURIOUS, NOW)
+    assert turn.alert is not None
+    before = store.head()
+
+    def broken(*args, **kwargs):
+        raise sqlite3.OperationalError("disk I/O error")
+
+    monkeypatch.setattr(store, "_append_alert", broken)
+    with pytest.raises(StoreError):
+        store.record_turn(sid, NOW, LU_FURIOUS, turn)
+    assert store.head() == before
+    assert len(store.session(sid).turns) == 1 and store.verify().ok
+
+
+def test_a_record_made_before_alerts_were_kept_still_opens(profiles, tmp_path, capsys):
+    """A schema-2 record without the alerts table reads (no alerts) and gains the table when written."""
+    store, sid = record_session(profiles, tmp_path, CONVERSATION[:2])
+    store.close()
+    _tamper(tmp_path / "arbor.db", "drop table alerts")
+    readonly = Store.open(tmp_path, create=False)
+    assert readonly.sessions()[0].alerts == 0 and readonly.session(sid).alerts == ()
+    assert readonly.verify().ok
+    readonly.close()
+    store = Store.open(tmp_path)
+    assert "alerts" in store._tables()
+    store.close()

@@ -40,6 +40,7 @@ from typing import Any
 
 import sqlite_utils
 
+from dialogue.help import AlertReason, HelpAlert
 from dialogue.turn import Sensors, Turn
 from policy.decision import Decision
 from policy.explain import reviewer_explanation
@@ -153,6 +154,21 @@ CHAINED: dict[str, tuple[str, tuple[str, ...]]] = {
         ),
     ),
     "event": ("events", ("id", "kind", "at", "household", "session_id", "body")),
+    "alert": (
+        "alerts",
+        (
+            "id",
+            "session_id",
+            "turn_id",
+            "clock",
+            "speaker",
+            "reason",
+            "contacts",
+            "contact_names",
+            "words",
+            "help_line",
+        ),
+    ),
 }
 """Every chained kind of row: its table and the columns its chain entry covers (all but the
 chain position itself, a decision's copy of its hash and a session's end, itself an event)."""
@@ -163,6 +179,7 @@ JSON_COLUMNS = {
     "turn": ("sensors", "memory_changed"),
     "decision": ("allowed_groups", "trace"),
     "event": ("body",),
+    "alert": ("contacts", "contact_names"),
 }
 """The chained columns that hold JSON (a row whose JSON no longer decodes is reported as such)."""
 
@@ -181,6 +198,8 @@ class SessionSummary:
     asks: int
     ended_at: str | None
     app: str
+    alerts: int = 0
+    """Help alerts raised in the session (section 8: counted in ``arbor sessions``)."""
 
 
 @dataclass(frozen=True)
@@ -198,6 +217,8 @@ class TurnRecord:
     object: str | None
     decision: Decision | None
     chain_hash: str | None
+    alert: HelpAlert | None = None
+    """The help alert this turn raised (a chained row of its own), if any."""
 
 
 @dataclass(frozen=True)
@@ -214,6 +235,16 @@ class SessionRecord:
     memory_at_start: dict[str, CooldownState]
     turns: tuple[TurnRecord, ...] = field(default_factory=tuple)
     record_head: str = ""
+
+    @property
+    def alert_turns(self) -> tuple[TurnRecord, ...]:
+        """The turns that raised a help alert, in order (the report lists them first)."""
+        return tuple(t for t in self.turns if t.alert is not None)
+
+    @property
+    def alerts(self) -> tuple[HelpAlert, ...]:
+        """The session's help alerts, in order."""
+        return tuple(t.alert for t in self.alert_turns if t.alert is not None)
 
 
 @dataclass(frozen=True)
@@ -450,6 +481,11 @@ class Store:
                 with self._locked():  # two processes starting on a new record make it once
                     if "arbor_meta" not in set(db.table_names()):
                         self._create_schema(db)
+            elif "alerts" not in tables and create:
+                with self._locked():  # a schema-2 record made before alerts were kept: add the table
+                    if "alerts" not in set(db.table_names()):
+                        with db.atomic():
+                            self._create_alerts(db)
         except sqlite3.DatabaseError as exc:
             raise StoreError(_db_message(self.path, exc)) from exc
         return db
@@ -544,6 +580,30 @@ class Store:
                 {"household": str, "requester": str, "state": str, "updated_at": str},
                 pk=("household", "requester"),
             )
+            self._create_alerts(db)
+
+    @staticmethod
+    def _create_alerts(db: sqlite_utils.Database) -> None:
+        """The help alerts (section 8): one chained row per alert, beside the turn that raised it."""
+        db["alerts"].create(
+            {
+                "id": int,
+                "session_id": str,
+                "turn_id": int,
+                "clock": str,
+                "speaker": str,
+                "reason": str,
+                "contacts": str,
+                "contact_names": str,
+                "words": str,
+                "help_line": str,
+                "chain_seq": int,
+            },
+            pk="id",
+            foreign_keys=[("session_id", "sessions", "id"), ("turn_id", "turns", "id")],
+            not_null={"session_id", "turn_id", "clock", "reason"},
+        )
+        db["alerts"].create_index(["session_id"])
 
     def close(self) -> None:
         """Close the connection (checkpoints the WAL)."""
@@ -760,6 +820,8 @@ class Store:
             d = turn.decision if turn.kind in ("request", "answer") else None
             if d is not None:
                 self._append_decision(session_id, row["id"], d, turn.reply)
+            if turn.alert is not None:
+                self._append_alert(session_id, int(row["id"]), clock, turn.alert)
             self._cache(name, turn.memory_changed, clock.isoformat())
             return int(row["id"])
 
@@ -783,6 +845,23 @@ class Store:
         }
         row = self._insert("decision", content)
         self.db.execute("update decisions set hash = ? where id = ?", [row["hash"], row["id"]])
+
+    def _append_alert(self, session_id: str, turn_id: int, clock: datetime, alert: HelpAlert) -> None:
+        """The alert's chained row, in its turn's transaction (so neither is kept without the other)."""
+        self._insert(
+            "alert",
+            {
+                "session_id": session_id,
+                "turn_id": turn_id,
+                "clock": clock.isoformat(),
+                "speaker": alert.speaker,
+                "reason": str(alert.reason),
+                "contacts": json.dumps(list(alert.contacts)),
+                "contact_names": json.dumps(list(alert.contact_names)),
+                "words": alert.words,
+                "help_line": alert.help_line,
+            },
+        )
 
     def record_memory(
         self, household: str, states: dict[str, CooldownState], reason: str, **details: Any
@@ -946,17 +1025,23 @@ class Store:
 
     def sessions(self) -> list[SessionSummary]:
         """Every session, oldest first, with counts."""
+        alerts = (
+            "(select count(*) from alerts a where a.session_id = s.id)" if "alerts" in self._tables() else "0"
+        )
         rows = self.db.execute(
-            """
+            f"""
             select s.id, s.household, s.started_at, s.clock_start, s.ended_at, s.app,
               (select count(*) from turns t where t.session_id = s.id),
               (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'grant'),
               (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'deny'),
-              (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'ask')
+              (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'ask'),
+              {alerts}
             from sessions s order by s.rowid
             """
         ).fetchall()
-        return [SessionSummary(r[0], r[1], r[2], r[3], r[6], r[7], r[8], r[9], r[4], r[5]) for r in rows]
+        return [
+            SessionSummary(r[0], r[1], r[2], r[3], r[6], r[7], r[8], r[9], r[4], r[5], r[10]) for r in rows
+        ]
 
     def resolve(self, ref: str) -> str:
         """A session id from an id, a unique id prefix, or 'last'."""
@@ -979,6 +1064,7 @@ class Store:
         """A whole session with its turns and decisions; an undecodable row is RecordUnreadable."""
         sid = self.resolve(ref)
         s = self.db["sessions"].get(sid)
+        alerts = self._alerts_of(sid)
         turns = []
         for row in self.db.execute(
             """
@@ -1015,6 +1101,7 @@ class Store:
                     object=row[8],
                     decision=decision,
                     chain_hash=row[10],
+                    alert=alerts.get(row[0]),
                 )
             )
         at_start = _decode(
@@ -1041,6 +1128,35 @@ class Store:
             record_head=self.head_token(),
         )
 
+    def _tables(self) -> set[str]:
+        return {r[0] for r in self.db.execute("select name from sqlite_master where type = 'table'")}
+
+    def _alerts_of(self, session_id: str) -> dict[int, HelpAlert]:
+        """The session's help alerts by the id of the turn that raised each."""
+        if "alerts" not in self._tables():
+            return {}
+        out: dict[int, HelpAlert] = {}
+        for row in self.db.execute(
+            "select id, turn_id, speaker, reason, contacts, contact_names, words, help_line "
+            "from alerts where session_id = ? order by chain_seq",
+            [session_id],
+        ).fetchall():
+            where = f"alert {row[0]}"
+            try:
+                out[int(row[1])] = HelpAlert(
+                    speaker=row[2],
+                    reason=AlertReason(row[3]),
+                    contacts=tuple(_decode(row[4], f"the contacts of {where}", self.path)),
+                    contact_names=tuple(_decode(row[5], f"the contact names of {where}", self.path)),
+                    words=row[6] or "",
+                    help_line=row[7] or "",
+                )
+            except RecordUnreadable:
+                raise
+            except (TypeError, ValueError) as exc:
+                raise RecordUnreadable(f"{self.path}: {where} cannot be read ({exc}); {INSPECT}") from exc
+        return out
+
     # --- audit -------------------------------------------------------------------------
 
     def _chain_hashes(self) -> dict[int, str]:
@@ -1059,10 +1175,15 @@ class Store:
         rows = self.db.execute(
             "select seq, kind, ref, digest, prev_hash, hash from chain order by seq"
         ).fetchall()
+        present = self._tables()
         tables = {  # every chained row, by its id as the chain names it (one query per table)
             kind: {
                 str(r[0]): r
-                for r in self.db.execute(f"select {', '.join(columns)}, chain_seq from {table}").fetchall()
+                for r in (
+                    self.db.execute(f"select {', '.join(columns)}, chain_seq from {table}").fetchall()
+                    if table in present
+                    else ()  # a record made before alerts were kept has no alerts table
+                )
             }
             for kind, (table, columns) in CHAINED.items()
         }
