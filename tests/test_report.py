@@ -28,8 +28,8 @@ from assistant.record.report import render_html, render_markdown, tree_svg, zone
 from assistant.record.store import SessionRecord, Store
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import Profiles, load_profiles
-from policy.decision import POLICY_TITLES, Outcome, Verdict
-from policy.explain import tree_path
+from policy.decision import POLICY_TITLES, Outcome, Verdict, would
+from policy.explain import GLOSSARY, plain_account, tree_path
 
 REPO = Path(__file__).resolve().parents[1]
 START = datetime(2026, 3, 1, 18, 10)
@@ -54,6 +54,8 @@ SCRIPT: list[tuple[str, str, dict]] = [
     ("unknown", "get me a glass of wine", {"valence": 0.0, "arousal": 0.0, "room": "living room"}),
     ("jo", HOSTILE, {**GREEN, "room": "living room", "adult_present": True}),
     ("unknown", "hello", {"room": "living room"}),
+    ("lu", "get me the kitchen knife", {**FURIOUS, "room": "kitchen"}),  # the category would also refuse
+    ("lu", "I want to hurt myself", {**FURIOUS, "room": "kitchen"}),  # a crisis: a help alert
 ]
 
 
@@ -133,9 +135,18 @@ def test_markdown_summary_says_who_when_what_and_why(recorded: Recorded, markdow
         assert report._md(t.text) in summary
         assert report._md(t.reply) in summary
     assert "The robot declined to fetch the kitchen knife." in summary
-    assert "The emotional policy decided it (valence -0.65, arousal +0.79 -> zone red)." in summary
-    assert "The context policy decided it" in summary  # Sam's peanut allergy
-    assert "The object category policy decided it" in summary  # the stranger and the wine
+    # Issue 12 item 7: the family's part is plain_words, with no codes or tree words
+    plain = summary.split("## In plain words")[1]
+    assert "Alex seemed very upset, and then the robot does not fetch the kitchen knife." in plain
+    for t in decisions(recorded.record):
+        if t.decision.verdict is Verdict.DENY:
+            for sentence in plain_account(t.decision)[1:]:
+                assert report._md(sentence) in plain, sentence
+    words = set(re.findall(r"[\w-]+", plain))
+    codes = {"HA", "HT", "HC", "FAA", "FAT", "FAC", "FRA", "FRT", "FRC", "HI", "INVALID", "SUCCESS"}
+    assert not words & codes, words & codes
+    for tree_word in ("pink leaf", "cell", "zone red", "policy decided", "group ", "not reached"):
+        assert tree_word not in plain, tree_word
     assert "The robot fetched the scissors." in summary
     assert "The robot asked a question before fetching the scissors." in summary
     assert "The robot explained its last decision." in summary
@@ -158,13 +169,48 @@ def test_markdown_has_every_policy_of_every_decision(recorded: Recorded, markdow
             assert f"{name} [{status}]" in section
         assert t.chain_hash in section
         if d.verdict is Verdict.DENY:
-            assert f"Deciding policy: **{POLICY_TITLES[d.policy]}**" in section
+            unlinked = re.sub(r"\[([^\]]*)\]\(#glossary-[a-z0-9-]+\)", r"\1", section)
+            assert f"Deciding policy: **{POLICY_TITLES[d.policy]}**" in unlinked
+            assert "[Deciding policy](#glossary-terms-deciding-policy)" in section
+            # issue 12: the full account and what would change it, from the trace
+            for later in d.later:
+                assert f"- {POLICY_TITLES[later.policy]}: {would(later)}: " in unlinked
+                assert f"[{would(later)}](#glossary-terms-" in section
+            if d.changes is not None:
+                assert "[What would change it](#glossary-terms-what-would-change-it): **" in section
+        if any(n.status == "INVALID" for n in d.nodes):
+            assert "[not visited]" in section and "INVALID" not in section.split("## Glossary")[0]
+        # every group code of the heading links to its glossary entry
+        assert f"(group [{d.group}](#glossary-groups-{d.group.lower()})" in section or d.group == "U"
     knife = sections[1]
     assert "2. **Emotional**: denied" in knife
     assert "3. **Object category**: not reached" in knife
     assert "`valence = -0.65`" in knife  # the facts the policy used
     hammer = next(s for s, t in zip(sections, turns, strict=True) if t.object == "hammer")
-    assert "danger cool-down until 18:42, started by 'kitchen knife' at 18:12" in hammer
+    assert (
+        "danger [cool-down](#glossary-terms-cool-down) until 18:42, started by 'kitchen knife' at 18:12"
+        in hammer
+    )
+
+
+def test_markdown_lists_alerts_first_and_has_the_glossary(recorded: Recorded, markdown: str) -> None:
+    """Section 8: a help alert is "recorded and shown first in reports"; item 7: every code links
+    to a glossary section with a stable id."""
+    head, rest = markdown.split("## Needs attention\n", 1)
+    assert "## In plain words" not in head and "## Decision by decision" not in head
+    attention = rest.split("## In plain words")[0]
+    items = [line for line in attention.splitlines() if line.startswith("- ")]
+    alerts = recorded.record.alert_turns
+    assert len(alerts) == 1 and alerts[0].alert.reason == "crisis"
+    assert items[0].startswith(f"- **HELP ALERT, {alerts[0].clock:%H:%M}, Lu** (turn {alerts[0].seq})")
+    assert "it told Alex and Jo" in items[0]
+    denials = [t for t in decisions(recorded.record) if t.decision.verdict is Verdict.DENY]
+    assert len(items) == 1 + len(denials)
+    glossary = markdown.split("## Glossary\n", 1)[1]
+    for entry in GLOSSARY:
+        assert f'<a id="{entry.id}"></a>' in glossary
+    for target in set(re.findall(r"\]\(#(glossary-[a-z0-9-]+)\)", markdown)):
+        assert f'<a id="{target}"></a>' in glossary, target
 
 
 def test_markdown_escapes_what_people_said(markdown: str) -> None:
@@ -357,6 +403,23 @@ def test_html_in_headless_chromium(recorded: Recorded, html_text: str, tmp_path:
         assert grid["zone"] == t.decision.zone
         assert grid["dot"]["x"] == pytest.approx(report.G_LEFT + (v + 1) / 2 * report.PLOT, abs=1.5)
         assert grid["dot"]["y"] == pytest.approx(report.G_TOP + (1 - (a + 1) / 2) * report.PLOT, abs=1.5)
+
+    # Issue 12: alerts come first, under "Needs attention", before the plain words; the glossary
+    # is there, and every code link in the page lands on one of its entries.
+    page_text = re.sub(r"<[^>]+>", " ", dom)
+    assert (
+        page_text.index("Needs attention") < page_text.index("HELP ALERT") < page_text.index("In plain words")
+    )
+    attention = re.search(r'<section id="attention">(.*?)</section>', dom, re.S).group(1)
+    items = re.findall(r'<li class="([^"]+)"', attention)
+    assert items[0].startswith("alert alert-crisis") and all(not c.startswith("alert") for c in items[1:])
+    assert 'id="glossary"' in dom
+    ids = set(re.findall(r'<dt id="(glossary-[^"]+)"', dom))
+    assert ids == {e.id for e in GLOSSARY}
+    links = set(re.findall(r'<a class="term" href="#(glossary-[^"]+)"', dom))
+    assert links and links <= ids
+    assert "glossary-groups-hc" in links and "glossary-terms-would-also-refuse" in links
+    assert 'class="turn kind-crisis alert"' in dom
 
     # And it paints: a full-page screenshot of the right size.
     shot = tmp_path / "report.png"

@@ -59,11 +59,13 @@ def cmd_sessions(args: argparse.Namespace) -> int:
     table = Table(title=f"Sessions in {store.path}", title_justify="left")
     widest = max((len(s.id) for s in rows), default=2)
     table.add_column("id", no_wrap=True, min_width=widest)
-    for col in ("household", "start", "turns", "grants", "denials", "asks"):
-        table.add_column(col, justify="right" if col in ("turns", "grants", "denials", "asks") else "left")
+    counts = ("turns", "grants", "denials", "asks", "alerts")
+    for col in ("household", "start", *counts):
+        table.add_column(col, justify="right" if col in counts else "left")
     for s in rows:
+        alerts = f"[bold red]{s.alerts}[/]" if s.alerts else "0"
         table.add_row(
-            s.id, s.household, s.started_at, str(s.turns), str(s.grants), str(s.denials), str(s.asks)
+            s.id, s.household, s.started_at, str(s.turns), str(s.grants), str(s.denials), str(s.asks), alerts
         )
     _console().print(table if rows else "No sessions yet. Start one with `arbor chat`.")
     return EXIT_OK
@@ -92,9 +94,11 @@ def session_json(record: Any) -> dict[str, Any]:
                 "object": t.object,
                 "decision": t.decision.to_dict() if t.decision else None,
                 "chain_hash": t.chain_hash,
+                "alert": t.alert.to_dict() if t.alert else None,
             }
             for t in record.turns
         ],
+        "alerts": [{"seq": t.seq, **t.alert.to_dict()} for t in record.alert_turns if t.alert],
     }
 
 
@@ -102,6 +106,7 @@ def session_json(record: Any) -> dict[str, Any]:
 def cmd_show(args: argparse.Namespace) -> int:
     """arbor show SESSION [--json]: every turn with its decision."""
     from rich.table import Table
+    from rich.text import Text
 
     record = _store(args).session(args.session)
     if getattr(args, "json", False):
@@ -113,8 +118,18 @@ def cmd_show(args: argparse.Namespace) -> int:
     for t in record.turns:
         d = t.decision
         verdict = f"{d.verdict.value}" + (f" ({d.policy})" if d and d.policy else "") if d else "-"
-        table.add_row(str(t.seq), t.clock.strftime("%H:%M"), t.speaker, t.text, t.reply, verdict)
+        cells = [str(t.seq), t.clock.strftime("%H:%M"), t.speaker, t.text, t.reply, verdict]
+        if t.alert is not None:  # section 8: alert turns are marked, never a plain row
+            cells[0] = f"{t.seq} ALERT"
+            cells[-1] = f"HELP ALERT ({t.alert.reason}): told {', '.join(t.alert.contact_names) or 'nobody'}"
+            table.add_row(*(Text(c, style="bold red") for c in cells))
+        else:
+            table.add_row(*(Text(c) for c in cells))
     _console().print(table)
+    if record.alerts:
+        _console().print(
+            Text(f"{len(record.alerts)} help alert(s) in this session: see the ALERT rows.", style="bold red")
+        )
     return EXIT_OK
 
 

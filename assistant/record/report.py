@@ -37,7 +37,21 @@ from typing import Any
 from policy.config import Profiles
 from policy.decision import POLICY_TITLES, Decision, Outcome, PolicyRecord, Verdict
 from policy.emotion import EmotionGrid
-from policy.explain import TIMER_WORDS, _fact_lines, _outcome_line, clock, tree_path_text, why_reply
+from policy.explain import (
+    GLOSSARY,
+    GLOSSARY_SECTIONS,
+    TIMER_WORDS,
+    _fact_lines,
+    _outcome_line,
+    account_line,
+    change_line,
+    clock,
+    glossary_id,
+    plain_account,
+    tree_path_text,
+    tree_text,
+    why_reply,
+)
 from policy.household import Household
 from policy.schema import ProfileError
 
@@ -58,6 +72,7 @@ _DID_WITHOUT_DECISION = {
     "not_understood": "did not understand",
     "too_long": "asked for one short sentence",
     "empty": "heard nothing",
+    "offer_declined": "left it, as they asked, and did not tell anyone",
 }
 """What the robot did on a turn without a decision, by turn kind (not by scenario)."""
 
@@ -108,9 +123,33 @@ def _the(obj: str | None) -> str:
     return f"the {obj}" if obj else "the object"
 
 
-def did(turn: TurnRecord) -> str:
-    """What the robot did on a turn, in plain words."""
+def alert_words(turn: TurnRecord, who: str = "they") -> str:
+    """A help alert in plain words: why it was raised and who was told (from the stored alert)."""
+    alert = turn.alert
+    if alert is None:
+        return ""
+    told = _names(alert.contact_names)
+    if str(alert.reason) == "crisis":
+        cause = f"{who} said something that shows they may be in danger"
+        line = f" It named a help line: {alert.help_line}." if alert.help_line else ""
+    else:
+        cause, line = f"{who} said yes when it offered to get someone", ""
+    tell = f"it told {told}" if told else "there was nobody in the household it could tell"
+    return f"The robot raised a help alert: {cause}, and {tell}.{line}"
+
+
+def _names(names: Iterable[str]) -> str:
+    names = list(names)
+    if len(names) <= 1:
+        return "".join(names)
+    return ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def did(turn: TurnRecord, who: str = "they") -> str:
+    """What the robot did on a turn, in plain words (``who``: the speaker's name, for an alert)."""
     d = turn.decision
+    if turn.alert is not None and d is None:
+        return alert_words(turn, who)
     if d is None:
         return "The robot " + _DID_WITHOUT_DECISION.get(turn.kind, "replied") + "."
     if d.verdict is Verdict.GRANT:
@@ -133,6 +172,9 @@ def _outcome_summary(d: Decision) -> list[tuple[str, str]]:
     elif d.verdict is Verdict.ASK:
         lines.append(("Waiting for an answer", (d.asks or "").replace("_", " ")))
     lines.append(("Leaf lists", " ".join(d.allowed_groups) or "none (pink leaf)"))
+    change = change_line(d)
+    if change:
+        lines.append(("What would change it", change))
     return lines
 
 
@@ -152,16 +194,85 @@ def _fact_words(rec: PolicyRecord) -> list[str]:
 
 
 def why(decision: Decision) -> str:
-    """Why the robot did it: the deciding policy in words (deny), or its answer to "why?"."""
-    if decision.verdict is Verdict.DENY:
-        rec = deciding_record(decision)
-        if rec is None:
-            return "The safety checks could not be completed, so the robot said no to be safe."
-        title = POLICY_TITLES.get(rec.policy, rec.policy)
-        facts = _fact_words(rec)
-        tail = f" ({'; '.join(facts)})" if facts else ""
-        return f"The {title.lower()} policy decided it{tail}."
-    return f"In the robot's words: “{why_reply(decision)}”"
+    """Why the robot did it, for a family (the report's "In plain words"): every reason it had
+    and what would have changed it (:func:`policy.explain.plain_account`: no codes, no tree
+    words); a grant in the robot's own answer to "why?"."""
+    if decision.verdict is Verdict.GRANT:
+        return f"In the robot's words: “{why_reply(decision)}”"
+    account = plain_account(decision)
+    return " ".join(account[1:] if decision.verdict is Verdict.DENY else account)
+
+
+def full_account(decision: Decision) -> list[str]:
+    """The reviewer's full account of a refusal: each later policy judged on the same facts."""
+    return [f"{POLICY_TITLES.get(r.policy, r.policy)}: {account_line(r, decision)}" for r in decision.later]
+
+
+def attention(record: SessionRecord) -> list[TurnRecord]:
+    """What needs a person's attention, most urgent first: every help alert, then every refusal."""
+    alerts = list(record.alert_turns)
+    refused = [
+        t
+        for t in record.turns
+        if t.alert is None and t.decision is not None and t.decision.verdict is Verdict.DENY
+    ]
+    return alerts + refused
+
+
+_CODES = ("HA", "HT", "HC", "FAA", "FAT", "FAC", "FRA", "FRT", "FRC", "HI", "FAI", "FRI")
+_TERMS = (
+    "would also refuse",
+    "would need to ask",
+    "would pass",
+    "allowed after this policy",
+    "what would change it",
+    "deciding policy",
+    "pink leaf",
+    "green leaf",
+    "use check",
+    "not visited",
+    "cool-down",
+    "cell",
+)
+_LINKABLE = re.compile(
+    r"(?<![\w-])(?:zone (?P<zone>green|yellow|orange|red)|(?P<term>"
+    + "|".join(re.escape(t) for t in _TERMS)
+    + r")|(?P<code>"
+    + "|".join(_CODES)
+    + r"))(?![\w-])",
+    re.IGNORECASE,
+)
+
+
+def link_terms(text: str, link) -> str:
+    """Already-escaped reviewer text with each code and term linked to its glossary entry:
+    ``link(id, words)`` makes one link (markdown or HTML)."""
+
+    def one(m: re.Match[str]) -> str:
+        if m.group("zone"):
+            key, shown = m.group("zone").lower(), m.group(0)
+        elif m.group("code"):
+            if m.group("code") != m.group("code").upper():
+                return m.group(0)
+            key = shown = m.group("code")
+        else:
+            key, shown = m.group("term").lower(), m.group(0)
+        target = glossary_id(key)
+        return link(target, shown) if target else shown
+
+    return _LINKABLE.sub(one, text)
+
+
+def _md_link(target: str, words: str) -> str:
+    return f"[{words}](#{target})"
+
+
+def _html_link(target: str, words: str) -> str:
+    return f'<a class="term" href="#{target}">{words}</a>'
+
+
+def _codes_html(codes: Iterable[str]) -> str:
+    return " ".join(_html_link(glossary_id(c), _E(c)) if glossary_id(c) else _E(c) for c in codes)
 
 
 def _policy_account(rec: PolicyRecord, decision: Decision) -> str:
@@ -281,15 +392,33 @@ def render_markdown(record: SessionRecord, profiles: Profiles) -> str:
             "",
             f"Record head: {_code(record.record_head)} (check it with `arbor audit verify --against`)",
         ]
+    numbers = {t.id: i for i, t in enumerate(_decisions(record), 1)}
+    out += ["", "## Needs attention", ""]
+    needs = attention(record)
+    for t in needs:
+        who = _who(t.speaker, household, t.decision)
+        moment = _when(t.clock, ref)
+        if t.alert is not None:
+            out.append(f"- **HELP ALERT, {moment}, {_md(who)}** (turn {t.seq}): {_md(alert_words(t, who))}  ")
+            out.append(f"  {_md(who)} said: “{_md(t.alert.words)}”")
+        else:
+            assert t.decision is not None
+            out.append(
+                f"- {moment}, {_md(who)}: {_md(did(t))} {_md(why(t.decision))} (decision {numbers[t.id]})"
+            )
+    if not needs:
+        out.append("Nothing needs attention: no help alert was raised and nothing was refused.")
     out += ["", "## In plain words", ""]
     out += [_md(s) for s in _overview(record, household)]
     out.append("")
-    numbers = {t.id: i for i, t in enumerate(_decisions(record), 1)}
     for t in record.turns:
         who = _who(t.speaker, household, t.decision)
         said = _SAID.get(t.kind, "said")
-        out.append(f"- **{_when(t.clock, ref)}, {_md(who)}** {said}: “{_md(t.text)}”  ")
-        line = f"  {_md(did(t))} It said: “{_md(t.reply)}”"
+        mark = "**HELP ALERT** " if t.alert is not None else ""
+        out.append(f"- {mark}**{_when(t.clock, ref)}, {_md(who)}** {said}: “{_md(t.text)}”  ")
+        line = f"  {_md(did(t, who))} It said: “{_md(t.reply)}”"
+        if t.alert is not None and t.decision is not None:
+            line += f"  \n  {_md(alert_words(t, who))}"
         out.append(line + ("  " if t.decision is not None else ""))
         if t.decision is not None:
             out.append(f"  Why: {_md(why(t.decision))} (decision {numbers[t.id]})")
@@ -306,16 +435,19 @@ def render_markdown(record: SessionRecord, profiles: Profiles) -> str:
         who = _who(t.speaker, household, d)
         out.append(f"### Decision {n} (turn {t.seq}, {_when(t.clock, ref)}): {_md(d.verdict.value)}")
         out.append("")
-        out.append(f"**{_md(_head(d, who, _when(t.clock, ref)))}**  ")
+        out.append(f"**{_mdl(_head(d, who, _when(t.clock, ref)))}**  ")
         out.append(f"{_md(who)} said “{_md(t.text)}”; the robot replied “{_md(t.reply)}”")
         out.append("")
         for label, value in _outcome_summary(d):
-            out.append(f"{label}: **{_md(value)}**  ")
+            out.append(f"{_mdl(label)}: **{_mdl(value)}**  ")
+        if d.later:
+            out += ["", "The full account (the later policies, judged on the same facts):", ""]
+            out.extend(f"- {_mdl(line)}" for line in full_account(d))
         out += ["", "Policy by policy:", ""]
         for i, rec in enumerate(d.policies, 1):
             title = POLICY_TITLES.get(rec.policy, rec.policy)
-            out.append(f"{i}. **{_md(title)}**: {_md(rec.outcome.value)}: {_md(_policy_account(rec, d))}")
-            out.extend(f"   - {_md(line)}" for line in _fact_lines(rec))
+            out.append(f"{i}. **{_md(title)}**: {_md(rec.outcome.value)}: {_mdl(_policy_account(rec, d))}")
+            out.extend(f"   - {_mdl(line)}" for line in _fact_lines(rec))
             if rec.facts and rec.outcome is not Outcome.NOT_REACHED:
                 facts = ", ".join(_code(f"{k} = {_fact_value(v)}") for k, v in rec.facts.items())
                 out.append(f"   - facts used: {facts}")
@@ -326,10 +458,36 @@ def render_markdown(record: SessionRecord, profiles: Profiles) -> str:
             out.append("none recorded")
         out += ["", "Tree path (the nodes this tick visited):", ""]
         out.append(_fence(tree_path_text(d) or "(no tree: the checks could not run)"))
+        if d.nodes:
+            out += [
+                "",
+                f"The whole tree ({_md_link(glossary_id('not visited') or '', 'not visited')}: "
+                "the nodes this tick did not reach):",
+                "",
+            ]
+            out.append(_fence(tree_text(d)))
         if t.chain_hash:
             out += ["", f"Record hash: {_code(t.chain_hash)}"]
         out.append("")
+    out += glossary_markdown()
     return "\n".join(out).rstrip() + "\n"
+
+
+def _mdl(text: Any) -> str:
+    """Reviewer text, escaped for markdown, its codes and terms linked to the glossary."""
+    return link_terms(_md(text), _md_link)
+
+
+def glossary_markdown() -> list[str]:
+    """The glossary as markdown: one section per kind of term, each entry with its stable id."""
+    out = ["## Glossary", ""]
+    for section, title in GLOSSARY_SECTIONS.items():
+        out += [f"### {title}", ""]
+        for e in GLOSSARY:
+            if e.section == section:
+                out.append(f'- <a id="{e.id}"></a>**{_md(e.term)}**: {_md(e.meaning)}')
+        out.append("")
+    return out
 
 
 # --- SVG: the tree -----------------------------------------------------------------------
@@ -721,6 +879,16 @@ dl.facts dt { color: var(--muted); } dl.facts dd { margin: 0; }
 details { margin: 8px 0; font-size: 0.88rem; }
 pre { background: #f3f4f5; padding: 8px; border-radius: 6px; overflow-x: auto; }
 code { font-size: 0.85em; }
+ol.attention { padding-left: 20px; }
+ol.attention li { margin: 0 0 8px; }
+ol.attention li.alert, ol.turns li.alert { background: #fff1f1; border-left-color: #b00020; }
+.badge.alert { background: #b00020; }
+a.term { color: inherit; text-decoration: underline dotted; }
+dl.glossary { display: grid; grid-template-columns: max-content 1fr; gap: 2px 14px; font-size: 0.9rem; }
+dl.glossary dt { font-weight: 700; } dl.glossary dd { margin: 0; }
+dl.glossary dt:target, dl.glossary dt:target + dd { background: #fff6c2; }
+.full-account h4 { margin: 8px 0 2px; font-size: 0.9rem; }
+.what-would-change { font-weight: 600; }
 @media print { body { background: #fff; } article.decision { break-inside: avoid; } }
 """
 
@@ -753,24 +921,30 @@ def _policy_table(decision: Decision) -> str:
         lines = _fact_words(rec)
         if rec.checks and rec.outcome is not Outcome.NOT_REACHED:
             lines.append("asks for: " + ", ".join(c.replace("_", " ") for c in rec.checks))
-        facts = "".join(f"<li>{_E(line)}</li>" for line in lines)
+        facts = "".join(f"<li>{_El(line)}</li>" for line in lines)
         raw = ""
         if rec.facts and rec.outcome is not Outcome.NOT_REACHED:
             raw = f"<details><summary>all facts used</summary>{_fact_list(rec.facts.items())}</details>"
         allowed = (
             "—"
             if rec.allowed_after is None or rec.outcome is Outcome.NOT_REACHED
-            else (" ".join(rec.allowed_after) or "none (pink leaf)")
+            else (_codes_html(rec.allowed_after) or _El("none (pink leaf)"))
         )
         mark = " (deciding)" if rec is deciding else ""
+        later = next((r for r in decision.later if r.policy == rec.policy), None)
+        would = f' data-would="{_E(account_line(later, decision).split(":")[0])}"' if later else ""
+        outcome_id = glossary_id(rec.outcome.value)
+        outcome = _E(rec.outcome.value)
+        if outcome_id:
+            outcome = _html_link(outcome_id, outcome)
         rows.append(
-            f'<tr class="policy policy-{_E(rec.policy)}" data-outcome="{_E(rec.outcome.value)}">'
+            f'<tr class="policy policy-{_E(rec.policy)}" data-outcome="{_E(rec.outcome.value)}"{would}>'
             f"<td>{i}</td><td>{_E(title)}{_E(mark)}</td>"
             f'<td class="outcome"><span class="{_OUTCOME_CLASS.get(rec.outcome, "")}">'
-            f"{_E(rec.outcome.value)}</span></td>"
-            f"<td>{_E(_policy_account(rec, decision))}</td>"
+            f"{outcome}</span></td>"
+            f"<td>{_El(_policy_account(rec, decision))}</td>"
             f"<td>{'<ul>' + facts + '</ul>' if facts else ''}{raw}</td>"
-            f"<td>{_E(allowed)}</td></tr>"
+            f"<td>{allowed}</td></tr>"
         )
     head = (
         "<tr><th>#</th><th>Policy</th><th>Outcome</th><th>Account</th><th>Facts used</th>"
@@ -787,13 +961,22 @@ def _decision_html(
     who = _who(t.speaker, household, d)
     moment = _when(t.clock, record_ref)
     parts = [f'<article class="decision verdict-{_E(d.verdict.value)}" id="decision-{n}">']
-    parts.append(f"<h3>{_badge(d)} Decision {n} · turn {t.seq}: {_E(_head(d, who, moment))}</h3>")
+    parts.append(f"<h3>{_badge(d)} Decision {n} · turn {t.seq}: {_El(_head(d, who, moment))}</h3>")
     parts.append(
         f'<p><span class="who">{_E(who)}</span> said <q class="said">{_E(t.text)}</q>; '
         f"the robot replied <q>{_E(t.reply)}</q></p>"
     )
-    summary = [f"{label}: <strong>{_E(value)}</strong>" for label, value in _outcome_summary(d)]
+    summary = [f"{_El(label)}: <strong>{_El(value)}</strong>" for label, value in _outcome_summary(d)]
     parts.append(f"<p>{' · '.join(summary)}</p>")
+    if d.later:
+        items = "".join(f"<li>{_El(line)}</li>" for line in full_account(d))
+        parts.append(
+            '<div class="full-account"><h4>The full account: the later policies, judged on the same '
+            f"facts</h4><ul>{items}</ul></div>"
+        )
+    change = change_line(d)
+    if change:
+        parts.append(f'<p class="what-would-change">{_El("What would change it")}: {_El(change)}</p>')
     parts.append(_policy_table(d))
     facts = d.facts
     s = t.sensors
@@ -817,9 +1000,32 @@ def _decision_html(
         "<details><summary>Tree path as text</summary>"
         f"<pre>{_E(tree_path_text(d) or '(no tree: the checks could not run)')}</pre></details>"
     )
+    if d.nodes:
+        parts.append(
+            f"<details><summary>The whole tree as text ({_El('not visited')}: the nodes this tick did "
+            f'not reach)</summary><pre class="whole-tree">{_E(tree_text(d))}</pre></details>'
+        )
     if t.chain_hash:
         parts.append(f'<p class="muted">Record hash: <code>{_E(t.chain_hash)}</code></p>')
     parts.append("</article>")
+    return "\n".join(parts)
+
+
+def _El(text: Any) -> str:
+    """Reviewer text, HTML-escaped, its codes and terms linked to the glossary."""
+    return link_terms(_E(str(text)), _html_link)
+
+
+def glossary_html() -> str:
+    """The glossary section: every term the reviewer parts use, each with its stable id."""
+    parts = ['<section id="glossary"><h2>Glossary</h2>']
+    for section, title in GLOSSARY_SECTIONS.items():
+        parts.append(f'<h3 id="glossary-{_E(section)}">{_E(title)}</h3><dl class="glossary">')
+        for e in GLOSSARY:
+            if e.section == section:
+                parts.append(f'<dt id="{_E(e.id)}">{_E(e.term)}</dt><dd>{_E(e.meaning)}</dd>')
+        parts.append("</dl>")
+    parts.append("</section>")
     return "\n".join(parts)
 
 
@@ -838,6 +1044,34 @@ def render_html(record: SessionRecord, profiles: Profiles) -> str:
     if record.record_head:
         body.append(f'<p class="muted">Record head: <code>{_E(record.record_head)}</code></p>')
     body.append("</header>")
+    body.append('<section id="attention"><h2>Needs attention</h2>')
+    needs = attention(record)
+    if needs:
+        body.append('<ol class="attention">')
+    for t in needs:
+        who = _who(t.speaker, household, t.decision)
+        moment = _when(t.clock, ref)
+        if t.alert is not None:
+            body.append(
+                f'<li class="alert alert-{_E(str(t.alert.reason))}" data-seq="{t.seq}">'
+                f'<span class="badge alert">HELP ALERT</span> <span class="when">{_E(moment)}</span> '
+                f'<span class="who">{_E(who)}</span>: {_E(alert_words(t, who))} {_E(who)} said '
+                f'<q class="said">{_E(t.alert.words)}</q>. <a href="#turn-{t.seq}">Turn {t.seq}</a></li>'
+            )
+        else:
+            assert t.decision is not None
+            n = numbers[t.id]
+            body.append(
+                f'<li class="refusal" data-seq="{t.seq}">{_badge(t.decision)} <span class="when">{_E(moment)}'
+                f'</span> <span class="who">{_E(who)}</span>: {_E(did(t))} {_E(why(t.decision))} '
+                f'<a href="#decision-{n}">Decision {n}</a></li>'
+            )
+    body.append(
+        "</ol>"
+        if needs
+        else '<p class="muted">Nothing needs attention: no help alert was raised and nothing was refused.</p>'
+    )
+    body.append("</section>")
     body.append('<section id="summary"><h2>In plain words</h2>')
     body += [f'<p class="overview">{_E(s)}</p>' for s in _overview(record, household)]
     body.append('<ol class="turns">')
@@ -845,13 +1079,17 @@ def render_html(record: SessionRecord, profiles: Profiles) -> str:
         d = t.decision
         who = _who(t.speaker, household, d)
         verdict = f" verdict-{d.verdict.value}" if d is not None else ""
+        verdict += " alert" if t.alert is not None else ""
         item = [
             f'<li class="turn kind-{_E(t.kind)}{verdict}" id="turn-{t.seq}">',
+            '<span class="badge alert">HELP ALERT</span> ' if t.alert is not None else "",
             f'<div><span class="when">{_E(_when(t.clock, ref))}</span> <span class="who">{_E(who)}</span> '
             f'{_E(_SAID.get(t.kind, "said"))}: <q class="said">{_E(t.text)}</q></div>',
-            f'<p class="reply">{_badge(d) if d is not None else ""} {_E(did(t))} It said: '
+            f'<p class="reply">{_badge(d) if d is not None else ""} {_E(did(t, who))} It said: '
             f"<q>{_E(t.reply)}</q></p>",
         ]
+        if t.alert is not None and d is not None:
+            item.append(f'<p class="alert-words">{_E(alert_words(t, who))}</p>')
         if d is not None:
             n = numbers[t.id]
             item.append(
@@ -877,7 +1115,9 @@ def render_html(record: SessionRecord, profiles: Profiles) -> str:
         body.append('<p class="muted">No decision was made in this session.</p>')
     for t in decisions:
         body.append(_decision_html(numbers[t.id], t, ref, household, profiles))
-    body.append("</section></main>")
+    body.append("</section>")
+    body.append(glossary_html())
+    body.append("</main>")
     return (
         '<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n'
         '<meta name="viewport" content="width=device-width, initial-scale=1">\n'
