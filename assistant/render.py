@@ -11,7 +11,7 @@ from rich.text import Text
 from rich.tree import Tree
 
 from policy.decision import Decision, Verdict
-from policy.explain import reviewer_explanation, spoken_reply, tree_path
+from policy.explain import renderings, reviewer_explanation, spoken_reply, status_words, tree_path
 
 STATUS_STYLE = {"SUCCESS": "green", "FAILURE": "red", "RUNNING": "yellow", "INVALID": "dim"}
 VERDICT_STYLE = {Verdict.GRANT: "bold green", Verdict.DENY: "bold red", Verdict.ASK: "bold yellow"}
@@ -26,7 +26,9 @@ def decision_tree(decision: Decision) -> Tree:
     made: dict[int, Tree] = {}
     root: Tree | None = None
     for i, node in enumerate(nodes):
-        label = Text.assemble((node.name, STATUS_STYLE.get(node.status, "")), "  ", (node.status, "dim"))
+        label = Text.assemble(
+            (node.name, STATUS_STYLE.get(node.status, "")), "  ", (status_words(node.status), "dim")
+        )
         if node.parent is None or node.parent not in made:
             root = made[i] = Tree(label)
         else:
@@ -36,8 +38,12 @@ def decision_tree(decision: Decision) -> Tree:
 
 
 def decision_json(decision: Decision) -> dict[str, Any]:
-    """A decision as plain data: the keys ``arbor decide --json`` (and ``arbor listen``) print."""
-    return {
+    """A decision as plain data: the keys ``arbor decide --json`` (and ``arbor listen``) print,
+    with the full account (``later``: each later policy judged on the same facts, with ``would``),
+    what would change a refusal (``changes``, found by deciding again; ``[]``: nothing the person
+    can change; ``null``: not worked out), and every rendering of :func:`policy.explain.renderings`."""
+    trace = decision.to_dict()
+    data = {
         "decision": decision.verdict.value,
         "object": decision.object,
         "group": decision.group,
@@ -49,7 +55,12 @@ def decision_json(decision: Decision) -> dict[str, Any]:
         "reply": spoken_reply(decision),
         "explanation": reviewer_explanation(decision),
         "path": [{"depth": d, "name": n, "status": s} for d, n, s in tree_path(decision)],
+        "later": trace["later"],
+        "changes": trace["changes"],
     }
+    for key, value in renderings(decision).items():  # account, what_would_change, plain, tree, reasons
+        data.setdefault(key, value)
+    return data
 
 
 class DecisionView:

@@ -54,6 +54,28 @@ def test_what_if_takes_plain_arguments_and_matches_arbor_decide_json(profiles: P
     assert json.loads(out) == decision_json(decision)
 
 
+def test_decide_json_has_the_full_account_and_what_would_change_it(profiles: Profiles, capsys) -> None:
+    """Section 8 (issue 12 items 2 and 3): "every later policy is also judged on the same facts
+    ("would also refuse", "would pass", "would need to ask")" and "A refusal says what would change
+    it"; `arbor decide --json` carries both, with every rendering, and its tree says "not visited"."""
+    code, out, _ = _run(
+        capsys, "decide", "kitchen knife", "--speaker", "lu", "--emotion", "furious", "--at", AT, "--json"
+    )
+    data = json.loads(out)
+    assert code == EXIT_OK and data["policy"] == "emotional"
+    later = {r["policy"]: r["would"] for r in data["later"]}
+    assert later["category"] == "would also refuse"  # Lu is 8: calming down would not do
+    assert data["account"][0]["would"] == "would also refuse"
+    assert data["changes"] == [] and data["what_would_change"].startswith("nothing the person can change")
+    assert any("not for children" in line for line in data["plain"])
+    assert {"not visited"} <= {n["words"] for n in data["tree"]}
+    code, out, _ = _run(
+        capsys, "decide", "sleeping pills", "--speaker", "alex", "--emotion", "sad", "--at", AT
+    )
+    assert code == EXIT_OK
+    assert "not visited" in out and "INVALID" not in out
+
+
 def test_what_if_keeps_car_keys_from_someone_given_a_mind_altering_object(profiles: Profiles) -> None:
     """A cool-down given as plain data (a timedelta) reaches the ordering policy."""
     d = what_if(
