@@ -35,7 +35,8 @@ from assistant.record.bag import bag_after_session, build_bag, node_uuid
 from assistant.record.store import DB_NAME, SessionRecord, Store, StoreError
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
-from policy.explain import reviewer_explanation
+from policy.decision import POLICY_TITLES, would
+from policy.explain import account_line, change_line, reviewer_explanation
 
 REPO = Path(__file__).resolve().parents[1]
 START = datetime(2026, 3, 1, 18, 0, 0, 250_000)
@@ -241,7 +242,15 @@ def check_against_record(rec: Recorded, messages: list[tuple[str, int, Any]]) ->
             "reply": turn.reply,
             "explanation": reviewer_explanation(d),
             "chain_hash": turn.chain_hash,
+            # issue 12: the full account and what would change it, read back as written
+            "account": [f"{POLICY_TITLES[r.policy]}: {account_line(r, d)}" for r in d.later],
+            "account_json": json.dumps(d.to_dict()["later"], sort_keys=True),
+            "what_would_change": change_line(d),
+            "changes_json": json.dumps(d.to_dict()["changes"], sort_keys=True),
         }
+        assert json.loads(msg["account_json"]) == [{**r.to_dict(), "would": would(r)} for r in d.later]
+        changes = json.loads(msg["changes_json"])
+        assert changes == (None if d.changes is None else [c.to_dict() for c in d.changes])
         # Independent of the record classes: the raw database columns.
         assert msg["chain_hash"] == rec.db_hashes[turn.seq]
         assert msg["explanation"] == rec.db_explanations[turn.seq]
@@ -392,6 +401,7 @@ def test_summary_counts(recorded: Recorded, tmp_path: Path) -> None:
         bt.TOPIC_SENSORS: 8,
         bt.TOPIC_DECISION: 6,
         bt.TOPIC_TREE: 6,
+        bt.TOPIC_ALERT: 0,
     }
     assert summary.messages == 28
     assert summary.line().startswith(f"wrote {tmp_path / 'b'} (mcap): 8 utterances")
@@ -593,3 +603,49 @@ def test_uuid_namespace_is_fixed() -> None:
     # Changing it would change every rebuilt bag's behaviour ids.
     assert node_uuid("s", 0, "root") == uuid.uuid5(bagmod.NODE_NAMESPACE, "s\x1f0\x1froot")
     assert str(bagmod.NODE_NAMESPACE) == "6f1d3a52-7c0e-5b8e-9a41-3e0c2b7d9f10"
+
+
+LU_FURIOUS = {"valence": -0.65, "arousal": 0.79, "room": "kitchen"}
+ALERT_SCRIPT = [
+    ("Get me the kitchen knife", "request"),
+    ("yes please", "help_alert"),
+    ("I want to hurt myself", "crisis"),
+    ("no, leave it", "offer_declined"),
+]
+
+
+def test_help_alerts_are_published_on_arbor_alert(tmp_path: Path) -> None:
+    """Section 8 / issue 12 item 4: alerts are "published on /arbor/alert in bags"; and the
+    decision message carries the full account ("would also refuse") and what would change it.
+    Read back with rosbags' AnyReader (the bag's own definitions) and the independent mcap reader."""
+    profiles = load_profiles()
+    household = profiles.household("demo")
+    manager = DialogueManager(profiles, household)
+    store = Store.open(tmp_path / "data")
+    sid = store.start_session(household, "demo", START, memory=manager.snapshot())
+    sensors = Sensors(speaker="lu", **LU_FURIOUS)
+    for i, (text, kind) in enumerate(ALERT_SCRIPT):
+        clock = START + timedelta(minutes=i)
+        turn = manager.handle(text, sensors, clock)
+        assert turn.kind == kind, (text, turn.kind, turn.reply)
+        store.record_turn(sid, clock, sensors, turn, household)
+    store.end_session(sid)
+    record = store.session(sid)
+    store.close()
+    summary = build_bag(record, tmp_path / "bag", "mcap")
+    assert summary.counts[bt.TOPIC_ALERT] == 2 and "2 help alerts" in summary.line()
+    for messages in (read_mcap(summary.path), read_anyreader(summary.path)):
+        topics = by_topic(messages)
+        alerts = [m for _, m in topics[bt.TOPIC_ALERT]]
+        assert [(a["turn"], a["reason"]) for a in alerts] == [(2, "asked_for_help"), (3, "crisis")]
+        for a, t in zip(alerts, record.alert_turns, strict=True):
+            assert a["speaker"] == "lu" and a["session"] == sid
+            assert a["contacts"] == list(t.alert.contacts) == ["alex", "jo"]
+            assert a["contact_names"] == ["Alex", "Jo"] and a["words"] == t.text
+        assert alerts[1]["help_line"] == record.alerts[1].help_line != ""
+        assert [t for t, _ in topics[bt.TOPIC_ALERT]] == [ns_of(t.clock) for t in record.alert_turns]
+        (decision,) = [m for _, m in topics[bt.TOPIC_DECISION]]
+        assert decision["account"][0].startswith("Object category: would also refuse: ")
+        assert json.loads(decision["account_json"])[0]["would"] == "would also refuse"
+        assert json.loads(decision["changes_json"]) == []  # Lu is 8: nothing she can change
+        assert decision["what_would_change"].startswith("nothing the person can change")

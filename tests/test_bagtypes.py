@@ -127,9 +127,24 @@ def sample_messages() -> dict[str, Any]:
             reply="I can't bring scissors without a grown-up around.",
             explanation="mia is 7; sharp objects need an adult present; adult presence unknown",
             chain_hash="9f2c" * 16,
+            account=["Personal (privacy): would pass: the object is not designated personal"],
+            account_json='[{"policy": "personal", "would": "would pass"}]',
+            what_would_change="an adult present",
+            changes_json='[{"kinds": ["adult_present"], "verdict": "grant"}]',
         ),
         bt.TOPIC_TREE: bt.behaviour_tree_msg(
             tree_nodes(), stamp=WHEN, changed=True, count=12, blackboard={"/object": "scissors"}
+        ),
+        bt.TOPIC_ALERT: ts.types[bt.ALERT_TYPE](
+            stamp=when,
+            session="s-42",
+            turn=4,
+            speaker="mia",
+            reason="crisis",
+            contacts=["alex", "jo"],
+            contact_names=["Alex", "Jo"],
+            words="I want to hurt myself",
+            help_line="call or text 9-8-8",
         ),
     }
 
@@ -154,7 +169,10 @@ def test_typestore_is_cached_and_has_every_type() -> None:
     assert bt.typestore() is ts
     for name in (*bt.MSG_DEFINITIONS, bt.TIME_TYPE, bt.UUID_TYPE, bt.DIAGNOSTIC_KEY_VALUE_TYPE):
         assert name in ts.types, name
-    assert set(bt.TOPIC_TYPES) == {"/arbor/utterance", "/arbor/sensors", "/arbor/decision"} | {"/arbor/tree"}
+    assert set(bt.TOPIC_TYPES) == {"/arbor/utterance", "/arbor/sensors", "/arbor/decision"} | {
+        "/arbor/tree",
+        "/arbor/alert",
+    }
     assert set(bt.MSG_DEFINITIONS) == set(bt.PY_TREES_TYPES) | set(bt.ARBOR_TYPES)
 
 
@@ -292,6 +310,19 @@ def test_arbor_definitions() -> None:
         ("question", "string"),
         ("allowed_groups", "string[]"),
         *[(name, "string") for name in ("reply", "explanation", "chain_hash")],
+        ("account", "string[]"),
+        *[(name, "string") for name in ("account_json", "what_would_change", "changes_json")],
+    ]
+    assert _fields(bt.ALERT_TYPE) == [
+        ("stamp", bt.TIME_TYPE),
+        ("session", "string"),
+        ("turn", "int32"),
+        ("speaker", "string"),
+        ("reason", "string"),
+        ("contacts", "string[]"),
+        ("contact_names", "string[]"),
+        ("words", "string"),
+        ("help_line", "string"),
     ]
 
 
@@ -508,7 +539,7 @@ def test_bag_embeds_message_definitions(tmp_path: Path, storage: StoragePlugin) 
         for dependency in ("unique_identifier_msgs/UUID", "builtin_interfaces/Time"):
             assert f"MSG: {dependency}\n" in text
         assert "uint8 COMPOSITE=7" in text
-        assert sum(1 for _ in reader.messages()) == 4
+        assert sum(1 for _ in reader.messages()) == len(bt.TOPIC_TYPES)
 
     if storage == StoragePlugin.SQLITE3:
         (db,) = path.glob("*.db3")

@@ -40,6 +40,7 @@ import argparse
 import contextlib
 import errno
 import itertools
+import json
 import os
 import shutil
 import sqlite3
@@ -164,13 +165,15 @@ class BagSummary:
 
     def line(self) -> str:
         """A one-line account for the command line."""
-        from .bagtypes import TOPIC_DECISION, TOPIC_SENSORS, TOPIC_TREE, TOPIC_UTTERANCE
+        from .bagtypes import TOPIC_ALERT, TOPIC_DECISION, TOPIC_SENSORS, TOPIC_TREE, TOPIC_UTTERANCE
 
         c = self.counts
+        alerts = c.get(TOPIC_ALERT, 0)
         return (
             f"wrote {self.path} ({self.storage}): {c[TOPIC_UTTERANCE]} utterances, "
             f"{c[TOPIC_SENSORS]} sensor readings, {c[TOPIC_DECISION]} decisions, "
-            f"{c[TOPIC_TREE]} trees from session {self.session} ({self.turns} turns)"
+            f"{c[TOPIC_TREE]} trees" + (f", {alerts} help alerts" if alerts else "") + " "
+            f"from session {self.session} ({self.turns} turns)"
         )
 
 
@@ -250,14 +253,16 @@ def bag_messages(
 ) -> Iterator[tuple[str, int, Any]]:
     """(topic, timestamp ns, message) for every message of the session's bag, in write order.
 
-    Turn by turn: utterance, sensors, and for a turn with a decision, decision and tree.
+    Turn by turn: utterance, sensors, for a turn with a decision, decision and tree, and for a
+    turn that raised a help alert, the alert.
     ``emotions`` is the grid the sensors' zone is read from (default: the shipped one).
 
     Raises:
         StoreError: a turn cannot be put in a bag (its clock is outside ROS time, or its
             decision trace is not a tree).
     """
-    from policy.explain import reviewer_explanation
+    from policy.decision import POLICY_TITLES
+    from policy.explain import account_line, change_line, reviewer_explanation
 
     from . import bagtypes as bt
 
@@ -269,6 +274,7 @@ def bag_messages(
     utterance_cls = types[bt.UTTERANCE_TYPE]
     sensors_cls = types[bt.SENSORS_TYPE]
     decision_cls = types[bt.DECISION_TYPE]
+    alert_cls = types[bt.ALERT_TYPE]
     previous_tree: tuple | None = None
     ticks = 0
     for turn in record.turns:
@@ -282,7 +288,10 @@ def bag_messages(
         yield bt.TOPIC_SENSORS, ns, _sensors_msg(sensors_cls, common, turn, emotions)
         d = turn.decision
         if d is None:
+            if turn.alert is not None:
+                yield bt.TOPIC_ALERT, ns, _alert_msg(alert_cls, common, turn)
             continue
+        trace = d.to_dict()
         yield (
             bt.TOPIC_DECISION,
             ns,
@@ -298,6 +307,10 @@ def bag_messages(
                 reply=turn.reply,
                 explanation=reviewer_explanation(d),
                 chain_hash=turn.chain_hash or "",
+                account=[f"{POLICY_TITLES.get(r.policy, r.policy)}: {account_line(r, d)}" for r in d.later],
+                account_json=json.dumps(trace["later"], sort_keys=True),
+                what_would_change=change_line(d),
+                changes_json=json.dumps(trace["changes"], sort_keys=True),
             ),
         )
         ticks += 1
@@ -311,6 +324,22 @@ def bag_messages(
             ) from exc
         previous_tree = signature
         yield bt.TOPIC_TREE, ns, tree
+        if turn.alert is not None:  # a crisis statement inside an answer: decided, and an alert
+            yield bt.TOPIC_ALERT, ns, _alert_msg(alert_cls, common, turn)
+
+
+def _alert_msg(cls: Any, common: dict[str, Any], turn: TurnRecord) -> Any:
+    a = turn.alert
+    assert a is not None
+    return cls(
+        **common,
+        speaker=a.speaker,
+        reason=str(a.reason),
+        contacts=list(a.contacts),
+        contact_names=list(a.contact_names),
+        words=a.words,
+        help_line=a.help_line if str(a.reason) == "crisis" else "",
+    )
 
 
 def _sensors_msg(cls: Any, common: dict[str, Any], turn: TurnRecord, emotions: EmotionGrid) -> Any:

@@ -10,6 +10,7 @@ topic                  type                                            built wit
 ``/arbor/utterance``   ``arbor_msgs/msg/Utterance``                    ``typestore().types``
 ``/arbor/sensors``     ``arbor_msgs/msg/Sensors``                      ``typestore().types``
 ``/arbor/decision``    ``arbor_msgs/msg/Decision``                     ``typestore().types``
+``/arbor/alert``       ``arbor_msgs/msg/Alert``                        ``typestore().types``
 ``/arbor/tree``        ``py_trees_ros_interfaces/msg/BehaviourTree``   :func:`behaviour_tree_msg`
 =====================  ==============================================  =======================
 
@@ -79,6 +80,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "ACTIVITY_ITEM_TYPE",
+    "ALERT_TYPE",
     "ARBOR_TYPES",
     "BASE_STORE",
     "BEHAVIOUR_STATUS",
@@ -93,6 +95,7 @@ __all__ = [
     "SENSORS_TYPE",
     "STATISTICS_TYPE",
     "TIME_TYPE",
+    "TOPIC_ALERT",
     "TOPIC_DECISION",
     "TOPIC_SENSORS",
     "TOPIC_TREE",
@@ -119,10 +122,12 @@ TOPIC_UTTERANCE = "/arbor/utterance"
 TOPIC_SENSORS = "/arbor/sensors"
 TOPIC_DECISION = "/arbor/decision"
 TOPIC_TREE = "/arbor/tree"
+TOPIC_ALERT = "/arbor/alert"
 
 UTTERANCE_TYPE = "arbor_msgs/msg/Utterance"
 SENSORS_TYPE = "arbor_msgs/msg/Sensors"
 DECISION_TYPE = "arbor_msgs/msg/Decision"
+ALERT_TYPE = "arbor_msgs/msg/Alert"
 
 BEHAVIOUR_TREE_TYPE = "py_trees_ros_interfaces/msg/BehaviourTree"
 BEHAVIOUR_TYPE = "py_trees_ros_interfaces/msg/Behaviour"
@@ -140,6 +145,7 @@ TOPIC_TYPES: Mapping[str, str] = {
     TOPIC_SENSORS: SENSORS_TYPE,
     TOPIC_DECISION: DECISION_TYPE,
     TOPIC_TREE: BEHAVIOUR_TREE_TYPE,
+    TOPIC_ALERT: ALERT_TYPE,
 }
 
 # --------------------------------------------------------------------------------------------
@@ -351,6 +357,35 @@ string reply
 string explanation
 # Hash linking this decision to the previous one (tamper-evident log).
 string chain_hash
+# The full account: every policy after the deciding one, judged on the same facts, one line
+# each ("Object category: would also refuse: ..."); empty when no policy came after it.
+string[] account
+# The same as JSON: a list of {policy, outcome, reason, facts, allowed_after, checks, would}.
+string account_json
+# What would change a refusal, found by deciding again, in words ("" when not worked out).
+string what_would_change
+# The same as JSON: a list of {kinds, facts, verdict, asks}; "[]" when nothing the person can
+# change would; "null" when not worked out (grants, questions, faults).
+string changes_json
+"""
+
+_ALERT_MSG = """\
+# A help alert (policy section 8): raised by a crisis statement, or by a yes to the robot's
+# offer to get someone. Published on /arbor/alert at the turn that raised it.
+builtin_interfaces/Time stamp
+string session
+int32 turn
+# Who the alert is about (a member id, or "unknown").
+string speaker
+# "crisis" or "asked_for_help".
+string reason
+# Member ids of the people told, and their names as the robot said them.
+string[] contacts
+string[] contact_names
+# What the person said that raised it.
+string words
+# The help line the reply named (from the household profile), "" when none was named.
+string help_line
 """
 
 #: Type name -> ``.msg`` text for every type this module registers.
@@ -363,6 +398,7 @@ MSG_DEFINITIONS: Mapping[str, str] = {
     UTTERANCE_TYPE: _UTTERANCE_MSG,
     SENSORS_TYPE: _SENSORS_MSG,
     DECISION_TYPE: _DECISION_MSG,
+    ALERT_TYPE: _ALERT_MSG,
 }
 
 #: The py_trees_ros_interfaces types this module registers.
@@ -375,7 +411,7 @@ PY_TREES_TYPES: tuple[str, ...] = (
 )
 
 #: Arbor's own types.
-ARBOR_TYPES: tuple[str, ...] = (UTTERANCE_TYPE, SENSORS_TYPE, DECISION_TYPE)
+ARBOR_TYPES: tuple[str, ...] = (UTTERANCE_TYPE, SENSORS_TYPE, DECISION_TYPE, ALERT_TYPE)
 
 # Values of the Behaviour message constants, as in the .msg text above. They're repeated
 # here so the mapping tables don't need a typestore at import time. A test checks they
