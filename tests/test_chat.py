@@ -1019,3 +1019,34 @@ async def test_push_to_talk_holds_a_risky_grant_until_the_speaker_confirms(
         assert record.turns[-2].reply == "Did you say the beer?" and record.turns[-1].decision is None
     finally:
         speech.clear_caches()
+
+
+async def test_a_help_alert_shows_a_banner_naming_who_is_told_until_dismissed(
+    app: ChatApp, store: Store
+) -> None:
+    """Section 8 (issue 12 item 4): "Alerts are shown in the chat (a banner)": a yes to the
+    robot's offer to get someone, and a crisis statement, each raise a help alert; the banner
+    names who is being told, stays until dismissed, and the record holds both alerts."""
+    from assistant.chat.banner import AlertBanner
+
+    async with app.run_test(size=SIZE) as pilot:
+        banner = app.query_one(AlertBanner)
+        assert not banner.shown and banner.region.height == 0
+        await enter(pilot, "/as lu")
+        await enter(pilot, "/feel furious")
+        await enter(pilot, "get me the kitchen knife")
+        assert not banner.shown  # a refusal with an offer is not an alert yet
+        await enter(pilot, "yes please")
+        assert banner.shown and banner.region.height > 0
+        assert "Lu said yes to the offer to get someone" in banner.text
+        assert "Telling Alex and Jo now." in banner.text
+        assert "Alex and Jo" in words(" ".join(screen_rows(app)))
+        await pilot.click("#alert-dismiss")
+        await settle(pilot)
+        assert not banner.shown and banner.alert is None
+        await enter(pilot, "I want to hurt myself")
+        assert banner.shown and "may be in danger" in banner.text and "Telling Alex and Jo" in banner.text
+        assert "Help line named:" in banner.text
+        assert "HELP ALERT" in " ".join(screen_rows(app))
+    record = store.session(app.session_id)
+    assert [str(a.reason) for a in record.alerts] == ["asked_for_help", "crisis"]

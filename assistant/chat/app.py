@@ -46,6 +46,7 @@ from policy.memory import CooldownState, format_duration, parse_duration
 
 from ..record.store import Store, StoreError
 from . import speech
+from .banner import AlertBanner
 from .commands import HelpScreen, SlashCommands, palette_commands
 from .history import History
 from .settings import VIEWS, ChatSettings, load_settings, save_settings
@@ -155,6 +156,7 @@ class ChatApp(SlashCommands, App[None]):
         yield ClockBar(f"Arbor · {self.household.name}", id="clock-bar")
         tabs = (Tab(title, id=f"view-{view}") for view, title in VIEW_TITLES.items())
         yield Tabs(*tabs, active=f"view-{self.view}", id="views")
+        yield AlertBanner()
         with Horizontal(id="body"):
             yield SensorPanel(self.profiles, self.household, id="sensors")
             yield ConversationLog(id="conversation")
@@ -373,6 +375,8 @@ class ChatApp(SlashCommands, App[None]):
             self.history.add(now, self.speaker_name(sensors.speaker), text, sensors, zone, decision)
         else:
             log.reply(turn.reply, verdict="info", title="Robot")
+        if turn.alert is not None:  # section 8: a help alert is shown at once, naming who is told
+            self.query_one(AlertBanner).show(turn.alert, self.speaker_name(sensors.speaker))
         self._refresh_views()
         if self._speaker is not None:
             try:
