@@ -298,3 +298,39 @@ def test_arbor_chat_refuses_a_broken_record_before_it_talks(profiles, tmp_path):
     assert f"arbor audit verify --data {tmp_path}" in chat.stderr and "--new-record" in chat.stderr
     assert "Traceback" not in chat.stderr
     assert (tmp_path / DB_NAME).read_bytes() == before
+
+
+def test_sessions_count_alerts_and_show_marks_alert_turns(profiles, tmp_path, capsys):
+    """Section 8 (issue 12 item 4): alerts are "counted in `arbor sessions`, marked in `arbor show`",
+    in the table and in `--json`."""
+    household = profiles.household("demo")
+    store = Store.open(tmp_path)
+    manager = DialogueManager(profiles, household)
+    lu = Sensors("lu", -0.65, 0.79, "kitchen", None, "furious")
+    sid = store.start_session(household, "demo", NOW, memory=manager.snapshot())
+    for text in ("Get me the kitchen knife", "yes please", "I want to hurt myself", "no, leave it"):
+        store.record_turn(sid, NOW, lu, manager.handle(text, lu, NOW), household)
+    store.end_session(sid)
+    record(profiles, tmp_path)  # a second session, without alerts
+    store.close()
+    code, out, _ = run(capsys, "sessions", "--data", str(tmp_path), "--json")
+    assert code == 0
+    assert [s["alerts"] for s in json.loads(out)] == [2, 0]
+    code, out, _ = run(capsys, "sessions", "--data", str(tmp_path))
+    header = next(line for line in out.splitlines() if "turns" in line)
+    assert "alerts" in header
+    code, out, _ = run(capsys, "show", sid, "--data", str(tmp_path), "--json")
+    data = json.loads(out)
+    assert [t["alert"]["reason"] if t["alert"] else None for t in data["turns"]] == [
+        None,
+        "asked_for_help",
+        "crisis",
+        None,
+    ]
+    assert [a["seq"] for a in data["alerts"]] == [2, 3]
+    assert data["alerts"][1]["contact_names"] == ["Alex", "Jo"]
+    code, out, _ = run(capsys, "show", sid, "--data", str(tmp_path))
+    assert code == 0
+    marked = [line for line in out.splitlines() if "ALERT" in line]
+    assert any("2 ALERT" in line for line in marked) and any("3 ALERT" in line for line in marked)
+    assert "HELP" in out and "2 help alert(s) in this session" in out

@@ -61,7 +61,10 @@ def cmd_sessions(args: argparse.Namespace) -> int:
     table.add_column("id", no_wrap=True, min_width=widest)
     counts = ("turns", "grants", "denials", "asks", "alerts")
     for col in ("household", "start", *counts):
-        table.add_column(col, justify="right" if col in counts else "left")
+        if col in counts:  # counts keep their whole header; the household and start wrap instead
+            table.add_column(col, justify="right", no_wrap=True, min_width=len(col))
+        else:
+            table.add_column(col)
     for s in rows:
         alerts = f"[bold red]{s.alerts}[/]" if s.alerts else "0"
         table.add_row(
