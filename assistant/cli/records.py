@@ -124,7 +124,8 @@ def cmd_show(args: argparse.Namespace) -> int:
         cells = [str(t.seq), t.clock.strftime("%H:%M"), t.speaker, t.text, t.reply, verdict]
         if t.alert is not None:  # section 8: alert turns are marked, never a plain row
             cells[0] = f"{t.seq} ALERT"
-            cells[-1] = f"HELP ALERT ({t.alert.reason}): told {', '.join(t.alert.contact_names) or 'nobody'}"
+            told = f"HELP ALERT ({t.alert.reason}): told {', '.join(t.alert.contact_names) or 'nobody'}"
+            cells[-1] = told if d is None else f"{verdict}; {told}"
             table.add_row(*(Text(c, style="bold red") for c in cells))
         else:
             table.add_row(*(Text(c) for c in cells))

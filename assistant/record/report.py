@@ -208,13 +208,12 @@ def full_account(decision: Decision) -> list[str]:
     return [f"{POLICY_TITLES.get(r.policy, r.policy)}: {account_line(r, decision)}" for r in decision.later]
 
 
-def attention(record: SessionRecord) -> list[TurnRecord]:
-    """What needs a person's attention, most urgent first: every help alert, then every refusal."""
-    alerts = list(record.alert_turns)
+def attention(record: SessionRecord) -> list[tuple[str, TurnRecord]]:
+    """What needs a person's attention, most urgent first: every help alert (``"alert"``), then
+    every refusal (``"refusal"``); a turn that did both is listed twice."""
+    alerts = [("alert", t) for t in record.alert_turns]
     refused = [
-        t
-        for t in record.turns
-        if t.alert is None and t.decision is not None and t.decision.verdict is Verdict.DENY
+        ("refusal", t) for t in record.turns if t.decision is not None and t.decision.verdict is Verdict.DENY
     ]
     return alerts + refused
 
@@ -395,10 +394,10 @@ def render_markdown(record: SessionRecord, profiles: Profiles) -> str:
     numbers = {t.id: i for i, t in enumerate(_decisions(record), 1)}
     out += ["", "## Needs attention", ""]
     needs = attention(record)
-    for t in needs:
+    for what, t in needs:
         who = _who(t.speaker, household, t.decision)
         moment = _when(t.clock, ref)
-        if t.alert is not None:
+        if what == "alert" and t.alert is not None:
             out.append(f"- **HELP ALERT, {moment}, {_md(who)}** (turn {t.seq}): {_md(alert_words(t, who))}  ")
             out.append(f"  {_md(who)} said: “{_md(t.alert.words)}”")
         else:
@@ -1048,10 +1047,10 @@ def render_html(record: SessionRecord, profiles: Profiles) -> str:
     needs = attention(record)
     if needs:
         body.append('<ol class="attention">')
-    for t in needs:
+    for what, t in needs:
         who = _who(t.speaker, household, t.decision)
         moment = _when(t.clock, ref)
-        if t.alert is not None:
+        if what == "alert" and t.alert is not None:
             body.append(
                 f'<li class="alert alert-{_E(str(t.alert.reason))}" data-seq="{t.seq}">'
                 f'<span class="badge alert">HELP ALERT</span> <span class="when">{_E(moment)}</span> '
