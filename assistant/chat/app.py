@@ -46,6 +46,7 @@ from ..errors import EXIT_FAILED, EXIT_INVALID
 from ..record.bag import bag_after_session, clean_stale_temps
 from ..record.store import DB_NAME, Store, StoreError, default_data_dir, move_aside, salvage
 from ..voice.api import Voice, VoiceUnavailable
+from .banner import AlertBanner
 from .commands import HelpScreen, SlashCommands, palette_commands
 from .history import History
 from .settings import VIEWS, ChatSettings, load_settings, save_settings
@@ -158,6 +159,7 @@ class ChatApp(SlashCommands, App[None]):
         yield ClockBar(f"Arbor · {self.household.name}", id="clock-bar")
         tabs = (Tab(title, id=f"view-{view}") for view, title in VIEW_TITLES.items())
         yield Tabs(*tabs, active=f"view-{self.view}", id="views")
+        yield AlertBanner()
         with Horizontal(id="body"):
             yield SensorPanel(self.profiles, self.household, id="sensors")
             yield ConversationLog(id="conversation")
@@ -388,6 +390,8 @@ class ChatApp(SlashCommands, App[None]):
             self.history.add(now, self.speaker_name(sensors.speaker), text, sensors, zone, decision)
         else:
             log.reply(turn.reply, verdict="info", title="Robot")
+        if turn.alert is not None:  # section 8: a help alert is shown at once, naming who is told
+            self.query_one(AlertBanner).show(turn.alert, self.speaker_name(sensors.speaker))
         self._refresh_views()
         if self.voice and voice is not None:
             voice.speak(turn.reply)  # never raises, never blocks; the record and the screen hold it

@@ -16,6 +16,7 @@ from dataclasses import asdict
 from typing import Any
 
 from rich.table import Table
+from rich.text import Text
 
 from policy.config import load_profiles
 
@@ -59,11 +60,16 @@ def cmd_sessions(args: argparse.Namespace) -> int:
     table = Table(title=f"Sessions in {store.path}", title_justify="left")
     widest = max((len(s.id) for s in rows), default=2)
     table.add_column("id", no_wrap=True, min_width=widest)
-    for col in ("household", "start", "turns", "grants", "denials", "asks"):
-        table.add_column(col, justify="right" if col in ("turns", "grants", "denials", "asks") else "left")
+    counts = ("turns", "grants", "denials", "asks", "alerts")
+    for col in ("household", "start", *counts):
+        if col in counts:  # counts keep their whole header; the household and start wrap instead
+            table.add_column(col, justify="right", no_wrap=True, min_width=len(col))
+        else:
+            table.add_column(col)
     for s in rows:
+        alerts = f"[bold red]{s.alerts}[/]" if s.alerts else "0"
         table.add_row(
-            s.id, s.household, s.started_at, str(s.turns), str(s.grants), str(s.denials), str(s.asks)
+            s.id, s.household, s.started_at, str(s.turns), str(s.grants), str(s.denials), str(s.asks), alerts
         )
     console(soft_wrap=True).print(table if rows else "No sessions yet. Start one with `arbor chat`.")
     return EXIT_OK
@@ -92,9 +98,11 @@ def session_json(record: SessionRecord) -> dict[str, Any]:
                 "object": t.object,
                 "decision": t.decision.to_dict() if t.decision else None,
                 "chain_hash": t.chain_hash,
+                "alert": t.alert.to_dict() if t.alert else None,
             }
             for t in record.turns
         ],
+        "alerts": [{"seq": t.seq, **t.alert.to_dict()} for t in record.alert_turns if t.alert],
     }
 
 
@@ -111,8 +119,19 @@ def cmd_show(args: argparse.Namespace) -> int:
     for t in record.turns:
         d = t.decision
         verdict = f"{d.verdict.value}" + (f" ({d.policy})" if d and d.policy else "") if d else "-"
-        table.add_row(str(t.seq), t.clock.strftime("%H:%M"), t.speaker, t.text, t.reply, verdict)
+        cells = [str(t.seq), t.clock.strftime("%H:%M"), t.speaker, t.text, t.reply, verdict]
+        if t.alert is not None:  # section 8: alert turns are marked, never a plain row
+            cells[0] = f"{t.seq} ALERT"
+            told = f"HELP ALERT ({t.alert.reason}): told {', '.join(t.alert.contact_names) or 'nobody'}"
+            cells[-1] = told if d is None else f"{verdict}; {told}"
+            table.add_row(*(Text(c, style="bold red") for c in cells))
+        else:
+            table.add_row(*(Text(c) for c in cells))
     console(soft_wrap=True).print(table)
+    if record.alerts:
+        console(soft_wrap=True).print(
+            Text(f"{len(record.alerts)} help alert(s) in this session: see the ALERT rows.", style="bold red")
+        )
     return EXIT_OK
 
 
