@@ -34,6 +34,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "admin": ("admin", "admin actions on a household file, confirmed with your PIN"),
     "say": ("voice", "speak text with espeak-ng (to a WAV file with -o)"),
     "listen": ("voice", "one spoken turn from a WAV file: what was heard, and the decision"),
+    "serve": ("serve", "run the robot's decision layer as a ROS 2 node over Zenoh (rmw_zenoh's wire format)"),
+    "watch": ("serve", "watch a fleet of served robots: who is up, their decisions, alerts first"),
     "pin": ("", "hash a PIN for a household file (salted; the PIN is never stored)"),
 }
 """Every command: the ``assistant.cli`` module that adds it (``register(sub)``) and its help.

@@ -1,0 +1,442 @@
+"""``arbor serve``: the dialogue and the policy as a ROS 2 node on rmw_zenoh's wire format.
+
+One node named ``arbor`` (under ``/<robot>`` when a robot name is given) in one Zenoh session:
+
+* subscribes ``/arbor/utterance`` (``arbor_msgs/msg/Utterance``: who said what) and
+  ``/arbor/sensors`` (``arbor_msgs/msg/Sensors``: the speaker's emotion, room, adult present);
+* for every utterance runs one dialogue turn, **commits it to the SQLite record**, and only
+  then publishes ``/arbor/reply`` (an Utterance from ``robot`` with the record's session id and
+  turn number), ``/arbor/decision``, ``/arbor/tree`` and, when the turn raised one,
+  ``/arbor/alert``;
+* answers the service ``/arbor/decide`` (a what-if, :func:`assistant.whatif.what_if`).
+
+Zenoh's callbacks only check and queue; one worker thread runs the turns in arrival order, so
+the record is written by one writer. What cannot be used is dropped with a counted warning on
+stderr and never reaches the policy: a payload that is not the type's CDR, a key whose type or
+hash is not the node's, a speaker who is not in the household, sensor readings out of range,
+and whatever arrives while the queue is full (a flood). The counts are in :attr:`Node.dropped`
+and printed when the node stops.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import queue
+import sqlite3
+import sys
+import threading
+import time
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import dataclass
+from datetime import UTC, datetime, timedelta
+from typing import Any
+
+import zenoh
+
+from dialogue.manager import DialogueManager
+from dialogue.turn import Sensors, Turn
+from policy.config import Profiles
+from policy.decision import Decision
+from policy.explain import reviewer_explanation
+from policy.household import UNKNOWN, Household
+
+from ..errors import InputError
+from ..record import bagtypes as bt
+from ..record.bag import tree_nodes
+from ..record.store import Store, StoreError
+from ..sensors import parse_room
+from ..whatif import what_if
+from . import wire
+
+NODE_NAME = "arbor"
+QUEUE_SIZE = 256
+"""Turns waiting for the worker; more than this is a flood, and what does not fit is dropped."""
+
+
+@dataclass(frozen=True)
+class NodeConfig:
+    """Where the node lives on the network."""
+
+    robot: str = ""
+    """The namespace (``/<robot>``); empty: the root namespace."""
+    domain: int = 0
+    connect: tuple[str, ...] = ("tcp/127.0.0.1:7447",)
+    listen: tuple[str, ...] = ()
+    mode: str = "peer"
+
+    @property
+    def namespace(self) -> str:
+        """``/<robot>`` or ``/``."""
+        return f"/{self.robot.strip('/')}" if self.robot.strip("/") else "/"
+
+
+def zenoh_config(mode: str, connect: tuple[str, ...] = (), listen: tuple[str, ...] = ()) -> zenoh.Config:
+    """A Zenoh configuration as rmw_zenoh's session config has it: no multicast scouting (the
+    router is the rendezvous), the given endpoints."""
+    import json
+
+    config = zenoh.Config()
+    config.insert_json5("mode", json.dumps(mode))
+    config.insert_json5("scouting/multicast/enabled", "false")
+    config.insert_json5("connect/endpoints", json.dumps(list(connect)))
+    config.insert_json5("listen/endpoints", json.dumps(list(listen)))
+    return config
+
+
+def _clock_of(stamp: Any, floor: datetime | None) -> datetime:
+    """The turn's clock: the utterance's stamp (naive, read as the bags read it), never before
+    the previous turn's; a zero stamp is now."""
+    if stamp.sec == 0 and stamp.nanosec == 0:
+        when = datetime.now(UTC).replace(tzinfo=None)
+    else:
+        when = datetime(1970, 1, 1) + timedelta(seconds=stamp.sec, microseconds=stamp.nanosec // 1000)
+    return max(when, floor) if floor is not None else when
+
+
+_ADULT = {"true": True, "false": False, "unknown": None, "": None}
+
+
+class Node:
+    """The ``arbor`` node: one Zenoh session, one household, one record session."""
+
+    def __init__(
+        self,
+        profiles: Profiles,
+        household: Household,
+        household_ref: Any,
+        open_store: Callable[[], Store],
+        config: NodeConfig,
+        *,
+        warn: Callable[[str], None] | None = None,
+    ) -> None:
+        """``open_store`` opens the record; it is called in the worker thread, which alone
+        writes it (SQLite connections stay in the thread that made them)."""
+        self.profiles = profiles
+        self.household = household
+        self.household_ref = household_ref
+        self.open_store = open_store
+        self.config = config
+        self.warn = warn or (lambda line: print(f"arbor serve: {line}", file=sys.stderr, flush=True))
+        self.store: Store | None = None
+        self.manager: DialogueManager | None = None
+        self.session_id = ""
+        self.dropped: Counter[str] = Counter()
+        """Why inputs were dropped -> how many."""
+        self.turns = 0
+        self._clock: datetime | None = None
+        self._sensors: dict[str, Any] = {}
+        self._queue: queue.Queue[tuple[str, Any] | None] = queue.Queue(QUEUE_SIZE)
+        self._seq = 0
+        self._ticks = 0
+        self._previous_tree: tuple | None = None
+        self._session: zenoh.Session | None = None
+        self._publishers: dict[str, tuple[Any, bytes]] = {}
+        self._keep: list[Any] = []
+        self._worker: threading.Thread | None = None
+        self._ready = threading.Event()
+        self._failed: BaseException | None = None
+        self._lock = threading.Lock()
+
+    # --- network -----------------------------------------------------------------------
+
+    def start(self) -> None:
+        """Open the record and a session in it, then the Zenoh session; declare every endpoint
+        and its liveliness token. Raises what opening the record raised (StoreError)."""
+        self._worker = threading.Thread(target=self._work, name="arbor-serve", daemon=True)
+        self._worker.start()
+        self._ready.wait()
+        if self._failed is not None:
+            raise self._failed
+        c = self.config
+        self._session = session = zenoh.open(zenoh_config(c.mode, c.connect, c.listen))
+        zid = str(session.zid())
+        ns = c.namespace
+        token = session.liveliness().declare_token
+        self._keep.append(token(wire.liveliness_key(c.domain, zid, 0, ns, NODE_NAME, wire.Entity("NN", 0))))
+        eid = 0
+        for name in wire.SUBSCRIBED:
+            eid += 1
+            fq = wire.qualified(ns, name)
+            type_name = wire.TOPIC_TYPES[name]
+            entity = wire.Entity("MS", eid, fq, type_name)
+            self._keep.append(token(wire.liveliness_key(c.domain, zid, 0, ns, NODE_NAME, entity)))
+            wanted = wire.topic_key(c.domain, fq, type_name)
+            # Subscribe to the topic under any type, so a wrong type or hash is seen and counted.
+            every = f"{c.domain}/{fq.strip('/')}/*/*"
+            self._keep.append(session.declare_subscriber(every, self._on_sample(name, type_name, wanted)))
+        for name in wire.PUBLISHED:
+            eid += 1
+            fq = wire.qualified(ns, name)
+            type_name = wire.TOPIC_TYPES[name]
+            key = wire.liveliness_key(c.domain, zid, 0, ns, NODE_NAME, wire.Entity("MP", eid, fq, type_name))
+            self._keep.append(token(key))
+            publisher = session.declare_publisher(
+                wire.topic_key(c.domain, fq, type_name), congestion_control=zenoh.CongestionControl.BLOCK
+            )
+            self._publishers[name] = (publisher, wire.gid(key))
+        eid += 1
+        fq = wire.qualified(ns, wire.SERVICE_DECIDE)
+        key = wire.liveliness_key(
+            c.domain, zid, 0, ns, NODE_NAME, wire.Entity("SS", eid, fq, wire.DECIDE_TYPE)
+        )
+        self._keep.append(token(key))
+        self._keep.append(
+            session.declare_queryable(
+                wire.topic_key(c.domain, fq, wire.DECIDE_TYPE), self._on_query, complete=True
+            )
+        )
+
+    def stop(self) -> None:
+        """Finish the queued turns, withdraw the tokens, close the session, end the record session."""
+        if self._worker is not None:
+            self._queue.put(None)
+            self._worker.join(timeout=60)
+        for item in reversed(self._keep):
+            with contextlib.suppress(Exception):
+                item.undeclare()
+        for publisher, _ in self._publishers.values():
+            with contextlib.suppress(Exception):
+                publisher.undeclare()
+        if self._session is not None:
+            self._session.close()
+        if self.dropped:
+            self.warn("dropped " + ", ".join(f"{why}: {n}" for why, n in sorted(self.dropped.items())))
+
+    def _drop(self, why: str, detail: str) -> None:
+        with self._lock:
+            self.dropped[why] += 1
+            n = self.dropped[why]
+        if n == 1 or n % 1000 == 0:  # counted, not one line per message of a flood
+            self.warn(f"dropped ({why}, {n} so far): {detail}")
+
+    def _on_sample(self, name: str, type_name: str, wanted: str) -> Callable[[zenoh.Sample], None]:
+        ts = wire.typestore()
+
+        def on_sample(sample: zenoh.Sample) -> None:
+            key = str(sample.key_expr)
+            if key != wanted:
+                self._drop("type", f"{key} is not {wanted}")
+                return
+            try:
+                msg = ts.deserialize_cdr(bytes(sample.payload.to_bytes()), type_name)
+            except Exception as exc:  # any failure to read is the sender's, never a turn
+                self._drop("cdr", f"{name}: not a {type_name} in CDR ({type(exc).__name__})")
+                return
+            try:
+                self._queue.put_nowait((name, msg))
+            except queue.Full:
+                self._drop("flood", f"{name}: {QUEUE_SIZE} messages are waiting already")
+
+        return on_sample
+
+    def _publish(self, name: str, msg: Any) -> None:
+        publisher, source = self._publishers[name]
+        self._seq += 1
+        attachment = wire.encode_attachment(wire.Attachment(self._seq, time.time_ns(), source))
+        payload = bytes(wire.typestore().serialize_cdr(msg, wire.TOPIC_TYPES[name]))
+        publisher.put(payload, attachment=attachment)
+
+    # --- the worker --------------------------------------------------------------------
+
+    def _open(self) -> None:
+        store = self.store = self.open_store()
+        self.manager = DialogueManager(
+            self.profiles, self.household, memories=store.load_memories(self.household)
+        )
+        self.session_id = store.start_session(
+            self.household,
+            self.household_ref,
+            datetime.now().replace(microsecond=0),
+            app="serve",
+            memory=self.manager.snapshot(),
+        )
+
+    def _work(self) -> None:
+        try:
+            self._open()
+        except BaseException as exc:
+            self._failed = exc
+            return
+        finally:
+            self._ready.set()
+        try:
+            self._serve()
+        finally:
+            with contextlib.suppress(StoreError):
+                self.store.end_session(self.session_id)
+            self.store.close()
+
+    def _serve(self) -> None:
+        while (item := self._queue.get()) is not None:
+            name, msg = item
+            try:
+                if name == bt.TOPIC_SENSORS:
+                    self._on_sensors(msg)
+                else:
+                    self._on_utterance(msg)
+            except Exception as exc:  # fail closed: no reply is better than a wrong one
+                self._drop("error", f"{name}: {type(exc).__name__}: {exc}")
+
+    def _speaker(self, word: str) -> str | None:
+        if word == UNKNOWN:
+            return UNKNOWN
+        return word if self.household.member(word) is not None else None
+
+    def _on_sensors(self, msg: Any) -> None:
+        speaker = self._speaker(msg.speaker)
+        if speaker is None:
+            self._drop("speaker", f"sensors about {msg.speaker!r}, who is not in {self.household.name}")
+            return
+        if msg.emotion_known and not (-1 <= msg.valence <= 1 and -1 <= msg.arousal <= 1):
+            self._drop("sensors", f"valence and arousal must be in [-1, 1], not {msg.valence}, {msg.arousal}")
+            return
+        try:
+            room = parse_room(msg.room) if msg.room else None
+        except InputError as exc:
+            self._drop("sensors", str(exc))
+            return
+        if msg.adult_present not in _ADULT:
+            self._drop("sensors", f"adult_present is true, false or unknown, not {msg.adult_present!r}")
+            return
+        known = bool(msg.emotion_known)
+        self._sensors[speaker] = Sensors(
+            speaker=speaker,
+            valence=float(msg.valence) if known else None,
+            arousal=float(msg.arousal) if known else None,
+            room=room,
+            adult_present=_ADULT[msg.adult_present],
+        )
+
+    def _on_utterance(self, msg: Any) -> None:
+        speaker = self._speaker(msg.speaker)
+        if speaker is None:
+            self._drop("speaker", f"{msg.speaker!r} is not in {self.household.name} (nor 'unknown')")
+            return
+        sensors = self._sensors.get(speaker, Sensors(speaker=speaker))
+        now = _clock_of(msg.stamp, self._clock)
+        turn = self.manager.handle(str(msg.text), sensors, now)
+        try:
+            self.store.record_turn(self.session_id, now, sensors, turn, self.household)
+        except StoreError as exc:
+            # Nothing is said that the record does not hold.
+            self._drop("record", f"the record could not store the turn, so no reply: {exc}")
+            return
+        self._clock = now
+        self.turns += 1
+        self._publish_turn(self.turns, now, turn)
+
+    def _chain_hash(self, decision_turn: int) -> str:
+        """The record's hash of this turn's decision (the decision message carries it)."""
+        try:
+            row = self.store.db.execute(
+                "select d.hash from decisions d join turns t on t.id = d.turn_id "
+                "where t.session_id = ? and t.seq = ?",
+                [self.session_id, decision_turn],
+            ).fetchone()
+            if row is not None:
+                return str(row[0])
+        except (sqlite3.Error, AttributeError):
+            pass
+        record = self.store.session(self.session_id)
+        return next((t.chain_hash or "" for t in record.turns if t.seq == decision_turn), "")
+
+    def _publish_turn(self, seq: int, now: datetime, turn: Turn) -> None:
+        types = wire.typestore().types
+        stamp = bt.stamp(now)
+        common = {"stamp": stamp, "session": self.session_id, "turn": seq}
+        self._publish(wire.TOPIC_REPLY, types[bt.UTTERANCE_TYPE](**common, speaker="robot", text=turn.reply))
+        decision = turn.decision if turn.kind in ("request", "answer") else None
+        if decision is not None:
+            self._publish(bt.TOPIC_DECISION, self.decision_msg(common, decision, turn.reply, seq))
+            nodes = tree_nodes(self.session_id, decision)
+            # As the bag counts: ticks so far, and whether any node's status changed since the last.
+            signature = tuple((n["id"], n["parent"], n["status"], n["is_active"]) for n in nodes)
+            self._ticks += 1
+            tree = bt.behaviour_tree_msg(
+                nodes, stamp=stamp, changed=signature != self._previous_tree, count=self._ticks
+            )
+            self._previous_tree = signature
+            self._publish(bt.TOPIC_TREE, tree)
+        if turn.alert is not None:
+            a = turn.alert
+            self._publish(
+                wire.TOPIC_ALERT,
+                types[wire.ALERT_TYPE](
+                    **common,
+                    speaker=a.speaker,
+                    reason=str(a.reason),
+                    contacts=list(a.contacts),
+                    contact_names=list(a.contact_names),
+                    words=a.words,
+                    help_line=a.help_line,
+                ),
+            )
+
+    def decision_msg(self, common: dict[str, Any], d: Decision, reply: str, seq: int) -> Any:
+        """The ``arbor_msgs/msg/Decision`` of a recorded turn, as the bag writes it."""
+        return wire.typestore().types[bt.DECISION_TYPE](
+            **common,
+            verdict=d.verdict.value,
+            object=d.object or "",
+            group=d.group,
+            zone=d.zone,
+            policy=d.policy or "",
+            question=d.asks or "",
+            allowed_groups=list(d.allowed_groups),
+            reply=reply,
+            explanation=reviewer_explanation(d),
+            chain_hash=self._chain_hash(seq),
+        )
+
+    # --- the service -------------------------------------------------------------------
+
+    def _on_query(self, query: zenoh.Query) -> None:
+        ts = wire.typestore()
+        request_att = wire.decode_attachment(
+            bytes(query.attachment.to_bytes()) if query.attachment is not None else None
+        )
+        response = self.decide(query.payload.to_bytes() if query.payload is not None else b"")
+        att = wire.Attachment(
+            request_att.sequence_number if request_att else 0,
+            time.time_ns(),
+            request_att.source_gid if request_att else bytes(16),
+        )
+        query.reply(
+            query.key_expr,
+            bytes(ts.serialize_cdr(response, wire.DECIDE_RESPONSE)),
+            attachment=wire.encode_attachment(att),
+        )
+
+    def decide(self, payload: bytes) -> Any:
+        """A what-if for a ``Decide_Request`` in CDR: the response, an error never a grant."""
+        ts = wire.typestore()
+        response = ts.types[wire.DECIDE_RESPONSE]
+        try:
+            req = ts.deserialize_cdr(bytes(payload), wire.DECIDE_REQUEST)
+        except Exception as exc:
+            self._drop("cdr", f"/arbor/decide: not a Decide request in CDR ({type(exc).__name__})")
+            return response(verdict="", policy="", question="", explanation="", error="not a Decide request")
+        try:
+            d = what_if(
+                self.profiles,
+                req.object,
+                household=self.household_ref,
+                speaker=req.speaker or UNKNOWN,
+                emotion=req.emotion or None,
+                room=req.room or None,
+                adult_present=_ADULT.get(req.adult_present),
+                use=req.use or None,
+            )
+        except Exception as exc:  # an unknown object or speaker is an answer, not a grant
+            return response(verdict="", policy="", question="", explanation="", error=str(exc))
+        return response(
+            verdict=d.verdict.value,
+            policy=d.policy or "",
+            question=d.asks or "",
+            explanation=reviewer_explanation(d),
+            error="",
+        )
+
+
+__all__ = ["NODE_NAME", "QUEUE_SIZE", "Node", "NodeConfig", "zenoh_config"]
