@@ -342,22 +342,10 @@ class Node:
         return next((t.chain_hash or "" for t in record.turns if t.seq == decision_turn), "")
 
     def _publish_turn(self, seq: int, now: datetime, turn: Turn) -> None:
+        """Alert first, then decision and tree, and the reply last: a reply ends its turn."""
         types = wire.typestore().types
         stamp = bt.stamp(now)
         common = {"stamp": stamp, "session": self.session_id, "turn": seq}
-        self._publish(wire.TOPIC_REPLY, types[bt.UTTERANCE_TYPE](**common, speaker="robot", text=turn.reply))
-        decision = turn.decision if turn.kind in ("request", "answer") else None
-        if decision is not None:
-            self._publish(bt.TOPIC_DECISION, self.decision_msg(common, decision, turn.reply, seq))
-            nodes = tree_nodes(self.session_id, decision)
-            # As the bag counts: ticks so far, and whether any node's status changed since the last.
-            signature = tuple((n["id"], n["parent"], n["status"], n["is_active"]) for n in nodes)
-            self._ticks += 1
-            tree = bt.behaviour_tree_msg(
-                nodes, stamp=stamp, changed=signature != self._previous_tree, count=self._ticks
-            )
-            self._previous_tree = signature
-            self._publish(bt.TOPIC_TREE, tree)
         if turn.alert is not None:
             a = turn.alert
             self._publish(
@@ -372,6 +360,19 @@ class Node:
                     help_line=a.help_line,
                 ),
             )
+        decision = turn.decision if turn.kind in ("request", "answer") else None
+        if decision is not None:
+            self._publish(bt.TOPIC_DECISION, self.decision_msg(common, decision, turn.reply, seq))
+            nodes = tree_nodes(self.session_id, decision)
+            # As the bag counts: ticks so far, and whether any node's status changed since the last.
+            signature = tuple((n["id"], n["parent"], n["status"], n["is_active"]) for n in nodes)
+            self._ticks += 1
+            tree = bt.behaviour_tree_msg(
+                nodes, stamp=stamp, changed=signature != self._previous_tree, count=self._ticks
+            )
+            self._previous_tree = signature
+            self._publish(bt.TOPIC_TREE, tree)
+        self._publish(wire.TOPIC_REPLY, types[bt.UTTERANCE_TYPE](**common, speaker="robot", text=turn.reply))
 
     def decision_msg(self, common: dict[str, Any], d: Decision, reply: str, seq: int) -> Any:
         """The ``arbor_msgs/msg/Decision`` of a recorded turn, as the bag writes it."""
