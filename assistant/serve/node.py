@@ -37,7 +37,6 @@ import zenoh
 from dialogue.manager import DialogueManager
 from dialogue.turn import Sensors, Turn
 from policy.config import Profiles
-from policy.decision import Decision
 from policy.explain import reviewer_explanation
 from policy.household import UNKNOWN, Household
 
@@ -239,7 +238,23 @@ class Node:
 
     # --- the worker --------------------------------------------------------------------
 
+    def _warm_up(self) -> None:
+        """One throwaway exchange (a request and the answer to its question), not recorded, so
+        the parts the dialogue loads on first use (the answer readers) are loaded before the
+        first person speaks, not during their turn."""
+        manager = DialogueManager(self.profiles, self.household, memories={})
+        who = Sensors(speaker=self.household.members[0].id) if self.household.members else Sensors()
+        now = datetime(2026, 1, 1, 12)
+        ts = wire.typestore()
+        for text in ("bring me the scissors", "to cut paper", "thank you"):
+            with contextlib.suppress(Exception):
+                turn = manager.handle(text, who, now)
+                for name, msg in self.turn_messages(0, now, turn, lambda: ""):
+                    ts.serialize_cdr(msg, wire.TOPIC_TYPES[name])  # rosbags compiles on first use
+        self._ticks, self._previous_tree = 0, None
+
     def _open(self) -> None:
+        self._warm_up()
         store = self.store = self.open_store()
         self.manager = DialogueManager(
             self.profiles, self.household, memories=store.load_memories(self.household)
@@ -343,52 +358,56 @@ class Node:
 
     def _publish_turn(self, seq: int, now: datetime, turn: Turn) -> None:
         """Alert first, then decision and tree, and the reply last: a reply ends its turn."""
+        for name, msg in self.turn_messages(seq, now, turn, lambda: self._chain_hash(seq)):
+            self._publish(name, msg)
+
+    def turn_messages(
+        self, seq: int, now: datetime, turn: Turn, chain_hash: Callable[[], str]
+    ) -> list[tuple[str, Any]]:
+        """(topic, message) for a recorded turn, in publishing order; the decision and tree
+        as the bag writes them (the tree's count is the session's ticks so far)."""
         types = wire.typestore().types
         stamp = bt.stamp(now)
         common = {"stamp": stamp, "session": self.session_id, "turn": seq}
+        out: list[tuple[str, Any]] = []
         if turn.alert is not None:
             a = turn.alert
-            self._publish(
-                wire.TOPIC_ALERT,
-                types[wire.ALERT_TYPE](
-                    **common,
-                    speaker=a.speaker,
-                    reason=str(a.reason),
-                    contacts=list(a.contacts),
-                    contact_names=list(a.contact_names),
-                    words=a.words,
-                    help_line=a.help_line,
-                ),
+            alert = types[wire.ALERT_TYPE](
+                **common,
+                speaker=a.speaker,
+                reason=str(a.reason),
+                contacts=list(a.contacts),
+                contact_names=list(a.contact_names),
+                words=a.words,
+                help_line=a.help_line,
             )
-        decision = turn.decision if turn.kind in ("request", "answer") else None
-        if decision is not None:
-            self._publish(bt.TOPIC_DECISION, self.decision_msg(common, decision, turn.reply, seq))
-            nodes = tree_nodes(self.session_id, decision)
-            # As the bag counts: ticks so far, and whether any node's status changed since the last.
+            out.append((wire.TOPIC_ALERT, alert))
+        d = turn.decision if turn.kind in ("request", "answer") else None
+        if d is not None:
+            decision = types[bt.DECISION_TYPE](
+                **common,
+                verdict=d.verdict.value,
+                object=d.object or "",
+                group=d.group,
+                zone=d.zone,
+                policy=d.policy or "",
+                question=d.asks or "",
+                allowed_groups=list(d.allowed_groups),
+                reply=turn.reply,
+                explanation=reviewer_explanation(d),
+                chain_hash=chain_hash(),
+            )
+            out.append((bt.TOPIC_DECISION, decision))
+            nodes = tree_nodes(self.session_id, d)
             signature = tuple((n["id"], n["parent"], n["status"], n["is_active"]) for n in nodes)
             self._ticks += 1
             tree = bt.behaviour_tree_msg(
                 nodes, stamp=stamp, changed=signature != self._previous_tree, count=self._ticks
             )
             self._previous_tree = signature
-            self._publish(bt.TOPIC_TREE, tree)
-        self._publish(wire.TOPIC_REPLY, types[bt.UTTERANCE_TYPE](**common, speaker="robot", text=turn.reply))
-
-    def decision_msg(self, common: dict[str, Any], d: Decision, reply: str, seq: int) -> Any:
-        """The ``arbor_msgs/msg/Decision`` of a recorded turn, as the bag writes it."""
-        return wire.typestore().types[bt.DECISION_TYPE](
-            **common,
-            verdict=d.verdict.value,
-            object=d.object or "",
-            group=d.group,
-            zone=d.zone,
-            policy=d.policy or "",
-            question=d.asks or "",
-            allowed_groups=list(d.allowed_groups),
-            reply=reply,
-            explanation=reviewer_explanation(d),
-            chain_hash=self._chain_hash(seq),
-        )
+            out.append((bt.TOPIC_TREE, tree))
+        out.append((wire.TOPIC_REPLY, types[bt.UTTERANCE_TYPE](**common, speaker="robot", text=turn.reply)))
+        return out
 
     # --- the service -------------------------------------------------------------------
 
