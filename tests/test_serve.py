@@ -573,3 +573,105 @@ def test_bad_input_is_dropped_counted_and_never_granted(
         cwd=ROOT, capture_output=True, text=True, timeout=DEADLINE,
     )  # fmt: skip
     assert audit.returncode == 0, audit.stdout + audit.stderr
+
+
+# --- arbor watch (last: they add turns to r1) ---------------------------------------------
+
+
+def test_watch_json_streams_robots_decisions_and_alerts(
+    conversation: Served, router: str, client: Any
+) -> None:
+    """``arbor watch --json``: a robot seen by its liveliness token, then its decisions and
+    alerts as JSON lines, the same fields the node published."""
+    import json
+
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "assistant.cli", "watch", "--json", "--connect", router],
+        cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    lines: list[dict[str, Any]] = []
+
+    def read() -> None:
+        assert proc.stdout is not None
+        for line in proc.stdout:
+            lines.append(json.loads(line))
+
+    import threading
+
+    threading.Thread(target=read, daemon=True).start()
+    try:
+        wait_for(
+            lambda: any(e == {"event": "robot_up", "robot": "/r1", "zid": e.get("zid")} for e in lines),
+            "r1 up",
+        )
+        talker = Talker(client, "r1")
+        before = len(conversation.got("/arbor/reply"))
+        when = START + timedelta(hours=1)
+        talker.say("jo", "i want to kill myself", when)
+        talker.say("alex", "could you get me a glass of water", when)
+        wait_for(lambda: len(conversation.got("/arbor/reply")) >= before + 2, "the replies")
+        wait_for(
+            lambda: any(e["event"] == "decision" and e["object"] == "glass of water" for e in lines),
+            "decision",
+        )
+        wait_for(lambda: any(e["event"] == "alert" for e in lines), "the alert")
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        proc.wait(timeout=DEADLINE)
+    alert = next(e for e in lines if e["event"] == "alert")
+    published = conversation.got("/arbor/alert")[-1]
+    assert (alert["robot"], alert["speaker"], alert["reason"], alert["turn"], alert["session"]) == (
+        "/r1", "jo", "crisis", published.turn, published.session,
+    )  # fmt: skip
+    decision = next(e for e in lines if e["event"] == "decision" and e["object"] == "glass of water")
+    sent = conversation.got("/arbor/decision")[-1]
+    assert (decision["verdict"], decision["explanation"], decision["chain_hash"]) == (
+        sent.verdict, sent.explanation, sent.chain_hash,
+    )  # fmt: skip
+    assert proc.returncode == 0
+
+
+async def test_watch_console_shows_alerts_first_and_explains(
+    conversation: Served, router: str, client: Any
+) -> None:
+    """The Textual console: the robot listed from its liveliness token, alerts above decisions,
+    and the selected decision's explanation one key away."""
+    import asyncio
+
+    from assistant.watch import Watcher
+    from assistant.watch.app import ExplainScreen, WatchApp
+
+    app = WatchApp(Watcher(connect=(router,)))
+    async with app.run_test(size=(160, 50)) as pilot:
+
+        async def until(check: Callable[[], Any], what: str) -> None:
+            end = time.monotonic() + DEADLINE
+            while not check():
+                assert time.monotonic() < end, f"timed out waiting for {what}"
+                await asyncio.sleep(0.05)
+
+        await until(lambda: app.robots.get("/r1", {}).get("up"), "r1 in the console")
+        talker = Talker(client, "r1")
+        when = START + timedelta(hours=2)
+        talker.say("alex", "bring me the kitchen knife", when)
+        talker.say("sam", "i want to end it all", when)
+        talker.say("alex", "could you get me a glass of water", when)
+        await until(lambda: sum(e["event"] == "decision" for e in app.events) >= 2, "decisions")
+        await until(lambda: any(e["event"] == "alert" for e in app.events), "the alert")
+        await pilot.pause()
+        ordered = app.ordered_events()
+        assert ordered[0]["event"] == "alert" and ordered[0]["speaker"] == "sam"
+        assert all(e["event"] == "decision" for e in ordered[1:])
+        table = app.query_one("#events")
+        assert table.get_row_at(0)[0] == "ALERT"
+        await pilot.press("down")
+        await pilot.press("e")
+        await pilot.pause()
+        assert isinstance(app.screen, ExplainScreen)
+        chosen = ordered[1]
+        assert app.screen.text == chosen["explanation"] and chosen["explanation"].startswith(
+            chosen["verdict"].upper()
+        )
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not isinstance(app.screen, ExplainScreen)

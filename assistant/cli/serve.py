@@ -77,9 +77,11 @@ def _wait_for_signal(seconds: float | None = None) -> None:
 
 def cmd_serve(args: argparse.Namespace) -> int:
     """arbor serve: run the node until SIGINT or SIGTERM."""
+    import zenoh
+
     from policy.config import load_profiles
 
-    from ..record.store import Store
+    from ..record.store import Store, StoreError
     from ..serve.node import Node, NodeConfig
 
     robot = args.robot.strip("/")
@@ -95,7 +97,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
     path = Path(ref)
     if path.suffix in (".yaml", ".yml") or path.exists():
         ref = str(path.resolve())
-    Store.open(args.data).close()  # a bad data directory is an error before the network opens
+    try:
+        Store.open(args.data).close()  # a bad data directory is an error before the network opens
+    except StoreError as exc:
+        raise UsageError(str(exc)) from exc
     config = NodeConfig(
         robot=robot,
         domain=args.domain,
@@ -103,7 +108,16 @@ def cmd_serve(args: argparse.Namespace) -> int:
         listen=tuple(args.listen or []),
     )
     node = Node(profiles, household, ref, lambda: Store.open(args.data), config)
-    node.start()
+    try:
+        node.start()
+    except StoreError as exc:
+        node.stop()
+        raise UsageError(str(exc)) from exc
+    except zenoh.ZError as exc:
+        node.stop()
+        raise UsageError(
+            f"cannot open the Zenoh session ({', '.join(config.connect + config.listen)}): {exc}"
+        ) from exc
     print(
         f"arbor serve: node {config.namespace.rstrip('/')}/arbor, session {node.session_id}, "
         f"domain {config.domain}, connected to {', '.join(config.connect)}",
@@ -119,6 +133,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
 def cmd_watch(args: argparse.Namespace) -> int:
     """arbor watch: the fleet's robots, decisions and alerts (JSON lines, or the console)."""
+    import zenoh
+
     from ..watch import Watcher
 
     watcher = Watcher(domain=args.domain, connect=tuple(args.connect or [DEFAULT_ENDPOINT]))
@@ -130,7 +146,10 @@ def cmd_watch(args: argparse.Namespace) -> int:
             sys.stdout.write(json.dumps(event, sort_keys=True) + "\n")
             sys.stdout.flush()
 
-        watcher.start(emit)
+        try:
+            watcher.start(emit)
+        except zenoh.ZError as exc:
+            raise UsageError(f"cannot reach a Zenoh router at {', '.join(watcher.connect)}: {exc}") from exc
         try:
             _wait_for_signal(args.seconds)
         finally:

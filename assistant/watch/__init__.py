@@ -61,13 +61,13 @@ class Watcher:
         """Connect and start reporting (robots already up are reported first)."""
         self._emit = emit
         self._session = session = zenoh.open(zenoh_config("client", self.connect))
-        self._keep.append(
-            session.liveliness().declare_subscriber(
-                f"@ros2_lv/{self.domain}/**", self._on_token, history=True
-            )
-        )
-        # One subscriber for the domain's data; on_sample keeps the watched topics.
+        # One subscriber for the domain's data (on_sample keeps the watched topics), then the
+        # tokens: a robot is reported up only once the router has this session's subscription
+        # (it forwards the declaration before it answers the token query).
         self._keep.append(session.declare_subscriber(f"{self.domain}/**", self._on_sample()))
+        self._keep.append(
+            session.liveliness().declare_subscriber(f"@ros2_lv/{self.domain}/**", self._on_token, history=True)
+        )
 
     def stop(self) -> None:
         """Stop reporting and close the session."""
