@@ -66,7 +66,9 @@ class Watcher:
         # (it forwards the declaration before it answers the token query).
         self._keep.append(session.declare_subscriber(f"{self.domain}/**", self._on_sample()))
         self._keep.append(
-            session.liveliness().declare_subscriber(f"@ros2_lv/{self.domain}/**", self._on_token, history=True)
+            session.liveliness().declare_subscriber(
+                f"@ros2_lv/{self.domain}/**", self._on_token, history=True
+            )
         )
 
     def stop(self) -> None:
