@@ -86,9 +86,15 @@ def run_fleet(
     turns: int = 500,
     *,
     timeout: float = 10.0,
+    rate: float | None = None,
     progress: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
-    """Start ``robots`` serve processes, drive ``turns`` scripted turns through each, report."""
+    """Start ``robots`` serve processes, drive ``turns`` scripted turns through each, report.
+
+    Without ``rate`` each robot's next utterance goes as soon as the last reply is in (the
+    fleet's throughput, every robot talking at once, without pause); with ``rate`` a robot
+    speaks at most ``rate`` times a second (people pause; the latency of a fleet that is
+    not saturated)."""
     say = progress or (lambda line: None)
     endpoint = f"tcp/127.0.0.1:{_free_port()}"
     router = zenoh.open(zenoh_config("router", (), (endpoint,)))
@@ -131,7 +137,10 @@ def run_fleet(
             say(f"{robots} robots up; {turns} turns each")
 
             def drive(robot: _Robot) -> None:
+                begun = time.perf_counter()
                 for k in range(1, turns + 1):
+                    if rate:
+                        time.sleep(max(0.0, begun + (k - 1) / rate - time.perf_counter()))
                     speaker, text = SCRIPT[(k - 1) % len(SCRIPT)]
                     when = START + timedelta(minutes=k)
                     msg = utterance(
@@ -179,6 +188,7 @@ def run_fleet(
     return {
         "robots": robots,
         "turns_per_robot": turns,
+        "rate_per_robot": rate,
         "turns": replied,
         "lost": sum(r.lost for r in drivers.values()),
         "wall_s": round(wall, 2),

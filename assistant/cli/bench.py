@@ -43,6 +43,12 @@ def register(sub: Any) -> None:
     p.add_argument(
         "--turns", type=int, default=500, metavar="T", help="turns per robot with --fleet (default 500)"
     )
+    p.add_argument(
+        "--rate",
+        type=float,
+        metavar="R",
+        help="with --fleet: each robot speaks at most R times a second (default: as fast as it replies)",
+    )
     p.set_defaults(func=cmd_bench)
 
 
@@ -54,14 +60,21 @@ def _fleet(args: argparse.Namespace) -> int:
     if args.fleet < 1 or args.turns < 1:
         raise UsageError("--fleet and --turns take a number from 1 up")
     err = console(stderr=True)
+    if args.rate is not None and args.rate <= 0:
+        raise UsageError("--rate takes a number of utterances a second above 0")
     report = run_fleet(
-        args.fleet, 50 if args.quick else args.turns, progress=None if args.json else err.print
+        args.fleet,
+        50 if args.quick else args.turns,
+        rate=args.rate,
+        progress=None if args.json else err.print,
     )
     if args.json:
         print(json.dumps(report, indent=2))
     else:
         console().print(
-            f"{report['robots']} robots x {report['turns_per_robot']} turns: {report['turns']} turns in "
+            f"{report['robots']} robots x {report['turns_per_robot']} turns"
+            + (f" at {report['rate_per_robot']}/s each" if report["rate_per_robot"] else " (closed loop)")
+            + f": {report['turns']} turns in "
             f"{report['wall_s']} s = {report['turns_per_s']} turns/s; utterance-to-reply latency median "
             f"{report['latency_ms_median']} ms, p99 {report['latency_ms_p99']} ms (target <= 20), max "
             f"{report['latency_ms_max']} ms (after each robot's first pass through the script: median "
