@@ -104,7 +104,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
     config = NodeConfig(
         robot=robot,
         domain=args.domain,
-        connect=tuple(args.connect or [DEFAULT_ENDPOINT]),
+        # Listening alone (no --connect) is a node others connect to, with no router needed.
+        connect=tuple(args.connect or ([] if args.listen else [DEFAULT_ENDPOINT])),
         listen=tuple(args.listen or []),
     )
     node = Node(profiles, household, ref, lambda: Store.open(args.data), config)
@@ -120,7 +121,10 @@ def cmd_serve(args: argparse.Namespace) -> int:
         ) from exc
     print(
         f"arbor serve: node {config.namespace.rstrip('/')}/arbor, session {node.session_id}, "
-        f"domain {config.domain}, connected to {', '.join(config.connect)}",
+        f"domain {config.domain}, "
+        + ", ".join(
+            [f"connecting to {e}" for e in config.connect] + [f"listening on {e}" for e in config.listen]
+        ),
         flush=True,
     )
     try:
