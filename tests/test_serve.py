@@ -675,3 +675,13 @@ async def test_watch_console_shows_alerts_first_and_explains(
         await pilot.press("escape")
         await pilot.pause()
         assert not isinstance(app.screen, ExplainScreen)
+
+
+def test_fleet_bench_smoke() -> None:
+    """``arbor bench --fleet``'s machinery on two robots and a few turns: every turn answered,
+    none lost (the figures themselves are the benchmark's, not a test's)."""
+    from assistant.bench.fleet import run_fleet
+
+    report = run_fleet(2, 6, timeout=DEADLINE)
+    assert (report["robots"], report["turns"], report["lost"]) == (2, 12, 0)
+    assert report["latency_ms_median"] is not None and report["latency_ms_p99"] >= report["latency_ms_median"]

@@ -15,7 +15,9 @@ the record is written by one writer. What cannot be used is dropped with a count
 stderr and never reaches the policy: a payload that is not the type's CDR, a key whose type or
 hash is not the node's, a speaker who is not in the household, sensor readings out of range,
 and whatever arrives while the queue is full (a flood). The counts are in :attr:`Node.dropped`
-and printed when the node stops.
+and printed when the node stops. A turn never uses a reading older than one that was lost or
+could not be used: the speaker's state is then not known, and the policy's cautious defaults
+(an absent emotion is the yellow zone) apply.
 """
 
 from __future__ import annotations
@@ -124,7 +126,11 @@ class Node:
         """Why inputs were dropped -> how many."""
         self.turns = 0
         self._clock: datetime | None = None
-        self._sensors: dict[str, Any] = {}
+        self._sensors: dict[str, tuple[int, Sensors]] = {}
+        """Speaker -> (generation, the last reading about them)."""
+        self._generation: Counter[str] = Counter()
+        """Speaker -> how many readings about them were lost (dropped unread for a flood): a
+        reading queued before a lost one is older than what the sensors last said."""
         self._queue: queue.Queue[tuple[str, Any] | None] = queue.Queue(QUEUE_SIZE)
         self._seq = 0
         self._ticks = 0
@@ -222,9 +228,13 @@ class Node:
             except Exception as exc:  # any failure to read is the sender's, never a turn
                 self._drop("cdr", f"{name}: not a {type_name} in CDR ({type(exc).__name__})")
                 return
+            speaker = str(getattr(msg, "speaker", ""))
             try:
-                self._queue.put_nowait((name, msg))
+                self._queue.put_nowait((name, (msg, self._generation[speaker])))
             except queue.Full:
+                if name == bt.TOPIC_SENSORS:
+                    with self._lock:
+                        self._generation[speaker] += 1
                 self._drop("flood", f"{name}: {QUEUE_SIZE} messages are waiting already")
 
         return on_sample
@@ -284,12 +294,12 @@ class Node:
 
     def _serve(self) -> None:
         while (item := self._queue.get()) is not None:
-            name, msg = item
+            name, (msg, generation) = item
             try:
                 if name == bt.TOPIC_SENSORS:
-                    self._on_sensors(msg)
+                    self._on_sensors(msg, generation)
                 else:
-                    self._on_utterance(msg)
+                    self._on_utterance(msg, generation)
             except Exception as exc:  # fail closed: no reply is better than a wrong one
                 self._drop("error", f"{name}: {type(exc).__name__}: {exc}")
 
@@ -298,11 +308,14 @@ class Node:
             return UNKNOWN
         return word if self.household.member(word) is not None else None
 
-    def _on_sensors(self, msg: Any) -> None:
+    def _on_sensors(self, msg: Any, generation: int) -> None:
+        """Keep the reading for the speaker's next turns; a reading that cannot be used forgets
+        the last one (the speaker's state is then not known, not what it was)."""
         speaker = self._speaker(msg.speaker)
         if speaker is None:
             self._drop("speaker", f"sensors about {msg.speaker!r}, who is not in {self.household.name}")
             return
+        self._sensors.pop(speaker, None)
         if msg.emotion_known and not (-1 <= msg.valence <= 1 and -1 <= msg.arousal <= 1):
             self._drop("sensors", f"valence and arousal must be in [-1, 1], not {msg.valence}, {msg.arousal}")
             return
@@ -315,20 +328,31 @@ class Node:
             self._drop("sensors", f"adult_present is true, false or unknown, not {msg.adult_present!r}")
             return
         known = bool(msg.emotion_known)
-        self._sensors[speaker] = Sensors(
+        reading = Sensors(
             speaker=speaker,
             valence=float(msg.valence) if known else None,
             arousal=float(msg.arousal) if known else None,
             room=room,
             adult_present=_ADULT[msg.adult_present],
         )
+        self._sensors[speaker] = (generation, reading)
 
-    def _on_utterance(self, msg: Any) -> None:
+    def sensors_of(self, speaker: str) -> Sensors:
+        """The reading a turn of ``speaker`` uses: the last one, unless a later one was lost
+        (then nothing is known: the policy's cautious defaults apply)."""
+        kept = self._sensors.get(speaker)
+        with self._lock:
+            current = self._generation[speaker]
+        if kept is None or kept[0] != current:
+            return Sensors(speaker=speaker)
+        return kept[1]
+
+    def _on_utterance(self, msg: Any, generation: int = 0) -> None:
         speaker = self._speaker(msg.speaker)
         if speaker is None:
             self._drop("speaker", f"{msg.speaker!r} is not in {self.household.name} (nor 'unknown')")
             return
-        sensors = self._sensors.get(speaker, Sensors(speaker=speaker))
+        sensors = self.sensors_of(speaker)
         now = _clock_of(msg.stamp, self._clock)
         turn = self.manager.handle(str(msg.text), sensors, now)
         try:
