@@ -225,6 +225,19 @@ def tokens(client: Any) -> Iterator[set[str]]:
     sub.undeclare()
 
 
+_STARTED: list[subprocess.Popen] = []
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _no_process_left() -> Iterator[None]:
+    """Whatever a test leaves running (a failed assertion before its stop) ends with the module."""
+    yield
+    for proc in _STARTED:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait(timeout=DEADLINE)
+
+
 def serve(tmp: Path, router: str, client: Any, tokens: set[str], robot: str) -> Served:
     data = tmp / robot
     err = tmp / f"{robot}.err"
@@ -247,6 +260,7 @@ def serve(tmp: Path, router: str, client: Any, tokens: set[str], robot: str) -> 
         stdout=(tmp / f"{robot}.out").open("w"),
         stderr=err.open("w"),
     )
+    _STARTED.append(proc)
     served = Served(robot, data, proc, err)
 
     def on_sample(sample: Any) -> None:
@@ -415,7 +429,7 @@ def test_every_turn_is_recorded_and_published_field_for_field(conversation: Serv
             for _, a, _ in conversation.received[topic]
         ]
         seqs = [a[0] for a in atts]
-        assert seqs == sorted(seqs) and len(set(seqs)) == len(seqs), "sequence numbers rise"
+        assert seqs == list(range(1, len(seqs) + 1)), "each publisher numbers its samples 1, 2, ..."
         assert all(a[1] > 0 and len(a[2]) == 16 for a in atts)
         assert len({a[2] for a in atts}) == 1, "one source gid per publisher"
 

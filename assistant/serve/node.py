@@ -132,12 +132,16 @@ class Node:
         """Speaker -> how many readings about them were lost (dropped unread for a flood): a
         reading queued before a lost one is older than what the sensors last said."""
         self._queue: queue.Queue[tuple[str, Any] | None] = queue.Queue(QUEUE_SIZE)
-        self._seq = 0
         self._ticks = 0
         self._previous_tree: tuple | None = None
         self._session: zenoh.Session | None = None
         self._publishers: dict[str, tuple[Any, bytes]] = {}
         self._keep: list[Any] = []
+        """Liveliness tokens."""
+        self._intake: list[Any] = []
+        """Subscribers and the queryable."""
+        self._sequence: Counter[str] = Counter()
+        """Publisher -> its last sequence number (each publisher counts its own, as rmw_zenoh)."""
         self._worker: threading.Thread | None = None
         self._ready = threading.Event()
         self._failed: BaseException | None = None
@@ -165,35 +169,40 @@ class Node:
             fq = wire.qualified(ns, name)
             type_name = wire.TOPIC_TYPES[name]
             entity = wire.Entity("MS", eid, fq, type_name)
-            self._keep.append(token(wire.liveliness_key(c.domain, zid, 0, ns, NODE_NAME, entity)))
             wanted = wire.topic_key(c.domain, fq, type_name)
             # Subscribe to the topic under any type, so a wrong type or hash is seen and counted.
             every = f"{c.domain}/{fq.strip('/')}/*/*"
-            self._keep.append(session.declare_subscriber(every, self._on_sample(name, type_name, wanted)))
+            self._intake.append(session.declare_subscriber(every, self._on_sample(name, type_name, wanted)))
+            # The token once the entity exists: whoever sees it can use it.
+            self._keep.append(token(wire.liveliness_key(c.domain, zid, 0, ns, NODE_NAME, entity)))
         for name in wire.PUBLISHED:
             eid += 1
             fq = wire.qualified(ns, name)
             type_name = wire.TOPIC_TYPES[name]
             key = wire.liveliness_key(c.domain, zid, 0, ns, NODE_NAME, wire.Entity("MP", eid, fq, type_name))
-            self._keep.append(token(key))
             publisher = session.declare_publisher(
                 wire.topic_key(c.domain, fq, type_name), congestion_control=zenoh.CongestionControl.BLOCK
             )
             self._publishers[name] = (publisher, wire.gid(key))
+            self._keep.append(token(key))
         eid += 1
         fq = wire.qualified(ns, wire.SERVICE_DECIDE)
         key = wire.liveliness_key(
             c.domain, zid, 0, ns, NODE_NAME, wire.Entity("SS", eid, fq, wire.DECIDE_TYPE)
         )
-        self._keep.append(token(key))
-        self._keep.append(
+        self._intake.append(
             session.declare_queryable(
                 wire.topic_key(c.domain, fq, wire.DECIDE_TYPE), self._on_query, complete=True
             )
         )
+        self._keep.append(token(key))
 
     def stop(self) -> None:
-        """Finish the queued turns, withdraw the tokens, close the session, end the record session."""
+        """Stop taking input, answer what is queued, withdraw the tokens, close the session and
+        end the record session."""
+        for item in self._intake:
+            with contextlib.suppress(Exception):
+                item.undeclare()
         if self._worker is not None:
             self._queue.put(None)
             self._worker.join(timeout=60)
@@ -241,8 +250,8 @@ class Node:
 
     def _publish(self, name: str, msg: Any) -> None:
         publisher, source = self._publishers[name]
-        self._seq += 1
-        attachment = wire.encode_attachment(wire.Attachment(self._seq, time.time_ns(), source))
+        self._sequence[name] += 1
+        attachment = wire.encode_attachment(wire.Attachment(self._sequence[name], time.time_ns(), source))
         payload = bytes(wire.typestore().serialize_cdr(msg, wire.TOPIC_TYPES[name]))
         publisher.put(payload, attachment=attachment)
 
