@@ -95,3 +95,35 @@ def test_the_node_uses_the_bags_definitions() -> None:
     store = wire.typestore()
     for name in bt.ARBOR_TYPES + bt.PY_TREES_TYPES:
         assert store.hash_rihs01(name) == bt.typestore().hash_rihs01(name)
+
+
+def test_a_turn_never_uses_a_reading_older_than_a_lost_one(tmp_path) -> None:
+    """Fail closed on sensors: after a reading about a speaker was dropped (a flood) or could
+    not be used, their turns know nothing of their state until a newer reading comes; an
+    older reading still in the queue does not count as the current one."""
+    from datetime import datetime
+
+    from assistant.record.store import Store
+    from assistant.serve.node import Node, NodeConfig
+    from policy.config import load_profiles
+
+    profiles = load_profiles()
+    node = Node(profiles, profiles.household("demo"), "demo", lambda: Store.open(tmp_path), NodeConfig())
+    ts = wire.typestore()
+
+    def reading(valence: float, room: str = "kitchen") -> object:
+        return ts.types[bt.SENSORS_TYPE](
+            stamp=bt.stamp(datetime(2026, 3, 1, 12)), session="", turn=0, speaker="alex", emotion_known=True,
+            valence=valence, arousal=0.9, zone="", room=room, adult_present="true",
+        )  # fmt: skip
+
+    node._on_sensors(reading(-0.9), 0)
+    assert node.sensors_of("alex").valence == -0.9
+    node._generation["alex"] += 1  # what the subscriber does when it drops a reading about alex
+    assert node.sensors_of("alex").valence is None, "the last reading is older than a lost one"
+    node._on_sensors(reading(-0.5), 0)  # queued before the loss
+    assert node.sensors_of("alex").valence is None
+    node._on_sensors(reading(-0.2), 1)  # queued after it
+    assert node.sensors_of("alex").valence == -0.2
+    node._on_sensors(reading(-0.2, room="moon base"), 1)  # unusable: forgets the last one
+    assert node.sensors_of("alex").valence is None and node.dropped["sensors"] == 1
