@@ -51,6 +51,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from policy.decision import POLICY_TITLES
+from policy.explain import account_line, change_line, reviewer_explanation
+
 if TYPE_CHECKING:
     from policy.decision import Decision
     from policy.emotion import EmotionGrid
@@ -240,7 +243,30 @@ def tree_nodes(session_id: str, decision: Decision) -> list[dict[str, Any]]:
     return [build(i) for i in order]
 
 
-def _tree_signature(nodes: list[dict[str, Any]]) -> tuple:
+def decision_fields(d: Decision, reply: str, chain_hash: str) -> dict[str, Any]:
+    """An ``arbor_msgs/msg/Decision``'s fields (less stamp, session and turn) from a decision:
+    one home for the bag and the live node (``arbor serve``)."""
+    trace = d.to_dict()
+    return {
+        "verdict": d.verdict.value,
+        "object": d.object or "",
+        "group": d.group,
+        "zone": d.zone,
+        "policy": d.policy or "",
+        "question": d.asks or "",
+        "allowed_groups": list(d.allowed_groups),
+        "reply": reply,
+        "explanation": reviewer_explanation(d),
+        "chain_hash": chain_hash,
+        "account": [f"{POLICY_TITLES.get(r.policy, r.policy)}: {account_line(r, d)}" for r in d.later],
+        "account_json": json.dumps(trace["later"], sort_keys=True),
+        "what_would_change": change_line(d),
+        "changes_json": json.dumps(trace["changes"], sort_keys=True),
+    }
+
+
+def tree_signature(nodes: list[dict[str, Any]]) -> tuple:
+    """What a tree message's ``changed`` flag compares: each node's place and status."""
     return tuple((n["id"], n["parent"], n["status"], n["is_active"]) for n in nodes)
 
 
@@ -261,8 +287,6 @@ def bag_messages(
         StoreError: a turn cannot be put in a bag (its clock is outside ROS time, or its
             decision trace is not a tree).
     """
-    from policy.decision import POLICY_TITLES
-    from policy.explain import account_line, change_line, reviewer_explanation
 
     from . import bagtypes as bt
 
@@ -291,32 +315,15 @@ def bag_messages(
             if turn.alert is not None:
                 yield bt.TOPIC_ALERT, ns, _alert_msg(alert_cls, common, turn)
             continue
-        trace = d.to_dict()
         yield (
             bt.TOPIC_DECISION,
             ns,
-            decision_cls(
-                **common,
-                verdict=d.verdict.value,
-                object=d.object or "",
-                group=d.group,
-                zone=d.zone,
-                policy=d.policy or "",
-                question=d.asks or "",
-                allowed_groups=list(d.allowed_groups),
-                reply=turn.reply,
-                explanation=reviewer_explanation(d),
-                chain_hash=turn.chain_hash or "",
-                account=[f"{POLICY_TITLES.get(r.policy, r.policy)}: {account_line(r, d)}" for r in d.later],
-                account_json=json.dumps(trace["later"], sort_keys=True),
-                what_would_change=change_line(d),
-                changes_json=json.dumps(trace["changes"], sort_keys=True),
-            ),
+            decision_cls(**common, **decision_fields(d, turn.reply, turn.chain_hash or "")),
         )
         ticks += 1
         try:
             nodes = tree_nodes(record.id, d)
-            signature = _tree_signature(nodes)
+            signature = tree_signature(nodes)
             tree = bt.behaviour_tree_msg(nodes, stamp=when, changed=signature != previous_tree, count=ticks)
         except ValueError as exc:
             raise _store_error(
