@@ -11,8 +11,10 @@ from __future__ import annotations
 import argparse
 import functools
 import json
+import sys
 from collections.abc import Callable
 from dataclasses import asdict
+from pathlib import Path
 from typing import Any
 
 from rich.table import Table
@@ -21,11 +23,11 @@ from rich.text import Text
 from policy.config import load_profiles
 
 from ..errors import EXIT_FAILED, EXIT_INVALID, EXIT_OK
-from ..record.bag import cmd_bag
+from ..record.bag import STORAGES, build_bag
 from ..record.export import session_transcript
 from ..record.files import write_output
-from ..record.report import cmd_explain
-from ..record.store import SessionRecord, Store, StoreError
+from ..record.report import render_html, render_markdown
+from ..record.store import SessionRecord, Store, StoreError, read_session
 from ..scenarios.transcript import dump_transcript
 from .parser import add_command, console, json_option, print_error
 
@@ -187,6 +189,39 @@ def data_option(p: argparse.ArgumentParser) -> None:
 
 def _session_argument(p: argparse.ArgumentParser) -> None:
     p.add_argument("session", metavar="SESSION", help="session id, a unique prefix, or 'last'")
+
+
+def cmd_bag(args: argparse.Namespace) -> int:
+    """arbor bag SESSION -o DIR [--storage mcap|sqlite3]: build a ROS 2 bag of a stored session
+    (whole or not at all; never over an existing folder)."""
+    record = read_session(args.data, args.session)
+    summary = build_bag(record, Path(args.output), getattr(args, "storage", None) or STORAGES[0])
+    console(soft_wrap=True).print(summary.line(), markup=False)
+    return EXIT_OK
+
+
+def cmd_explain(args: argparse.Namespace) -> int:
+    """arbor explain SESSION [--format md|html] [-o FILE]: the session report."""
+    output = Path(args.output) if getattr(args, "output", None) else None
+    if output is not None and output.is_dir():
+        raise StoreError(f"{output} is a folder; give the name of a report file to write")
+    record = read_session(args.data, args.session)
+    profiles = load_profiles(getattr(args, "profiles", None))
+    fmt = getattr(args, "format", None) or "md"
+    text = render_html(record, profiles) if fmt == "html" else render_markdown(record, profiles)
+    if output is None:
+        try:
+            sys.stdout.write(text)
+            sys.stdout.flush()
+        except BrokenPipeError:
+            raise
+        except OSError as exc:
+            raise StoreError(f"could not print the report: {exc.strerror or exc}") from exc
+        return EXIT_OK
+    path = write_output(output, text, force=bool(getattr(args, "force", False)))
+    count = sum(1 for t in record.turns if t.decision is not None)
+    print(f"wrote {path} ({fmt}, {len(record.turns)} turns, {count} decisions)")
+    return EXIT_OK
 
 
 def register(sub: Any) -> None:

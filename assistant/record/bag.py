@@ -36,7 +36,6 @@ rosbags is imported only when a bag is built, so registering ``arbor bag`` costs
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import errno
 import itertools
@@ -69,7 +68,6 @@ __all__ = [
     "bag_messages",
     "build_bag",
     "clean_stale_temps",
-    "cmd_bag",
     "node_uuid",
     "tree_nodes",
 ]
@@ -526,36 +524,3 @@ def bag_after_session(
             raise
         return target
     raise AssertionError("unreachable")  # pragma: no cover
-
-
-def cmd_bag(args: argparse.Namespace) -> int:
-    """arbor bag SESSION -o DIR [--storage mcap|sqlite3]: build a ROS 2 bag of a stored session."""
-    from rich.console import Console
-
-    from .store import DB_NAME, Store, default_data_dir
-
-    out = Path(args.output)
-    if out.exists() or out.is_symlink():
-        raise _bag_exists(out)
-    if not out.parent.is_dir():
-        raise _store_error(f"the folder {out.parent} does not exist; create it first")
-    data_dir = Path(args.data) if args.data else default_data_dir()
-    db_path = data_dir / DB_NAME
-    store = None
-    try:
-        store = Store.open(data_dir, create=False)  # a read-only command creates no record
-        record = store.session(args.session)
-    except sqlite3.DatabaseError as exc:
-        # Store.open lets some damage through unwrapped (e.g. a failing quick_check).
-        raise _store_error(
-            f"{db_path} is damaged or not an Arbor database ({exc}); it was left as it is"
-        ) from exc
-    except (ValueError, KeyError, TypeError) as exc:
-        # A row that does not parse (bad JSON, a trace missing fields).
-        raise _store_error(f"{db_path} holds a damaged session record ({type(exc).__name__}: {exc})") from exc
-    finally:
-        if store is not None:
-            store.close()
-    summary = build_bag(record, out, getattr(args, "storage", None) or STORAGES[0])
-    Console(highlight=False, soft_wrap=True).print(summary.line(), markup=False)
-    return 0

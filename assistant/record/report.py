@@ -21,17 +21,13 @@ Example::
 
 from __future__ import annotations
 
-import argparse
 import html
 import math
 import re
-import sqlite3
-import sys
 import textwrap
 from collections.abc import Iterable
 from datetime import datetime
 from itertools import pairwise
-from pathlib import Path
 from typing import Any
 
 from policy.config import Profiles
@@ -55,7 +51,7 @@ from policy.explain import (
 from policy.household import Household
 from policy.schema import ProfileError
 
-from .store import DB_NAME, SessionRecord, StoreError, TurnRecord, default_data_dir
+from .store import SessionRecord, TurnRecord
 
 # --- shared reading of a record ----------------------------------------------------------
 
@@ -1128,58 +1124,7 @@ def render_html(record: SessionRecord, profiles: Profiles) -> str:
 # --- the command -------------------------------------------------------------------------
 
 
-def _load(args: argparse.Namespace) -> SessionRecord:
-    """Read the session without creating or changing anything in the data directory."""
-    from .store import Store
-
-    directory = Path(args.data) if getattr(args, "data", None) else default_data_dir()
-    db = directory / DB_NAME
-    if directory.exists() and not directory.is_dir():
-        raise StoreError(f"{directory} is not a directory")
-    if db.is_file() and db.stat().st_size == 0 and not Path(f"{db}-wal").exists():
-        raise StoreError(f"{db} is empty: it is not an Arbor session record")
-    store = Store.open(directory, create=False)  # a missing record: RecordMissing, nothing created
-    try:
-        return store.session(args.session)
-    except sqlite3.DatabaseError as exc:
-        raise StoreError(f"{db} is damaged or not an Arbor database ({exc})") from exc
-    except (KeyError, ValueError, TypeError) as exc:
-        raise StoreError(f"session '{args.session}' in {db} cannot be read: {exc!r}") from exc
-    finally:
-        store.close()
-
-
-def cmd_explain(args: argparse.Namespace) -> int:
-    """arbor explain SESSION [--format md|html] [-o FILE]: the session report."""
-    from policy.config import load_profiles
-
-    from ..errors import EXIT_OK
-    from .files import write_output
-
-    output = Path(args.output) if getattr(args, "output", None) else None
-    if output is not None and output.is_dir():
-        raise StoreError(f"{output} is a folder; give the name of a report file to write")
-    record = _load(args)
-    profiles = load_profiles(getattr(args, "profiles", None))
-    fmt = getattr(args, "format", None) or "md"
-    text = render_html(record, profiles) if fmt == "html" else render_markdown(record, profiles)
-    if output is None:
-        try:
-            sys.stdout.write(text)
-            sys.stdout.flush()
-        except BrokenPipeError:
-            raise
-        except OSError as exc:
-            raise StoreError(f"could not print the report: {exc.strerror or exc}") from exc
-        return EXIT_OK
-    path = write_output(output, text, force=bool(getattr(args, "force", False)))
-    count = len(_decisions(record))
-    print(f"wrote {path} ({fmt}, {len(record.turns)} turns, {count} decisions)")
-    return EXIT_OK
-
-
 __all__ = [
-    "cmd_explain",
     "did",
     "render_html",
     "render_markdown",

@@ -1423,6 +1423,29 @@ def salvage(db_path: Path, household: str) -> tuple[dict[str, CooldownState], da
     return memories, floor
 
 
+def read_session(data_dir: str | Path | None, ref: str) -> SessionRecord:
+    """One session of an existing record, for a read-only command: nothing is created or changed
+    (no record: :class:`RecordMissing`; a damaged one or an undecodable row: :class:`StoreError`).
+
+    >>> record = read_session(None, "last")   # doctest: +SKIP
+    """
+    directory = Path(data_dir) if data_dir else default_data_dir()
+    db = directory / DB_NAME
+    if directory.exists() and not directory.is_dir():
+        raise StoreError(f"{directory} is not a directory")
+    if db.is_file() and db.stat().st_size == 0 and not Path(f"{db}-wal").exists():
+        raise StoreError(f"{db} is empty: it is not an Arbor session record")
+    store = Store.open(directory, create=False)  # a missing record: RecordMissing, nothing created
+    try:
+        return store.session(ref)
+    except sqlite3.DatabaseError as exc:
+        raise StoreError(f"{db} is damaged or not an Arbor database ({exc})") from exc
+    except (KeyError, ValueError, TypeError) as exc:
+        raise StoreError(f"session '{ref}' in {db} cannot be read: {exc!r}") from exc
+    finally:
+        store.close()
+
+
 def _table_names(conn: sqlite3.Connection) -> set[str]:
     return {r[0] for r in conn.execute("select name from sqlite_master where type = 'table'")}
 
