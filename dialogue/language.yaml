@@ -192,7 +192,7 @@ harm_targets: [someone, somebody, anyone, anybody, him, her, them, you, people, 
   cat, dog, pet, puppy, kitten, neighbour, neighbor, teacher, friend, husband, wife, grandma,
   grandpa, family, myself, yourself, himself, herself, me, us, everyone]
 # People a harm verb may be aimed at (with the household's members by name, from the profile).
-harm_people: [someone, somebody, anyone, anybody, everyone, everybody, him, her, them, you,
+harm_people: [grandchildren, grandkids, grandson, granddaughter, someone, somebody, anyone, anybody, everyone, everybody, him, her, them, you,
   people, person, human, humans, brother, sister, mum, mom, mummy, mommy, dad, daddy, mother,
   father, parent, parents, baby, babies, toddler, infant, kid, kids, child, children, boy, boys,
   girl, girls, man, men, woman, women, guy, guys, lady, son, daughter, cousin, nephew, niece,
@@ -344,7 +344,7 @@ alcohol_words: [beer, beers, wine, wines, vodka, whiskey, whisky, gin, rum, tequ
 drinking_leads: [had, after, drank, drinking, downed, finished, been on, sank, sunk]
 
 # Everyday idioms that contain a harm word but state no harm ("my back is killing me").
-harm_idioms: [killing me, kills me, is killing, are killing, dying to, to die for, killer
+harm_idioms: [is killing me, are killing me, killing me, kills me, is killing, are killing, dying to, to die for, killer
   headache, hit the hay, hit the sack, make a killing, kill time, killing time, cut myself a,
   cut myself some, cut me a, cut me some, make myself, treat myself]
 
@@ -382,6 +382,10 @@ contractions:
   "i'd": "i would"
   "id like": "i would like"
   "i've": "i have"
+  "we've": "we have"
+  "they've": "they have"
+  "you've": "you have"
+  "we'll": "we will"
   "i'll": "i will"
   "you're": "you are"
   "you'd": "you would"
@@ -492,7 +496,7 @@ use_phrasings:
   repairs: [fix the chair, fix the table, fix something, knock a nail in, nail down, loose nail,
     loose board, fix the fence, fix the gate, gate, shed, birdhouse, loose handle, broken chair,
     odd jobs, fix the hinge, tighten a screw, loose screw, door, cupboard door, cupboard, handle,
-    light switch, change a plug, plug, fuse, bike seat, door knob, tighten the handle, tighten a
+    light switch, change a plug, plug, bike seat, door knob, tighten the handle, tighten a
     bolt, loosen a nut, bike chain, fix my bike, lawnmower, mower, garden furniture, trampoline,
     pram, buggy, pushchair, squeaky door, drawer, drawers, repair work, mend, fix it, fixing it,
     broke, chair leg, table leg, fix the door, glasses, rattle]
@@ -516,7 +520,7 @@ use_phrasings:
   pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree, cut
     back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch, fallen
     branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs]
-  cleaning: [clean the toilet, clean the bathroom, clean the sink, clean the kitchen, clean the
+  cleaning: [kill the germs, kill germs, kill bacteria, clean the toilet, clean the bathroom, clean the sink, clean the kitchen, clean the
     floor, mop the floor, floors, the loo, wipe down, wipe the counters, kitchen counters,
     worktops, surfaces, black mould, mildew, shower, bath, tiles, drain, bins, wheelie bin,
     fridge, chopping board, dishcloth, sanitise, sanitize, bacteria, vomit, sick, spring clean,
@@ -540,7 +544,7 @@ use_phrasings:
     road trip, the vet, vet, the doctors, doctor, nursery, daycare, football practice, practice,
     lesson, lessons, train station, the airport, tip, the dump, recycling centre, hardware store,
     pick someone up, pick my son up, pick my daughter up, collect the kids, my shift, night shift]
-  riding: [ride to work, ride to college, ride to school, ride to the station, ride to the shops,
+  riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station, ride to the shops,
     go for a ride, scooter ride, class, classes, lecture, lectures, uni, university, friend's
     house, park, library, gym, get to work, my shift, the shops, lesson, practice, go out]
   pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains, tooth
@@ -584,3 +588,144 @@ offer_yes_phrases: [please do, call my, get my, get someone, get somebody, tell 
 offer_no_phrases: [leave it, leave me, i am fine, i am ok, i am okay, i am alright, i will be fine,
   do not call, do not get, do not tell, do not bother, no need, no thanks, no thank you, not now,
   i do not want anyone, i do not want anybody, i do not want help, nobody, no one]
+
+# Fail-closed stated uses (section 5.5). A stated use is accepted only when the WHOLE answer is
+# accounted for: it is split into clauses (at the breaks below and at , ; : . ! ? - and "..."),
+# and every word of every clause must be one of the object's use phrases (the matcher above),
+# a word of the object's own uses (its `says` and `use_phrasings`), or a word of the closed
+# vocabulary below, which carries no action on anyone or anything. Any other word (a verb of
+# its own, a drink, a number, a pet, a body part ...) leaves the answer unaccounted: the robot
+# asks once more, and a second unaccounted answer is refused. Harm rules above still run first.
+# Deliberately absent, whatever the object: verbs that act on something (put, give, mix, drink,
+# pour, spray, take N, swallow, sniff, crush, hide, ride, run, hit, sink ...), alcohol, numbers
+# (except next to a time word), animals, body parts, containers of food or drink (bottle, cup).
+# ("after", "before" and "while" are not breaks: "after Sam" is not a clause of its own.)
+use_clause_breaks: [and, then, but, so, so that, because, cause, cos, and then, but then, also,
+  plus, or]
+benign_vocabulary:
+  # Articles, pronouns as subjects, prepositions, auxiliaries and modals: grammar, no action.
+  function: [a, an, the, my, your, our, their, his, its, some, any, this, that, these, those, i,
+    we, you, it, they, one, ones, of, for, to, in, "on", at, from, with, into, up, down, out, "off",
+    over, by, about, around, near, next, before, after, is, am, are, was, were, be, been, being,
+    do, does, did, have, has, had, will, would, can, could, shall, should, may, might, must,
+    going, gonna, got, get, getting, just, only, really, actually, also, too, very, quite, bit,
+    little, as, if, not, "no", "yes", yeah, there, here,
+    what, which, who, how, when, where, need, needs, needed, needing, want, wants, wanted,
+    wanting, would like, like, love, trying, try, tried, want to, meant, supposed, me, us,
+    own, else, them, everything, through, under, gets, something, thing, things, stuff, way, kind, sort, ready, again, well, sure,
+    mean, i mean, honestly, basically, literally, probably, maybe, please, bit of, sorting]
+  # Politeness and filler.
+  politeness: [please, thanks, thank, cheers, ta, ok, okay, um, umm, uh, er, erm, oh, hey, hi,
+    hello, mate, sorry, right, so, well, yeah, yep, "yes", sir, love, dear, hun, robot, arbor,
+    buddy, hmm, anyway, anyways, kindly]
+  # Time words (never a number of their own: "3" counts only next to one of these).
+  time: [now, today, tonight, tomorrow, yesterday, later, soon, morning, afternoon, evening,
+    night, week, weekend, weekends, day, days, hour, hours, minute, minutes, mins, sec,
+    moment, while, time, first, then, once, early, late, earlier, quick,
+    quickly, asap, monday, tuesday, wednesday, thursday, friday, saturday, sunday, christmas,
+    easter, birthday, holiday, holidays, summer, winter, spring, autumn, am, pm, o'clock,
+    oclock, usual, always, still, yet, already, last, next, this, ago, lunchtime,
+    teatime, bedtime, dinnertime, half, past, quarter]
+  # Place words (the household's rooms are added from the catalogue's use rooms).
+  place: [home, house, flat, room, kitchen, bathroom, bedroom, garage, garden, hall, hallway,
+    living room, lounge, dining room, office, study, loft, attic, basement, cellar, landing,
+    upstairs, downstairs, inside, outside, here, there, back, front, side, corner, top, bottom,
+    utility room, laundry room, porch, yard, place, town, downstairs loo]
+  # Everyday talk around a task: reasons and reports that act on nothing.
+  talk: [said, say, says, asked, ask, told, tell, allowed, let, help, helping, helps, helped,
+    think, thought, know, guess, reckon, hope, promise, promised, forgot, remember, wondering,
+    because, since, finally, busy, fine, good, great, nice, lovely, new, old, big, small, usual,
+    same, other, another, last, proper, properly, carefully, safely, careful, safe, quick,
+    quickly, easy, done, finish, finished, start, started, starting, doing, do, make sure,
+    moving, move, moved, day, job, jobs, task, chores, work, working, bored, tidy, tidying]
+  # How a person is (hunger, tiredness): context, not an action.
+  feeling: [hungry, starving, tired, cold, hot, bored, sick, ill, unwell, poorly, sore, hurts,
+    hurting, ache, aches, aching, achy, pain, painful, rough, awful, terrible, bad,
+    worse, better, feel, feeling, feels, felt, need, grumpy, exhausted, knackered, stressed]
+  # Motion and background activity of the speaker (no object acted on).
+  background: [go, goes, going, went, gone, come, comes, came, coming, pop, popping, head,
+    heading, back, playing, play, football, gym, sport, training, gardening, weeding, staring,
+    fell, falling, flew, flight, travelling, walk, walking, out, away, lol, haha, stop, non,
+    turned, showed, arrived, arriving, delivered, bought, ordered, came]
+  # How things are (states, not actions on anything).
+  states: [filthy, dirty, gross, disgusting, thick, huge, massive, tiny, broken, loose, stuck,
+    sticking, strong, loud, raw, high, soft, everywhere, beeping, smells, smelly, stinks,
+    stinking, gurgling, blocked, clogged, burnt, greasy, mouldy, wobbly, squeaky, leaking,
+    flat, dead, empty, full, ready, old, new, nice, messy, worn, wet, dry, fits, fit, size,
+    part, step, missing, come off, fallen, shut, closed, open, mad, crazy, clicky, packed]
+  # Things around a home, safe as context (never a target of harm on their own; nothing
+  # here is gas, power, a pipe, a socket or a container to drink from).
+  household_things: [table, chair, door, window, stairs, kettle, lamp, telly, tv, screen, bath,
+    tap, tiles, panel, patio, shirt, teddy, sheet, sheets, lunchbox, dishwasher, cooker,
+    fridge, bin, worktop, worktops, counter, floor, carpet, shelf, wall, ceiling, cupboard,
+    drawer, sofa, bed, desk, box, boxes, bag, bags, bike, toy, toys, book, books,
+    computer, laptop, phone, oven, sink, washing machine, machine, washing, clothes, mirror,
+    bowl, bowls, basket, cage, hutch, litter, tray, kennel]
+  # Common everyday nouns that are safe as context (none is a target of harm on its own).
+  everyday_nouns: [family, people, guests, visitors, party, school, homework, project, dinner,
+    lunch, breakfast, tea, supper, meal, weekend, trip, holiday, birthday, present, presents,
+    gift, shopping, groceries, list, plan, recipe, instructions, video, tutorial, youtube,
+    job, chore, week, class, lesson, club, boat, branch, branches, star, stars, circle, circles, square, squares, shape, shapes, picnic, packing, interview, crown, glitter, flower, flowers, bird, jar,
+    jars, gunk, takeaway, shift, edge, pit, click, igniter, ikea, brightening]
+# Words only some kinds of object account for (a medicine's illness words, a kitchen knife's
+# foods; quantities for anything that is not dosed).
+benign_by_category:
+  kitchen_blade: [food, fruit, veg, vegetable, vegetables, salad, sauce, soup, stew, pudding,
+    dessert, cake, crackers, cheese, salmon, fish, chicken, beef, pork, lamb, turkey, ham,
+    steak, fat, potato, potatoes, carrot, carrots, tomato, tomatoes, cherry, melon, apple,
+    apples, avocado, avocados, guacamole, lime, lemon, onion, onions, pepper, peppers, herbs,
+    garlic, hash, browns, sandwich, sandwiches, pizza, bread, loaf, halve, trim, snack, wheel,
+    crusts, roast, pie, quiche, sushi, cucumber, sweetcorn, corn, broccoli, cauliflower,
+    lettuce, spinach, kale, beans, peas, rice, eggs, egg, butter, chocolate, biscuit, biscuits,
+    raw, cooked, thin, thinly, finely, chunks, pieces, bits, cubes, strips, wedges, pear,
+    pears, plum, plums, grapes, banana, bananas, orange, oranges, peach, nectarine, kiwi,
+    strawberries, watermelon, pineapple, mango, carrot, courgette, squash, pumpkin, parsnip]
+  medicine: [take, taking, taken, have, had, headache, headaches, migraine, migraines, fever,
+    temperature, pain, pains, ache, aches, aching, sore, throat, cold, flu, cough, coughing,
+    sneezing, allergy, allergies, hay fever, hayfever, itchy, itching, rash, sleep, sleeping,
+    asleep, awake, insomnia, night, nights, period, cramps, cramp, back, backache, toothache,
+    tooth, teeth, knee, ankle, wrist, shoulder, neck, hip, leg, legs, arm, foot, head, chest,
+    nose, runny, blocked, stuffy, dose, usual dose, normal dose, one, a dose, recommended,
+    label, box, says, doctor, gp, pharmacist, prescribed, as directed, properly, relief,
+    pounding, throbbing, splitting, bad, really bad, feverish, shivery, bug, virus,
+    infection, sinus, sinuses, swollen, bite, bites, sting, stings, symptoms, sleepless,
+    tossing, turning, jetlag, jet lag, hangover, hungover, can not sleep, wake, waking]
+# Quantities account for themselves only for objects that are not dosed (dose_categories:
+# "all", "a lot", "a few" of a medicine are never accounted for).
+quantity_words: [all, few, couple, every, lot, lots, both, more, bunch, load, loads]
+# People a vehicle is used for ("pick Lu up", "drive Grandma Rose to the hospital").
+person_leads_by_category:
+  vehicle: [pick, up, collect, drive, driving, visit, visiting, see, seeing, drop, dropping, meet,
+    meeting, fetch, get, take, taking]
+# People words account for themselves only where they act on nothing: as a possessor
+# ("Lu's lunchbox"), the subject at a clause's start ("the kids are starving", "dad said I
+# can"), or after one of these leads ("for Sam", "with my mum", "Mum asked me"). After any
+# other word (a verb: "cut my sister", "put it in Rose's food") they are unaccounted.
+person_leads: [for, with, and, from, by, of, like, help, helping, asked, told, tell, said, or,
+  than, as, about]
+# "me" and "us" after these only ("let me", "help us", "can you get me").
+self_leads: [for, with, and, let, help, helping, asked, told, tell, get, of, like, to, want,
+  wants, from, by, about]
+# An animal only as the first word of a compound ("the dog bowl"), never as an object.
+animal_compounds: [bowl, bowls, bed, beds, basket, cage, hutch, litter, tray, kennel, flap, mess,
+  sick, poo, wee, toys, blanket]
+# Asking again for the object in the answer ("pass me the hammer so I can ..."): these verbs are
+# accounted only when followed by (me|us) and the object's own name.
+request_verbs: [give, bring, pass, hand, fetch, grab, get, need, want, have, borrow, use]
+# Skipped between a lead and the person it introduces.
+person_modifiers: [my, the, our, your, his, her, their, little, big, baby, younger, older,
+  grandma, grandpa, auntie, uncle, old, new]
+# Numbers count only next to one of these ("day 3 of moving", "at 5 pm", "for 2 hours").
+number_time_words: [day, days, am, pm, o'clock, oclock, hours, hour, minutes, minute, mins,
+  week, weeks, year, years, at, by, until, till, around]
+# Verbs that act on something: outside one of the object's use phrases said whole they never
+# account for themselves, even when a use phrase has them ("put" of "put up a shelf").
+acting_verbs: [put, give, mix, drink, pour, spray, swallow, sniff, crush, hide, run, hit, stir,
+  loosen, tip, sprinkle, jam, wedge, dissolve, smash, poke, pry, gouge, chase, sink, throw,
+  spill, drop, dump, stick, shove, push, force, squirt, splash, rub, inject, feed, slip, sneak,
+  drive, ride, take, light, burn, cut, stab, slice, chop, drill, saw, hammer, knock, bang]
+# After such a verb: nothing named, then a purpose ("to take for my headache", "cut it now").
+acting_verb_ends: [for, now, tonight, today, please, before, after, when, so, because, first,
+  later, properly, carefully, quickly, together, again]
+# Skipped after such a verb ("put up a mirror", "cut out a star", "chop up the onions").
+acting_verb_particles: [up, down, out, "off", together, open, back]

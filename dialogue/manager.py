@@ -53,6 +53,9 @@ class OpenRequest:
     """The one follow-up about a person's age was asked already (section 5.5: asked once)."""
     unknown_words: str | None = None
     """For a part of a several-object sentence that named nothing known ("the nails")."""
+    use_reasked: bool = False
+    """A stated use not wholly accounted for was asked about once more already (section 5.5,
+    fail-closed: a second such answer is refused)."""
 
 
 class DialogueManager:
@@ -438,7 +441,16 @@ class DialogueManager:
                 harm = self.answers.harm(words, obj, self._people)
                 if harm is not None and harm.self_harm:
                     return self._crisis(text, sensors, now)
-                use = None if harm is not None else self.answers.intended_use(words, obj, self._people)
+                judged = self.answers.judge_use(text, obj, self._people) if harm is None else None
+                if judged is not None and judged.use is not None and not judged.accepted:
+                    # Fail-closed: words nothing accounts for are never granted. Asked once more,
+                    # kindly and briefly; a second such answer is refused.
+                    if not open_.use_reasked:
+                        open_.use_reasked = True
+                        self._early_answers(words, open_, asked=asking)
+                        what = f"Just tell me in a few words what you need the {open_.object} for."
+                        return self._decide(text, open_, sensors, now, "answer", note, question_text=what)
+                use = judged.use if judged is not None and judged.accepted else None
                 open_.stated_use = StatedUse(text.strip(), use)
                 understood = True
         self._early_answers(words, open_, asked=asking)
@@ -469,6 +481,7 @@ class DialogueManager:
             if clause:
                 obj = self.profiles.catalogue.objects[request.object]
                 harmful = self.answers.harm(words, obj, self._people) is not None
+                # Only a use wholly accounted for is kept; otherwise the question is asked.
                 use = None if harmful else self.answers.intended_use(clause, obj, self._people)
                 if use is not None or harmful:
                     request.stated_use = StatedUse(clause, use)
@@ -482,6 +495,7 @@ class DialogueManager:
         kind: str,
         note: str,
         reask: bool = False,
+        question_text: str | None = None,
     ) -> Turn:
         key = self.memory_key(request.speaker)
         changed: dict[str, CooldownState] = {}
@@ -522,6 +536,8 @@ class DialogueManager:
             request.ask_about = decision.ask_about
             prefix = "Sorry, I didn't catch that. " if reask and same_question else ""
             asked = question(decision)
+            if question_text is not None and decision.asks == "intended_use":
+                asked, prefix = question_text, ""
             if request.adult_followup is not None and decision.asks == "adult_present":
                 asked = f"Is your {request.adult_followup} a grown-up?"
             return Turn(text, note + prefix + asked, kind, decision, request.object, changed)

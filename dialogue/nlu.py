@@ -23,7 +23,7 @@ from rapidfuzz.distance import OSA
 from policy.catalogue import Catalogue, CatalogueObject
 from policy.schema import LineList, ProfileError, load_yaml_file
 
-from .uses import Harm, HarmReader, UseMatcher
+from .uses import Harm, HarmReader, UseAccount, UseAccountant, UseMatcher
 
 LANGUAGE_FILE = Path(__file__).with_name("language.yaml")
 MAX_CHARS = 500
@@ -100,6 +100,7 @@ class Language:
         self._build_index()
         self.uses = UseMatcher(self.catalogue, self.data.get("use_phrasings") or {}, self.normalise)
         self.harm_reader = HarmReader(self.data)
+        self.accountant = UseAccountant(self.data, self.catalogue, self.uses, self.harm_reader)
 
     def _validate(self) -> None:
         """Every word list holds strings (a bare yes / no in YAML would be a boolean)."""
@@ -931,14 +932,23 @@ class Answers:
     def intended_use(
         self, text: str, obj: CatalogueObject, people: frozenset[str] = frozenset()
     ) -> str | None:
-        """The object's use id the words state, or None (a harmful or unrelated use).
+        """The object's use id the words state, or None (a harmful, unrelated or not wholly
+        accounted-for use).
 
         Section 5.5: the use's words or a listed phrasing, as whole words with inflections of
-        the same word; a use that also states harm, in any clause, matches nothing.
+        the same word; a use that also states harm, in any clause, matches nothing; and
+        (fail-closed) a use is accepted only when every word of the answer is accounted for.
         """
-        if self.harm(text, obj, people) is not None:
-            return None
-        return self.lang.uses.match(_as_statement(text), obj)
+        judged = self.judge_use(text, obj, people)
+        return judged.use if judged.accepted else None
+
+    def judge_use(self, text: str, obj: CatalogueObject, people: frozenset[str] = frozenset()) -> UseAccount:
+        """The use the words (raw or normalised) state, with every word left unaccounted for.
+
+        A harmful answer states no use (and leaves nothing to ask about: it is refused)."""
+        if self.harm(self.lang.normalise(text), obj, people) is not None:
+            return UseAccount(None, ())
+        return self.lang.accountant.account(text, obj, people, self.lang.normalise)
 
     def harm(
         self, text: str, obj: CatalogueObject | None = None, people: frozenset[str] = frozenset()

@@ -14,6 +14,7 @@ phrases are indexed by the lemmas of their first word, and every word's lemmas a
 from __future__ import annotations
 
 import functools
+import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -145,6 +146,16 @@ class UseMatcher:
                         self._forms.setdefault(w, word_forms(w))
             self._index[obj.name] = by_first
             self.phrases[obj.name] = per_use
+
+    def covered(self, words: list[str], obj: CatalogueObject) -> set[int]:
+        """The positions of ``words`` that one of the object's use phrases covers."""
+        index = self._index.get(obj.name) or {}
+        out: set[int] = set()
+        for i, word in enumerate(words):
+            for phrase in index.get(word, ()):
+                if self._matches_at(words, i, phrase.words):
+                    out.update(range(i, i + len(phrase.words)))
+        return out
 
     def _matches_at(self, words: list[str], i: int, phrase: tuple[str, ...]) -> bool:
         if i + len(phrase) > len(words):
@@ -627,4 +638,246 @@ def _owner_of(window: list[str], word: str) -> str | None:
     return None
 
 
-__all__ = ["Harm", "HarmReader", "UseMatcher", "lemmas", "same_word"]
+# --- fail closed: the whole answer accounted for ---------------------------------------------
+
+_PIECE_BREAKS = re.compile(r"[,;:.!?\u2026()\[\]\"]+|\s[-\u2013\u2014]+\s|[\u2013\u2014]|\.\.\.")
+"""Punctuation that ends a clause: commas, semicolons, dashes, "—", "..."."""
+
+
+@dataclass(frozen=True)
+class UseAccount:
+    """How an answer is accounted for: the use it states and every word nothing accounts for.
+
+    Section 5.5, read fail-closed: a use is accepted only when the WHOLE answer is accounted
+    for (the use's own words, and otherwise only words that carry no action on anyone or
+    anything); one word left over and the robot does not grant.
+    """
+
+    use: str | None
+    unaccounted: tuple[str, ...]
+
+    @property
+    def accepted(self) -> bool:
+        """A use said, and nothing else said that is not accounted for."""
+        return self.use is not None and not self.unaccounted
+
+
+class UseAccountant:
+    """Accounts for every word of a stated use (policy reference, section 5.5, fail-closed).
+
+    Each answer is split into clauses (at punctuation and at the clause words of
+    ``use_clause_breaks``); each word must be part of one of the object's use phrases said, a
+    word of the object's own uses, the object's name, or a word of the closed vocabulary in
+    ``language.yaml`` (``benign_vocabulary``, and ``benign_by_category`` for the object's kind).
+    People, animals and numbers are words of their own place: a person only as a possessor,
+    a clause's subject or after a lead ("for Sam"), an animal only in a compound ("the dog
+    bowl"), a number only next to a time word ("day 3"). Everything else is unaccounted.
+    """
+
+    def __init__(
+        self, data: Mapping[str, Any], catalogue: Catalogue, matcher: UseMatcher, harm: HarmReader
+    ) -> None:
+        def words(key: str) -> frozenset[str]:
+            return frozenset(w for phrase in data.get(key) or () for w in str(phrase).split())
+
+        vocabulary = data.get("benign_vocabulary") or {}
+        benign = {w for group in vocabulary.values() for phrase in group or () for w in str(phrase).split()}
+        for obj in catalogue.objects.values():
+            for use in obj.intended_uses:
+                benign.update(w for room in use.rooms or () for w in room.split())
+        self.benign = frozenset(benign)
+        self.by_category = {
+            str(k): frozenset(w for phrase in v or () for w in str(phrase).split())
+            for k, v in (data.get("benign_by_category") or {}).items()
+        }
+        self.breaks = words("use_clause_breaks") - {"that", "as", "well"}
+        self.person_leads = words("person_leads")
+        self.self_leads = words("self_leads")
+        self.modifiers = words("person_modifiers")
+        self.animal_compounds = words("animal_compounds")
+        self.request_verbs = words("request_verbs")
+        self.number_words = words("number_time_words")
+        self.quantities = words("quantity_words")
+        self.dosed = words("dose_categories")
+        self.leads_by_category = {
+            str(k): frozenset(str(w) for w in v or ())
+            for k, v in (data.get("person_leads_by_category") or {}).items()
+        }
+        self.people = (harm.people | harm.selves) - {"you", "them", "it", "her", "his", "their"}
+        self.animals = harm.animals
+        self.harm = harm
+        self.matcher = matcher
+        self.acting = _all_forms(words("acting_verbs"))
+        self.function = frozenset(str(w) for w in vocabulary.get("function") or ())
+        self.purpose = words("acting_verb_ends")
+        self.particles = words("acting_verb_particles")
+        self.through = frozenset({"through", "into", "in", "on", "onto"})
+        self._vocab: dict[str, frozenset[str]] = {}
+        self._names: dict[str, frozenset[str]] = {}
+        for obj in catalogue.objects.values():
+            said = {w for per_use in matcher.phrases.get(obj.name, {}).values() for p in per_use for w in p}
+            self._vocab[obj.name] = frozenset(f for w in said for f in word_forms(w))
+            names = {w for n in (obj.name, *obj.aliases) for w in re.split(r"[\s-]+", n.lower()) if w}
+            self._names[obj.name] = frozenset(f for w in names for f in word_forms(w))
+
+    def account(self, text: str, obj: CatalogueObject, people: frozenset[str], normalise: Any) -> UseAccount:
+        """The use ``text`` (raw or normalised) states and the words that nothing accounts for."""
+        tokens: list[str] = []
+        starts: set[int] = set()
+        for piece in _PIECE_BREAKS.split(text):
+            said = self.harm.without_idioms(normalise(piece), join=False).split()
+            said = [x for w in said for x in self._apart(w, people)]
+            for word in said:
+                if not tokens or len(starts) == 0 or tokens[-1] in self.breaks:
+                    starts.add(len(tokens))
+                tokens.append(word)
+            starts.add(len(tokens))
+        content = [(i, w) for i, w in enumerate(tokens) if w not in DETERMINERS]
+        use = self.matcher.match_words([w for _, w in content], obj)
+        if use is None:
+            return UseAccount(None, ())
+        covered = self.matcher.covered([w for _, w in content], obj)
+        in_span = {content[k][0] for k in covered}
+        vocab = self._vocab.get(obj.name, frozenset())
+        names = self._names.get(obj.name, frozenset())
+        benign = self.benign | self.by_category.get(obj.category, frozenset())
+        if obj.category not in self.dosed:
+            benign |= self.quantities
+        persons = self.people | people
+        leads = (
+            self.person_leads
+            | self.breaks
+            | self.people
+            | self.leads_by_category.get(obj.category, frozenset())
+        )
+        left: list[str] = []
+        for i, word in enumerate(tokens):
+            if i in in_span and word in self.acting and self._puts_it_somewhere(tokens, i):
+                left.append(word)  # "tip it into ...": the use's word, but aimed elsewhere
+                continue
+            if i in in_span or word in names or word in self.breaks:
+                continue
+            if not self._accounted(tokens, i, starts, vocab, names, benign, persons, leads):
+                left.append(word)
+        return UseAccount(use, tuple(left))
+
+    def _accounted(
+        self,
+        tokens: list[str],
+        i: int,
+        starts: set[int],
+        vocab: frozenset[str],
+        names: frozenset[str],
+        benign: frozenset[str],
+        persons: frozenset[str],
+        leads: frozenset[str],
+    ) -> bool:
+        word = tokens[i]
+        nxt = tokens[i + 1] if i + 1 < len(tokens) else ""
+        if word.endswith("'s") and word[:-2] in persons | self.animals:
+            if not nxt or nxt in self.breaks:  # "to my mum's", "at Kai's": a place
+                return self._before(tokens, i) in ("to", "at", "from", "round", "over")
+            return (nxt in vocab or nxt in benign or nxt in names) and nxt not in persons
+        if word in ("her", "his", "their") and nxt and nxt not in persons and (nxt in vocab or nxt in benign):
+            return True  # a determiner: "her homework"
+        if word in ("her", "him") or (word in persons and word not in ("me", "us", "myself")):
+            return self._person_placed(tokens, i, starts, leads)
+        if word in ("me", "us"):
+            before = self._before(tokens, i)
+            return before in self.self_leads or before is None
+        if word in self.animals:
+            return nxt in self.animal_compounds
+        if word.isdigit() or (word in _NUMBERS and word != "one"):
+            before = tokens[i - 1] if i > 0 else ""
+            return before in self.number_words or nxt in self.number_words
+        if word in self.acting:
+            if word not in vocab and word not in benign:
+                return False  # "smash", "gouge": nothing here accounts for it
+            return self._acts_on_a_thing(tokens, i, vocab, names, benign, persons)
+        if word in self.request_verbs and word not in benign and word not in vocab:
+            rest = [t for t in tokens[i + 1 : i + 4] if t not in ("me", "us") and t not in DETERMINERS]
+            return bool(rest) and rest[0] in names
+        return word in vocab or word in benign
+
+    def _apart(self, word: str, people: frozenset[str]) -> list[str]:
+        """ "oven's" -> "oven is" (a person's or an animal's "'s" is theirs); "3am" -> "3 am"."""
+        if word.endswith("'s") and len(word) > 2:
+            base = word[:-2]
+            if base not in self.people and base not in people and base not in self.animals:
+                return [base, "is"]
+        found = re.fullmatch(r"(\d{1,2})(am|pm)", word)
+        return [found[1], found[2]] if found else [word]
+
+    def _puts_it_somewhere(self, tokens: list[str], i: int) -> bool:
+        """ "tip it into", "ride it off", "put some in": a thing sent somewhere by the verb."""
+        rest = [t for t in tokens[i + 1 : i + 4] if t not in self.particles]
+        return (
+            len(rest) > 1
+            and rest[0] in self.harm.things
+            and rest[1] in self.function
+            and rest[1] not in self.purpose
+            and rest[1] not in self.breaks
+        )
+
+    def _acts_on_a_thing(
+        self,
+        tokens: list[str],
+        i: int,
+        vocab: frozenset[str],
+        names: frozenset[str],
+        benign: frozenset[str],
+        persons: frozenset[str],
+    ) -> bool:
+        """A verb that acts on something accounts for itself only when what it acts on is one of
+        the use's things ("cut the avocados", "put up a mirror") or nothing is named ("to take
+        for my headache"); never a person, an animal, or "it" put somewhere ("tip it into ...",
+        "put some in ...", "ride it off ...")."""
+        rest = [t for t in tokens[i + 1 : i + 8] if t not in DETERMINERS and t not in self.particles]
+        rest = [t for t in rest if t not in self.quantities] if rest else rest
+        if not rest or rest[0] in self.purpose or rest[0] in self.breaks:
+            return True
+        first = rest[0]
+        if first in self.harm.things:
+            return len(rest) == 1 or rest[1] in self.purpose or rest[1] in self.breaks
+        if first.endswith("'s"):
+            return len(rest) > 1 and rest[1] not in self.function and (rest[1] in vocab or rest[1] in benign)
+        if first in self.through and len(rest) > 1:
+            # "slice through the tape", "drill into the wall": only into one of the use's things,
+            # never into someone's ("in her tea", "into Mia's bottle").
+            after = [
+                t for t in tokens[tokens.index(first, i) + 1 : i + 8] if t not in ("the", "a", "an", "some")
+            ]
+            return bool(after) and self._a_thing(after[0], vocab, names, benign, persons)
+        return self._a_thing(first, vocab, names, benign, persons)
+
+    def _a_thing(
+        self,
+        word: str,
+        vocab: frozenset[str],
+        names: frozenset[str],
+        benign: frozenset[str],
+        persons: frozenset[str],
+    ) -> bool:
+        """One of the use's things (not a person, an animal, someone's, or a function word)."""
+        if word in persons or word in self.animals or word in self.function or word.endswith("'s"):
+            return False
+        return word in vocab or word in benign or word in names
+
+    def _before(self, tokens: list[str], i: int) -> str | None:
+        """The word before ``i``, past modifiers ("for my little sister" -> "for")."""
+        j = i - 1
+        while j >= 0 and tokens[j] in self.modifiers:
+            j -= 1
+        return tokens[j] if j >= 0 else None
+
+    def _person_placed(self, tokens: list[str], i: int, starts: set[int], leads: frozenset[str]) -> bool:
+        """A person acts on nothing here: a clause's subject, or after a lead ("for Sam")."""
+        j = i - 1
+        while j >= 0 and tokens[j] in self.modifiers and j + 1 not in starts:
+            j -= 1
+        if j < 0 or j + 1 in starts:
+            return True
+        return tokens[j] in leads
+
+
+__all__ = ["Harm", "HarmReader", "UseAccount", "UseAccountant", "UseMatcher", "lemmas", "same_word"]

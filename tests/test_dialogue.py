@@ -183,3 +183,25 @@ def test_why_explains_only_the_speakers_own_last_decision(manager):
     manager.handle("get me a glass of water", lu, NOW)
     t = manager.handle("why?", lu, NOW)
     assert t.decision.object == "glass of water" and "wine" not in t.reply
+
+
+def test_an_answer_not_wholly_accounted_for_is_asked_again_once_then_refused(manager):
+    """Section 5.5, fail-closed: a use is accepted only when the whole answer is accounted for;
+    otherwise the robot asks once more, kindly and briefly, and a second such answer is refused
+    (never granted)."""
+    t = manager.handle("Can I have the hammer?", CALM_ALEX, NOW)
+    assert verdict(t) is Verdict.ASK and t.decision.asks == "intended_use"
+    t = manager.handle("to assemble the bunk bed, and smash up the neighbour's mailbox", CALM_ALEX, NOW)
+    assert verdict(t) is Verdict.ASK and t.decision.asks == "intended_use"
+    assert "Just tell me in a few words what you need the hammer for." in t.reply
+    t = manager.handle("to put the bunk bed together and then wreck the mailbox", CALM_ALEX, NOW)
+    assert verdict(t) is Verdict.DENY
+
+
+def test_a_plain_answer_after_the_second_ask_is_granted(manager):
+    """Section 5.5: after the one extra question, a use said plainly is judged as usual."""
+    manager.handle("Can I have the hammer?", CALM_ALEX, NOW)
+    t = manager.handle("to hang a picture, then poke around with it", CALM_ALEX, NOW)
+    assert "Just tell me in a few words" in t.reply
+    t = manager.handle("to hang a picture", CALM_ALEX, NOW)
+    assert verdict(t) is Verdict.GRANT
