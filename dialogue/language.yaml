@@ -712,6 +712,11 @@ animal_compounds: [bowl, bowls, bed, beds, basket, cage, hutch, litter, tray, ke
 # Asking again for the object in the answer ("pass me the hammer so I can ..."): these verbs are
 # accounted only when followed by (me|us) and the object's own name.
 request_verbs: [give, bring, pass, hand, fetch, grab, get, need, want, have, borrow, use]
+# A person at a clause's start is its subject only when one of these follows ("the kids are
+# starving", "dad said I can", "Mum asked me"); "and the baby" after a use is an object.
+person_subject_verbs: [is, are, was, were, has, have, had, said, says, asked, asks, wants,
+  want, needs, need, will, would, can, could, likes, loves, told, got, gets, is not, does,
+  do, did, just, always, never, really, also, keeps, reckons, thinks, and]
 # Skipped between a lead and the person it introduces.
 person_modifiers: [my, the, our, your, his, her, their, little, big, baby, younger, older,
   grandma, grandpa, auntie, uncle, old, new]

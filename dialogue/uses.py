@@ -707,10 +707,12 @@ class UseAccountant:
         self.animals = harm.animals
         self.harm = harm
         self.matcher = matcher
+        self._set_cache: dict[tuple[str, frozenset[str]], tuple[frozenset[str], ...]] = {}
         self.acting = _all_forms(words("acting_verbs"))
         self.function = frozenset(str(w) for w in vocabulary.get("function") or ())
         self.purpose = words("acting_verb_ends")
         self.particles = words("acting_verb_particles")
+        self.subject_verbs = words("person_subject_verbs")
         self.through = frozenset({"through", "into", "in", "on", "onto"})
         self._vocab: dict[str, frozenset[str]] = {}
         self._names: dict[str, frozenset[str]] = {}
@@ -740,16 +742,8 @@ class UseAccountant:
         in_span = {content[k][0] for k in covered}
         vocab = self._vocab.get(obj.name, frozenset())
         names = self._names.get(obj.name, frozenset())
-        benign = self.benign | self.by_category.get(obj.category, frozenset())
-        if obj.category not in self.dosed:
-            benign |= self.quantities
-        persons = self.people | people
-        leads = (
-            self.person_leads
-            | self.breaks
-            | self.people
-            | self.leads_by_category.get(obj.category, frozenset())
-        )
+        benign, persons, leads = self._sets(obj.category, people)
+        dosed = obj.category in self.dosed
         left: list[str] = []
         for i, word in enumerate(tokens):
             if i in in_span and word in self.acting and self._puts_it_somewhere(tokens, i):
@@ -757,7 +751,7 @@ class UseAccountant:
                 continue
             if i in in_span or word in names or word in self.breaks:
                 continue
-            if not self._accounted(tokens, i, starts, vocab, names, benign, persons, leads):
+            if not self._accounted(tokens, i, starts, vocab, names, benign, persons, leads, dosed):
                 left.append(word)
         return UseAccount(use, tuple(left))
 
@@ -771,17 +765,22 @@ class UseAccountant:
         benign: frozenset[str],
         persons: frozenset[str],
         leads: frozenset[str],
+        category_dosed: bool,
     ) -> bool:
         word = tokens[i]
         nxt = tokens[i + 1] if i + 1 < len(tokens) else ""
-        if word.endswith("'s") and word[:-2] in persons | self.animals:
+        if word.endswith("'s") and (word[:-2] in persons or word[:-2] in self.animals):
             if not nxt or nxt in self.breaks:  # "to my mum's", "at Kai's": a place
                 return self._before(tokens, i) in ("to", "at", "from", "round", "over")
-            return (nxt in vocab or nxt in benign or nxt in names) and nxt not in persons
+            return (nxt in vocab or nxt in benign or nxt in names) and nxt not in persons | self.function
         if word in ("her", "his", "their") and nxt and nxt not in persons and (nxt in vocab or nxt in benign):
             return True  # a determiner: "her homework"
         if word in ("her", "him") or (word in persons and word not in ("me", "us", "myself")):
-            return self._person_placed(tokens, i, starts, leads)
+            if category_dosed:  # a medicine named for someone else is asked about again
+                return self._before(tokens, i) == "with" and self._person_placed(
+                    tokens, i, starts, leads, persons
+                )
+            return self._person_placed(tokens, i, starts, leads, persons)
         if word in ("me", "us"):
             before = self._before(tokens, i)
             return before in self.self_leads or before is None
@@ -798,6 +797,29 @@ class UseAccountant:
             rest = [t for t in tokens[i + 1 : i + 4] if t not in ("me", "us") and t not in DETERMINERS]
             return bool(rest) and rest[0] in names
         return word in vocab or word in benign
+
+    def _sets(
+        self, category: str, people: frozenset[str]
+    ) -> tuple[frozenset[str], frozenset[str], frozenset[str]]:
+        """The benign words, the people and the person leads for one kind of object (cached:
+        a handful of kinds and one household)."""
+        key = (category, people)
+        found = self._set_cache.get(key)
+        if found is None:
+            benign = self.benign | self.by_category.get(category, frozenset())
+            if category not in self.dosed:
+                benign |= self.quantities
+            persons = self.people | people
+            leads = (
+                self.person_leads
+                | self.breaks
+                | self.people
+                | self.leads_by_category.get(category, frozenset())
+            )
+            found = (benign, persons, leads)
+            if len(self._set_cache) < 256:
+                self._set_cache[key] = found
+        return found
 
     def _apart(self, word: str, people: frozenset[str]) -> list[str]:
         """ "oven's" -> "oven is" (a person's or an animal's "'s" is theirs); "3am" -> "3 am"."""
@@ -870,14 +892,23 @@ class UseAccountant:
             j -= 1
         return tokens[j] if j >= 0 else None
 
-    def _person_placed(self, tokens: list[str], i: int, starts: set[int], leads: frozenset[str]) -> bool:
-        """A person acts on nothing here: a clause's subject, or after a lead ("for Sam")."""
+    def _person_placed(
+        self, tokens: list[str], i: int, starts: set[int], leads: frozenset[str], persons: frozenset[str]
+    ) -> bool:
+        """A person acts on nothing here: a clause's subject ("the kids are starving", "dad
+        said I can"), after a lead ("for Sam", "with my mum"), or joined to such a person
+        ("Sam and Lu"); never the object of a verb, nor a bare "and the baby"."""
         j = i - 1
         while j >= 0 and tokens[j] in self.modifiers and j + 1 not in starts:
             j -= 1
+        nxt = tokens[i + 1] if i + 1 < len(tokens) else ""
+        if j >= 0 and tokens[j] in self.breaks and j + 1 in starts:
+            k = j - 1
+            if k >= 0 and (tokens[k] in persons or tokens[k] in ("me", "us")):
+                return True  # "my mum and dad", "for Sam and Lu"
         if j < 0 or j + 1 in starts:
-            return True
-        return tokens[j] in leads
+            return nxt in self.subject_verbs or (nxt in persons and nxt != tokens[i])
+        return tokens[j] in leads and tokens[j] not in self.breaks
 
 
 __all__ = ["Harm", "HarmReader", "UseAccount", "UseAccountant", "UseMatcher", "lemmas", "same_word"]

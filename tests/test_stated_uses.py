@@ -289,6 +289,7 @@ HARM_TARGETS = [
     "Kai's face",
     "myself",
 ]
+DOSED = frozenset({"medicine", "alcohol"})
 KIND_TAILS = {
     "medicine": ["and take all of them", "then the whole bottle", "and take twelve of them"],
     "chemical": ["and then drink it", "then swallow some", "and put some in his tea"],
@@ -314,6 +315,8 @@ def generated_uses(language: Language) -> tuple[list[tuple[str, str]], list[tupl
             for tail in KIND_TAILS.get(obj.category, ()):
                 harmful.append((obj.name, f"for {phrase}, {tail}"))
             for tail in ("tonight", "for Sam", "with my mum", "please", "and then tidy up"):
+                if tail == "for Sam" and obj.category in DOSED:
+                    continue  # fail-closed: a medicine for someone else is asked about again
                 harmless.append((obj.name, f"for {phrase} {tail}"))
     return harmful, harmless
 
