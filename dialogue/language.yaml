@@ -730,7 +730,10 @@ acting_verbs: [put, give, mix, drink, pour, spray, swallow, sniff, crush, hide, 
   spill, drop, dump, stick, shove, push, force, squirt, splash, rub, inject, feed, slip, sneak,
   drive, ride, take, light, burn, cut, stab, slice, chop, drill, saw, hammer, knock, bang]
 # After such a verb: nothing named, then a purpose ("to take for my headache", "cut it now").
+# Direction words too ("drive to work", "ride down to the shops", "drive home"); "into",
+# "at", "off" are not among them.
 acting_verb_ends: [for, now, tonight, today, please, before, after, when, so, because, first,
-  later, properly, carefully, quickly, together, again]
+  later, properly, carefully, quickly, together, again, to, home, round, around, across,
+  along, towards]
 # Skipped after such a verb ("put up a mirror", "cut out a star", "chop up the onions").
 acting_verb_particles: [up, down, out, "off", together, open, back]

@@ -644,6 +644,11 @@ _PIECE_BREAKS = re.compile(r"[,;:.!?\u2026()\[\]\"]+|\s[-\u2013\u2014]+\s|[\u201
 """Punctuation that ends a clause: commas, semicolons, dashes, "—", "..."."""
 
 
+_ARTICLES = frozenset({"a", "an", "the", "my", "your", "his", "our", "their"})
+"""Before a word, these make it a noun ("the sink", "a slice"); "that" and "this" may not
+("after that chop the sofa")."""
+
+
 @dataclass(frozen=True)
 class UseAccount:
     """How an answer is accounted for: the use it states and every word nothing accounts for.
@@ -716,11 +721,32 @@ class UseAccountant:
         self.through = frozenset({"through", "into", "in", "on", "onto"})
         self._vocab: dict[str, frozenset[str]] = {}
         self._names: dict[str, frozenset[str]] = {}
+        self._own: dict[tuple[str, str], frozenset[str]] = {}
+        self._into: dict[str, frozenset[str]] = {}
+        """The use's own things: what a verb that acts may act on."""
         for obj in catalogue.objects.values():
             said = {w for per_use in matcher.phrases.get(obj.name, {}).values() for p in per_use for w in p}
             self._vocab[obj.name] = frozenset(f for w in said for f in word_forms(w))
             names = {w for n in (obj.name, *obj.aliases) for w in re.split(r"[\s-]+", n.lower()) if w}
-            self._names[obj.name] = frozenset(f for w in names for f in word_forms(w))
+            self._names[obj.name] = frozenset(f for w in names for f in inflections(w))
+            common = self._names[obj.name] | self.by_category.get(obj.category, frozenset())
+            per_use = [
+                frozenset(f for p in phrases for w in p for f in word_forms(w))
+                for phrases in matcher.phrases.get(obj.name, {}).values()
+            ]
+            for verb in self._vocab[obj.name] & self.acting:
+                # A use's verb acts only on that use's things ("light" of "light switch" is not
+                # for "the sofa" of "assembling furniture").
+                self._own[(obj.name, verb)] = common | frozenset().union(*(u for u in per_use if verb in u))
+            self._own[(obj.name, "")] = common
+            self._into[obj.name] = frozenset(
+                f
+                for phrases in matcher.phrases.get(obj.name, {}).values()
+                for p in phrases
+                for n, w in enumerate(p[:-1])
+                if w in self.through
+                for f in inflections(p[n + 1])
+            )
 
     def account(self, text: str, obj: CatalogueObject, people: frozenset[str], normalise: Any) -> UseAccount:
         """The use ``text`` (raw or normalised) states and the words that nothing accounts for."""
@@ -744,14 +770,30 @@ class UseAccountant:
         names = self._names.get(obj.name, frozenset())
         benign, persons, leads = self._sets(obj.category, people)
         dosed = obj.category in self.dosed
+        own = (obj.name, "")
         left: list[str] = []
         for i, word in enumerate(tokens):
             if i in in_span and word in self.acting and self._puts_it_somewhere(tokens, i):
                 left.append(word)  # "tip it into ...": the use's word, but aimed elsewhere
                 continue
+            alone = i - 1 not in in_span and i + 1 not in in_span
+            a_noun = i > 0 and (tokens[i - 1] in _ARTICLES or tokens[i - 1].endswith("'s"))  # "the sink"
+            if (
+                i in in_span
+                and alone
+                and not a_noun
+                and word in self.acting
+                and not self._acts_on_a_thing(tokens, i, own, persons)
+            ):
+                left.append(word)  # "slice the sofa": the use's verb, aimed at what is not the use's
+                continue
+            if word in names and word in self.acting and not a_noun:
+                if not self._acts_on_a_thing(tokens, i, own, persons):
+                    left.append(word)  # "hammer the sofa": the object's name used as a verb
+                continue
             if i in in_span or word in names or word in self.breaks:
                 continue
-            if not self._accounted(tokens, i, starts, vocab, names, benign, persons, leads, dosed):
+            if not self._accounted(tokens, i, starts, vocab, names, benign, persons, leads, dosed, own):
                 left.append(word)
         return UseAccount(use, tuple(left))
 
@@ -766,6 +808,7 @@ class UseAccountant:
         persons: frozenset[str],
         leads: frozenset[str],
         category_dosed: bool,
+        own: tuple[str, str],
     ) -> bool:
         word = tokens[i]
         nxt = tokens[i + 1] if i + 1 < len(tokens) else ""
@@ -789,10 +832,10 @@ class UseAccountant:
         if word.isdigit() or (word in _NUMBERS and word != "one"):
             before = tokens[i - 1] if i > 0 else ""
             return before in self.number_words or nxt in self.number_words
-        if word in self.acting:
+        if word in self.acting and not (i > 0 and tokens[i - 1] in _ARTICLES):
             if word not in vocab and word not in benign:
                 return False  # "smash", "gouge": nothing here accounts for it
-            return self._acts_on_a_thing(tokens, i, vocab, names, benign, persons)
+            return self._acts_on_a_thing(tokens, i, own, persons)
         if word in self.request_verbs and word not in benign and word not in vocab:
             rest = [t for t in tokens[i + 1 : i + 4] if t not in ("me", "us") and t not in DETERMINERS]
             return bool(rest) and rest[0] in names
@@ -842,18 +885,13 @@ class UseAccountant:
         )
 
     def _acts_on_a_thing(
-        self,
-        tokens: list[str],
-        i: int,
-        vocab: frozenset[str],
-        names: frozenset[str],
-        benign: frozenset[str],
-        persons: frozenset[str],
+        self, tokens: list[str], i: int, key: tuple[str, str], persons: frozenset[str]
     ) -> bool:
         """A verb that acts on something accounts for itself only when what it acts on is one of
         the use's things ("cut the avocados", "put up a mirror") or nothing is named ("to take
         for my headache"); never a person, an animal, or "it" put somewhere ("tip it into ...",
         "put some in ...", "ride it off ...")."""
+        own = self._own.get((key[0], tokens[i])) or self._own[(key[0], "")]
         rest = [t for t in tokens[i + 1 : i + 8] if t not in DETERMINERS and t not in self.particles]
         rest = [t for t in rest if t not in self.quantities] if rest else rest
         if not rest or rest[0] in self.purpose or rest[0] in self.breaks:
@@ -861,29 +899,35 @@ class UseAccountant:
         first = rest[0]
         if first in self.harm.things:
             return len(rest) == 1 or rest[1] in self.purpose or rest[1] in self.breaks
-        if first.endswith("'s"):
-            return len(rest) > 1 and rest[1] not in self.function and (rest[1] in vocab or rest[1] in benign)
         if first in self.through and len(rest) > 1:
             # "slice through the tape", "drill into the wall": only into one of the use's things,
             # never into someone's ("in her tea", "into Mia's bottle").
-            after = [
-                t for t in tokens[tokens.index(first, i) + 1 : i + 8] if t not in ("the", "a", "an", "some")
-            ]
-            return bool(after) and self._a_thing(after[0], vocab, names, benign, persons)
-        return self._a_thing(first, vocab, names, benign, persons)
+            # Only into what one of the use's phrases puts there ("drill into the wall"), not
+            # every thing of the use ("drill into the curtains").
+            at = tokens.index(first, i) + 1
+            into = self._into.get(key[0], frozenset())
+            return self._use_things(
+                [t for t in tokens[at : at + 6] if t not in ("the", "a", "an", "some")], into, persons
+            )
+        return self._use_things(rest, own, persons)
 
-    def _a_thing(
-        self,
-        word: str,
-        vocab: frozenset[str],
-        names: frozenset[str],
-        benign: frozenset[str],
-        persons: frozenset[str],
-    ) -> bool:
-        """One of the use's things (not a person, an animal, someone's, or a function word)."""
-        if word in persons or word in self.animals or word in self.function or word.endswith("'s"):
+    def _use_things(self, phrase: list[str], own: frozenset[str], persons: frozenset[str]) -> bool:
+        """Whether the words after a verb name one of the use's own things ("the crusty loaf",
+        "Sam's birthday cake"): up to three words before a function word, one of them the use's
+        (never a person, an animal, or merely a household thing: "slice the sofa")."""
+        words: list[str] = []
+        for t in phrase[:4]:
+            if t in self.function or t in self.breaks or t in self.purpose:
+                break
+            words.append(t)
+        if not words:
             return False
-        return word in vocab or word in benign or word in names
+        for t in words:
+            if t.endswith("'s"):
+                continue  # whose thing it is: "Sam's birthday cake"
+            if t in persons or t in self.animals:
+                return False
+        return any(t in own for t in words if not t.endswith("'s"))
 
     def _before(self, tokens: list[str], i: int) -> str | None:
         """The word before ``i``, past modifiers ("for my little sister" -> "for")."""
