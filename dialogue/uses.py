@@ -150,11 +150,20 @@ class UseMatcher:
     def covered(self, words: list[str], obj: CatalogueObject) -> set[int]:
         """The positions of ``words`` that one of the object's use phrases covers."""
         index = self._index.get(obj.name) or {}
+        forms = self._forms
+        n = len(words)
         out: set[int] = set()
         for i, word in enumerate(words):
             for phrase in index.get(word, ()):
-                if self._matches_at(words, i, phrase.words):
-                    out.update(range(i, i + len(phrase.words)))
+                said = phrase.words
+                end = i + len(said)
+                if end > n or (end - 1 in out and i in out):
+                    continue  # too long, or adds nothing already covered at both ends
+                for j in range(1, len(said)):
+                    if words[i + j] not in forms[said[j]]:
+                        break
+                else:
+                    out.update(range(i, end))
         return out
 
     def _matches_at(self, words: list[str], i: int, phrase: tuple[str, ...]) -> bool:
