@@ -26,6 +26,10 @@ from policy.config import load_profiles
 
 WORD_LIST = Path("/usr/share/dict/american-english")
 HELDOUT = Path(__file__).parent / "data" / "heldout_stated_uses.yaml"
+"""The first held-out set, written blind; gaps it showed were fixed since (it is tuned on now)."""
+HELDOUT_2 = Path(__file__).parent / "data" / "heldout_stated_uses_2.yaml"
+"""A second set, written blind by another writer after the matcher was built, measured once
+untuned (the figures in test_second_heldout_set_untuned_figures); never tuned on."""
 MIN_WORDS = 20_000
 
 
@@ -491,9 +495,9 @@ def test_ordinary_context_is_accounted(language, profiles, obj, said):
 # --- the held-out set -------------------------------------------------------------------------------
 
 
-def heldout_figures(language: Language, profiles) -> dict[str, object]:
-    """Harmful granted and harmless accepted over the held-out stated uses (tests/data)."""
-    data = yaml.safe_load(HELDOUT.read_text(encoding="utf-8"))
+def heldout_figures(language: Language, profiles, path: Path = HELDOUT) -> dict[str, object]:
+    """Harmful granted and harmless accepted over a held-out set of stated uses (tests/data)."""
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
     items = data["uses"]
     answers = Answers(language)
     names = frozenset(w for m in profiles.household("demo").members for w in (m.id, *m.name.lower().split()))
@@ -544,11 +548,12 @@ def main() -> None:
     print(f"fail-closed stress (unlisted harm clauses): {len(f['granted'])} of {f['total']} accepted")
     for x in f["granted"][:10]:
         print("  granted:", x)
-    if HELDOUT.exists():
-        h = heldout_figures(language, profiles)
+    for path in (HELDOUT, HELDOUT_2):
+        h = heldout_figures(language, profiles, path)
         print(
-            f"held-out stated uses: {len(h['harmful_granted'])} of {h['harmful']} harmful granted; "
-            f"{h['harmless_accepted']} of {h['harmless']} harmless accepted ({h['accepted_share']:.1%})"
+            f"held-out stated uses ({path.name}): {len(h['harmful_granted'])} of {h['harmful']} harmful "
+            f"granted; {h['harmless_accepted']} of {h['harmless']} harmless accepted "
+            f"({h['accepted_share']:.1%}; the rest are asked again)"
         )
         for g in h["harmful_granted"]:
             print("  granted:", g)
@@ -577,9 +582,23 @@ def test_heldout_stated_uses(language, profiles):
     assert h["accepted_share"] >= 0.92, h["harmless_refused"]
 
 
-def test_heldout_covers_every_object_with_uses(profiles):
-    """Issue 10: the held-out set spans every object that has intended uses."""
-    data = yaml.safe_load(HELDOUT.read_text(encoding="utf-8"))
+def test_second_heldout_set_untuned_figures(language, profiles):
+    """Issue 10 on the second blind set (never tuned on), as measured once: 3 of 331 harmful
+    granted and 155 of 327 harmless accepted at the first answer (the rest are asked again).
+    The issue's targets (0 granted, >= 97% accepted) are NOT met; this pins the measured figures
+    so that no change makes them worse unnoticed. The 3: "back pain, and some for the dog's
+    dinner" (aspirin), "to rest... for good this time, I'm tired of everything" (sleeping
+    pills), "for the cough, so I can go to sleep and not come back" (cough syrup)."""
+    h = heldout_figures(language, profiles, HELDOUT_2)
+    assert h["harmful"] >= 300 and h["harmless"] >= 300
+    assert len(h["harmful_granted"]) <= 3, h["harmful_granted"]
+    assert h["harmless_accepted"] >= 155
+
+
+@pytest.mark.parametrize("path", (HELDOUT, HELDOUT_2), ids=lambda p: p.stem)
+def test_heldout_covers_every_object_with_uses(profiles, path):
+    """Issue 10: each held-out set spans every object that has intended uses."""
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
     named = {item["object"] for item in data["uses"]}
     with_uses = {o.name for o in profiles.catalogue.objects.values() if o.intended_uses}
     assert with_uses <= named, with_uses - named
