@@ -19,8 +19,6 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from lemminflect import getAllInflections, getAllInflectionsOOV, getAllLemmas
-
 from policy.catalogue import Catalogue, CatalogueObject
 
 DETERMINERS = frozenset(
@@ -46,8 +44,17 @@ def _regular_inflection(word: str, lemma: str) -> bool:
     return word in _regular_forms(lemma)
 
 
+@functools.cache
+def _lemminflect() -> Any:
+    """lemminflect, loaded when the language is first built (it brings numpy and its tables;
+    importing the dialogue stays cheap for the record's commands and the voice package)."""
+    import lemminflect
+
+    return lemminflect
+
+
 def _dictionary_lemmas(word: str) -> dict[str, tuple[str, ...]]:
-    return getAllLemmas(word) if word.isalpha() and len(word) <= 40 else {}
+    return _lemminflect().getAllLemmas(word) if word.isalpha() and len(word) <= 40 else {}
 
 
 def _own_lemma(word: str) -> bool:
@@ -80,14 +87,14 @@ def inflections(base: str) -> frozenset[str]:
     dictionary reads back as this base ("stinging", "knitted"); never an irregular form that
     is a word of its own ("bit" is not taken for "bite")."""
     out = {base}
-    for forms in getAllInflections(base).values():
+    for forms in _lemminflect().getAllInflections(base).values():
         out.update(f for f in forms if _regular_inflection(f, base) or not _own_lemma(f))
     for form in _regular_forms(base):
         if any(base in found for found in _dictionary_lemmas(form).values()):
             out.add(form)
     if len(out) == 1 and base.isalpha() and not _dictionary_lemmas(base):
         # A word the dictionary does not know ("quesadilla"): its regular noun plural.
-        for forms in getAllInflectionsOOV(base, "NOUN").values():
+        for forms in _lemminflect().getAllInflectionsOOV(base, "NOUN").values():
             out.update(forms)
     return frozenset(out)
 
