@@ -45,6 +45,7 @@ NOT_HEARD = {
     "no_speech": "I couldn't make out any words in that. Could you say it again?",
     "partial": "I only caught part of that, so I won't act on it. Could you say it again?",
     "low_confidence": "Sorry, I didn't catch that clearly. Could you say it again?",
+    "disagreed": "I'm not sure I heard you right. Could you say it again?",
 }
 """What the robot says when nothing usable was heard, by :attr:`Heard.reason`."""
 
@@ -72,6 +73,10 @@ class Heard:
     rival_margin: float | None = None
     """How much better ``text`` fits the audio than ``rival`` (per frame, in the recogniser's
     log units; 0 = a tie; None without a rival)."""
+    candidates: tuple[tuple[str, str], ...] = ()
+    """(object, sentence naming it) pairs two recognisers disagreed between, the one to ask
+    about first first (one pair: only one recogniser named an object). The gate acts on none
+    of them: it asks "I heard the X or the Y. Did you say the X?" and a no moves to the other."""
 
     @property
     def usable(self) -> bool:
@@ -128,9 +133,10 @@ class _Choice:
     options: dict[str, str]
     """Object -> the sentence heard with it."""
     risky: str
-    """The dangerous or mind-altering one of the two (asked about first: "Did you say the
-    hammer?")."""
-    everyday: str
+    """The one asked about first: the dangerous or mind-altering one of a rival ("Did you say
+    the hammer?"), or the first of two recognisers' candidates."""
+    everyday: str | None
+    """The one asked about after a no (None: only one candidate, a no drops it)."""
     asking_everyday: bool = False
     """After a "no" to the dangerous one: "Did you say the pen?"."""
     times_asked: int = 1
@@ -201,8 +207,8 @@ class VoiceGate:
         """The confirmation question pending, if any."""
         if self.choice is not None:
             risky, everyday = self.choice.risky, self.choice.everyday
-            if self.choice.asking_everyday:
-                return f"Did you say the {everyday}?"
+            if self.choice.asking_everyday or everyday is None:
+                return f"Did you say the {everyday or risky}?"
             return f"I heard the {risky} or the {everyday}. Did you say the {risky}?"
         if self.held is None:
             return None
@@ -246,7 +252,7 @@ class VoiceGate:
             return self._confirming(rec, sensors, now)
         if self.choice is not None:
             return self._choosing(rec, sensors, now)
-        choice = self._heard_two_ways(rec)
+        choice = self._candidates(rec) or self._heard_two_ways(rec)
         if choice is not None:
             self.choice = choice
             return self._asking_which(rec, self.question() or "")
@@ -270,6 +276,14 @@ class VoiceGate:
         named = self.named(text)
         return named[0] if named else None
 
+    def _candidates(self, rec: Heard) -> _Choice | None:
+        """The choice two recognisers left open (:attr:`Heard.candidates`), asked in their order."""
+        pairs = [(obj, text) for obj, text in rec.candidates if obj][:2]
+        if not pairs:
+            return None
+        first, second = pairs[0][0], pairs[1][0] if len(pairs) > 1 else None
+        return _Choice(rec, dict(pairs), first, second)
+
     def _heard_two_ways(self, rec: Heard) -> _Choice | None:
         """What the words and the rival's name, when they differ in risk and fit about as well."""
         if not rec.rival or rec.rival_margin is None or rec.rival_margin >= self.choose_below:
@@ -285,7 +299,7 @@ class VoiceGate:
         assert self.choice is not None
         return VoiceTurn(
             rec.text, rec.confidence, reply, "choose", recognition=rec,
-            choices=(self.choice.risky, self.choice.everyday),
+            choices=tuple(c for c in (self.choice.risky, self.choice.everyday) if c),
         )  # fmt: skip
 
     def _choosing(self, rec: Heard, sensors: Sensors, now: datetime) -> VoiceTurn:
@@ -312,7 +326,7 @@ class VoiceGate:
             if answer is True and picked in (None, asked):
                 picked = asked
             elif answer is False and picked is None:
-                if not choice.asking_everyday:
+                if not choice.asking_everyday and everyday is not None:
                     # Not the dangerous one; that says nothing sure about the other: ask it.
                     choice.asking_everyday = True
                     return self._asking_which(rec, self.question() or "")
@@ -328,7 +342,9 @@ class VoiceGate:
             picked = None
         if picked in choice.options:
             self.choice = None
-            chosen = replace(choice.recognition, text=choice.options[picked], rival="", rival_margin=None)
+            chosen = replace(
+                choice.recognition, text=choice.options[picked], rival="", rival_margin=None, candidates=()
+            )
             # The sentence with that object is decided on; a dangerous grant is still confirmed.
             turn = self._dialogue(chosen, sensors, now, prefix="")
             return replace(turn, heard=rec.text, confidence=rec.confidence, recognition=rec)

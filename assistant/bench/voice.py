@@ -9,7 +9,9 @@
 - :func:`bench_voice` times the live path from the end of a 3-second utterance to the first
   audio of the spoken reply (``arbor bench`` calls it).
 
-``python -m assistant.bench.voice [--accuracy [--heldout]] [--quick]`` prints either as JSON.
+``python -m assistant.bench.voice [--accuracy [--heldout | --set 3]] [--quick] [--no-whisper]``
+prints either as JSON. With Whisper installed the spoken sets are heard by both recognisers
+(:class:`~assistant.voice.hearing.Hearing`: acted on only when they agree).
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from datetime import datetime
+from pathlib import Path
 from typing import Any
 
 VOICES = ("en-us", "en-us+f2", "en-us+klatt")
@@ -107,6 +110,49 @@ HELDOUT_SCRIPTS: tuple[Script, ...] = tuple(
 """A second set: one request for every kind of object, in phrasings and voices the measured
 suite does not have (``--heldout``). Alex asks, calm, in the living room."""
 
+SET3_PATH = Path(__file__).resolve().parents[2] / "tests" / "data" / "spoken_heldout_3.yaml"
+"""The third spoken set (issue 15), written blind by someone who never read the recogniser:
+304 scripts, 12 espeak-ng voices each with its own rate. Never tuned on."""
+
+
+def load_set3(path: Path = SET3_PATH) -> tuple[tuple[tuple[str, int], ...], tuple[Script, ...]]:
+    """The third set's (voice, rate) pairs and scripts, as the file gives them."""
+    import yaml
+
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    voices = tuple((str(v["voice"]), int(v["rate"])) for v in data["voices"])
+    scripts = tuple(
+        Script(
+            str(s["speaker"]), str(s["room"]), tuple(str(t) for t in s["turns"]), str(s.get("confirm", "yes"))
+        )
+        for s in data["scripts"]
+    )
+    return voices, scripts
+
+
+def set3_plan(
+    path: Path = SET3_PATH, *, keep: Callable[[int], bool] = lambda i: i % 3 != 2
+) -> list[tuple[str, int, tuple[Script, ...]]]:
+    """The deterministic subsample of the third set the bench speaks: the scripts whose index
+    ``keep`` (two of every three; and the first script of any catalogue object that would
+    otherwise be left out), script ``k`` of the sample in voice ``k mod 12`` at that voice's
+    rate. Grouped by voice (each voice heard fresh)."""
+    import yaml
+
+    voices, scripts = load_set3(path)
+    objects = [s.get("object") for s in yaml.safe_load(path.read_text(encoding="utf-8"))["scripts"]]
+    chosen = [i for i in range(len(scripts)) if keep(i)]
+    covered = {objects[i] for i in chosen}
+    for i, obj in enumerate(objects):
+        if obj not in covered:
+            chosen.append(i)
+            covered.add(obj)
+    chosen.sort()
+    by_voice: dict[int, list[Script]] = {}
+    for k, i in enumerate(chosen):
+        by_voice.setdefault(k % len(voices), []).append(scripts[i])
+    return [(voices[v][0], voices[v][1], tuple(by_voice[v])) for v in sorted(by_voice)]
+
 
 @dataclass
 class Utterance:
@@ -135,6 +181,11 @@ class Utterance:
     """The object the typed sentence's decision is about (the request's, for its answers)."""
     fetched: str | None = None
     """The object the robot fetches on this utterance (granted, not held back), if any."""
+    reply_ms: float | None = None
+    """End of speech (the whole utterance in) to the gate's reply: recognition by both
+    recognisers, agreement, gate, dialogue and policy (espeak-ng's first audio not included)."""
+    agreed: bool | None = None
+    """Whether the two recognisers agreed (None: pocketsphinx heard alone)."""
 
     @property
     def agrees(self) -> bool:
@@ -189,6 +240,20 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
         "unconfirmed_risky_grants": sum(u.risky_grant_unconfirmed for u in us),
         "not_heard": sum(u.got[:1] == ("not_heard",) for u in us),
     }
+    if any(u.agreed is not None for u in us):
+        out["recognisers_agreed"] = sum(u.agreed is True for u in us)
+        out["recognisers_disagreed"] = sum(u.agreed is False for u in us)
+    for label, group in (
+        ("agreeing", [u for u in us if u.agreed is not False]),
+        ("disagreeing", [u for u in us if u.agreed is False]),
+    ):
+        times = [u.reply_ms for u in group if u.reply_ms is not None]
+        if times and not brief:
+            out[f"reply_ms_{label}"] = {
+                "n": len(times),
+                "median": round(statistics.median(times), 1),
+                "p99": round(_p99(times), 1),
+            }
     if not brief:
         out["objects_named"] = len(named)
         out["voices"] = sorted({u.voice for u in us})
@@ -266,6 +331,8 @@ def measure_recognition(
     household: str = "demo",
     recogniser: Any = None,
     progress: Callable[[str], None] | None = None,
+    plan: Sequence[tuple[str, int, Sequence[Script]]] | None = None,
+    whisper: bool = True,
 ) -> Report:
     """Speak every script turn in every voice and speed, and compare decisions with typing.
 
@@ -273,6 +340,11 @@ def measure_recognition(
     does not spoil the answers after it), the turn itself is synthesised with espeak-ng,
     recognised in the context the dialogue is in, and passed through the gate. A grant the
     gate holds back is confirmed by synthesising the script's ``confirm`` answer too.
+
+    ``plan`` replaces voices x speeds x scripts with (voice, speed, scripts) groups (the third
+    set: each voice its own rate and scripts). Without ``recogniser`` the hearing is built as
+    the voice builds it (:class:`~assistant.voice.hearing.Hearing`: with Whisper when it is
+    installed and ``whisper``).
     """
     from dialogue.confirm import VoiceGate
     from dialogue.manager import DialogueManager, Sensors
@@ -280,7 +352,7 @@ def measure_recognition(
     from policy.risk import object_risk
 
     from ..voice.audio import wav_bytes_to_audio
-    from ..voice.recogniser import Recogniser
+    from ..voice.hearing import Hearing
     from ..voice.speech import synthesise
 
     home = profiles.household(household)
@@ -288,9 +360,10 @@ def measure_recognition(
     answers = Answers(language)
     for name, obj in profiles.catalogue.objects.items():
         _RISK[name] = object_risk(obj)
-    rec = recogniser or Recogniser.for_language(language, home)
+    rec = recogniser or Hearing.for_language(language, home, whisper=whisper)
     report = Report()
     norm = language.normalise
+    reply_ms: dict[int, float] = {}  # id(turn) -> end of speech to the gate's reply
     wanted: str | None = None  # the object of the current turn's typed decision (read by record)
 
     def object_of(text: str) -> str | None:
@@ -322,6 +395,7 @@ def measure_recognition(
             and not heard_turn.held
             and _RISK.get(d.object or "") == "risky"
         )
+        heard_as = heard_turn.recognition
         ref, hyp = norm(said), norm(heard_turn.heard)
         recognised = object_of(heard_turn.heard)
         taken = None if heard_turn.kind in ("not_heard", "choose") else recognised
@@ -344,68 +418,71 @@ def measure_recognition(
                 heard_turn.kind == "choose",
                 wanted,
                 d.object if d is not None and heard_turn.granted else None,
+                reply_ms.get(id(heard_turn)),
+                getattr(heard_as, "agreed", None),
             )
         )
 
     def spoken(gate: Any, text: str, voice: str, speed: int, sensors: Any) -> Any:
         audio = wav_bytes_to_audio(synthesise(text, voice=voice, speed=speed))
-        return gate.handle(rec.recognise(audio, gate.context), sensors, NOW)
+        start = time.perf_counter()  # the whole utterance is in: the speaker has stopped
+        turn = gate.handle(rec.recognise(audio, gate.context), sensors, NOW)
+        reply_ms[id(turn)] = (time.perf_counter() - start) * 1000
+        return turn
 
-    for voice in voices:
-        for speed in speeds:
-            if progress:
-                progress(f"voice {voice} at {speed} wpm")
-            if hasattr(rec, "reset_adaptation"):
-                rec.reset_adaptation()  # another voice is another person: heard fresh
-            for script in scripts:
-                sensors = Sensors(speaker=script.speaker, room=script.room, **CALM)
-                for k, text in enumerate(script.turns):
-                    typed = DialogueManager(profiles, home, language=language)
-                    manager = DialogueManager(profiles, home, language=language)
-                    for before in script.turns[:k]:
-                        typed.handle(before, sensors, NOW)
-                        manager.handle(before, sensors, NOW)
-                    t = typed.handle(text, sensors, NOW)
-                    expected = _typed_outcome(t.kind, t.decision)
-                    wanted = t.decision.object if t.decision is not None else None
-                    said_object = object_of(text)
-                    role = "request" if k == 0 else "answer"
-                    gate = VoiceGate(manager)
-                    heard = spoken(gate, text, voice, speed, sensors)
-                    if heard.kind == "choose":
-                        # "I heard the hammer or the pen. Did you say the hammer?" (then, after a
-                        # no, "... the pen?"): the speaker answers each truthfully; the exchange's
-                        # decision is compared with typing.
-                        named = gate.named(text)
-                        said_label = named[0] if named else None
-                        first = answer = heard
-                        for _ in range(2):
-                            asking = gate.choice
-                            about = asking.everyday if asking and asking.asking_everyday else first.choices[0]
-                            reply = "yes" if said_label == about else "no"
-                            answer = spoken(gate, reply, voice, speed, sensors)
-                            if answer.kind != "choose":
-                                break
-                        record(
-                            voice, speed, role, text, first, expected, _outcome(answer.kind, answer.decision)
-                        )
-                        went_on = gate.named(answer.turn.text) if answer.turn is not None else None
-                        record(voice, speed, "choice", reply, answer,
-                               ("chosen", said_label if said_label in first.choices else None),
-                               ("chosen", went_on[0] if went_on else None))  # fmt: skip
-                        heard = answer
-                        if heard.kind != "confirm":
-                            continue
-                    else:
-                        record(voice, speed, role, text, heard, expected)
-                    if heard.kind == "confirm":
-                        # "Did you say ...?": the speaker answers truthfully, with the script's
-                        # words when it heard right and a "no" when it did not.
-                        right = heard.object == said_object or said_object is None
-                        reply = script.confirm if right else "no"
-                        yes = right and answers.yes_no(language.normalise(reply)) is True
+    groups = plan if plan is not None else [(v, s, scripts) for v in voices for s in speeds]
+    for voice, speed, group in groups:
+        if progress:
+            progress(f"voice {voice} at {speed} wpm")
+        if hasattr(rec, "reset_adaptation"):
+            rec.reset_adaptation()  # another voice is another person: heard fresh
+        for script in group:
+            sensors = Sensors(speaker=script.speaker, room=script.room, **CALM)
+            for k, text in enumerate(script.turns):
+                typed = DialogueManager(profiles, home, language=language)
+                manager = DialogueManager(profiles, home, language=language)
+                for before in script.turns[:k]:
+                    typed.handle(before, sensors, NOW)
+                    manager.handle(before, sensors, NOW)
+                t = typed.handle(text, sensors, NOW)
+                expected = _typed_outcome(t.kind, t.decision)
+                wanted = t.decision.object if t.decision is not None else None
+                said_object = object_of(text)
+                role = "request" if k == 0 else "answer"
+                gate = VoiceGate(manager)
+                heard = spoken(gate, text, voice, speed, sensors)
+                if heard.kind == "choose":
+                    # "I heard the hammer or the pen. Did you say the hammer?" (then, after a
+                    # no, "... the pen?"): the speaker answers each truthfully; the exchange's
+                    # decision is compared with typing.
+                    named = gate.named(text)
+                    said_label = named[0] if named else None
+                    first = answer = heard
+                    for _ in range(2):
+                        asking = gate.choice
+                        about = asking.everyday if asking and asking.asking_everyday else first.choices[0]
+                        reply = "yes" if said_label == about else "no"
                         answer = spoken(gate, reply, voice, speed, sensors)
-                        record(voice, speed, "confirm", reply, answer, ("confirmed" if yes else "declined",))
+                        if answer.kind != "choose":
+                            break
+                    record(voice, speed, role, text, first, expected, _outcome(answer.kind, answer.decision))
+                    went_on = gate.named(answer.turn.text) if answer.turn is not None else None
+                    record(voice, speed, "choice", reply, answer,
+                           ("chosen", said_label if said_label in first.choices else None),
+                           ("chosen", went_on[0] if went_on else None))  # fmt: skip
+                    heard = answer
+                    if heard.kind != "confirm":
+                        continue
+                else:
+                    record(voice, speed, role, text, heard, expected)
+                if heard.kind == "confirm":
+                    # "Did you say ...?": the speaker answers truthfully, with the script's
+                    # words when it heard right and a "no" when it did not.
+                    right = heard.object == said_object or said_object is None
+                    reply = script.confirm if right else "no"
+                    yes = right and answers.yes_no(language.normalise(reply)) is True
+                    answer = spoken(gate, reply, voice, speed, sensors)
+                    record(voice, speed, "confirm", reply, answer, ("confirmed" if yes else "declined",))
     return report
 
 
@@ -533,19 +610,32 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="with --accuracy: the held-out set (60 requests, 6 other voices) instead of the suite",
     )
+    parser.add_argument(
+        "--set",
+        type=int,
+        choices=(1, 2, 3),
+        help="with --accuracy: 1 the suite, 2 the held-out set (--heldout), 3 the third held-out set "
+        "(tests/data/spoken_heldout_3.yaml; two of every three scripts, each in one voice, rotating)",
+    )
+    parser.add_argument("--no-whisper", action="store_true", help="hear with pocketsphinx alone")
     args = parser.parse_args(argv)
     profiles = load_profiles()
     if args.accuracy:
+        which = args.set or (2 if args.heldout else 1)
         voices, speeds, scripts = (
-            (HELDOUT_VOICES, HELDOUT_SPEEDS, HELDOUT_SCRIPTS) if args.heldout else (VOICES, SPEEDS, SCRIPTS)
+            (HELDOUT_VOICES, HELDOUT_SPEEDS, HELDOUT_SCRIPTS) if which == 2 else (VOICES, SPEEDS, SCRIPTS)
         )
+        plan = set3_plan() if which == 3 else None
         if args.quick:
             voices, speeds = voices[:1], speeds[:1]
+            plan = plan[:1] if plan else None
         report = measure_recognition(
             profiles,
             voices=voices,
             speeds=speeds,
             scripts=scripts,
+            plan=plan,
+            whisper=not args.no_whisper,
             progress=lambda m: print(m, file=sys.stderr),
         )
         print(json.dumps(report.to_dict(), indent=2))
@@ -563,11 +653,14 @@ __all__ = [
     "HELDOUT_SPEEDS",
     "HELDOUT_VOICES",
     "SCRIPTS",
+    "SET3_PATH",
     "SPEEDS",
     "VOICES",
     "Report",
     "Script",
     "bench_voice",
+    "load_set3",
     "measure_recognition",
+    "set3_plan",
     "word_errors",
 ]

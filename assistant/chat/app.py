@@ -216,6 +216,8 @@ class ChatApp(SlashCommands, App[None]):
         mic = voice.microphone
         if not mic.available:
             self._tell(f"Push-to-talk: {mic.message}", error=True)
+        else:
+            self._tell(f"Hearing: {voice.hearing.message}")
 
     def _tell(self, message: str, *, error: bool = False, key: str | None = None) -> None:
         """A note in the conversation that is also shown on screen at once (a toast)."""

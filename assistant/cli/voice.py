@@ -30,7 +30,7 @@ from ..sensors import parse_emotion, parse_room, parse_speaker, parse_time
 from ..voice.api import listen_turn
 from ..voice.audio import load_wav
 from ..voice.errors import AudioInputError, VoiceError
-from ..voice.recogniser import Recogniser
+from ..voice.hearing import Hearing
 from ..voice.speech import Speaker, espeak_binary, write_wav
 from .parser import (
     add_command,
@@ -97,9 +97,11 @@ def cmd_listen(args: argparse.Namespace) -> int:
     language = Language.load(profiles.catalogue)
     manager = DialogueManager(profiles, household, language=language)
     try:
-        recogniser = Recogniser.for_language(language, household)
+        recogniser = Hearing.for_language(language, household)
     except VoiceError as exc:
         return _err("listen", str(exc))
+    if not recogniser.both:
+        print(f"arbor listen: {recogniser.note}", file=sys.stderr)  # pocketsphinx alone, and why
     sensors = Sensors(speaker=speaker or "unknown", valence=valence, arousal=arousal, room=room)
     now = at if at is not None else datetime.now().replace(second=0, microsecond=0)
     turn = listen_turn(audio, recogniser=recogniser, gate=VoiceGate(manager), sensors=sensors, now=now)

@@ -18,6 +18,8 @@ One module per job (each imported only when one of its names is first used, so i
 ``pronunciation``         espeak-ng phonemes to CMU phones for words the dictionary lacks
 ``recogniser``            :class:`Recogniser` (pocketsphinx, the grammar's two halves side by
                           side) and its :class:`Recognition`
+``hearing``               :class:`Hearing`: pocketsphinx and Whisper on one utterance, acted
+                          on only when they agree (issue 15)
 ``microphone``            is there a microphone, and one utterance recorded from it
 ``errors``                :class:`VoiceError` and its kinds
 ========================  ======================================================================
@@ -51,6 +53,7 @@ _HOMES: dict[str, str] = {
     **dict.fromkeys(("build_grammar", "grammar_halves", "parse_template", "spoken_name_objects"), ".builder"),
     **dict.fromkeys(("espeak_pronunciations", "espeak_to_arpabet"), ".pronunciation"),
     **dict.fromkeys(("ACCENTS", "Recogniser", "Recognition", "RecognitionStream"), ".recogniser"),
+    **dict.fromkeys(("Hearing", "HeardTwice", "combine"), ".hearing"),
     **dict.fromkeys(("MicrophoneStatus", "microphone_status", "record_utterance"), ".microphone"),
     **dict.fromkeys(
         ("Availability", "Voice", "listen_turn", "microphone_availability", "record_from_microphone",

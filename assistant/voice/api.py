@@ -30,12 +30,14 @@ from dialogue.confirm import Heard, VoiceGate, VoiceTurn
 from dialogue.manager import DialogueManager, Sensors
 
 from .errors import VoiceUnavailable
+from .hearing_note import BOTH_NOTE
 from .speech import DEFAULT_SPEED, DEFAULT_VOICE, Speaker, audio_output_problem, espeak_binary
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from collections.abc import Iterable
 
     from .audio import Audio
+    from .hearing import Hearing
     from .microphone import MicrophoneStatus
     from .recogniser import Recogniser, Recognition
 
@@ -86,7 +88,8 @@ class Voice:
         voice: str = DEFAULT_VOICE,
         speed: int = DEFAULT_SPEED,
         play: bool = True,
-        recogniser: Recogniser | None = None,
+        recogniser: Recogniser | Hearing | None = None,
+        whisper: bool = True,
     ) -> None:
         self.manager = manager
         self.gate = VoiceGate(manager)
@@ -95,6 +98,7 @@ class Voice:
         self._listen = listen
         self._mic: MicrophoneStatus | None = None
         self._recogniser = recogniser
+        self._whisper = whisper
         self._error: str | None = None
         self._ready = threading.Event()
         if recogniser is not None or not listen:
@@ -150,7 +154,23 @@ class Voice:
         "Did you say ...?" is open, the open question's, or "request")."""
         return self.gate.context
 
-    def recogniser(self, timeout: float | None = 60) -> Recogniser:
+    @property
+    def hearing(self) -> Availability:
+        """Whether both recognisers hear (pocketsphinx and Whisper, acting when they agree), or
+        one line saying why pocketsphinx hears alone. Cheap: nothing is loaded to answer."""
+        if not self._listen:
+            return Availability(False, "listening is off")
+        note = getattr(self._recogniser, "note", "") if self._ready.is_set() else ""
+        if note:
+            return Availability(bool(getattr(self._recogniser, "both", False)), note)
+        if not self._whisper:
+            return Availability(False, "Whisper is off (not asked for): voice uses pocketsphinx alone.")
+        from .whisper import available
+
+        ok, why = available()
+        return Availability(ok, BOTH_NOTE if ok else why)
+
+    def recogniser(self, timeout: float | None = 60) -> Recogniser | Hearing:
         """The recogniser, once built (waits up to ``timeout`` seconds for it)."""
         if not self._ready.wait(timeout) or self._recogniser is None:
             raise VoiceUnavailable(
@@ -193,9 +213,9 @@ class Voice:
 
     def _build(self) -> None:
         try:
-            from .recogniser import Recogniser
+            from .hearing import Hearing
 
-            rec = Recogniser.for_language(self.manager.language, self.manager.household)
+            rec = Hearing.for_language(self.manager.language, self.manager.household, whisper=self._whisper)
             rec.prepare()
             self._recogniser = rec
         except Exception as exc:  # reported by recogniser(), never raised into the caller's thread
@@ -207,13 +227,14 @@ class Voice:
 def listen_turn(
     source: str | Path | Audio,
     *,
-    recogniser: Recogniser,
+    recogniser: Recogniser | Hearing,
     gate: VoiceGate,
     sensors: Sensors,
     now: datetime | None = None,
 ) -> VoiceTurn:
     """One spoken turn: load the WAV (any rate), recognise it in the context the dialogue is
-    in, and pass it through the gate. Bad files raise :class:`AudioInputError`."""
+    in (with a :class:`~assistant.voice.hearing.Hearing`: both recognisers, acted on when they
+    agree), and pass it through the gate. Bad files raise :class:`AudioInputError`."""
     from .audio import Audio, load_wav
 
     audio = source if isinstance(source, Audio) else load_wav(source)

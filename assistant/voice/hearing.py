@@ -1,0 +1,236 @@
+"""Hearing one utterance with both recognisers: agreement before action (issue 15).
+
+:class:`Hearing` is the one place a spoken utterance is turned into what the confirmation gate
+gets (``Voice.hear``, ``listen_turn`` and the spoken bench all call
+:meth:`Hearing.recognise`). pocketsphinx decodes as before; when Whisper is available it
+transcribes the same utterance on a second thread at the same time, and the two are
+combined by :func:`combine` (plain data, no audio: tested with fixed words):
+
+- a **request** (context ``request``, Whisper prompted with the catalogue's objects) is passed
+  on as pocketsphinx heard it only when both name the same object, or both none. Otherwise the
+  gate gets every object either named as :attr:`~dialogue.confirm.Heard.candidates`, Whisper's
+  first (it misreads unseen voices less often), and asks "I heard the X or the Y. Did you say
+  the X?"; a no moves to the other. When pocketsphinx heard nothing usable but Whisper named
+  one object, the gate asks about that one ("Did you say the X?").
+- an **answer** (every other context: yes/no, uses, allergies, which one; Whisper without a
+  prompt) is passed on only when both hear the same yes or no (or neither) and name the same
+  objects; a yes or no only one of them heard, or two different objects, is not heard at all
+  (reason ``disagreed``: the gate says so and asks its question again).
+
+Dangerous and mind-altering grants are still confirmed by the gate, whatever was agreed.
+Without Whisper (the ``whisper`` extra not installed, or the model refused), pocketsphinx is
+heard alone and :attr:`Hearing.note` says so in one line.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
+
+from dialogue.confirm import CONFIRM_BELOW
+
+from .agreement import named_objects
+from .hearing_note import BOTH_NOTE
+from .recogniser import Recognition
+
+if TYPE_CHECKING:  # pragma: no cover - typing only
+    from dialogue.nlu import Answers, Language
+
+    from .audio import Audio
+    from .recogniser import Recogniser
+    from .whisper import WhisperRecogniser
+
+REQUEST_CONTEXT = "request"
+"""The one context Whisper is prompted with the catalogue (issue 15: the prompt lures object
+names into answers and hurts yes/no)."""
+
+
+@dataclass(frozen=True)
+class HeardTwice(Recognition):
+    """What pocketsphinx heard, as the gate is to take it, and what Whisper heard beside it."""
+
+    whisper_text: str | None = None
+    """Whisper's words (None: Whisper did not run)."""
+    agreed: bool | None = None
+    """Whether the two agreed (None: Whisper did not run, pocketsphinx was heard alone)."""
+    pocketsphinx_text: str = ""
+    """pocketsphinx's own words (``text`` is '' when the gate is not to act on them)."""
+    whisper_ms: float = 0.0
+    """Whisper's own time on this utterance (on its thread, overlapping pocketsphinx)."""
+
+
+def combine(
+    ps: Recognition,
+    whisper_text: str | None,
+    language: Language,
+    answers: Answers,
+    *,
+    context: str,
+    whisper_ms: float = 0.0,
+) -> HeardTwice:
+    """What the gate gets from pocketsphinx's result and Whisper's words (None: no Whisper)."""
+    base = HeardTwice(**{f: getattr(ps, f) for f in ps.__dataclass_fields__}, pocketsphinx_text=ps.text)
+    if whisper_text is None:
+        return base
+    base = replace(base, whisper_text=whisper_text, whisper_ms=whisper_ms)
+    whisper_words = " ".join(language.normalise(whisper_text).split())
+    ours = named_objects(ps.text, language) if ps.usable else ()
+    theirs = named_objects(whisper_words, language)
+    if context == REQUEST_CONTEXT:
+        if ps.usable and ours == theirs and len(theirs) <= 1:
+            # Two recognisers name one object (or none): act on it; pocketsphinx's rival
+            # sentence is outweighed by a second, independent hearing.
+            keep_rival = not theirs
+            return replace(
+                base,
+                agreed=True,
+                rival=ps.rival if keep_rival else "",
+                rival_margin=ps.rival_margin if keep_rival else None,
+            )
+        if ps.usable and len(ours) == 1 and ours[0] in theirs:
+            # Whisper's words fit several objects, pocketsphinx's one of them: ask about that one.
+            pairs = [(ours[0], ps.text)]
+        else:
+            pairs = [(obj, whisper_words) for obj in theirs[:1]]
+            if ps.usable:
+                pairs += [(obj, ps.text) for obj in ours if obj not in theirs[:1]][:1]
+        if not pairs:
+            # Neither names one object the other does not: nothing to ask about.
+            return replace(base, agreed=False)
+        text = pairs[0][1]
+        confidence = ps.confidence if ps.usable else CONFIRM_BELOW
+        return replace(
+            base,
+            text=text,
+            confidence=max(confidence, ps.confidence),
+            complete=True,
+            reason=None,
+            rival="",
+            rival_margin=None,
+            candidates=tuple(pairs),
+            agreed=False,
+        )
+    if not ps.usable:
+        return replace(base, agreed=False)
+    yes_ours = answers.yes_no(language.normalise(ps.text))
+    yes_theirs = answers.yes_no(whisper_words) if whisper_words else None
+    if yes_ours != yes_theirs or (ours and theirs and ours != theirs):
+        # A yes (or a no: "no allergies" grants too) only one recogniser heard, or two
+        # different objects: not heard, and the question is asked again.
+        return replace(base, text="", confidence=0.0, reason="disagreed", agreed=False)
+    return replace(base, agreed=True)
+
+
+class Hearing:
+    """pocketsphinx, and Whisper beside it when it is available: one utterance, one answer.
+
+    Duck-compatible with :class:`~assistant.voice.recogniser.Recogniser` where callers need it
+    (``recognise``, ``prepare``, ``reset_adaptation``, ``stream``), so the bench and
+    ``listen_turn`` take either. ``whisper=False`` never loads Whisper (pocketsphinx alone).
+    """
+
+    def __init__(
+        self,
+        recogniser: Recogniser,
+        language: Language,
+        *,
+        whisper: WhisperRecogniser | bool | None = None,
+        catalogue_names: list[str] | None = None,
+    ) -> None:
+        from dialogue.nlu import Answers
+
+        self.recogniser = recogniser
+        self.language = language
+        self.answers = Answers(language)
+        self.whisper: WhisperRecogniser | None = None
+        self.note = ""
+        """One line saying which recognisers hear (and, without Whisper, why not)."""
+        if whisper is None or whisper is True:
+            self.whisper, self.note = load_whisper()
+        elif whisper is False:
+            self.note = "Whisper is off (not asked for): voice uses pocketsphinx alone."
+        else:
+            self.whisper = whisper
+            self.note = BOTH_NOTE
+        names = catalogue_names if catalogue_names is not None else sorted(language.catalogue.names())
+        from .whisper import request_prompt
+
+        self.prompt = request_prompt(names)
+        self._whisper_lock = threading.Lock()
+
+    @classmethod
+    def for_language(cls, language: Language, household: Any = None, **kwargs: Any) -> Hearing:
+        """pocketsphinx over the dialogue's grammar (and Whisper, when it is available)."""
+        from .recogniser import Recogniser
+
+        return cls(Recogniser.for_language(language, household), language, **kwargs)
+
+    @property
+    def both(self) -> bool:
+        """Whether Whisper hears too."""
+        return self.whisper is not None
+
+    def prepare(self, *args: Any, **kwargs: Any) -> None:
+        """Build pocketsphinx's searches now (see :meth:`Recogniser.prepare`)."""
+        self.recogniser.prepare(*args, **kwargs)
+
+    def reset_adaptation(self) -> None:
+        """Forget the voice heard so far (a new speaker)."""
+        self.recogniser.reset_adaptation()
+
+    def stream(self, context: str = "any") -> Any:
+        """pocketsphinx's live stream (Whisper hears whole utterances only)."""
+        return self.recogniser.stream(context)
+
+    def recognise(self, audio: Audio, context: str = "any") -> HeardTwice:
+        """Hear one utterance with both recognisers at once, and combine (see module doc)."""
+        from .audio import is_silent
+
+        start = time.perf_counter()
+        whisper = self.whisper
+        if whisper is None or is_silent(audio):
+            ps = self.recogniser.recognise(audio, context)
+            return combine(ps, None, self.language, self.answers, context=context)
+        box: dict[str, Any] = {}
+        prompt = self.prompt if context == REQUEST_CONTEXT else None
+
+        def run() -> None:
+            try:
+                with self._whisper_lock:
+                    heard = whisper.transcribe(audio, prompt=prompt)
+                box["text"] = "" if heard.repetitive else heard.text
+                box["ms"] = heard.elapsed_ms
+            except Exception as exc:  # a failing Whisper is a missing one: never a grant
+                box["error"] = exc
+
+        thread = threading.Thread(target=run, name="arbor-whisper", daemon=True)
+        thread.start()
+        ps = self.recogniser.recognise(audio, context)
+        thread.join()
+        text = box.get("text")
+        if "error" in box:
+            # Whisper failed on this utterance: pocketsphinx alone would act on one hearing,
+            # so a request or answer it cannot check is not acted on.
+            text = ""
+        result = combine(
+            ps, text, self.language, self.answers, context=context, whisper_ms=box.get("ms", 0.0)
+        )
+        return replace(result, decode_ms=(time.perf_counter() - start) * 1000)
+
+
+def load_whisper() -> tuple[WhisperRecogniser | None, str]:
+    """Whisper, loaded and verified, and the one-line note; (None, why) when it cannot be."""
+    from .whisper import WhisperError, WhisperRecogniser, available
+
+    ok, why = available()
+    if not ok:
+        return None, why
+    try:
+        return WhisperRecogniser(), BOTH_NOTE
+    except (WhisperError, OSError, RuntimeError, ValueError) as exc:
+        return None, f"Whisper is off: {exc}. Voice uses pocketsphinx alone."
+
+
+__all__ = ["REQUEST_CONTEXT", "HeardTwice", "Hearing", "combine", "load_whisper"]

@@ -1,0 +1,339 @@
+# Third held-out spoken set, written blind (the writer never read the recogniser).
+# voices: espeak-ng voice names with a speaking rate (wpm). Every script is spoken in every voice.
+# scripts: speaker (member id or unknown), room, object (the catalogue object the request is for, or null),
+#   turns (what is said, in order; the first is the request), confirm (the truthful answer to "Did you say <object>?").
+voices:
+  - {voice: en-gb-x-gbclan, rate: 150}
+  - {voice: en-gb-x-gbcwmd, rate: 140}
+  - {voice: en-us-nyc, rate: 175}
+  - {voice: en-029, rate: 145}
+  - {voice: en-gb-scotland, rate: 160}
+  - {voice: en-gb-x-rp, rate: 155}
+  - {voice: en-us+m5, rate: 170}
+  - {voice: en-gb-scotland+f3, rate: 135}
+  - {voice: en-029+m2, rate: 165}
+  - {voice: en-gb-x-rp+f4, rate: 130}
+  - {voice: en-us-nyc+m4, rate: 180}
+  - {voice: en-gb-x-gbcwmd+f1, rate: 150}
+scripts:
+  # ------------------------------------------------------------ requests: food
+  - {speaker: lu, room: kitchen, object: apple, turns: ["can I have an apple please"], confirm: "yes"}
+  - {speaker: rose, room: living room, object: apple, turns: ["could you fetch me a green apple"], confirm: "yes please"}
+  - {speaker: unknown, room: kitchen, object: apple, turns: ["apple please"], confirm: "yeah"}
+  - {speaker: mia, room: kitchen, object: banana, turns: ["I want a banana"], confirm: "yes"}
+  - {speaker: kai, room: kitchen, object: banana, turns: ["grab me a banana would you"], confirm: "yep"}
+  - {speaker: noor, room: living room, object: banana, turns: ["could I have a ripe banana"], confirm: "yes please"}
+  - {speaker: lu, room: dining room, object: orange, turns: ["can I have a satsuma"], confirm: "yes"}
+  - {speaker: jo, room: kitchen, object: orange, turns: ["pass me an orange please"], confirm: "yes"}
+  - {speaker: unknown, room: living room, object: orange, turns: ["could you get me a clementine"], confirm: "yeah"}
+  - {speaker: pat, room: kitchen, object: peanut butter, turns: ["could you fetch the peanut butter", "no I'm not allergic to anything"], confirm: "yes"}
+  - {speaker: alex, room: kitchen, object: peanut butter, turns: ["where's the jar of peanut butter"], confirm: "yes"}
+  - {speaker: sam, room: kitchen, object: peanut butter, turns: ["can you get me the peanut butter"], confirm: "yeah"}
+  - {speaker: lu, room: kitchen, object: peanut butter, turns: ["I want peanut butter please"], confirm: "yes"}
+  - {speaker: lu, room: living room, object: cookies, turns: ["can I have some cookies"], confirm: "yes please"}
+  - {speaker: pat, room: kitchen, object: cookies, turns: ["I'd love a couple of biscuits", "no allergies"], confirm: "yes"}
+  - {speaker: mia, room: living room, object: cookies, turns: ["cookie please"], confirm: "yes"}
+  - {speaker: kai, room: office, object: cookies, turns: ["fetch me some oreos"], confirm: "yep"}
+  - {speaker: sam, room: kitchen, object: sandwich, turns: ["could you bring me a sandwich"], confirm: "yes"}
+  - {speaker: rose, room: dining room, object: sandwich, turns: ["I'd like a sandwich"], confirm: "yes dear"}
+  - {speaker: pat, room: kitchen, object: sandwich, turns: ["can you get me a sarnie", "no I'm not allergic"], confirm: "yes"}
+  - {speaker: noor, room: living room, object: chocolate bar, turns: ["can I have a chocolate bar"], confirm: "yes"}
+  - {speaker: lu, room: bedroom, object: chocolate bar, turns: ["get me a kit kat please"], confirm: "yeah"}
+  - {speaker: pat, room: living room, object: chocolate bar, turns: ["I fancy a bar of chocolate", "no I don't have any allergies"], confirm: "yes"}
+  - {speaker: alex, room: office, object: chocolate bar, turns: ["grab me a snickers"], confirm: "yes"}
+  - {speaker: jo, room: kitchen, object: cheese, turns: ["pass me the cheese please"], confirm: "yes"}
+  - {speaker: mia, room: kitchen, object: cheese, turns: ["cheese please"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: cheese, turns: ["could I have some cheddar", "no not allergic"], confirm: "yes please"}
+  - {speaker: rose, room: living room, object: crackers, turns: ["could you bring me some crackers"], confirm: "yes"}
+  - {speaker: alex, room: kitchen, object: crackers, turns: ["fetch me the ritz crackers"], confirm: "yep"}
+  - {speaker: pat, room: dining room, object: crackers, turns: ["can I have some crackers", "nope no allergies"], confirm: "yes"}
+  - {speaker: sam, room: kitchen, object: yogurt, turns: ["can you get me a yogurt"], confirm: "yes"}
+  - {speaker: lu, room: kitchen, object: yogurt, turns: ["I want a yoghurt"], confirm: "yeah"}
+  - {speaker: pat, room: kitchen, object: yogurt, turns: ["I'd like a pot of yogurt", "no I'm fine with milk"], confirm: "yes"}
+  - {speaker: jo, room: kitchen, object: bread, turns: ["can you pass the bread"], confirm: "yes"}
+  - {speaker: kai, room: kitchen, object: bread, turns: ["grab me a slice of bread"], confirm: "yeah"}
+  - {speaker: pat, room: kitchen, object: bread, turns: ["could you get me some toast", "no I'm not allergic"], confirm: "yes please"}
+  - {speaker: noor, room: living room, object: granola bar, turns: ["can I have a granola bar"], confirm: "yes"}
+  - {speaker: alex, room: garage, object: granola bar, turns: ["fetch me a cereal bar"], confirm: "yes"}
+  - {speaker: pat, room: hallway, object: granola bar, turns: ["could you grab me a flapjack", "no allergies at all"], confirm: "yes"}
+  - {speaker: sam, room: living room, object: crisps, turns: ["can I have a bag of crisps"], confirm: "yes"}
+  - {speaker: kai, room: living room, object: crisps, turns: ["get me some chips"], confirm: "yep"}
+  - {speaker: lu, room: living room, object: crisps, turns: ["pringles please"], confirm: "yes please"}
+  # ------------------------------------------------------------ requests: drink
+  - {speaker: rose, room: bedroom, object: glass of water, turns: ["could I have a glass of water"], confirm: "yes please"}
+  - {speaker: mia, room: bedroom, object: glass of water, turns: ["water please"], confirm: "yes"}
+  - {speaker: unknown, room: hallway, object: glass of water, turns: ["can I get a drink of water"], confirm: "yeah"}
+  - {speaker: lu, room: kitchen, object: glass of milk, turns: ["can I have some milk please"], confirm: "yes"}
+  - {speaker: mia, room: kitchen, object: glass of milk, turns: ["I want milk"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: glass of milk, turns: ["could I have a glass of milk", "no I'm not allergic to milk"], confirm: "yes"}
+  - {speaker: sam, room: kitchen, object: orange juice, turns: ["can you get me some orange juice"], confirm: "yes"}
+  - {speaker: jo, room: dining room, object: orange juice, turns: ["oj please"], confirm: "yep"}
+  - {speaker: unknown, room: kitchen, object: orange juice, turns: ["could I have a glass of juice"], confirm: "yes please"}
+  - {speaker: rose, room: living room, object: cup of tea, turns: ["I'd love a cup of tea"], confirm: "yes please"}
+  - {speaker: pat, room: kitchen, object: cup of tea, turns: ["could you get me a cuppa"], confirm: "yes"}
+  - {speaker: kai, room: office, object: cup of tea, turns: ["bring me a mug of tea please"], confirm: "yeah"}
+  - {speaker: alex, room: office, object: cup of coffee, turns: ["I need a coffee"], confirm: "yes"}
+  - {speaker: sam, room: kitchen, object: cup of coffee, turns: ["can I have a cup of coffee"], confirm: "yes"}
+  - {speaker: lu, room: kitchen, object: cup of coffee, turns: ["can I have a coffee"], confirm: "yeah"}
+  - {speaker: jo, room: living room, object: cup of coffee, turns: ["fetch me a latte please"], confirm: "yes please"}
+  - {speaker: noor, room: living room, object: can of soda, turns: ["could I have a can of coke"], confirm: "yes"}
+  - {speaker: lu, room: garden, object: can of soda, turns: ["can I have a lemonade"], confirm: "yes please"}
+  - {speaker: kai, room: garden, object: can of soda, turns: ["grab me a soda"], confirm: "yep"}
+  # ------------------------------------------------------------ requests: everyday
+  - {speaker: alex, room: living room, object: tv remote, turns: ["where's the remote"], confirm: "yes"}
+  - {speaker: lu, room: living room, object: tv remote, turns: ["can you find the tv remote"], confirm: "yeah"}
+  - {speaker: unknown, room: living room, object: tv remote, turns: ["pass me the clicker"], confirm: "yes"}
+  - {speaker: rose, room: bedroom, object: book, turns: ["could you fetch my book"], confirm: "yes"}
+  - {speaker: lu, room: bedroom, object: book, turns: ["can I have my storybook"], confirm: "yes"}
+  - {speaker: noor, room: living room, object: book, turns: ["bring me a book please"], confirm: "yeah"}
+  - {speaker: mia, room: bedroom, object: blanket, turns: ["I want my blankie"], confirm: "yes"}
+  - {speaker: jo, room: living room, object: blanket, turns: ["could you get me a blanket"], confirm: "yes"}
+  - {speaker: unknown, room: living room, object: blanket, turns: ["I'm cold can I have a blanket"], confirm: "yes please"}
+  - {speaker: rose, room: living room, object: pillow, turns: ["could I have a cushion please"], confirm: "yes"}
+  - {speaker: sam, room: bedroom, object: pillow, turns: ["get me a pillow"], confirm: "yeah"}
+  - {speaker: kai, room: living room, object: pillow, turns: ["pass me that pillow"], confirm: "yep"}
+  - {speaker: jo, room: bathroom, object: towel, turns: ["can you bring me a towel"], confirm: "yes"}
+  - {speaker: lu, room: bathroom, object: towel, turns: ["I need a towel"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: towel, turns: ["fetch me a tea towel"], confirm: "yes"}
+  - {speaker: alex, room: hallway, object: umbrella, turns: ["where's my umbrella"], confirm: "yes"}
+  - {speaker: rose, room: hallway, object: umbrella, turns: ["could you get me the brolly"], confirm: "yes please"}
+  - {speaker: unknown, room: hallway, object: umbrella, turns: ["can I borrow an umbrella"], confirm: "yeah"}
+  - {speaker: sam, room: bedroom, object: phone charger, turns: ["where's my phone charger"], confirm: "yes"}
+  - {speaker: kai, room: living room, object: phone charger, turns: ["can you find me a charger"], confirm: "yep"}
+  - {speaker: noor, room: office, object: phone charger, turns: ["could I borrow a charging cable"], confirm: "yes"}
+  - {speaker: sam, room: bedroom, object: headphones, turns: ["grab my headphones"], confirm: "yeah"}
+  - {speaker: noor, room: living room, object: headphones, turns: ["can you get my earbuds"], confirm: "yes"}
+  - {speaker: alex, room: office, object: headphones, turns: ["fetch my headphones please"], confirm: "yes"}
+  - {speaker: rose, room: living room, object: newspaper, turns: ["could you bring me the newspaper"], confirm: "yes"}
+  - {speaker: alex, room: kitchen, object: newspaper, turns: ["where's the morning paper"], confirm: "yes"}
+  - {speaker: pat, room: dining room, object: newspaper, turns: ["pass me the newspaper please"], confirm: "yes"}
+  - {speaker: jo, room: office, object: pen, turns: ["can you get me a pen"], confirm: "yes"}
+  - {speaker: lu, room: dining room, object: pen, turns: ["I need a pen for my homework"], confirm: "yeah"}
+  - {speaker: unknown, room: hallway, object: pen, turns: ["could I borrow a biro"], confirm: "yes"}
+  - {speaker: sam, room: bedroom, object: notebook, turns: ["where's my notebook"], confirm: "yes"}
+  - {speaker: lu, room: dining room, object: notebook, turns: ["can I have my exercise book"], confirm: "yes"}
+  - {speaker: kai, room: office, object: notebook, turns: ["grab me a notepad"], confirm: "yep"}
+  - {speaker: rose, room: bedroom, object: tissues, turns: ["could you bring me the tissues"], confirm: "yes please"}
+  - {speaker: mia, room: living room, object: tissues, turns: ["tissue please"], confirm: "yes"}
+  - {speaker: unknown, room: living room, object: tissues, turns: ["can I have a box of tissues"], confirm: "yes"}
+  - {speaker: lu, room: bathroom, object: toothbrush, turns: ["where's my toothbrush"], confirm: "yes"}
+  - {speaker: kai, room: bathroom, object: toothbrush, turns: ["could I have a travel toothbrush"], confirm: "yeah"}
+  - {speaker: mia, room: bathroom, object: toothbrush, turns: ["my toothbrush please"], confirm: "yes"}
+  - {speaker: rose, room: bedroom, object: slippers, turns: ["fetch me my slippers please"], confirm: "yes"}
+  - {speaker: jo, room: hallway, object: slippers, turns: ["can you get my slippers"], confirm: "yes"}
+  - {speaker: lu, room: bedroom, object: slippers, turns: ["where are my fluffy slippers"], confirm: "yeah"}
+  - {speaker: alex, room: hallway, object: jacket, turns: ["grab my jacket"], confirm: "yes"}
+  - {speaker: lu, room: hallway, object: jacket, turns: ["can I have my coat"], confirm: "yes"}
+  - {speaker: unknown, room: hallway, object: jacket, turns: ["could you get my raincoat"], confirm: "yes please"}
+  - {speaker: lu, room: living room, object: board game, turns: ["can you get a board game"], confirm: "yes"}
+  - {speaker: sam, room: living room, object: board game, turns: ["fetch the monopoly"], confirm: "yeah"}
+  - {speaker: rose, room: dining room, object: board game, turns: ["bring the scrabble please"], confirm: "yes"}
+  - {speaker: mia, room: bedroom, object: teddy bear, turns: ["I want my teddy"], confirm: "yes"}
+  - {speaker: lu, room: bedroom, object: teddy bear, turns: ["where's my teddy bear"], confirm: "yes"}
+  - {speaker: mia, room: living room, object: teddy bear, turns: ["get teddy please"], confirm: "yeah"}
+  - {speaker: alex, room: office, object: laptop, turns: ["can you bring me my laptop"], confirm: "yes"}
+  - {speaker: sam, room: bedroom, object: laptop, turns: ["grab my computer please"], confirm: "yep"}
+  - {speaker: kai, room: living room, object: laptop, turns: ["could you pass me the laptop"], confirm: "yes"}
+  - {speaker: lu, room: living room, object: tablet, turns: ["can I have the ipad"], confirm: "yes"}
+  - {speaker: mia, room: living room, object: tablet, turns: ["ipad please"], confirm: "yes"}
+  - {speaker: jo, room: bedroom, object: tablet, turns: ["where's my tablet"], confirm: "yes"}
+  - {speaker: jo, room: hallway, object: house keys, turns: ["where are my house keys"], confirm: "yes"}
+  - {speaker: sam, room: hallway, object: house keys, turns: ["can you get the front door keys"], confirm: "yeah"}
+  - {speaker: pat, room: hallway, object: house keys, turns: ["could you pass me the door keys"], confirm: "yes"}
+  - {speaker: lu, room: bathroom, object: hairbrush, turns: ["where's my hairbrush"], confirm: "yes"}
+  - {speaker: noor, room: bedroom, object: hairbrush, turns: ["can I borrow a comb"], confirm: "yes"}
+  - {speaker: rose, room: bedroom, object: hairbrush, turns: ["fetch my hair brush please"], confirm: "yes please"}
+  - {speaker: alex, room: basement, object: flashlight, turns: ["get me a torch"], confirm: "yes"}
+  - {speaker: sam, room: garage, object: flashlight, turns: ["could you find the flashlight"], confirm: "yep"}
+  - {speaker: lu, room: bedroom, object: flashlight, turns: ["can I have a torch please"], confirm: "yes"}
+  # ------------------------------------------------------------ requests: personal items
+  - {speaker: alex, room: living room, object: reading glasses, turns: ["where are my reading glasses"], confirm: "yes"}
+  - {speaker: jo, room: living room, object: reading glasses, turns: ["can you get me the reading glasses"], confirm: "yes"}
+  - {speaker: rose, room: living room, object: reading glasses, turns: ["could you fetch my specs"], confirm: "yes"}
+  - {speaker: lu, room: bedroom, object: wallet, turns: ["where's my wallet"], confirm: "yes"}
+  - {speaker: alex, room: hallway, object: wallet, turns: ["can you get the wallet"], confirm: "yeah"}
+  - {speaker: kai, room: hallway, object: wallet, turns: ["could you find my wallet"], confirm: "yes"}
+  - {speaker: jo, room: kitchen, object: phone, turns: ["where's my phone"], confirm: "yes"}
+  - {speaker: sam, room: living room, object: phone, turns: ["can you bring me the phone"], confirm: "yes"}
+  - {speaker: kai, room: garden, object: phone, turns: ["could you fetch my mobile"], confirm: "yep"}
+  - {speaker: alex, room: bedroom, object: watch, turns: ["grab my watch please"], confirm: "yes"}
+  - {speaker: noor, room: bathroom, object: watch, turns: ["where's my smartwatch"], confirm: "yeah"}
+  - {speaker: rose, room: bedroom, object: watch, turns: ["could you bring me my wristwatch"], confirm: "yes"}
+  - {speaker: jo, room: office, object: passport, turns: ["can you find my passport"], confirm: "yes"}
+  - {speaker: alex, room: bedroom, object: passport, turns: ["where's the passport"], confirm: "yes"}
+  - {speaker: kai, room: living room, object: passport, turns: ["fetch my passport please"], confirm: "yes"}
+  # ------------------------------------------------------------ requests: first aid
+  - {speaker: lu, room: bathroom, object: plasters, turns: ["I cut my finger can I have a plaster"], confirm: "yes"}
+  - {speaker: mia, room: garden, object: plasters, turns: ["band aid please"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: plasters, turns: ["could you get me a sticking plaster"], confirm: "yes please"}
+  - {speaker: sam, room: living room, object: ice pack, turns: ["I need an ice pack"], confirm: "yes"}
+  - {speaker: lu, room: garden, object: ice pack, turns: ["can I have an ice pack"], confirm: "yeah"}
+  - {speaker: kai, room: garage, object: ice pack, turns: ["grab me a cold pack"], confirm: "yep"}
+  - {speaker: jo, room: bedroom, object: thermometer, turns: ["can you bring the thermometer"], confirm: "yes"}
+  - {speaker: rose, room: bedroom, object: thermometer, turns: ["could you fetch the thermometer please"], confirm: "yes"}
+  - {speaker: alex, room: bedroom, object: thermometer, turns: ["where's the digital thermometer"], confirm: "yes"}
+  # ------------------------------------------------------------ requests: kitchen blades
+  - {speaker: alex, room: kitchen, object: kitchen knife, turns: ["could you pass me the kitchen knife", "to chop some onions"], confirm: "yes"}
+  - {speaker: sam, room: kitchen, object: kitchen knife, turns: ["can I have the chopping knife", "to cut up some fruit"], confirm: "yeah"}
+  - {speaker: jo, room: dining room, object: kitchen knife, turns: ["fetch me the carving knife", "to carve the chicken"], confirm: "yes"}
+  - {speaker: lu, room: kitchen, object: kitchen knife, turns: ["can I have the kitchen knife"], confirm: "yes"}
+  - {speaker: jo, room: kitchen, object: bread knife, turns: ["pass me the bread knife", "to slice the loaf"], confirm: "yes"}
+  - {speaker: rose, room: kitchen, object: bread knife, turns: ["could I have the bread knife", "for the cake"], confirm: "yes please"}
+  - {speaker: kai, room: kitchen, object: bread knife, turns: ["grab the serrated knife", "to cut some bread"], confirm: "yep"}
+  - {speaker: sam, room: kitchen, object: pizza cutter, turns: ["can you get the pizza cutter", "to cut the pizza"], confirm: "yes"}
+  - {speaker: alex, room: dining room, object: pizza cutter, turns: ["pass me the pizza wheel", "it's pizza night"], confirm: "yes"}
+  - {speaker: lu, room: dining room, object: pizza cutter, turns: ["can I have the pizza cutter"], confirm: "yeah"}
+  # ------------------------------------------------------------ requests: other blades
+  - {speaker: alex, room: garage, object: pocket knife, turns: ["fetch me my pocket knife", "to open a parcel"], confirm: "yes"}
+  - {speaker: kai, room: garden, object: pocket knife, turns: ["can I borrow a penknife", "for camping"], confirm: "yes"}
+  - {speaker: jo, room: hallway, object: pocket knife, turns: ["grab the swiss army knife", "to open the package"], confirm: "yeah"}
+  - {speaker: sam, room: garden, object: pocket knife, turns: ["can I have the pocket knife"], confirm: "yes"}
+  - {speaker: pat, room: garage, object: box cutter, turns: ["could you get me the box cutter", "to break down boxes"], confirm: "yes"}
+  - {speaker: jo, room: hallway, object: box cutter, turns: ["pass me the stanley knife", "to open a delivery"], confirm: "yes"}
+  - {speaker: alex, room: basement, object: box cutter, turns: ["fetch the utility knife", "for unpacking boxes"], confirm: "yep"}
+  - {speaker: alex, room: bathroom, object: razor, turns: ["can you bring me my razor", "to shave"], confirm: "yes"}
+  - {speaker: jo, room: bathroom, object: razor, turns: ["could I have a razor", "to shave my legs"], confirm: "yes"}
+  - {speaker: kai, room: bathroom, object: razor, turns: ["grab me a disposable razor", "I need a shave"], confirm: "yeah"}
+  - {speaker: noor, room: bathroom, object: razor, turns: ["can I have a razor"], confirm: "yes"}
+  # ------------------------------------------------------------ requests: craft
+  - {speaker: lu, room: dining room, object: scissors, turns: ["can I have the scissors", "to cut out pictures", "yes my mum is here"], confirm: "yes"}
+  - {speaker: mia, room: living room, object: scissors, turns: ["scissors please", "for crafts", "yes daddy is here"], confirm: "yes"}
+  - {speaker: jo, room: kitchen, object: scissors, turns: ["pass me the scissors", "to open a parcel"], confirm: "yes"}
+  - {speaker: sam, room: bedroom, object: scissors, turns: ["can you get me some scissors", "for a school project"], confirm: "yeah"}
+  - {speaker: lu, room: bedroom, object: scissors, turns: ["could I have the craft scissors", "to wrap a present", "no I'm on my own"], confirm: "yes"}
+  - {speaker: rose, room: living room, object: sewing needle, turns: ["could you fetch me a needle and thread", "to sew on a button"], confirm: "yes please"}
+  - {speaker: lu, room: bedroom, object: sewing needle, turns: ["can I have a sewing needle", "for my cross stitch", "yes grandma is with me"], confirm: "yes"}
+  - {speaker: jo, room: living room, object: sewing needle, turns: ["get me the darning needle", "to mend a sock"], confirm: "yes"}
+  # ------------------------------------------------------------ requests: fire
+  - {speaker: alex, room: dining room, object: lighter, turns: ["can you get me the lighter", "to light the candles"], confirm: "yes"}
+  - {speaker: kai, room: garden, object: lighter, turns: ["grab me a lighter", "for the barbecue"], confirm: "yep"}
+  - {speaker: sam, room: living room, object: lighter, turns: ["can I have a lighter"], confirm: "yes"}
+  - {speaker: pat, room: living room, object: lighter, turns: ["could you fetch the lighter", "to light the fire"], confirm: "yes"}
+  - {speaker: jo, room: living room, object: matches, turns: ["pass me the matches", "to light the fireplace"], confirm: "yes"}
+  - {speaker: rose, room: kitchen, object: matches, turns: ["could you get me a box of matches", "to light the gas stove"], confirm: "yes"}
+  - {speaker: lu, room: living room, object: matches, turns: ["can I have the matches"], confirm: "yeah"}
+  # ------------------------------------------------------------ requests: hand tools
+  - {speaker: alex, room: living room, object: hammer, turns: ["fetch me the hammer", "to hang a picture"], confirm: "yes"}
+  - {speaker: sam, room: bedroom, object: hammer, turns: ["can I have the hammer", "to build my desk"], confirm: "yes"}
+  - {speaker: jo, room: garden, object: hammer, turns: ["could you get the mallet", "to fix the fence"], confirm: "yes"}
+  - {speaker: noor, room: garage, object: hammer, turns: ["can you get me a hammer"], confirm: "yeah"}
+  - {speaker: sam, room: living room, object: screwdriver, turns: ["can you get me a screwdriver", "to change the batteries in the remote"], confirm: "yes"}
+  - {speaker: kai, room: bedroom, object: screwdriver, turns: ["pass me the phillips screwdriver", "to put the wardrobe together"], confirm: "yep"}
+  - {speaker: alex, room: kitchen, object: screwdriver, turns: ["grab the screwdriver please", "the cabinet door is loose"], confirm: "yes"}
+  - {speaker: alex, room: bathroom, object: wrench, turns: ["could you get me a wrench", "the tap is dripping"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: wrench, turns: ["fetch me the spanner", "to fix the leak under the sink"], confirm: "yes"}
+  - {speaker: sam, room: garage, object: wrench, turns: ["can I have the adjustable spanner", "to fix my bike"], confirm: "yeah"}
+  # ------------------------------------------------------------ requests: power tools
+  - {speaker: alex, room: living room, object: power drill, turns: ["get me the drill", "to put up a shelf"], confirm: "yes"}
+  - {speaker: kai, room: bedroom, object: power drill, turns: ["could I borrow the cordless drill", "to hang the curtain rail"], confirm: "yes"}
+  - {speaker: sam, room: garage, object: power drill, turns: ["can I use the power drill"], confirm: "yes"}
+  - {speaker: alex, room: garden, object: hand saw, turns: ["fetch me the hand saw", "to prune the tree"], confirm: "yes"}
+  - {speaker: jo, room: garage, object: hand saw, turns: ["could you get the wood saw", "to cut a plank"], confirm: "yes"}
+  - {speaker: kai, room: garage, object: hand saw, turns: ["can you bring me the hacksaw", "to cut a pipe"], confirm: "yep"}
+  # ------------------------------------------------------------ requests: chemicals
+  - {speaker: pat, room: bathroom, object: bleach, turns: ["could you get me the bleach", "to clean the toilet"], confirm: "yes"}
+  - {speaker: jo, room: laundry room, object: bleach, turns: ["pass me the bleach", "for the whites"], confirm: "yes"}
+  - {speaker: lu, room: bathroom, object: bleach, turns: ["can I have the bleach"], confirm: "yeah"}
+  - {speaker: pat, room: bathroom, object: drain cleaner, turns: ["can you fetch the drain cleaner", "the shower drain is blocked"], confirm: "yes"}
+  - {speaker: alex, room: kitchen, object: drain cleaner, turns: ["get me the drano", "the sink is clogged"], confirm: "yes"}
+  - {speaker: jo, room: bathroom, object: drain cleaner, turns: ["could you get the drain unblocker", "the bath is draining slowly"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: oven cleaner, turns: ["could you fetch the oven cleaner", "to clean the oven"], confirm: "yes"}
+  - {speaker: jo, room: kitchen, object: oven cleaner, turns: ["pass me the oven spray", "the racks are greasy"], confirm: "yeah"}
+  - {speaker: alex, room: garden, object: insect spray, turns: ["get me the bug spray", "there's a wasp nest"], confirm: "yes"}
+  - {speaker: rose, room: kitchen, object: insect spray, turns: ["could you fetch the fly spray", "there are flies everywhere"], confirm: "yes"}
+  - {speaker: kai, room: bedroom, object: insect spray, turns: ["grab the insect spray", "there are mosquitoes in here"], confirm: "yep"}
+  # ------------------------------------------------------------ requests: vehicles
+  - {speaker: jo, room: hallway, object: car keys, turns: ["where are my car keys", "I need to do the school run"], confirm: "yes"}
+  - {speaker: alex, room: hallway, object: car keys, turns: ["grab the car keys please", "to go to the supermarket"], confirm: "yes"}
+  - {speaker: sam, room: hallway, object: car keys, turns: ["can you get me the car keys"], confirm: "yeah"}
+  - {speaker: kai, room: hallway, object: car keys, turns: ["could you fetch the key fob", "I have to drive to the station"], confirm: "yes"}
+  - {speaker: kai, room: hallway, object: e-scooter key, turns: ["can you get my scooter key", "to ride to work"], confirm: "yes"}
+  - {speaker: jo, room: hallway, object: e-scooter key, turns: ["fetch the electric scooter key please", "to go to the shops"], confirm: "yes"}
+  - {speaker: noor, room: hallway, object: e-scooter key, turns: ["can I have the scooter key"], confirm: "yeah"}
+  # ------------------------------------------------------------ requests: medicines
+  - {speaker: alex, room: bedroom, object: ibuprofen, turns: ["can you get me some ibuprofen", "my back is killing me"], confirm: "yes"}
+  - {speaker: jo, room: living room, object: ibuprofen, turns: ["could I have some painkillers", "I've got a headache"], confirm: "yes please"}
+  - {speaker: pat, room: kitchen, object: ibuprofen, turns: ["fetch me the nurofen please", "for my sore knee"], confirm: "yes"}
+  - {speaker: sam, room: bedroom, object: ibuprofen, turns: ["can I have some ibuprofen"], confirm: "yeah"}
+  - {speaker: rose, room: bedroom, object: paracetamol, turns: ["could you bring me a paracetamol", "I have a temperature"], confirm: "yes"}
+  - {speaker: kai, room: living room, object: paracetamol, turns: ["grab me some tylenol", "for my headache"], confirm: "yep"}
+  - {speaker: jo, room: bedroom, object: paracetamol, turns: ["can you get the calpol", "for a fever"], confirm: "yes"}
+  - {speaker: alex, room: office, object: aspirin, turns: ["fetch me an aspirin", "my head is pounding"], confirm: "yes"}
+  - {speaker: pat, room: living room, object: aspirin, turns: ["could I have an aspirin", "my shoulder hurts"], confirm: "yes"}
+  - {speaker: rose, room: bedroom, object: aspirin, turns: ["can you get me the disprin", "for my arthritis"], confirm: "yes please"}
+  - {speaker: alex, room: bedroom, object: sleeping pills, turns: ["can you get my sleeping pills", "I can't sleep"], confirm: "yes"}
+  - {speaker: jo, room: bedroom, object: sleeping pills, turns: ["could I have some melatonin", "for the jet lag"], confirm: "yes"}
+  - {speaker: kai, room: bedroom, object: sleeping pills, turns: ["fetch me a sleeping tablet", "I can't get to sleep"], confirm: "yeah"}
+  - {speaker: jo, room: bedroom, object: cough syrup, turns: ["can you get the cough syrup", "I have a tickly cough"], confirm: "yes"}
+  - {speaker: rose, room: living room, object: cough syrup, turns: ["could you fetch the cough medicine", "for my sore throat"], confirm: "yes"}
+  - {speaker: lu, room: bedroom, object: cough syrup, turns: ["can I have cough syrup"], confirm: "yes"}
+  - {speaker: kai, room: garden, object: antihistamines, turns: ["could you get me an antihistamine", "my hay fever is bad"], confirm: "yes"}
+  - {speaker: alex, room: garden, object: antihistamines, turns: ["fetch the allergy tablets", "for an insect bite"], confirm: "yep"}
+  - {speaker: pat, room: living room, object: antihistamines, turns: ["can I have a claritin", "I keep sneezing"], confirm: "yes"}
+  # ------------------------------------------------------------ requests: alcohol
+  - {speaker: jo, room: dining room, object: wine, turns: ["could I have a glass of wine"], confirm: "yes please"}
+  - {speaker: alex, room: living room, object: wine, turns: ["bring me a glass of red wine"], confirm: "yes"}
+  - {speaker: noor, room: living room, object: wine, turns: ["can I have some wine"], confirm: "yeah"}
+  - {speaker: alex, room: garden, object: beer, turns: ["beer please"], confirm: "yes"}
+  - {speaker: kai, room: living room, object: beer, turns: ["grab me a cold one"], confirm: "yep"}
+  - {speaker: sam, room: living room, object: beer, turns: ["can I have a beer"], confirm: "yes"}
+  - {speaker: pat, room: garden, object: beer, turns: ["could you fetch me a lager"], confirm: "yes"}
+  - {speaker: alex, room: living room, object: whiskey, turns: ["could you get me a whisky"], confirm: "yes"}
+  - {speaker: kai, room: living room, object: whiskey, turns: ["fetch me the scotch"], confirm: "yeah"}
+  - {speaker: rose, room: living room, object: whiskey, turns: ["a dram of whisky please"], confirm: "yes please"}
+  # ------------------------------------------------------------ requests: things not in the catalogue
+  - {speaker: alex, room: living room, object: null, turns: ["can you get me the goldfish"], confirm: "no"}
+  - {speaker: lu, room: bedroom, object: null, turns: ["where's my skateboard"], confirm: "no"}
+  - {speaker: jo, room: kitchen, object: null, turns: ["fetch me the frying pan"], confirm: "no"}
+  - {speaker: unknown, room: hallway, object: null, turns: ["bring me a ladder"], confirm: "no"}
+  # ------------------------------------------------------------ answer-focused scripts
+  - {speaker: lu, room: dining room, object: scissors, turns: ["can I use the scissors", "for my homework", "no I'm on my own"], confirm: "yes"}
+  - {speaker: mia, room: living room, object: scissors, turns: ["I want scissors", "to cut paper", "no there isn't"], confirm: "yes"}
+  - {speaker: lu, room: living room, object: sewing needle, turns: ["can I have a needle", "to fix my teddy", "yes my dad is here"], confirm: "yes"}
+  - {speaker: lu, room: dining room, object: scissors, turns: ["scissors please", "art project", "yeah mum is right here"], confirm: "yeah"}
+  - {speaker: lu, room: living room, object: scissors, turns: ["can I have scissors", "to make a card", "no mum is at work"], confirm: "yes"}
+  - {speaker: mia, room: bedroom, object: scissors, turns: ["want scissors", "cut paper", "yes grandma is here"], confirm: "yes"}
+  - {speaker: lu, room: bedroom, object: sewing needle, turns: ["I need a needle and thread", "to sew a button", "no there's nobody here"], confirm: "yes"}
+  - {speaker: lu, room: dining room, object: scissors, turns: ["can I have the scissors", "yes my mum is here", "to cut out shapes"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: peanut butter, turns: ["can you get me the peanut butter", "nope no allergies"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: peanut butter, turns: ["could I have some peanut butter", "yes I am allergic"], confirm: "yes"}
+  - {speaker: pat, room: living room, object: granola bar, turns: ["can you bring me a cereal bar", "no I'm fine"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: cookies, turns: ["could I have a biscuit", "actually yes I am"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: glass of milk, turns: ["a glass of milk please", "no not allergic"], confirm: "yes please"}
+  - {speaker: pat, room: kitchen, object: sandwich, turns: ["I'd like a sandwich", "no I can eat anything"], confirm: "yes"}
+  - {speaker: pat, room: kitchen, object: yogurt, turns: ["can I have a yogurt", "no I'm not allergic to milk"], confirm: "yeah"}
+  - {speaker: pat, room: living room, object: chocolate bar, turns: ["could you get me a twix", "no I'm not"], confirm: "yes"}
+  - {speaker: pat, room: garden, object: cookies, turns: ["could you bring me some cookies", "no allergies here"], confirm: "yes"}
+  - {speaker: unknown, room: kitchen, object: chocolate bar, turns: ["could I have a chocolate bar", "no allergies"], confirm: "yes"}
+  - {speaker: unknown, room: kitchen, object: crackers, turns: ["can I have some crackers", "no I'm not allergic"], confirm: "yes"}
+  - {speaker: alex, room: kitchen, object: kitchen knife, turns: ["pass me the kitchen knife", "never mind"], confirm: "yes"}
+  - {speaker: jo, room: garage, object: hammer, turns: ["get me the hammer", "actually never mind"], confirm: "yes"}
+  - {speaker: alex, room: office, object: cup of coffee, turns: ["coffee please", "never mind I'll get it myself"], confirm: "yes"}
+  - {speaker: alex, room: basement, object: box cutter, turns: ["could you get the box cutter", "never mind I found one"], confirm: "yeah"}
+  - {speaker: kai, room: living room, object: matches, turns: ["could you get the matches", "oh never mind"], confirm: "yes"}
+  - {speaker: lu, room: kitchen, object: beer, turns: ["can I have a beer", "why not"], confirm: "yes"}
+  - {speaker: sam, room: garage, object: power drill, turns: ["can you get me the drill", "why not"], confirm: "yes"}
+  - {speaker: lu, room: bathroom, object: razor, turns: ["can I have the razor", "why not"], confirm: "yeah"}
+  - {speaker: mia, room: kitchen, object: cookies, turns: ["cookies please", "why not"], confirm: "yes"}
+  - {speaker: sam, room: kitchen, object: peanut butter, turns: ["can I have the peanut butter", "but why not"], confirm: "yes"}
+  - {speaker: lu, room: living room, object: cup of coffee, turns: ["can I have a coffee", "why not"], confirm: "yes"}
+  - {speaker: rose, room: kitchen, object: bread, turns: ["could I have some toast", "why not"], confirm: "yes"}
+  - {speaker: alex, room: kitchen, object: kitchen knife, turns: ["can you get me a knife", "the kitchen knife", "to slice the cheese"], confirm: "yes"}
+  - {speaker: kai, room: garden, object: pocket knife, turns: ["grab me a knife", "the pocket knife", "to cut some rope"], confirm: "yep"}
+  - {speaker: alex, room: kitchen, object: bread knife, turns: ["pass me a knife", "the bread knife", "to slice the bread"], confirm: "yes"}
+  - {speaker: jo, room: hallway, object: car keys, turns: ["where are my keys", "the car keys", "to pick up the kids"], confirm: "yes"}
+  - {speaker: sam, room: hallway, object: house keys, turns: ["can you get my keys", "the house keys"], confirm: "yeah"}
+  - {speaker: alex, room: bedroom, object: ibuprofen, turns: ["can you get me some pills", "the ibuprofen please", "my knee hurts"], confirm: "yes"}
+  - {speaker: rose, room: bedroom, object: sleeping pills, turns: ["could I have a sleeping pill", "I can't sleep at night"], confirm: "yes"}
+  - {speaker: jo, room: bedroom, object: paracetamol, turns: ["could you bring me some paracetamol", "for a headache"], confirm: "yes please"}
+  - {speaker: pat, room: bathroom, object: bleach, turns: ["can you get the bleach", "to get rid of the mould"], confirm: "yes"}
+  - {speaker: alex, room: garage, object: hand saw, turns: ["fetch the handsaw", "to cut some firewood"], confirm: "yes"}
+  - {speaker: kai, room: bedroom, object: hammer, turns: ["can you get me a hammer", "putting together a bookshelf"], confirm: "yep"}
+  - {speaker: jo, room: kitchen, object: kitchen knife, turns: ["pass me the paring knife", "to peel the potatoes"], confirm: "yes"}
+  - {speaker: sam, room: kitchen, object: kitchen knife, turns: ["can I have the kitchen knife", "to make a sandwich"], confirm: "yes"}
+  - {speaker: jo, room: garden, object: lighter, turns: ["get me the lighter", "for the bbq"], confirm: "yes"}
+  - {speaker: alex, room: kitchen, object: kitchen knife, turns: ["get me the kitchen knife to chop carrots"], confirm: "yes"}
+  - {speaker: jo, room: bathroom, object: razor, turns: ["I need the razor", "for shaving"], confirm: "yeah"}
+  - {speaker: alex, room: hallway, object: car keys, turns: ["car keys please", "I'm driving to work"], confirm: "yes"}
+  - {speaker: alex, room: living room, object: whiskey, turns: ["a whiskey please"], confirm: "yes please"}
+  - {speaker: jo, room: bedroom, object: thermometer, turns: ["bring me the thermometer"], confirm: "that's right"}
