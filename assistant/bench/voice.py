@@ -618,6 +618,8 @@ def main(argv: list[str] | None = None) -> int:
         "(tests/data/spoken_heldout_3.yaml; two of every three scripts, each in one voice, rotating)",
     )
     parser.add_argument("--no-whisper", action="store_true", help="hear with pocketsphinx alone")
+    parser.add_argument("--voices", help="with --accuracy (sets 1 and 2): only these voices, comma-separated")
+    parser.add_argument("--speeds", help="with --accuracy (sets 1 and 2): only these speeds, comma-separated")
     args = parser.parse_args(argv)
     profiles = load_profiles()
     if args.accuracy:
@@ -626,6 +628,10 @@ def main(argv: list[str] | None = None) -> int:
             (HELDOUT_VOICES, HELDOUT_SPEEDS, HELDOUT_SCRIPTS) if which == 2 else (VOICES, SPEEDS, SCRIPTS)
         )
         plan = set3_plan() if which == 3 else None
+        if args.voices:
+            voices = tuple(v for v in args.voices.split(",") if v)
+        if args.speeds:
+            speeds = tuple(int(v) for v in args.speeds.split(",") if v)
         if args.quick:
             voices, speeds = voices[:1], speeds[:1]
             plan = plan[:1] if plan else None
