@@ -275,3 +275,37 @@ def test_silence_names_nothing(loaded: tuple[WhisperRecogniser, Path, _NoNetwork
     assert not any(name in " ".join(heard.words) for name in profiles.catalogue.names() if len(name) > 3), (
         heard.text
     )
+
+
+# --- both recognisers on one real utterance (issue 15 item 2) ----------------------------------
+
+
+def test_a_spoken_request_is_heard_by_both_recognisers(loaded: Any, profiles: Any) -> None:
+    """One espeak-ng request through pocketsphinx and Whisper at once (Hearing, as Voice.hear
+    and listen_turn use it): both hear it, and the gate acts only if they name one object."""
+    from datetime import datetime
+
+    from assistant.voice import espeak_binary, synthesise, wav_bytes_to_audio
+    from assistant.voice.hearing import Hearing
+    from assistant.voice.recogniser import Recogniser
+    from dialogue.confirm import VoiceGate
+    from dialogue.manager import DialogueManager, Sensors
+    from dialogue.nlu import Language
+
+    if espeak_binary() is None:
+        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
+    audio = wav_bytes_to_audio(synthesise("can you get me the hammer", voice="en-us", speed=160))
+    language = Language.load(profiles.catalogue)
+    home = profiles.household("demo")
+    rec = Recogniser.for_language(language, home)
+    rec.prepare(["request"])
+    heard = Hearing(rec, language, whisper=loaded[0]).recognise(audio, "request")
+    assert heard.whisper_text and heard.pocketsphinx_text and heard.agreed is not None
+    assert "hammer" in heard.whisper_text.lower()
+    gate = VoiceGate(DialogueManager(profiles, home, language=language))
+    sensors = Sensors(speaker="sam", room="garage", valence=0.5, arousal=0.0)
+    turn = gate.handle(heard, sensors, datetime(2026, 3, 1, 18, 10))
+    if heard.agreed:
+        assert turn.object == "hammer" and turn.kind != "choose"
+    else:  # they disagreed: nothing is decided, the gate asks about Whisper's object first
+        assert turn.kind == "choose" and turn.decision is None and turn.choices[0] == "hammer"
