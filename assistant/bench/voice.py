@@ -131,12 +131,13 @@ def load_set3(path: Path = SET3_PATH) -> tuple[tuple[tuple[str, int], ...], tupl
 
 
 def set3_plan(
-    path: Path = SET3_PATH, *, keep: Callable[[int], bool] = lambda i: i % 3 != 2
+    path: Path = SET3_PATH, *, keep: Callable[[int], bool] = lambda i: i % 3 != 2, stride: int = 10
 ) -> list[tuple[str, int, tuple[Script, ...]]]:
     """The deterministic subsample of the third set the bench speaks: the scripts whose index
     ``keep`` (two of every three; and the first script of any catalogue object that would
     otherwise be left out), script ``k`` of the sample in voice ``k mod 12`` at that voice's
-    rate. Grouped by voice (each voice heard fresh)."""
+    rate, each heard fresh (as ``arbor listen`` hears). Ordered every ``stride``-th script
+    first, so that a run stopped early has still covered the whole file (food to medicines)."""
     import yaml
 
     voices, scripts = load_set3(path)
@@ -148,10 +149,10 @@ def set3_plan(
             chosen.append(i)
             covered.add(obj)
     chosen.sort()
-    by_voice: dict[int, list[Script]] = {}
-    for k, i in enumerate(chosen):
-        by_voice.setdefault(k % len(voices), []).append(scripts[i])
-    return [(voices[v][0], voices[v][1], tuple(by_voice[v])) for v in sorted(by_voice)]
+    entries = [
+        (voices[k % len(voices)][0], voices[k % len(voices)][1], (scripts[i],)) for k, i in enumerate(chosen)
+    ]
+    return [e for offset in range(stride) for e in entries[offset::stride]]
 
 
 @dataclass
@@ -333,6 +334,7 @@ def measure_recognition(
     progress: Callable[[str], None] | None = None,
     plan: Sequence[tuple[str, int, Sequence[Script]]] | None = None,
     whisper: bool = True,
+    sink: Callable[[Utterance], None] | None = None,
 ) -> Report:
     """Speak every script turn in every voice and speed, and compare decisions with typing.
 
@@ -344,7 +346,8 @@ def measure_recognition(
     ``plan`` replaces voices x speeds x scripts with (voice, speed, scripts) groups (the third
     set: each voice its own rate and scripts). Without ``recogniser`` the hearing is built as
     the voice builds it (:class:`~assistant.voice.hearing.Hearing`: with Whisper when it is
-    installed and ``whisper``).
+    installed and ``whisper``). ``sink`` is given every utterance as soon as it is measured
+    (``--jsonl``: a long run that is stopped keeps what it measured).
     """
     from dialogue.confirm import VoiceGate
     from dialogue.manager import DialogueManager, Sensors
@@ -422,6 +425,8 @@ def measure_recognition(
                 getattr(heard_as, "agreed", None),
             )
         )
+        if sink is not None:
+            sink(report.utterances[-1])
 
     def spoken(gate: Any, text: str, voice: str, speed: int, sensors: Any) -> Any:
         audio = wav_bytes_to_audio(synthesise(text, voice=voice, speed=speed))
@@ -618,9 +623,27 @@ def main(argv: list[str] | None = None) -> int:
         "(tests/data/spoken_heldout_3.yaml; two of every three scripts, each in one voice, rotating)",
     )
     parser.add_argument("--no-whisper", action="store_true", help="hear with pocketsphinx alone")
+    parser.add_argument(
+        "--part",
+        help="I/N: every N-th script of the plan from the I-th (parallel runs; each script heard fresh)",
+    )
+    parser.add_argument("--jsonl", help="append every utterance measured to this file as one JSON line")
+    parser.add_argument(
+        "--summarise", nargs="+", metavar="JSONL", help="print the figures of utterances written by --jsonl"
+    )
     parser.add_argument("--voices", help="with --accuracy (sets 1 and 2): only these voices, comma-separated")
     parser.add_argument("--speeds", help="with --accuracy (sets 1 and 2): only these speeds, comma-separated")
     args = parser.parse_args(argv)
+    if args.summarise:
+        report = Report()
+        for name in args.summarise:
+            with open(name, encoding="utf-8") as fh:
+                for line in fh:
+                    row = json.loads(line)
+                    row["expected"], row["got"] = tuple(row["expected"]), tuple(row["got"])
+                    report.utterances.append(Utterance(**row))
+        print(json.dumps(report.to_dict(), indent=2))
+        return 0
     profiles = load_profiles()
     if args.accuracy:
         which = args.set or (2 if args.heldout else 1)
@@ -632,9 +655,26 @@ def main(argv: list[str] | None = None) -> int:
             voices = tuple(v for v in args.voices.split(",") if v)
         if args.speeds:
             speeds = tuple(int(v) for v in args.speeds.split(",") if v)
+        if plan is None and args.part:
+            # Sets 1 and 2 in parallel parts: each utterance heard fresh, spread over the set.
+            entries = [(v, sp, (sc,)) for v in voices for sp in speeds for sc in scripts]
+            plan = [e for offset in range(10) for e in entries[offset::10]]
+        if plan is not None and args.part:
+            i, n = (int(x) for x in args.part.split("/"))
+            plan = plan[i::n]
         if args.quick:
             voices, speeds = voices[:1], speeds[:1]
             plan = plan[:1] if plan else None
+        sink = None
+        if args.jsonl:
+            from dataclasses import asdict
+
+            out = open(args.jsonl, "a", encoding="utf-8")  # noqa: SIM115 - open for the whole run
+
+            def sink(u: Utterance) -> None:
+                out.write(json.dumps(asdict(u)) + "\n")
+                out.flush()
+
         report = measure_recognition(
             profiles,
             voices=voices,
@@ -643,6 +683,7 @@ def main(argv: list[str] | None = None) -> int:
             plan=plan,
             whisper=not args.no_whisper,
             progress=lambda m: print(m, file=sys.stderr),
+            sink=sink,
         )
         print(json.dumps(report.to_dict(), indent=2))
     else:
