@@ -30,7 +30,6 @@ from ..sensors import parse_emotion, parse_room, parse_speaker, parse_time
 from ..voice.api import listen_turn
 from ..voice.audio import load_wav
 from ..voice.errors import AudioInputError, VoiceError
-from ..voice.hearing import Hearing
 from ..voice.speech import Speaker, espeak_binary, write_wav
 from .parser import (
     add_command,
@@ -97,6 +96,8 @@ def cmd_listen(args: argparse.Namespace) -> int:
     language = Language.load(profiles.catalogue)
     manager = DialogueManager(profiles, household, language=language)
     try:
+        from ..voice.hearing import Hearing  # pocketsphinx and Whisper load for listen alone
+
         recogniser = Hearing.for_language(language, household)
     except VoiceError as exc:
         return _err("listen", str(exc))
