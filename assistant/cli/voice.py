@@ -101,11 +101,11 @@ def cmd_listen(args: argparse.Namespace) -> int:
         recogniser = Hearing.for_language(language, household)
     except VoiceError as exc:
         return _err("listen", str(exc))
-    if not recogniser.both:
-        print(f"arbor listen: {recogniser.note}", file=sys.stderr)  # pocketsphinx alone, and why
     sensors = Sensors(speaker=speaker or "unknown", valence=valence, arousal=arousal, room=room)
     now = at if at is not None else datetime.now().replace(second=0, microsecond=0)
     turn = listen_turn(audio, recogniser=recogniser, gate=VoiceGate(manager), sensors=sensors, now=now)
+    if not recogniser.both:
+        print(f"arbor listen: {recogniser.note}", file=sys.stderr)  # pocketsphinx alone, and why
     if args.json:
         print(json.dumps(voice_turn_json(turn), indent=2))
     else:

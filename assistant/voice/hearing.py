@@ -144,15 +144,23 @@ class Hearing:
         self.recogniser = recogniser
         self.language = language
         self.answers = Answers(language)
-        self.whisper: WhisperRecogniser | None = None
+        self._whisper: WhisperRecogniser | None = None
+        self._loaded = threading.Event()
+        self._loaded.set()
         self.note = ""
         """One line saying which recognisers hear (and, without Whisper, why not)."""
         if whisper is None or whisper is True:
-            self.whisper, self.note = load_whisper()
+            from .whisper import available
+
+            ok, why = available()
+            self.note = BOTH_NOTE if ok else why
+            if ok:  # loaded (and its files' hashes checked) beside pocketsphinx's start-up
+                self._loaded.clear()
+                threading.Thread(target=self._load, name="arbor-whisper-load", daemon=True).start()
         elif whisper is False:
             self.note = "Whisper is off (not asked for): voice uses pocketsphinx alone."
         else:
-            self.whisper = whisper
+            self._whisper = whisper
             self.note = BOTH_NOTE
         names = catalogue_names if catalogue_names is not None else sorted(language.catalogue.names())
         from .whisper import request_prompt
@@ -167,10 +175,28 @@ class Hearing:
 
         return cls(Recogniser.for_language(language, household), language, **kwargs)
 
+    def _load(self) -> None:
+        try:
+            self._whisper, note = load_whisper()
+            self.note = note
+        finally:
+            self._loaded.set()
+
+    @property
+    def whisper(self) -> WhisperRecogniser | None:
+        """Whisper, once loaded (waits for the load started at construction); None without it."""
+        self._loaded.wait()
+        return self._whisper
+
+    @whisper.setter
+    def whisper(self, value: WhisperRecogniser | None) -> None:
+        self._loaded.wait()
+        self._whisper = value
+
     @property
     def both(self) -> bool:
-        """Whether Whisper hears too."""
-        return self.whisper is not None
+        """Whether Whisper hears too (or is still loading to)."""
+        return not self._loaded.is_set() or self._whisper is not None
 
     def prepare(self, *args: Any, **kwargs: Any) -> None:
         """Build pocketsphinx's searches now (see :meth:`Recogniser.prepare`)."""
@@ -189,8 +215,8 @@ class Hearing:
         from .audio import is_silent
 
         start = time.perf_counter()
-        whisper = self.whisper
-        if whisper is None or is_silent(audio):
+        whisper = None if is_silent(audio) else self.whisper  # silence never waits for Whisper
+        if whisper is None:
             ps = self.recogniser.recognise(audio, context)
             return combine(ps, None, self.language, self.answers, context=context)
         box: dict[str, Any] = {}
