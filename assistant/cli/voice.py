@@ -125,9 +125,9 @@ def _show(turn: Any) -> None:
             out.print("(held back until the speaker confirms)", markup=False)
         out.print(DecisionView(turn.decision))
     elif turn.kind == "choose":
-        first, second = turn.choices
+        heard_as = " or the ".join(turn.choices)
         out.print(
-            f"(heard two ways, as the {first} or the {second}: nothing is decided until the speaker answers)",
+            f"(heard as the {heard_as}, not for sure: nothing is decided until the speaker answers)",
             markup=False,
         )
     else:
