@@ -24,6 +24,7 @@ heard alone and :attr:`Hearing.note` says so in one line.
 
 from __future__ import annotations
 
+import os
 import threading
 import time
 from dataclasses import dataclass, replace
@@ -149,7 +150,13 @@ class Hearing:
         self._loaded.set()
         self.note = ""
         """One line saying which recognisers hear (and, without Whisper, why not)."""
-        if whisper is None or whisper is True:
+        if whisper is None:
+            # Off unless asked for: on the third (blind) spoken set, acting only on agreement
+            # gave 0.72 decision = typed (the yes/no rule refuses too many confirmations).
+            whisper = os.environ.get("ARBOR_WHISPER", "") == "1"
+            if not whisper:
+                self.note = "Whisper is off (ARBOR_WHISPER=1 turns it on): voice uses pocketsphinx alone."
+        if whisper is True:
             from .whisper import available
 
             ok, why = available()
@@ -158,7 +165,7 @@ class Hearing:
                 self._loaded.clear()
                 threading.Thread(target=self._load, name="arbor-whisper-load", daemon=True).start()
         elif whisper is False:
-            self.note = "Whisper is off (not asked for): voice uses pocketsphinx alone."
+            self.note = self.note or "Whisper is off (not asked for): voice uses pocketsphinx alone."
         else:
             self._whisper = whisper
             self.note = BOTH_NOTE
