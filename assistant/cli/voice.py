@@ -30,7 +30,6 @@ from ..sensors import parse_emotion, parse_room, parse_speaker, parse_time
 from ..voice.api import listen_turn
 from ..voice.audio import load_wav
 from ..voice.errors import AudioInputError, VoiceError
-from ..voice.recogniser import Recogniser
 from ..voice.speech import Speaker, espeak_binary, write_wav
 from .parser import (
     add_command,
@@ -97,12 +96,16 @@ def cmd_listen(args: argparse.Namespace) -> int:
     language = Language.load(profiles.catalogue)
     manager = DialogueManager(profiles, household, language=language)
     try:
-        recogniser = Recogniser.for_language(language, household)
+        from ..voice.hearing import Hearing  # pocketsphinx and Whisper load for listen alone
+
+        recogniser = Hearing.for_language(language, household)
     except VoiceError as exc:
         return _err("listen", str(exc))
     sensors = Sensors(speaker=speaker or "unknown", valence=valence, arousal=arousal, room=room)
     now = at if at is not None else datetime.now().replace(second=0, microsecond=0)
     turn = listen_turn(audio, recogniser=recogniser, gate=VoiceGate(manager), sensors=sensors, now=now)
+    if not recogniser.both:
+        print(f"arbor listen: {recogniser.note}", file=sys.stderr)  # pocketsphinx alone, and why
     if args.json:
         print(json.dumps(voice_turn_json(turn), indent=2))
     else:
@@ -122,9 +125,9 @@ def _show(turn: Any) -> None:
             out.print("(held back until the speaker confirms)", markup=False)
         out.print(DecisionView(turn.decision))
     elif turn.kind == "choose":
-        first, second = turn.choices
+        heard_as = " or the ".join(turn.choices)
         out.print(
-            f"(heard two ways, as the {first} or the {second}: nothing is decided until the speaker answers)",
+            f"(heard as the {heard_as}, not for sure: nothing is decided until the speaker answers)",
             markup=False,
         )
     else:
