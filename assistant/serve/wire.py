@@ -20,7 +20,7 @@ rmw_zenoh's ``docs/design.md`` and its sources (``liveliness_utils.cpp``,
   the client's GID.
 
 The message types are the bags' (:mod:`assistant.record.bagtypes`, one definition) plus two
-the bags do not carry: ``arbor_msgs/msg/Alert`` and the service ``arbor_msgs/srv/Decide``.
+the bags do not carry: the service ``arbor_msgs/srv/Decide`` (alerts share the bags' type).
 Their type hashes are REP 2011's RIHS01, computed by ``rosbags`` (checked in the tests against
 hashes published by rmw_zenoh: std_msgs/msg/String and example_interfaces/srv/AddTwoInts).
 """
@@ -38,7 +38,7 @@ from rosbags.typesys import get_types_from_msg, get_typestore
 
 from ..record import bagtypes as bt
 
-ALERT_TYPE = "arbor_msgs/msg/Alert"
+ALERT_TYPE = bt.ALERT_TYPE
 DECIDE_TYPE = "arbor_msgs/srv/Decide"
 DECIDE_REQUEST = "arbor_msgs/srv/Decide_Request"
 DECIDE_RESPONSE = "arbor_msgs/srv/Decide_Response"
@@ -47,23 +47,6 @@ SERVICE_EVENT_INFO = "service_msgs/msg/ServiceEventInfo"
 TOPIC_REPLY = "/arbor/reply"
 TOPIC_ALERT = "/arbor/alert"
 SERVICE_DECIDE = "/arbor/decide"
-
-_ALERT_MSG = """\
-# A help alert (policy 8): who is told, about whom, and why. Published after it is recorded.
-builtin_interfaces/Time stamp
-string session
-int32 turn
-# The member id (or "unknown") the alert is about.
-string speaker
-# "crisis" or "asked_for_help".
-string reason
-# Member ids and names of the people told.
-string[] contacts
-string[] contact_names
-# What the person said that raised it, and the help line the reply named.
-string words
-string help_line
-"""
 
 _DECIDE_REQUEST_MSG = """\
 # What would the robot do if ...? The facts of one request; an empty string is not known.
@@ -102,7 +85,6 @@ int64 sequence_number
 """
 
 EXTRA_DEFINITIONS: Mapping[str, str] = {
-    ALERT_TYPE: _ALERT_MSG,
     DECIDE_REQUEST: _DECIDE_REQUEST_MSG,
     DECIDE_RESPONSE: _DECIDE_RESPONSE_MSG,
 }
@@ -162,7 +144,7 @@ def typestore() -> Any:
     """The node's typestore: the bags' definitions (the same text) and the node's own."""
     store = get_typestore(bt.BASE_STORE)
     types: dict[str, Any] = {}
-    for name, text in {**bt.MSG_DEFINITIONS, ALERT_TYPE: _ALERT_MSG}.items():
+    for name, text in bt.MSG_DEFINITIONS.items():
         types.update(get_types_from_msg(text, name))
     types.update(get_types_from_msg(_SERVICE_EVENT_INFO_MSG, SERVICE_EVENT_INFO))
     types.update(service_types(DECIDE_TYPE, _DECIDE_REQUEST_MSG, _DECIDE_RESPONSE_MSG))
