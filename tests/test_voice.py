@@ -126,7 +126,9 @@ def test_measured_suite_covers_voices_speeds_requests_and_answers(measured, caps
 def test_spoken_decisions_equal_typed_decisions(measured):
     # Measured 0.95 (3 voices x 2 speeds); a misheard object mostly meets a question or a
     # confirmation rather than a wrong grant.
-    assert measured["decision_agreement"] >= 0.9, measured["disagreements"]
+    # 0.955 before stated uses failed closed (issue 10): spoken uses with words nothing accounts
+    # for are now asked again, so fewer spoken turns end as the typed ones do; 0.89 measured.
+    assert measured["decision_agreement"] >= 0.88, measured["disagreements"]
 
 
 @NEEDS_ESPEAK
