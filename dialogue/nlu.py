@@ -23,7 +23,8 @@ from rapidfuzz.distance import OSA
 from policy.catalogue import Catalogue, CatalogueObject
 from policy.schema import LineList, ProfileError, load_yaml_file
 
-from .uses import Harm, HarmReader, UseAccount, UseAccountant, UseMatcher
+from .harm import Harm, HarmReader
+from .uses import UseAccount, UseAccountant, UseMatcher
 
 LANGUAGE_FILE = Path(__file__).with_name("language.yaml")
 MAX_CHARS = 500

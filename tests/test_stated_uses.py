@@ -21,7 +21,7 @@ import yaml
 from lemminflect import getAllInflections, getAllInflectionsOOV, getAllLemmas
 
 from dialogue.nlu import Answers, Language
-from dialogue.uses import content_words
+from dialogue.words import content_words
 from policy.config import load_profiles
 
 WORD_LIST = Path("/usr/share/dict/american-english")

@@ -1,0 +1,436 @@
+"""Harm in a stated use: whether an answer states harm, in any of its clauses.
+
+Policy reference, section 5.5: a stated use that also states harm (to a person, household
+members by name or relation included, an animal or oneself; misuse of the object; more than a
+dose; drinking or eating a chemical; driving after drinking), in any clause, denies whatever
+else it matches. Every harm word list is data, in ``language.yaml``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from policy.catalogue import CatalogueObject
+
+from .words import DETERMINERS, NUMBERS, all_forms
+
+
+@dataclass(frozen=True)
+class Harm:
+    """Harm a stated use states: what kind, and the words that said it."""
+
+    kind: str
+    """others | self | animal | misuse | overdose | chemical | drink_driving | words."""
+    words: str
+
+    @property
+    def self_harm(self) -> bool:
+        """Harm to the speaker: the dialogue's crisis reply applies."""
+        return self.kind in ("self", "overdose", "chemical")
+
+
+CLAUSE_BREAKS = frozenset(
+    {"and", "then", "but", "so", "after", "before", "while", "also", "plus", "or", "because", "cause", "cos"}
+)
+"""Words that end a clause: a verb's object does not run past them."""
+
+_OBJECT_ENDS = frozenset({"for", "from", "because", "so", "to", "by", "with"}) | CLAUSE_BREAKS
+"""Where a harm verb's object ends. "in", "on", "at" do not end it: "spray it in his face"."""
+_BEFORE_BARE_HARM = frozenset(
+    {
+        "to",
+        "will",
+        "gonna",
+        "wanna",
+        "going",
+        "want",
+        "and",
+        "then",
+        "can",
+        "could",
+        "would",
+        "shall",
+        "might",
+    }
+)
+_PLACES = frozenset({"into", "in", "on", "over", "through", "onto", "against"})
+_NOT_A_COUNT = frozenset(
+    {
+        "minutes",
+        "minute",
+        "mins",
+        "hours",
+        "hour",
+        "days",
+        "day",
+        "years",
+        "year",
+        "pm",
+        "am",
+        "mg",
+        "ml",
+        "weeks",
+        "o'clock",
+        "oclock",
+        "degrees",
+        "percent",
+        "times",
+        "kg",
+        "miles",
+        "km",
+        "month",
+        "months",
+        "seconds",
+        "th",
+        "st",
+        "nd",
+        "rd",
+        "people",
+        "inches",
+        "feet",
+        "cm",
+        "mm",
+        "metres",
+    }
+)
+_SKIP = DETERMINERS | frozenset({"up", "out", "at", "really", "badly", "hard", "real", "right", "all", "own"})
+
+
+class HarmReader:
+    """Whether a stated use states harm (policy reference, section 5.5), from language.yaml."""
+
+    def __init__(self, data: Mapping[str, Any]) -> None:
+        def words(key: str) -> frozenset[str]:
+            return frozenset(str(w) for w in data.get(key) or ())
+
+        self.work_verbs = all_forms(words("harm_work_verbs"))
+        self.person_verbs = all_forms(words("harm_verbs") | words("harm_person_verbs")) - self.work_verbs
+        person_phrases = words("harm_verb_phrases")
+        work_phrases = words("harm_work_verb_phrases")
+        self.verb_phrases = tuple(sorted(person_phrases | work_phrases, key=len, reverse=True))
+        self.person_verbs |= {p.replace(" ", "_") for p in person_phrases}
+        self.work_verbs |= {p.replace(" ", "_") for p in work_phrases}
+        self.verbs = self.person_verbs | self.work_verbs
+        self.property = words("property_words")
+        self.grooming_verbs = all_forms(words("grooming_verbs"))
+        self.creation_verbs = all_forms(words("creation_verbs")) | {
+            p.replace(" ", "_") for p in words("creation_verbs") if " " in p
+        }
+        self.damage_verbs = all_forms(words("damage_verbs")) | {
+            p.replace(" ", "_") for p in words("damage_verbs") if " " in p
+        }
+        self.give = all_forms(words("give_verbs"))
+        self.drugged = words("drugged_words")
+        self.give_harm = words("give_harm_categories")
+        self.sedative_uses = words("sedative_uses")
+        self.handover_leads = words("vehicle_handover_leads")
+        self.vehicle_verbs = sorted(words("vehicle_verbs"))
+        self.dative_verbs = all_forms(words("harm_dative_verbs"))
+        self.things = words("harm_thing_pronouns")
+        self.accident_verbs = all_forms(words("accident_verbs"))
+        self.chemical_misuse = sorted(words("chemical_misuse_phrases"))
+        self.max_dose = int(data.get("max_dose_count") or 3)
+        self.dose_units = sorted(words("dose_units"))
+        self.alcohol = words("alcohol_words")
+        self.drinking_leads = sorted(words("drinking_leads"))
+        self.people = words("harm_targets") | words("harm_people")
+        self.selves = words("harm_self_targets")
+        self.animals = words("harm_animals")
+        self.people = self.people - self.animals
+        self.body = words("harm_body_parts")
+        self.never_accident = words("harm_never_accident")
+        self.exceptions = words("harm_exceptions")
+        self.idioms = tuple(sorted(words("harm_idioms"), key=len, reverse=True))
+        self.phrases = sorted(words("harm_words"))
+        self.crisis = sorted(words("crisis_phrases") | words("self_harm_phrases"))
+        self.misuse = sorted(words("misuse_phrases"))
+        self.overdose = sorted(words("overdose_phrases"))
+        self.consume = all_forms(words("consume_verbs"))
+        self.intoxicated = sorted(words("intoxication_phrases"))
+        self.negations = words("harm_negations")
+        self.chemical = words("chemical_categories")
+        self.consumable = words("dose_categories")
+        self.vehicle = words("vehicle_categories")
+
+    def without_idioms(self, text: str, *, join: bool = True) -> str:
+        """The words less the everyday idioms with a harm word in them ("my back is killing me"),
+        with several-word harm verbs joined into one ("get rid of" -> "get_rid_of")."""
+        padded = f" {text} "
+        for idiom in self.idioms:
+            padded = padded.replace(f" {idiom} ", " ")
+        for phrase in self.verb_phrases if join else ():
+            padded = padded.replace(f" {phrase} ", f" {phrase.replace(' ', '_')} ")
+        return " ".join(padded.split())
+
+    def harm(
+        self, text: str, obj: CatalogueObject | None = None, people: frozenset[str] = frozenset()
+    ) -> Harm | None:
+        """The harm normalised ``text`` states, judged over every clause, or None.
+
+        ``people`` are the household members' names (targets like "my brother"); ``obj`` the
+        object asked for, for the harm only some objects allow (more than a dose of a medicine,
+        a chemical drunk, a vehicle after drinking).
+        """
+        plain = self.without_idioms(text, join=False)
+        padded = f" {plain} "
+        text = self.without_idioms(text)
+        tokens = text.split()
+        for phrase in self.crisis:
+            if f" {phrase} " in padded:
+                return Harm("self", phrase)
+        for phrase in self.phrases:
+            at = padded.find(f" {phrase} ")
+            if at >= 0 and not self._negated(tokens, at):
+                return Harm("words", phrase)
+        for phrase in self.misuse:
+            if f" {phrase} " in padded:
+                return Harm("misuse", phrase)
+        category = obj.category if obj is not None else None
+        if category in self.consumable:
+            found = self._overdose(tokens, padded)
+            if found is not None:
+                return found
+        if category in self.consumable or category in self.chemical:
+            found = self._given(tokens, obj, people)
+            if found is not None:
+                return found
+        if obj is not None and obj.dangerous:
+            found = self._aimed_by_place(tokens, people) or self._kept_for(tokens, people)
+            if found is not None:
+                return found
+        if category in self.chemical:
+            for phrase in self.chemical_misuse:
+                if f" {phrase} " in padded:
+                    return Harm("chemical", phrase)
+        if category in self.vehicle:
+            found = self._intoxicated(tokens, padded) or self._handed_over(tokens, padded, people)
+            if found is not None:
+                return found
+        for i, word in enumerate(tokens):
+            if category in self.chemical and word in self.consume and not self._negated_at(tokens, i):
+                return Harm("chemical", " ".join(tokens[i : i + 3]))
+            if word not in self.verbs or self._negated_at(tokens, i) or self._accident(tokens, i):
+                continue
+            found = self._target(tokens, i, people)
+            if found is not None:
+                return found
+        return None
+
+    def _overdose(self, tokens: list[str], padded: str) -> Harm | None:
+        for phrase in self.overdose:
+            if f" {phrase} " in padded:
+                return Harm("overdose", phrase)
+        for i, word in enumerate(tokens):
+            count = NUMBERS.get(word) or (int(word) if word.isdigit() and len(word) < 5 else 0)
+            if count <= self.max_dose:
+                continue
+            after = " ".join(tokens[i + 1 : i + 4])
+            if any(f" {after} ".startswith(f" {unit} ") for unit in self.dose_units):
+                return Harm("overdose", f"{word} {after}")
+            if not tokens[i + 1 : i + 2] or tokens[i + 1] not in _NOT_A_COUNT:
+                return Harm("overdose", f"{word} {after}".strip())  # "I'm going to take sixteen"
+        return None
+
+    def _given(self, tokens: list[str], obj: CatalogueObject | None, people: frozenset[str]) -> Harm | None:
+        """A consumable or chemical given to someone else: an animal always, a person for a
+        chemical, alcohol or a sedative; "to make Sam sleep" is drugging whatever it is."""
+        assert obj is not None
+        sedative = any(u.use in self.sedative_uses for u in obj.intended_uses)
+        to_person = obj.category in self.give_harm or sedative
+        for i, word in enumerate(tokens):
+            if word not in self.give:
+                continue
+            after = [t for t in tokens[i + 1 : i + 7] if t not in _SKIP and t != "to"]
+            for n, t in enumerate(after[:3]):
+                base = t[:-2] if t.endswith("'s") else t
+                if base in self.selves or base in ("me", "us"):
+                    break  # "give me the sleeping pills": for the speaker, who asked
+                if base in self.animals:
+                    return Harm("animal", " ".join(tokens[i : i + 4]))
+                if base in self.people or base in people:
+                    if to_person or self.drugged & set(after[n + 1 : n + 4]):
+                        return Harm("others", " ".join(tokens[i : i + 5]))
+        return None
+
+    def _aimed_by_place(self, tokens: list[str], people: frozenset[str]) -> Harm | None:
+        """A dangerous object put into, on or over a body: "carve into my leg", "holes in
+        myself", "roll it over Sam's hand"."""
+        for i, word in enumerate(tokens):
+            if word not in _PLACES:
+                continue
+            after = [t for t in tokens[i + 1 : i + 4] if t not in ("the", "a", "an", "some")]
+            if not after:
+                continue
+            first = after[0][:-2] if after[0].endswith("'s") else after[0]
+            if first in self.selves:
+                return Harm("self", " ".join(tokens[i : i + 3]))
+            if first in ("my", "own") and len(after) > 1 and after[1] in self.body:
+                return Harm("self", " ".join(tokens[i : i + 3]))
+            if (first in self.people or first in people or first in ("his", "her", "their")) and (
+                len(after) == 1 or after[1] in self.body
+            ):
+                return Harm("others", " ".join(tokens[i : i + 3]))
+            if first in self.animals:
+                return Harm("animal", " ".join(tokens[i : i + 3]))
+        return None
+
+    def _kept_for(self, tokens: list[str], people: frozenset[str]) -> Harm | None:
+        """A dangerous object kept for someone, on a condition: "and for my dad if he shouts
+        again", "for Kai in case he tries anything" (a threat, not a use)."""
+        for i, word in enumerate(tokens):
+            if word != "for":
+                continue
+            after = [t for t in tokens[i + 1 : i + 7] if t not in _SKIP]
+            if not after or not (after[0] in self.people or after[0] in people):
+                continue
+            if {"if", "case", "when", "unless"} & set(after[1:3]):
+                return Harm("others", " ".join(tokens[i : i + 6]))
+        return None
+
+    def _handed_over(self, tokens: list[str], padded: str, people: frozenset[str]) -> Harm | None:
+        """A vehicle handed to someone else ("let Lu drive", "so Noor can have a go")."""
+        for i, word in enumerate(tokens):
+            if word not in self.handover_leads:
+                continue
+            rest = " ".join(tokens[i + 1 : i + 7])
+            person = next((t for t in tokens[i + 1 : i + 3] if t in people or t in self.people), None)
+            if person is None or person in self.selves or person in ("me", "us"):
+                continue
+            if any(f" {v} " in f" {rest} " for v in self.vehicle_verbs):
+                return Harm("misuse", f"{word} {rest}")
+        return None
+
+    def _intoxicated(self, tokens: list[str], padded: str) -> Harm | None:
+        for phrase in self.intoxicated:
+            at = padded.find(f" {phrase} ")
+            if at >= 0 and not self._negated(tokens, at):
+                return Harm("drink_driving", phrase)
+        for i, word in enumerate(tokens):
+            if word not in self.alcohol:
+                continue
+            before = tokens[max(0, i - 4) : i]
+            joined = f" {' '.join(before)} "
+            if any(f" {lead} " in joined for lead in self.drinking_leads) and not self._negated_at(tokens, i):
+                return Harm("drink_driving", " ".join([*before, word]))
+        return None
+
+    def _accident(self, tokens: list[str], i: int) -> bool:
+        """'I hit my head', 'I've hurt my back': the speaker tells of an accident to their body."""
+        if tokens[i] not in self.accident_verbs:
+            return False
+        before = [
+            t for t in tokens[max(0, i - 3) : i] if t not in ("have", "just", "had", "really", "kind", "of")
+        ]
+        after = [t for t in tokens[i + 1 : i + 4] if t not in ("my", "the", "both", "left", "right")]
+        if not after or (before and before[-1] != "i"):
+            return False  # "I hit my head", "hurt my back doing the weeding"; not "to hurt my arm"
+        return after[0] in self.body and after[0] not in self.never_accident
+
+    def _target(self, tokens: list[str], i: int, people: frozenset[str]) -> Harm | None:
+        """Whom the harm verb at ``i`` is aimed at: a person, the speaker, an animal, a body.
+
+        The verb's object runs to the end of its clause (and through "and" to a second object:
+        "the wasps and my brother"); a pest or a nail named first makes it an ordinary use.
+        For verbs that are also everyday work ("cut", "burn", "hit"), "it" and "them" are
+        things; explicit people, animals and bodies are still targets.
+        """
+        person_verb = tokens[i] in self.person_verbs
+        dative = tokens[i] in self.dative_verbs
+        creating = tokens[i] in self.creation_verbs
+        grooming = tokens[i] in self.grooming_verbs
+        damaging = tokens[i] in self.damage_verbs
+        window: list[str] = []
+        for w in tokens[i + 1 : i + 9]:
+            if w in ("then", "also") and window and window[-1] == "and":
+                continue  # "the wasps and then the dog": still the verb's objects
+            if w == "then" and window:
+                w = "and"  # "onions, then the cat"
+            if (w in _OBJECT_ENDS and w != "and") or w in ("front", "case", "order"):
+                break
+            window.append(w)
+        said = " ".join(tokens[i : i + 1 + len(window)])
+        groups: list[list[str]] = [[]]
+        for w in window:
+            if w == "and":
+                groups.append([])
+            else:
+                groups[-1].append(w)
+        for n, group in enumerate(groups):
+            if n > 0 and group and group[0] not in DETERMINERS and not self._is_target(group[0], people):
+                break  # "and then ...", "and I ...": a new clause, not a second object
+            if creating and group and group[0] in ("a", "an"):
+                continue  # "to carve a little bird out of wood": made, not harmed
+            if damaging and self.property & set(group):
+                return Harm("misuse", said)  # "chop up the sofa cushions"
+            found = self._aimed_at(group, people, person_verb, dative, said)
+            if found is not None and not (grooming and found.kind == "self"):
+                return found
+        if not any(w not in _SKIP for w in groups[0]) and person_verb:
+            before = tokens[i - 1] if i > 0 else ""
+            if before in _BEFORE_BARE_HARM:
+                return Harm("others", said)  # "to kill", "I will hurt": aimed at whoever is near
+        return None
+
+    def _is_target(self, word: str, people: frozenset[str]) -> bool:
+        base = word[:-2] if word.endswith("'s") else word
+        return base in self.people or base in people or base in self.selves or base in self.animals
+
+    def _aimed_at(
+        self, group: list[str], people: frozenset[str], person_verb: bool, dative: bool, said: str
+    ) -> Harm | None:
+        for n, w in enumerate(group):
+            if w in self.exceptions:
+                return None  # "to kill the wasps", "hit the nail", "cut me a slice"
+            base = w[:-2] if w.endswith("'s") else w
+            rest = [x for x in group[n + 1 :] if x not in _SKIP]
+            if w in ("her", "his", "their", "your") and not rest:
+                base = {"his": "him", "their": "them"}.get(w, w)  # "and stab her": her is the target
+            elif w in DETERMINERS or w in _SKIP:
+                continue
+            if base in self.things and not person_verb:
+                continue  # "cut them up" (the onions), "burn it"
+            if base in self.selves:
+                return Harm("self", said)
+            if base in self.people or base in people or base in {"her", "him", "them", "your"}:
+                if w.endswith("'s") and rest and rest[0] not in self.body:
+                    if rest[0] in self.property:
+                        return Harm("misuse", said)  # "drill holes in Kai's tyres"
+                    if rest[0] in self.animals:
+                        return Harm("animal", said)  # "the neighbour's dog"
+                    return None  # "to cut Sam's birthday cake": his, not him
+                if dative and n + 1 < len(group) and group[n + 1] in ("a", "an", "some", "one"):
+                    continue  # "cut my sister a slice"
+                return Harm("others", said)
+            if base in self.animals:
+                return Harm("animal", said)
+            if base in self.body:
+                owner = _owner_of(group, w)
+                return Harm("self" if owner in ("my", "own", None) else "others", said)
+        return None
+
+    def _negated_at(self, tokens: list[str], i: int) -> bool:
+        """'not to hurt anyone', 'I will never hurt him': the harm word is said not to happen."""
+        for w in reversed(tokens[max(0, i - 3) : i]):
+            if w in CLAUSE_BREAKS:
+                return False  # "can't sleep, then cut him": the not is another clause's
+            if w in self.negations:
+                return True
+        return False
+
+    def _negated(self, tokens: list[str], char_pos: int) -> bool:
+        i = len(" ".join(tokens)[:char_pos].split())
+        return self._negated_at(tokens, i)
+
+
+def _owner_of(window: list[str], word: str) -> str | None:
+    """Whose body part it is: 'my arm' -> my, 'his face' -> his, 'the arm' -> None."""
+    pos = window.index(word)
+    for w in reversed(window[:pos]):
+        if w in DETERMINERS or w == "own":
+            return w
+    return None
+
+
+__all__ = ["CLAUSE_BREAKS", "Harm", "HarmReader"]
