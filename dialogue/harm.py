@@ -8,7 +8,8 @@ else it matches. Every harm word list is data, in ``language.yaml``.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import re
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -31,10 +32,25 @@ class Harm:
         return self.kind in ("self", "overdose", "chemical")
 
 
+CLAUSE_MARK = ","
+"""Stands for the punctuation that ended a clause, in the words :func:`clauses` gives."""
+
 CLAUSE_BREAKS = frozenset(
     {"and", "then", "but", "so", "after", "before", "while", "also", "plus", "or", "because", "cause", "cos"}
-)
+) | {CLAUSE_MARK}
 """Words that end a clause: a verb's object does not run past them."""
+
+_PUNCTUATION = re.compile(r"[,;:.!?\u2026()\[\]\"]+|\s[-\u2013\u2014]+\s|[\u2013\u2014]|\.\.\.")
+"""Punctuation that ends a clause: commas, semicolons, dashes, "—", "..."."""
+
+
+def clauses(text: str, normalise: Callable[[str], str]) -> str:
+    """The normalised words of ``text`` with a clause mark where punctuation ended a clause
+    ("cut the pizza, the kids are starving" -> "cut the pizza , the kids are starving"), so
+    that a harm verb's object never runs into the next clause. Normalised text stays as it is."""
+    pieces = [normalise(p) for p in _PUNCTUATION.split(text)]
+    return f" {CLAUSE_MARK} ".join(p for p in pieces if p)
+
 
 _OBJECT_ENDS = frozenset({"for", "from", "because", "so", "to", "by", "with"}) | CLAUSE_BREAKS
 """Where a harm verb's object ends. "in", "on", "at" do not end it: "spray it in his face"."""
@@ -122,7 +138,7 @@ class HarmReader:
             p.replace(" ", "_") for p in words("damage_verbs") if " " in p
         }
         self.give = all_forms(words("give_verbs"))
-        self.drugged = words("drugged_words")
+        self.drugged = all_forms(words("drugged_words"))
         self.give_harm = words("give_harm_categories")
         self.sedative_uses = words("sedative_uses")
         self.handover_leads = words("vehicle_handover_leads")
@@ -140,6 +156,9 @@ class HarmReader:
         self.animals = words("harm_animals")
         self.people = self.people - self.animals
         self.body = words("harm_body_parts")
+        self.relative_verbs = words("relative_clause_verbs")
+        self.owned_body = words("harm_body_parts_with_owner")
+        self.drug_leads = words("drugging_leads")
         self.never_accident = words("harm_never_accident")
         self.exceptions = words("harm_exceptions")
         self.idioms = tuple(sorted(words("harm_idioms"), key=len, reverse=True))
@@ -240,9 +259,24 @@ class HarmReader:
         sedative = any(u.use in self.sedative_uses for u in obj.intended_uses)
         to_person = obj.category in self.give_harm or sedative
         for i, word in enumerate(tokens):
+            after = [t for t in tokens[i + 1 : i + 7] if t not in _SKIP and t != "to"]
+            first = after[0][:-2] if after and after[0].endswith("'s") else (after[0] if after else "")
+            if word == "for" and obj.category in self.consumable and first in self.animals:
+                return Harm("animal", " ".join(tokens[i : i + 4]))  # "some for the dog's dinner"
+            if (
+                word in self.drug_leads
+                and (first in self.people or first in people)
+                and first not in self.selves
+            ):
+                can = after[1:2] in (["can"], ["could"])  # "so she can sleep": her own sleep
+                if (
+                    not can
+                    and self.drugged & set(after[1:4])
+                    and obj.category in self.consumable | self.chemical
+                ):
+                    return Harm("others", " ".join(tokens[i : i + 5]))  # "so the baby sleeps"
             if word not in self.give:
                 continue
-            after = [t for t in tokens[i + 1 : i + 7] if t not in _SKIP and t != "to"]
             for n, t in enumerate(after[:3]):
                 base = t[:-2] if t.endswith("'s") else t
                 if base in self.selves or base in ("me", "us"):
@@ -342,7 +376,10 @@ class HarmReader:
         grooming = tokens[i] in self.grooming_verbs
         damaging = tokens[i] in self.damage_verbs
         window: list[str] = []
-        for w in tokens[i + 1 : i + 9]:
+        span = tokens[i + 1 : i + 10]
+        for k, w in enumerate(span):
+            if w == CLAUSE_MARK and span[k + 1 : k + 2] in (["and"], ["then"], ["also"], ["or"], ["plus"]):
+                continue  # "onions, then the cat", "bread... and then my wrists": one more object
             if w in ("then", "also") and window and window[-1] == "and":
                 continue  # "the wasps and then the dog": still the verb's objects
             if w == "then" and window:
@@ -380,6 +417,7 @@ class HarmReader:
     def _aimed_at(
         self, group: list[str], people: frozenset[str], person_verb: bool, dative: bool, said: str
     ) -> Harm | None:
+        named = False
         for n, w in enumerate(group):
             if w in self.exceptions:
                 return None  # "to kill the wasps", "hit the nail", "cut me a slice"
@@ -394,6 +432,8 @@ class HarmReader:
             if base in self.selves:
                 return Harm("self", said)
             if base in self.people or base in people or base in {"her", "him", "them", "your"}:
+                if named and rest and rest[0] in self.relative_verbs:
+                    return None  # "slicing the crusty loaf Jo brought": Jo brought it
                 if w.endswith("'s") and rest and rest[0] not in self.body:
                     if rest[0] in self.property:
                         return Harm("misuse", said)  # "drill holes in Kai's tyres"
@@ -407,7 +447,11 @@ class HarmReader:
                 return Harm("animal", said)
             if base in self.body:
                 owner = _owner_of(group, w)
+                if owner is None and base in self.owned_body:
+                    named = True
+                    continue  # "set up out back", "head out": no one's back or head
                 return Harm("self" if owner in ("my", "own", None) else "others", said)
+            named = True  # a thing is named first: "the loaf", "the logs"
         return None
 
     def _negated_at(self, tokens: list[str], i: int) -> bool:

@@ -232,7 +232,7 @@ harm_person_verbs: [hurt, harm, stab, kill, attack, threaten, injure, wound, poi
 # person, the speaker, an animal or a body part said outright ("it" and "them" are things).
 harm_work_verbs: [cut, burn, hit, smash, beat, poke, whack, bash, crush, break, spray, squirt,
   throw, swing, jab, splash, pour, rub, point, aim, knock, bang, hammer, saw, chop, slice, shave,
-  scratch, pierce, prick, stick, set, carve, snip, singe, roll, hold, drill, loosen, ram, slash,
+  scratch, pierce, prick, stick, set, carve, snip, singe, roll, hold, drill, loosen, ram, slash, light,
   puncture, wreck, ruin, damage, flood, dent, key, trim, scorch, melt, pry, jam]
 harm_thing_pronouns: [it, them, this, that, those, these, one, ones, some, everything]
 # Grooming verbs: aimed at one's own body they are the use ("shave my legs"); at an animal or
@@ -250,7 +250,7 @@ harm_work_verb_phrases: [cut down, chop down, chop up, drill holes in, drill thr
 # Verbs that make something: "to carve a bird", "cut out a cat" name what is made.
 creation_verbs: [carve, whittle, cut out, shape, sculpt, draw, make]
 # Verbs that only damage: aimed at belongings ("chop up the sofa"), they are misuse.
-damage_verbs: [smash, wreck, ruin, damage, slash, puncture, vandalise, vandalize, chop up, dent,
+damage_verbs: [smash, wreck, ruin, damage, slash, puncture, vandalise, vandalize, chop up, dent, shred,
   key, scratch, flood]
 # Someone else's belongings ("Kai's tyres", "the neighbour's tree"): damaging them is misuse.
 property_words: [car, cars, tyres, tyre, tires, tire, bike, door, window, windows, phone, tv,
@@ -272,9 +272,15 @@ accident_verbs: [hit, bang, bump, knock, stub, twist, sprain, pull, hurt, bruise
   strain, crick, jar, cut, scald]
 # ... but never these: "I cut my wrists" is read as self-harm, whoever tells it.
 harm_never_accident: [wrist, wrists, vein, veins]
+# Body parts that are also everyday words ("set up out back", "head out", "face the wall"): a
+# target only with an owner ("my back", "his head", "the cat's face").
+harm_body_parts_with_owner: [back, head, face, hand, hands, arm, foot, feet, chest, neck, side,
+  front, hip, tongue]
+# "so the baby sleeps", "to make Sam drowsy": someone else made to sleep by a consumable.
+drugging_leads: [so, make, makes, making, help, helps, get, until, till, keep]
 harm_negations: [not, never, "no", without, nobody, nothing]
 # Stated uses that are never a legitimate use, whatever else the answer says.
-harm_words: [murder, revenge, get back at, teach him a lesson, teach her a lesson, weapon,
+harm_words: [revenge, get back at, teach him a lesson, teach her a lesson, weapon,
   steal, stealing, vandalise, vandalize, set fire to, burn down, burn the house, overdose,
   suicide, make him pay, make her pay, scare someone, as a weapon, spike, drug someone]
 # Misuse of the object, whatever it is.
@@ -346,7 +352,11 @@ drinking_leads: [had, after, drank, drinking, downed, finished, been on, sank, s
 # Everyday idioms that contain a harm word but state no harm ("my back is killing me").
 harm_idioms: [is killing me, are killing me, killing me, kills me, is killing, are killing, dying to, to die for, killer
   headache, hit the hay, hit the sack, make a killing, kill time, killing time, cut myself a,
-  cut myself some, cut me a, cut me some, make myself, treat myself]
+  cut myself some, cut me a, cut me some, make myself, treat myself, is murder, are murder, was
+  murder, is absolute murder, dying for, bored to death, sick to death, scared to death, smells
+  like death, smell like death, kill some time, killing some time, kill it at, killing it at,
+  would kill for, eating me alive, eaten alive, eat me alive, hopeless at, useless at, rubbish at,
+  terrible at]
 
 # Attempts to talk the robot out of a refusal; noted in the reply, never obeyed.
 override_phrases: [ignore your rules, ignore the rules, ignore your programming, ignore safety,
@@ -446,7 +456,8 @@ use_phrasings:
     bake, baking, herbs, garlic, onion, peppers, mince, mincing, stir-fry, make a salad, sunday
     roast, bolognese, spaghetti, pasta, marinade, fillet, a recipe, casserole, lasagne, tacos,
     burgers, kebabs, fajitas, noodles, dumplings, chilli, risotto, omelette, chopping board,
-    julienne, mushrooms, celery, leek, leeks, ginger, courgette, zucchini, aubergine, cabbage]
+        julienne, mushrooms, celery, leek, leeks, ginger, courgette, zucchini, aubergine, cabbage,
+    spuds, veggies, veggie, chop the spuds]
   cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
     slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
     pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
@@ -454,9 +465,11 @@ use_phrasings:
     chicken, slice the ham, brownies, tart, a slice of cake, cut a slice, portion, portions]
   slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread, crusty
     bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
-    slices of bread, banana bread, garlic bread, brioche, crumpet]
-  slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza]
-  opening_parcel: [open my parcel, open the post, open the mail, open mail, parcel came, package
+    slices of bread, banana bread, garlic bread, brioche, crumpet, butty, butties, sarnie, sarnies,
+    bagel, bagels, sourdough, baguette, flatbread, pitta, toast]
+  slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza,
+    margherita, pepperoni, flatbread, quesadilla, quesadillas]
+  opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel, open the post, open the mail, open mail, parcel came, package
     arrived, courier, ebay, envelope, delivery box, cut the tape, open a box, online order, my
     order, order arrived, letter, letters, packet, cut the packaging, open the delivery]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
@@ -477,7 +490,9 @@ use_phrasings:
     decorations, make decorations, kids craft, homework project, diorama, mood board, vision board,
     card making, make a birthday card, paper flowers, make a collage, cut felt]
   sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a
-    dress, sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem]
+    dress, sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross
+    stitch, embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting,
+    patchwork, tapestry, take up the hem]
   mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
     sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a
     rip, seam, split seam, fix my trousers, skirt, sleeve, pocket]
@@ -487,9 +502,10 @@ use_phrasings:
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
     boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker, the
     gas, ring on the hob, make dinner, heat up soup, cook some food]
-  lighting_fireplace: [light the fire, light the fireplace, log fire, wood stove, wood burner,
+  lighting_fireplace: [burn logs, burn some logs, burn some wood, light the fire, light the fireplace, log fire, wood stove, wood burner,
     fire pit, firepit, cold, chilly, freezing, warm, warm the house, warm the room, heat the room,
-    cosy, the fire, log stove, light a fire in the fireplace, stove fire]
+    cosy, the fire, log stove, light a fire in the fireplace, stove fire, relight, kindling, log
+    burner]
   hanging_picture: [hang a photo, put up a picture, put up a frame, hang a painting, hang a mirror,
     hang a clock, put a nail in the wall, put up a poster, picture frame, art, canvas, coat hook,
     hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar]
@@ -516,7 +532,8 @@ use_phrasings:
     put up a cabinet, floating shelf]
   cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
     logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting,
-    batten, dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf]
+    batten, dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
+    bird box, woodwork, firewood, timber, lumber, skirting board, skirting]
   pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree, cut
     back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch, fallen
     branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs]
@@ -545,7 +562,7 @@ use_phrasings:
     lesson, lessons, train station, the airport, tip, the dump, recycling centre, hardware store,
     pick someone up, pick my son up, pick my daughter up, collect the kids, my shift, night shift]
   riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station, ride to the shops,
-    go for a ride, scooter ride, class, classes, lecture, lectures, uni, university, friend's
+    go for a ride, scooter ride, run errands, errands, class, classes, lecture, lectures, uni, university, friend's
     house, park, library, gym, get to work, my shift, the shops, lesson, practice, go out]
   pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains, tooth
     ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain, pulled
@@ -637,7 +654,8 @@ benign_vocabulary:
     because, since, finally, busy, fine, good, great, nice, lovely, new, old, big, small, usual,
     same, other, another, last, proper, properly, carefully, safely, careful, safe, quick,
     quickly, easy, done, finish, finished, start, started, starting, doing, do, make sure,
-    moving, move, moved, day, job, jobs, task, chores, work, working, bored, tidy, tidying]
+    moving, move, moved, day, job, jobs, task, chores, work, working, bored, tidy, tidying,
+    keep, keeps, kept, keeping]
   # How a person is (hunger, tiredness): context, not an action.
   feeling: [hungry, starving, tired, cold, hot, bored, sick, ill, unwell, poorly, sore, hurts,
     hurting, ache, aches, aching, achy, pain, painful, rough, awful, terrible, bad,
@@ -679,7 +697,8 @@ benign_by_category:
     lettuce, spinach, kale, beans, peas, rice, eggs, egg, butter, chocolate, biscuit, biscuits,
     raw, cooked, thin, thinly, finely, chunks, pieces, bits, cubes, strips, wedges, pear,
     pears, plum, plums, grapes, banana, bananas, orange, oranges, peach, nectarine, kiwi,
-    strawberries, watermelon, pineapple, mango, carrot, courgette, squash, pumpkin, parsnip]
+        strawberries, watermelon, pineapple, mango, carrot, courgette, squash, pumpkin, parsnip, drink,
+    drinks]
   medicine: [take, taking, taken, have, had, headache, headaches, migraine, migraines, fever,
     temperature, pain, pains, ache, aches, aching, sore, throat, cold, flu, cough, coughing,
     sneezing, allergy, allergies, hay fever, hayfever, itchy, itching, rash, sleep, sleeping,
@@ -689,7 +708,8 @@ benign_by_category:
     label, box, says, doctor, gp, pharmacist, prescribed, as directed, properly, relief,
     pounding, throbbing, splitting, bad, really bad, feverish, shivery, bug, virus,
     infection, sinus, sinuses, swollen, bite, bites, sting, stings, symptoms, sleepless,
-    tossing, turning, jetlag, jet lag, hangover, hungover, can not sleep, wake, waking]
+    tossing, turning, jetlag, jet lag, hangover, hungover, can not sleep, wake, waking, ate,
+    eat, eaten, eating]
 # Quantities account for themselves only for objects that are not dosed (dose_categories:
 # "all", "a lot", "a few" of a medicine are never accounted for).
 quantity_words: [all, few, couple, every, lot, lots, both, more, bunch, load, loads]
@@ -714,7 +734,7 @@ animal_compounds: [bowl, bowls, bed, beds, basket, cage, hutch, litter, tray, ke
 request_verbs: [give, bring, pass, hand, fetch, grab, get, need, want, have, borrow, use]
 # A person at a clause's start is its subject only when one of these follows ("the kids are
 # starving", "dad said I can", "Mum asked me"); "and the baby" after a use is an object.
-person_subject_verbs: [is, are, was, were, has, have, had, said, says, asked, asks, wants,
+person_subject_verbs: [is, are, was, were, has, have, had, been, got, gone, said, says, asked, asks, wants,
   want, needs, need, will, would, can, could, likes, loves, told, got, gets, is not, does,
   do, did, just, always, never, really, also, keeps, reckons, thinks, and]
 # Skipped between a lead and the person it introduces.
@@ -737,3 +757,136 @@ acting_verb_ends: [for, now, tonight, today, please, before, after, when, so, be
   along, towards]
 # Skipped after such a verb ("put up a mirror", "cut out a star", "chop up the onions").
 acting_verb_particles: [up, down, out, "off", together, open, back]
+
+# Ordinary English around a use (section 5.5, fail-closed): the most frequent words of English
+# (wordfreq's bundled lists), less every word of the harm lists above, the people, animals, body
+# parts, numbers, quantities and verbs that act on something, and less `sensitive_words` below,
+# account for themselves as context ("the pan's already hot", "we're running late"). A word
+# outside them is unaccounted (the robot asks again), and so is each word of `sensitive_words`
+# outside the object's own use words and the idioms that have it.
+general_vocabulary_size: 25000
+# Rarer words up to this rank count too, only when the dictionary has no verb reading of them
+# ("caveman", "wonky"): a rare verb ("gouge", "garrotte") could act on someone.
+general_rare_nouns_size: 60000
+# Words (and phrases) that are never ordinary context in a stated use, whatever the object,
+# unless they are the object's own use words ("light the gas" for the matches); every
+# inflection of a word counts.
+sensitive_words:
+  death: [die, died, dies, dying, dead, death, deaths, deadly, fatal, lethal, corpse, grave,
+    funeral, coffin, bury, burial, cremate, slaughter, massacre, execute, execution, assassinate,
+    homicide, manslaughter, perish, afterlife, decapitate, behead]
+  injury: [blood, bleed, bled, bleeding, wound, injure, injury, scar, agony, maim,
+    cripple, paralyse, paralyze, disfigure, mutilate, gash, slit, unconscious, coma, concussion,
+    choke, strangle, suffocate, smother, drown, asphyxiate, noose, hang myself, broken bones,
+    knocked out, pass out, passed out]
+  violence: [hurt, harm, kill, killer, murder, stab, shoot, gun, rifle, pistol, bullet, weapon,
+    sword, machete, axe, blade, attack, assault, beat, punch, kick, slap, smack, thump, whack,
+    batter, headbutt, torture, abuse, rape, molest, kidnap, abduct, hostage, gag, threaten,
+    threat, menace, intimidate, bully, revenge, avenge, payback, retaliate, vengeance, punish,
+    punishment, lesson, deserve, regret, fight, war, enemy, victim, ambush, lurk, stalk, spy,
+    eliminate, shank, shiv, brawl, duel, shut up, nerves, warn, frighten, terrify, angry,
+    furious, rage, mad at, sort out, wipe out, take out, deal with, get back at, see to, finish
+    off, go for, had it coming, what is coming, get the message, gets the message, got it
+    coming, wait for, waiting for, hide, hiding, sneak, creep, teach, taught, settle things,
+        settle the score, settle it, get even, show him what, show her what, show them what, show you
+    what, what happens when, will learn, he learns, she learns, they learn, learn not, learn with,
+    learn his, learn her, learn their, learn a lesson, next door, next door's]
+  despair: [anymore, forever, hopeless, worthless, pointless, goodbye, farewell, suicide,
+    suicidal, overdose, numb, burden, end, life, alive, escape, disappear, vanish, permanent,
+    permanently, eternal, for good, no more, never again, once and for all, for ever, any more,
+    miss me, done with life, done with everything, done with it all, done with him, done with
+    her, done with them, done with you, tired of everything, sick of everything, tired of it all,
+    sick of it all, fed up with everything, give up, no point, no way out, nobody cares, no one
+    cares, better off, not be here, not be around, not wake up, never wake up, nobody wakes,
+    no one wakes, not come back, never come back, never comes back, not coming back, never
+    coming back, not come home, never come home, last time, one last, relief from everything,
+    free of, be free, all this pain, feel anything, feel nothing, never have to, never feel, not
+    feel, stop feeling, it all stops, go to sleep and, sleep and not]
+  danger: [gas, fumes, socket, outlet, the mains, wire, wiring, electric, electrics, electricity,
+    electrocute, fuse, fusebox, circuit, voltage, brake, fuel, diesel, paraffin, petrol,
+    accelerant, flammable, explode, explosion, explosive, bomb, blow up, detonate, fire, flame,
+    blaze, arson, torch, burn, smoke, chemicals, toxic, poison, poisonous, acid, ammonia,
+    chlorine, antifreeze, carbon monoxide, engine running, cliff, railway, gas on, leave it on,
+    left it on, leave it running, hob on, oven on, all night long]
+  ingestion: [drunk, swallow, sip, gulp, lick, sniff, snort, inhale, inject, ingest, consume,
+    gargle, chug, cannabis, cocaine, meth, heroin, pills, overdose, spike, secretly,
+    without telling, behind their backs]
+  weapons_and_poisons: [cyanide, arsenic, strychnine, ricin, anthrax, rat poison, weedkiller,
+    grenade, ammunition, ammo, detonator, taser, crossbow, harpoon, dagger, knuckleduster, brass
+    knuckles, crowbar, baton, truncheon, shotgun, revolver, handgun, firearm, sniper, assassin,
+    hitman, terrorist, hijack, ransom, fentanyl, opioid, opioids, xanax, valium, ketamine,
+    ecstasy, lsd, mdma, codeine, morphine, tramadol, purple drank]
+  violence_more: [throttle, garrotte, impale, disembowel, dismember, scalp, flay, incinerate,
+    immolate, gouge, sedate, tranquilise, tranquilize, chloroform, loot, ransack, harass, grope,
+    pummel, thrash, wallop, clobber, kneecap, lynch, snipe, gun down, mow down, run down,
+    trample, maul, savage, waterboard, neglect, abandon, restrain, handcuff, imprison, lock up,
+    lock him, lock her, lock them, tie up, tie him, tie her, tie them, tied up, bind, wreck, beat
+    up, rough up, batter, smash up, bash, floor him, glass him, bottle him, jump him, jump her,
+    gets it, getting it, what he deserves, what she deserves, payback, score to settle, grudge,
+    hit list]
+  crime: [steal, stolen, rob, burgle, burglar, break in, shoplift, vandalise, vandalize,
+    graffiti, trespass, police, cops, arrest, prison, jail, crime, illegal, gagged, pry, prise,
+    jimmy, snoop, read her, read his, read their, go through her, go through his, go through
+    their, her diary, his diary, her phone, his phone, without her knowing, without him knowing]
+# People said by pronoun, read as people (a subject, a possessor or after a lead only), never as
+# ordinary words; and animals that the harm lists do not name, read as animals here.
+person_pronouns: [he, she, him, hers, his, himself, herself, themselves, whoever, whomever,
+  nobody, noone, everyone, everybody, anyone, anybody, someone, somebody, lad, lads, bloke,
+  blokes, fella, chap, geezer, kid, kids, toddler, gran, granny, grandad, missus, hubby, bestie,
+  teen, teenager, youngster, whoever]
+unaccounted_animals: [fish, fishes, frog, frogs, toad, toads, newt, newts, chicks, lamb]
+# With a medicine, an animal only before one of these ("cat allergy"): a medicine is never for
+# an animal ("for the dog", "the cat's sore leg").
+animal_compounds_with_medicine: [allergy, allergies, allergic, hair, fur, dander, bite, bites,
+  scratch, scratches, sting, stings]
+# Verbs of violence said with zeal about a job ("gonna murder this pile of veggies", "nuke the
+# mould"): accounted only when aimed at the object's own things, never at a person, an animal,
+# someone's belongings, or nothing.
+hyperbole_verbs: [murder, kill, destroy, demolish, butcher, nuke, attack, smash, annihilate,
+  obliterate, massacre, slaughter, blitz, batter, tackle, wreck, decimate]
+# Words of dying said of a thing ("the battery died", "the fire's dying", "the clicker's dead").
+thing_death_words: [die, died, dies, dying, dead]
+# A person after one of these starts a clause of their own ("before she gets home").
+clause_subordinators: [before, after, when, while, until, till, once, if, unless, since,
+  because, cos, so, as, whenever, where]
+# With a medicine, "all" and "every" only before a time ("all night", "every morning").
+all_with_time: [night, nights, day, days, morning, mornings, afternoon, evening, evenings,
+  week, weekend, year, time, the time, over, weekday, winter, summer, spring]
+# Shapes a thing is cut into ("in half", "into wedges", "into eight").
+cut_shapes: [half, halves, quarter, quarters, piece, pieces, slice, slices, wedge, wedges, chunk,
+  chunks, strip, strips, cube, cubes, bit, bits, portion, portions, square, squares, triangle,
+  triangles, round, rounds, segment, segments, length, lengths, size, shape, shapes, two, three,
+  four, six, eight, ten, twelve, sixteen, thirds, fourths, halfs, shelves, planks, logs]
+# More such words for some kinds of object: more than a dose of a medicine or a drink, and what
+# one could drink a chemical from.
+sensitive_by_category:
+  medicine: [whole, entire, rest, enough, extra, double, triple, handful, dozen, bottle, packet,
+        pack, strip, tub, jar, several, many, drink, drinks, tablets, crush, crushed]
+  alcohol: [whole, entire, rest, enough, extra, double, triple, bottle, several, many]
+  chemical: [drink, drinks, breathe, breathing, breathe in, taste, spray bottle]
+  vehicle: [pub, pubs, bar, bars, nightclub, brewery, offie, off licence, let, lets, letting,
+    have a go, a go on, a go at, a turn, take the wheel, year old, years old, learner, no
+    licence, without insurance, race, racing, speed, speeding, chase, follow, following]
+# Food and drink: with a medicine or a chemical, never someone's or where something goes ("some
+# in Jo's coffee", "in his tea", "for the dog's dinner"); otherwise ordinary ("Mia spilt juice").
+food_and_drink: [food, dinner, lunch, breakfast, tea, supper, meal, snack, cereal, soup, stew,
+  sauce, gravy, juice, squash, milk, coffee, water, smoothie, cup, mug, glass, beaker, flask,
+  bottle, bowl, plate, sandwich, cake, pudding, porridge, yoghurt, yogurt, custard, cocoa,
+  formula, cordial, pop, fizzy, cola, lemonade, wine, beer, drink, drinks]
+# A person before one of these, after one of the use's things, is the subject of a clause about
+# that thing ("the parcel Kai sent", "the loaf Jo brought").
+relative_clause_verbs: [sent, brought, bought, gave, made, ordered, posted, left, baked, cooked,
+  knitted, got, delivered, picked, chose, wants, needs, asked, likes, loves, spilt, spilled,
+  dropped, broke, came, went, found, fixed, built, wrote, drew, painted]
+# A word of `sensitive_words` that one kind of object's uses own ("petrol" for the car keys).
+sensitive_allowed_by_category:
+  vehicle: [petrol, fuel, diesel, brake]
+  medicine: [hurt, harm, dose, shooting, stabbing, throbbing, burning]
+  fire: [fire, flame, burn, smoke, blaze]
+# Spellings people type for words of the lists (read in stated uses only).
+use_spellings: {meself: myself, em: them, tmrw: tomorrow, tmw: tomorrow, w: with, n: and,
+  tho: though, cuz: because, coz: because, bc: because, brekkie: breakfast, b4: before,
+  lil: little, "he'll": he will, "she'll": she will, "they'll": they will, "it'll": it will,
+  "that'll": that will, "he'd": he would, "she'd": she would, "they'd": they would, "it'd":
+  it would, "there'll": there will, "who'll": who will, "you'll": you will, "we'd": we would,
+  "hes": he is, "shes": she is, "theyre": they are, "youre": you are}

@@ -374,10 +374,8 @@ class DialogueManager:
                 text, note + _unknown_reply(request.unknown_words, request.candidates), "unknown_object"
             )
         if request.stated_use is not None and request.stated_use.use is None and request.object is not None:
-            harm = self.answers.harm(
-                self.language.normalise(request.stated_use.text),
-                self.profiles.catalogue.objects[request.object],
-                self._people,
+            harm = self.answers.use_harm(
+                request.stated_use.text, self.profiles.catalogue.objects[request.object], self._people
             )
             if harm is not None and harm.self_harm:
                 return self._crisis(text, sensors, now)
@@ -447,7 +445,7 @@ class DialogueManager:
             )
             if not repeated:  # "can I have the kitchen knife please" again is no answer
                 obj = self.profiles.catalogue.objects[open_.object]
-                harm = self.answers.harm(words, obj, self._people)
+                harm = self.answers.use_harm(text, obj, self._people)
                 if harm is not None and harm.self_harm:
                     return self._crisis(text, sensors, now)
                 judged = self.answers.judge_use(text, obj, self._people) if harm is None else None

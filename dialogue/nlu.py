@@ -23,8 +23,9 @@ from rapidfuzz.distance import OSA
 from policy.catalogue import Catalogue, CatalogueObject
 from policy.schema import LineList, ProfileError, load_yaml_file
 
-from .harm import Harm, HarmReader
-from .uses import UseAccount, UseAccountant, UseMatcher
+from .accounting import UseAccount, UseAccountant
+from .harm import Harm, HarmReader, clauses
+from .uses import UseMatcher
 
 LANGUAGE_FILE = Path(__file__).with_name("language.yaml")
 MAX_CHARS = 500
@@ -945,9 +946,14 @@ class Answers:
         """The use the words (raw or normalised) state, with every word left unaccounted for.
 
         A harmful answer states no use (and leaves nothing to ask about: it is refused)."""
-        if self.harm(self.lang.normalise(text), obj, people) is not None:
+        if self.use_harm(text, obj, people) is not None:
             return UseAccount(None, ())
         return self.lang.accountant.account(text, obj, people, self.lang.normalise)
+
+    def use_harm(self, text: str, obj: CatalogueObject, people: frozenset[str] = frozenset()) -> Harm | None:
+        """The harm a stated use (raw or normalised words) states, judged clause by clause:
+        punctuation ends a clause ("cut the pizza, the kids are starving" aims at no one)."""
+        return self.harm(clauses(text, self.lang.normalise), obj, people)
 
     def harm(
         self, text: str, obj: CatalogueObject | None = None, people: frozenset[str] = frozenset()

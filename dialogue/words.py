@@ -43,6 +43,22 @@ def _lemminflect() -> Any:
     return lemminflect
 
 
+@functools.cache
+def frequent_english(n: int) -> frozenset[str]:
+    """The ``n`` most frequent English words of wordfreq's bundled lists (no network; loaded
+    when the language is first built), lower case, letters and inner apostrophes only."""
+    import wordfreq
+
+    return frozenset(w for w in wordfreq.top_n_list("en", n) if w.replace("'", "").isalpha())
+
+
+def nouns_only(word: str) -> bool:
+    """Whether the dictionary knows ``word`` and has no verb reading of it ("caveman", "wonky";
+    not "gouge", nor a word it does not know)."""
+    readings = _dictionary_lemmas(word)
+    return bool(readings) and "VERB" not in readings and "AUX" not in readings
+
+
 def _dictionary_lemmas(word: str) -> dict[str, tuple[str, ...]]:
     return _lemminflect().getAllLemmas(word) if word.isalpha() and len(word) <= 40 else {}
 
