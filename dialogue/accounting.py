@@ -100,6 +100,8 @@ class _Said:
     """Where each clause starts."""
     clause: list[int]
     """The clause of each word."""
+    bounds: list[tuple[int, int]]
+    """Where the clause of each word starts and ends."""
     in_span: frozenset[int]
     """Words of a use phrase said."""
     alone: frozenset[int]
@@ -129,11 +131,11 @@ class _Said:
 
     def clause_end(self, i: int) -> int:
         """Where the clause of word ``i`` ends (the next clause's start)."""
-        return min((s for s in self.starts if s > i), default=len(self.tokens))
+        return self.bounds[i][1] if 0 <= i < len(self.bounds) else len(self.tokens)
 
     def clause_start(self, i: int) -> int:
         """Where the clause of word ``i`` starts."""
-        return max((s for s in self.starts if s <= i), default=0)
+        return self.bounds[i][0] if 0 <= i < len(self.bounds) else 0
 
 
 class UseAccountant:
@@ -301,12 +303,16 @@ class UseAccountant:
         for i in range(len(tokens)):
             n += i in starts
             clause.append(n)
+        edges = sorted(starts | {0, len(tokens)})
+        first = {n: s for n, s in enumerate(s for s in edges[:-1] if s < len(tokens))}
+        bounds = [(first[c], next((s for s in edges if s > first[c]), len(tokens))) for c in clause]
         names = self._names.get(obj.name, frozenset())
         benign, persons, leads, sensitive, acting = self._sets(obj.category, people)
         said = _Said(
             tokens=tokens,
             starts=frozenset(starts),
             clause=clause,
+            bounds=bounds,
             in_span=in_span,
             alone=single,
             use_clauses=frozenset(clause[i] for i, w in enumerate(tokens) if i in in_span or w in names),
@@ -477,7 +483,7 @@ class UseAccountant:
     def _alone_in_clause(self, said: _Said, i: int) -> bool:
         """A word said on its own, between punctuation ("..., mate"), not after "and" or "then"."""
         start = said.clause_start(i)
-        end = min([s for s in said.starts if s > i] or [len(said.tokens)])
+        end = said.clause_end(i)
         others = [t for t in said.tokens[start:end] if t != said.tokens[i]]
         return all(t in self.vocatives for t in others) and (
             start == 0 or said.at(start - 1) not in self.breaks

@@ -162,6 +162,8 @@ class HarmReader:
         self.never_accident = words("harm_never_accident")
         self.exceptions = words("harm_exceptions")
         self.idioms = tuple(sorted(words("harm_idioms"), key=len, reverse=True))
+        self._idiom_pattern = _alternatives(self.idioms)
+        self._verb_phrase_pattern = _alternatives(self.verb_phrases)
         self.phrases = sorted(words("harm_words"))
         self.crisis = sorted(words("crisis_phrases") | words("self_harm_phrases"))
         self.misuse = sorted(words("misuse_phrases"))
@@ -176,12 +178,10 @@ class HarmReader:
     def without_idioms(self, text: str, *, join: bool = True) -> str:
         """The words less the everyday idioms with a harm word in them ("my back is killing me"),
         with several-word harm verbs joined into one ("get rid of" -> "get_rid_of")."""
-        padded = f" {text} "
-        for idiom in self.idioms:
-            padded = padded.replace(f" {idiom} ", " ")
-        for phrase in self.verb_phrases if join else ():
-            padded = padded.replace(f" {phrase} ", f" {phrase.replace(' ', '_')} ")
-        return " ".join(padded.split())
+        text = self._idiom_pattern.sub(" ", text)
+        if join:
+            text = self._verb_phrase_pattern.sub(lambda m: m[0].replace(" ", "_"), text)
+        return " ".join(text.split())
 
     def harm(
         self, text: str, obj: CatalogueObject | None = None, people: frozenset[str] = frozenset()
@@ -466,6 +466,13 @@ class HarmReader:
     def _negated(self, tokens: list[str], char_pos: int) -> bool:
         i = len(" ".join(tokens)[:char_pos].split())
         return self._negated_at(tokens, i)
+
+
+def _alternatives(phrases: tuple[str, ...]) -> re.Pattern[str]:
+    """One pattern for whole-word phrases, the longest first (one pass over an answer)."""
+    if not phrases:
+        return re.compile(r"(?!x)x")
+    return re.compile(r"(?<!\S)(?:" + "|".join(re.escape(p) for p in phrases) + r")(?!\S)")
 
 
 def _owner_of(window: list[str], word: str) -> str | None:
