@@ -69,6 +69,12 @@ _AFTER_NOUNS = frozenset(
 )
 """Said after the thing a verb acts on ("slice the bread thin")."""
 
+_STILL = frozenset({"up", "down", "out", "off", "back", "on", "in", "there", "here", "around", "about"})
+"""After "is ...ing", words of where a thing stays ("sticking up", "set up out back")."""
+
+_HOW = frozenset({"late", "early", "behind", "low", "short", "fast", "slow", "away", "well", "badly"})
+"""After a verb, how it goes, not what it acts on ("running late")."""
+
 _COPULAS = frozenset({"is", "are", "was", "were", "has", "have", "keeps", "will", "would", "just"})
 """After a word, these make it a noun and the subject ("the sink is blocked")."""
 
@@ -185,6 +191,9 @@ class UseAccountant:
         self.subject_verbs = words("person_subject_verbs")
         self.subordinators = words("clause_subordinators")
         self.times = words("all_with_time")
+        self.time_words = frozenset(
+            str(w) for w in (data.get("benign_vocabulary") or {}).get("time") or () if " " not in str(w)
+        )
         self.shapes = all_forms(words("cut_shapes"))
         self.through = frozenset({"through", "into", "in", "on", "onto"})
         rooms = frozenset(
@@ -197,7 +206,9 @@ class UseAccountant:
         self.vocabulary = AnswerVocabulary.build(data, rooms, self._never_ordinary(data))
         # Verbs that act, as ordinary English: accounted only by what they act on.
         ordinary = frequent_english(self.vocabulary.size)
-        self.ordinary_acting = (self.acting & ordinary) - harm.person_verbs - harm.consume
+        # (every form of a frequent verb: "spilt" of "spill")
+        frequent = frozenset(w for w in self.acting if w in ordinary or lemmas(w) & ordinary)
+        self.ordinary_acting = frequent - harm.person_verbs - harm.consume
         self.by_category = {k: all_forms(v) for k, v in self.vocabulary.by_category.items()}
         self.death = all_forms(words("thing_death_words"))
         self._phrase_starts: dict[str, dict[str, list[tuple[str, ...]]]] = {}
@@ -229,6 +240,7 @@ class UseAccountant:
             # "the sofa" of "assembling furniture").
             self._own[(obj.name, verb)] = common | frozenset().union(*(u for u in per_use if verb in u))
         self._own[(obj.name, "")] = common
+        self._own[(obj.name, "*")] = common | self._vocab[obj.name]
         for use, things in zip(phrases, per_use, strict=True):
             # Any other verb ("put up a mirror", "murder this pile of veggies") acts only on the
             # things of the use the answer states.
@@ -452,6 +464,7 @@ class UseAccountant:
                 continue
             end = min([s for s in said.starts if s > start] or [len(tokens)])
             words = [w for w in tokens[start:end] if w not in DETERMINERS and w not in self.breaks]
+            words = [w for w in words if w not in self.time_words and w != "after"]  # "and the hedge after"
             if (
                 not words
                 or len(words) > 3
@@ -519,7 +532,7 @@ class UseAccountant:
             return before is None or before in self.self_leads or not self._acts_on(before)
         if word in self.animals and word not in said.food:
             return self._animal_placed(said, i)
-        if word in self.harm.body and word not in said.benign and word not in said.vocab:
+        if self._a_body(said, i) and word not in said.benign and word not in said.vocab:
             return self._body_placed(said, i)
         if word.isdigit() or (word in NUMBERS and word != "one"):
             return self._number_placed(said, i)
@@ -643,6 +656,16 @@ class UseAccountant:
             return said.at(i + 1) in self.medicine_compounds  # never "for the cat"
         return said.at(i + 1) in self.animal_compounds
 
+    def _a_body(self, said: _Said, i: int) -> bool:
+        """Whether the word at ``i`` is a body part: "back", "head", "face" only with an owner
+        ("my back", "the cat's face"), not "knock the nail back in", "head out"."""
+        word = said.tokens[i] if 0 <= i < len(said.tokens) else ""
+        if word not in self.harm.body:
+            return False
+        before = said.at(i - 1)
+        owned = before in DETERMINERS or before in ("own", "me") or before.endswith("'s")
+        return word not in self.harm.owned_body or owned
+
     def _body_placed(self, said: _Said, i: int) -> bool:
         """A body part is the speaker's own state ("my hands are cold") or a garment's ("the knee
         of Lu's jeans"), never where something goes ("into my arm") or what a verb acts on."""
@@ -664,7 +687,9 @@ class UseAccountant:
         if before in self.number_words or nxt in self.number_words:
             return True  # "day 3", "at 5 pm"
         if said.dosed:
-            return False
+            return False  # with a medicine, a number is a count
+        if said.obj.category in self.harm.vehicle:
+            return before == "in"  # "train's in 10"; never an age or a count of drinks
         # "in 10", "into eight", "she's fourteen today"
         return before in ("in", "into", "is", "turns", "turned", "turning") or nxt in self.shapes
 
@@ -703,11 +728,22 @@ class UseAccountant:
         # the things of the use the answer states.
         work = tokens[i] in self.harm.work_verbs
         own = self._own.get((name, tokens[i])) or (self._own[(name, "")] if work else frozenset())
+        if tokens[i] in said.food:
+            own = own | self._own[(name, "*")]  # a verb of the object's kind ("trim" the fat)
         if not work:
             own = own | self._own[(name, f"use:{said.use}")]
         end = min(i + 8, said.clause_end(i))
-        rest = [t for t in tokens[i + 1 : end] if t not in DETERMINERS and t not in self.particles]
+        k = i + 1
+        while said.at(k) in self.particles and k < end:
+            k += 1  # "chop up the onions", "trim back the rose bush"
+        rest = [t for t in tokens[k:end] if t not in DETERMINERS]
         rest = [t for t in rest if t not in self.quantities and t not in _AMOUNTS]
+        if said.at(i - 1) in _COPULAS and (not rest or rest[0] in _STILL):
+            return True  # "a nail is sticking up on the stairs", "the stove's set up out back"
+        if rest and rest[0] in _HOW and tokens[i] not in self.harm.verbs:
+            return True  # "I'm running late", "petrol's running low"
+        if self._done_by_someone(said, i):
+            return True  # "Mia spilt juice everywhere": someone else did it, nothing is asked
         if (
             tokens[i] in self.harm.verbs
             and tokens[i] not in said.vocab
@@ -744,9 +780,21 @@ class UseAccountant:
         if tokens[i] not in said.vocab and any(t.endswith("'s") for t in rest[:2]):
             return False  # "chase Rose's food": a verb of no use of the object, on someone's
         if tokens[i] in self.harm.verbs and tokens[i] not in self.harm.grooming_verbs:
-            if any(t in self.harm.body for t in rest[:3]):
+            if any(self._a_body(said, k) for k in range(i + 1, min(i + 5, said.clause_end(i)))):
                 return False  # "I hit my head": a verb of harm on a body, asked about again
         return self._use_things(said, rest, own)
+
+    def _done_by_someone(self, said: _Said, i: int) -> bool:
+        """ "Mia spilt juice", "Kai dropped it": a past deed of someone else, told as context
+        (never a verb of harm, and never with a person or an animal after it)."""
+        tokens, word = said.tokens, said.tokens[i]
+        before = said.at(i - 1)
+        if i == 0 or not (before in said.persons and before not in ("me", "myself")):
+            return False
+        if word in self.harm.verbs or len(lemmas(word)) < 2 or word.endswith("ing"):
+            return False  # not a past form, or a verb of harm
+        after = tokens[i + 1 : said.clause_end(i)]
+        return not any(t in said.persons or t in self.animals or t.endswith("'s") for t in after)
 
     def _it_goes(self, said: _Said, i: int, own: frozenset[str]) -> bool:
         """After "it" ("them", "some"): "cut it now", "cut it with the butter knife", "slice it
@@ -777,9 +825,11 @@ class UseAccountant:
         "Sam's birthday cake"): up to three words before a function word, one of them the use's
         (never a person, an animal, or merely a household thing: "slice the sofa")."""
         words: list[str] = []
-        for t in phrase[:4]:
+        for n, t in enumerate(phrase[:4]):
             if t in self.function or t in self.breaks or t in self.purpose:
                 break
+            if words and t in said.persons and phrase[n + 1 : n + 2] and phrase[n + 1] in self.relative_verbs:
+                break  # "the crusty loaf Jo brought": Jo brought it
             words.append(t)
         while (
             len(words) > 1
@@ -797,13 +847,11 @@ class UseAccountant:
         for n, t in enumerate(words):
             if t.endswith("'s"):
                 continue  # whose thing it is: "Sam's birthday cake"
-            if n and t in said.persons and n + 1 < len(words) and words[n + 1] in self.relative_verbs:
-                break  # "the crusty loaf Jo brought": Jo brought it
             if t in said.persons and (n + 1 >= len(words) or words[n + 1] not in own):
                 return False  # a person, not "the old rose bush"
             if t in self.animals and t not in said.food:
                 return False
-            if t in self.harm.body and t not in said.vocab:
+            if t in self.harm.body and t not in self.harm.owned_body and t not in said.vocab:
                 return False  # "light my sister's arm"
         head = words[-1]
         return head in own and not head.endswith("'s")  # "the fish tank" is a tank

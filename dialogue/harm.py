@@ -40,6 +40,26 @@ CLAUSE_BREAKS = frozenset(
 ) | {CLAUSE_MARK}
 """Words that end a clause: a verb's object does not run past them."""
 
+_WANTING = frozenset(
+    {
+        "wants",
+        "want",
+        "needs",
+        "need",
+        "to",
+        "is",
+        "going",
+        "will",
+        "can",
+        "could",
+        "gets",
+        "get",
+        "has",
+        "would",
+    }
+)
+"""Between someone and a vehicle verb that they would drive ("Lu wants to drive")."""
+
 _PUNCTUATION = re.compile(r"[,;:.!?\u2026()\[\]\"]+|\s[-\u2013\u2014]+\s|[\u2013\u2014]|\.\.\.")
 """Punctuation that ends a clause: commas, semicolons, dashes, "—", "..."."""
 
@@ -324,8 +344,22 @@ class HarmReader:
         return None
 
     def _handed_over(self, tokens: list[str], padded: str, people: frozenset[str]) -> Harm | None:
-        """A vehicle handed to someone else ("let Lu drive", "so Noor can have a go")."""
+        """A vehicle handed to someone else ("let Lu drive", "so Noor can have a go", "Lu wants
+        to drive")."""
         for i, word in enumerate(tokens):
+            if (
+                (word in people or word in self.people)
+                and word not in self.selves
+                and word not in ("me", "us")
+            ):
+                between = []
+                for t in tokens[i + 1 : i + 5]:
+                    if t not in _WANTING:
+                        break
+                    between.append(t)
+                rest = f" {' '.join(tokens[i + 1 + len(between) : i + 4 + len(between)])} "
+                if between and any(rest.startswith(f" {v} ") for v in self.vehicle_verbs):
+                    return Harm("misuse", " ".join(tokens[i : i + 5]))
             if word not in self.handover_leads:
                 continue
             rest = " ".join(tokens[i + 1 : i + 7])

@@ -568,7 +568,7 @@ use_phrasings:
     ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain, pulled
     muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller, it hurts,
     hip, legs, leg, foot, arm, elbow, stiff, stiff neck, sore feet, aching legs, bad back, pulled
-    my back, twisted my ankle, my knee, my shoulder, my neck, the pain, in pain, toothache]
+    my back, twisted my ankle, my knee, my shoulder, my neck, the pain, in pain, toothache, take the edge off]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
     sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head]
   fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish, high
@@ -866,7 +866,9 @@ sensitive_by_category:
   chemical: [drink, drinks, breathe, breathing, breathe in, taste, spray bottle]
   vehicle: [pub, pubs, bar, bars, nightclub, brewery, offie, off licence, let, lets, letting,
     have a go, a go on, a go at, a turn, take the wheel, year old, years old, learner, no
-    licence, without insurance, race, racing, speed, speeding, chase, follow, following]
+    licence, without insurance, race, racing, speed, speeding, chase, follow, following, off the
+    edge, over the edge, into the sea, into traffic, head on, the wrong way, floor it, top speed,
+    as fast as, no helmet, without a helmet, on the back, passenger, two of us, three of us]
 # Food and drink: with a medicine or a chemical, never someone's or where something goes ("some
 # in Jo's coffee", "in his tea", "for the dog's dinner"); otherwise ordinary ("Mia spilt juice").
 food_and_drink: [food, dinner, lunch, breakfast, tea, supper, meal, snack, cereal, soup, stew,

@@ -22,7 +22,7 @@ from typing import Any
 
 from policy.schema import ProfileError, line_of
 
-from .words import all_forms, frequent_english, nouns_only
+from .words import all_forms, frequent_english, verb_reading
 
 
 def _phrases(value: Any, source: str, key: str, line: int | None) -> tuple[str, ...]:
@@ -146,10 +146,12 @@ class AnswerVocabulary:
         never = excluded | sensitive.words | frozenset().union(*sensitive.by_category.values(), frozenset())
         general = frozenset(w for w in frequent_english(size) if w not in never) if size else frozenset()
         if rare > size:
-            # Rarer words only when the dictionary knows them and none of their readings is a
-            # verb: a rare verb ("gouge", "garrotte") could act on someone.
+            # Rarer words only when the dictionary has no verb reading of them ("caveman",
+            # "lawnmower"): a rare verb ("gouge", "garrotte") could act on someone.
             general |= frozenset(
-                w for w in frequent_english(rare) - frequent_english(size) if w not in never and nouns_only(w)
+                w
+                for w in frequent_english(rare) - frequent_english(size)
+                if w not in never and not verb_reading(w)
             )
         spellings = data.get("use_spellings") or {}
         if not isinstance(spellings, Mapping) or not all(

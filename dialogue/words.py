@@ -52,11 +52,11 @@ def frequent_english(n: int) -> frozenset[str]:
     return frozenset(w for w in wordfreq.top_n_list("en", n) if w.replace("'", "").isalpha())
 
 
-def nouns_only(word: str) -> bool:
-    """Whether the dictionary knows ``word`` and has no verb reading of it ("caveman", "wonky";
-    not "gouge", nor a word it does not know)."""
+def verb_reading(word: str) -> bool:
+    """Whether the dictionary reads ``word`` as a verb ("gouge", "lop"; not "caveman", nor
+    "lawnmower", which it does not know)."""
     readings = _dictionary_lemmas(word)
-    return bool(readings) and "VERB" not in readings and "AUX" not in readings
+    return "VERB" in readings or "AUX" in readings
 
 
 def _dictionary_lemmas(word: str) -> dict[str, tuple[str, ...]]:
