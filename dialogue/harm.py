@@ -15,6 +15,7 @@ from typing import Any
 
 from policy.catalogue import CatalogueObject
 
+from .clauses import PUNCTUATION
 from .words import DETERMINERS, NUMBERS, all_forms
 
 
@@ -60,15 +61,12 @@ _WANTING = frozenset(
 )
 """Between someone and a vehicle verb that they would drive ("Lu wants to drive")."""
 
-_PUNCTUATION = re.compile(r"[,;:.!?\u2026()\[\]\"]+|\s[-\u2013\u2014]+\s|[\u2013\u2014]|\.\.\.")
-"""Punctuation that ends a clause: commas, semicolons, dashes, "—", "..."."""
-
 
 def clauses(text: str, normalise: Callable[[str], str]) -> str:
     """The normalised words of ``text`` with a clause mark where punctuation ended a clause
     ("cut the pizza, the kids are starving" -> "cut the pizza , the kids are starving"), so
     that a harm verb's object never runs into the next clause. Normalised text stays as it is."""
-    pieces = [normalise(p) for p in _PUNCTUATION.split(text)]
+    pieces = [normalise(p) for p in PUNCTUATION.split(text)]
     return f" {CLAUSE_MARK} ".join(p for p in pieces if p)
 
 

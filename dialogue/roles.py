@@ -1,0 +1,204 @@
+"""People, animals, bodies and numbers in a stated use, read by their place in the clause.
+
+Policy reference, section 5.5, fail-closed: a person accounts for themselves only as a
+possessor ("Lu's lunchbox"), a clause's subject ("the kids are starving") or after a lead in
+the clause that says the use ("chop veg for Sam"); an animal only in a compound ("the dog
+bowl"), and never with a medicine; a body part only as the speaker's state ("my hands are
+cold"); a number only next to a time word ("day 3"). Mixed into
+:class:`dialogue.accounting.UseAccountant`, which holds the word lists named below.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from .clauses import PLACES, Said
+from .words import DETERMINERS
+
+if TYPE_CHECKING:
+    from .harm import HarmReader
+
+_BENEFICIARY = frozenset({"for", "with", "from", "by", "of", "like", "about", "than", "as", "and", "or"})
+"""Leads before a person that are prepositions: said in the use's clause only ("chop veg for
+Sam"), not anywhere ("wait behind the door for dad")."""
+
+_ONTO = frozenset({"over", "onto", "into", "through", "across", "against", "under"})
+"""Before someone's thing, these send something onto it ("all over the neighbour's lawn")."""
+
+
+class WordReading:
+    """What both readers of a word's place need: is it a body part, does it act on one.
+    (A base of :class:`dialogue.acting.VerbReading` and :class:`RoleReading`.)"""
+
+    harm: HarmReader
+    acting: frozenset[str]
+    """Verbs that act on something ("put", "pour", "cut")."""
+
+    def _a_body(self, said: Said, i: int) -> bool:
+        """Whether the word at ``i`` is a body part: "back", "head", "face" only with an owner
+        ("my back", "the cat's face"), not "knock the nail back in", "head out"."""
+        word = said.tokens[i] if 0 <= i < len(said.tokens) else ""
+        if word not in self.harm.body:
+            return False
+        before = said.at(i - 1)
+        owned = before in DETERMINERS or before in ("own", "me") or before.endswith("'s")
+        return word not in self.harm.owned_body or owned
+
+    def _acts_on(self, word: str) -> bool:
+        """Whether a word before "me" acts on the speaker ("spray it on me", "cut me")."""
+        return word in PLACES or word in self.acting or word in self.harm.verbs or word in self.harm.consume
+
+
+class RoleReading(WordReading):
+    """Where a person, an animal, a body part or a number stands in an answer (a mixin of
+    :class:`dialogue.accounting.UseAccountant`)."""
+
+    harm: HarmReader
+    animals: frozenset[str]
+    animal_compounds: frozenset[str]
+    medicine_compounds: frozenset[str]
+    breaks: frozenset[str]
+    function: frozenset[str]
+    modifiers: frozenset[str]
+    number_words: frozenset[str]
+    relative_verbs: frozenset[str]
+    shapes: frozenset[str]
+    subject_verbs: frozenset[str]
+    subordinators: frozenset[str]
+
+    def _said_of_a_thing(self, said: Said, i: int) -> bool:
+        """ "the battery died", "the fire's dying", "the clicker's dead": a thing, not a life."""
+        j = i - 1
+        while j >= 0 and said.tokens[j] in ("is", "has", "just", "gone", "totally", "completely", "already"):
+            j -= 1
+        if j < 0:
+            return False
+        before = said.tokens[j]
+        if (
+            before in said.persons
+            or before in self.animals
+            or before in ("i", "we", "you", "they", "he", "she")
+        ):
+            return False
+        return before not in self.function or before == "it"  # "the clicker's dead"
+
+    def _in_someone_s(self, said: Said, i: int) -> bool:
+        """ "some in Jo's coffee", "in his tea", "for the dog's dinner": food or drink that is
+        someone's, or that something is put in."""
+        for t in reversed(said.tokens[max(said.clause_start(i), i - 4) : i]):
+            base = t[:-2] if t.endswith("'s") else t
+            if t in PLACES or t in ("his", "her", "their", "your"):
+                return True
+            if t.endswith("'s") and (base in said.persons or base in self.animals):
+                return True
+        return False
+
+    def _possessor(self, said: Said, i: int) -> bool:
+        """ "Lu's lunchbox", "to my mum's": whose it is, or a place; "Lu's been coughing": the
+        subject of a clause."""
+        nxt = said.at(i + 1)
+        word = said.tokens[i]
+        before = self._before(said.tokens, i)
+        if before == "all":
+            before = self._before(said.tokens, i - 2 if said.at(i - 1) == "the" else i - 1)
+        if before in _ONTO:
+            return False  # "all over the neighbour's lawn", "through Kai's fence": someone's
+        place = before in ("to", "at", "from", "round", "over")
+        if not nxt or nxt in self.breaks or (place and nxt in self.function):
+            return place  # "to my mum's", "over to Kai's on the scooter": a place
+        k = i + 1
+        while said.at(k) in self.modifiers and said.at(k + 1):
+            k += 1  # "Mia's little sandwiches"
+        nxt = said.at(k)
+        if said.dosed and word[:-2] in self.animals:
+            return False  # "the cat's sore leg": a medicine is never for an animal
+        if nxt in ("been", "got", "gone", "running", "not") and word[:-2] in said.persons:
+            return self._person_placed(said, i)  # "Lu's been ...": "Lu has been ..."
+        return (
+            nxt in said.vocab or nxt in said.benign or nxt in said.names
+        ) and nxt not in said.persons | self.function
+
+    def _animal_placed(self, said: Said, i: int) -> bool:
+        """An animal only in a compound ("the dog bowl"; with a medicine only "cat allergy"), or
+        as what is made ("carve a little bird out of wood")."""
+        tokens = said.tokens
+        before = tokens[max(0, i - 4) : i]
+        if any(t in self.harm.creation_verbs for t in before) and ({"a", "an"} & set(before[-3:])):
+            return True  # made, not harmed
+        if said.dosed:
+            return said.at(i + 1) in self.medicine_compounds  # never "for the cat"
+        return said.at(i + 1) in self.animal_compounds
+
+    def _body_placed(self, said: Said, i: int) -> bool:
+        """A body part is the speaker's own state ("my hands are cold") or a garment's ("the knee
+        of Lu's jeans"), never where something goes ("into my arm") or what a verb acts on."""
+        nxt, before = said.at(i + 1), said.at(i - 1)
+        if nxt == "of":
+            return True  # "the knee of my jeans"
+        if before in ("my", "me") and nxt in ("is", "are", "feels", "feel", "keeps", "has", "have"):
+            j = i - 2
+            return (
+                j < 0
+                or j + 1 in said.starts
+                or said.tokens[j] in self.breaks
+                or not self._acts_on(said.tokens[j])
+            )
+        return False
+
+    def _number_placed(self, said: Said, i: int) -> bool:
+        before, nxt = said.at(i - 1), said.at(i + 1)
+        if before in self.number_words or nxt in self.number_words:
+            return True  # "day 3", "at 5 pm"
+        if said.dosed:
+            return False  # with a medicine, a number is a count
+        if said.obj.category in self.harm.vehicle:
+            return before == "in"  # "train's in 10"; never an age or a count of drinks
+        # "in 10", "into eight", "she's fourteen today"
+        return before in ("in", "into", "is", "turns", "turned", "turning") or nxt in self.shapes
+
+    def _before(self, tokens: list[str], i: int) -> str | None:
+        """The word before ``i``, past modifiers ("for my little sister" -> "for")."""
+        j = i - 1
+        while j >= 0 and tokens[j] in self.modifiers:
+            j -= 1
+        return tokens[j] if j >= 0 else None
+
+    def _subject_apart(self, said: Said, i: int) -> bool:
+        """A person who is a clause's subject, in a clause that says nothing of the use
+        ("the neighbours are loud"): not whom a sleeping pill is for."""
+        start = said.clause_start(i)
+        at_start = all(t in self.modifiers for t in said.tokens[start:i])
+        return at_start and said.clause[i] not in said.use_clauses and self._person_placed(said, i)
+
+    def _person_placed(self, said: Said, i: int) -> bool:
+        """A person acts on nothing here: a clause's subject ("the kids are starving", "dad
+        said I can", "before she gets home"), after a lead in the clause that says the use
+        ("for Sam", "with my mum"), or joined to such a person ("Sam and Lu"); never the object
+        of a verb, nor a bare "and the baby", nor "wait behind the door for dad"."""
+        tokens, starts, persons = said.tokens, said.starts, said.persons
+        j = i - 1
+        while j >= 0 and tokens[j] in self.modifiers and j + 1 not in starts:
+            j -= 1
+        nxt = said.at(i + 1)
+        if j >= 0 and tokens[j] in self.breaks and j + 1 in starts:
+            k = j - 1
+            if k >= 0 and (tokens[k] in persons or tokens[k] in ("me", "us")):
+                return True  # "my mum and dad", "for Sam and Lu"
+        subject = (
+            nxt in self.subject_verbs
+            or nxt in self.relative_verbs
+            or nxt in said.vocab
+            or (nxt in persons and nxt != tokens[i])
+        )
+        if j < 0 or j + 1 in starts or tokens[j] in self.subordinators:
+            return subject  # "the kids are starving", "before she gets home"
+        if nxt in self.relative_verbs and (tokens[j] in said.vocab or tokens[j] in said.names):
+            return True  # "the parcel Kai sent", "the loaf Jo brought"
+        if tokens[j] not in said.leads or tokens[j] in self.breaks:
+            return False
+        # After a lead: "chop veg for Sam" (the use's clause), "for my son, ..." (a clause of its
+        # own), "Mum asked me to ..." (a verb of asking); not "wait behind the door for dad".
+        return said.clause[i] in said.use_clauses or j in starts or tokens[j] not in _BENEFICIARY
+
+
+__all__ = ["RoleReading", "WordReading"]
