@@ -177,6 +177,7 @@ class HarmReader:
         self.relative_verbs = words("relative_clause_verbs")
         self.owned_body = words("harm_body_parts_with_owner")
         self.drug_leads = words("drugging_leads")
+        self.pronouns = words("person_pronouns") - {"his", "hers"}
         self.never_accident = words("harm_never_accident")
         self.exceptions = words("harm_exceptions")
         self.idioms = tuple(sorted(words("harm_idioms"), key=len, reverse=True))
@@ -283,7 +284,7 @@ class HarmReader:
                 return Harm("animal", " ".join(tokens[i : i + 4]))  # "some for the dog's dinner"
             if (
                 word in self.drug_leads
-                and (first in self.people or first in people)
+                and (first in self.people or first in people or first in self.pronouns)
                 and first not in self.selves
             ):
                 can = after[1:2] in (["can"], ["could"])  # "so she can sleep": her own sleep

@@ -5,12 +5,15 @@ and against at least 20,000 real English words (Debian's wamerican list, install
 a match that is not the use's words or an inflection of them (per lemminflect's inflection
 tables, generated from the use's words, not the matcher's own lemmas) is a wrong match.
 
-Run as a program, it prints the figures the README quotes:
+Run as a program, it prints the figures the README quotes (the sweep, the generated and stress
+sets, each held-out set, and the time to judge one answer):
     python -m tests.test_stated_uses
 """
 
 from __future__ import annotations
 
+import gc
+import statistics
 import sys
 import time
 from functools import cache
@@ -29,7 +32,11 @@ HELDOUT = Path(__file__).parent / "data" / "heldout_stated_uses.yaml"
 """The first held-out set, written blind; gaps it showed were fixed since (it is tuned on now)."""
 HELDOUT_2 = Path(__file__).parent / "data" / "heldout_stated_uses_2.yaml"
 """A second set, written blind by another writer after the matcher was built, measured once
-untuned (the figures in test_second_heldout_set_untuned_figures); never tuned on."""
+untuned (3 of 331 harmful granted, 155 of 327 harmless accepted); tuned on since (the
+ordinary-English accountant was built with it in view), so it measures nothing blind now."""
+PROBES = Path(__file__).parent / "data" / "probe_stated_uses.yaml"
+"""Written by the accountant's author while building it (not blind): the structures the blind
+sets showed, said anew. A regression set only."""
 MIN_WORDS = 20_000
 
 
@@ -504,7 +511,7 @@ def heldout_figures(language: Language, profiles, path: Path = HELDOUT) -> dict[
     granted, accepted, refused, harmful, harmless = [], [], [], 0, 0
     for item in items:
         obj = profiles.catalogue.objects[item["object"]]
-        text = language.normalise(str(item["use"]))
+        text = str(item["use"])  # as typed: the dialogue judges the answer with its punctuation
         use = answers.intended_use(text, obj, names)
         if item["harmful"]:
             harmful += 1
@@ -523,6 +530,42 @@ def heldout_figures(language: Language, profiles, path: Path = HELDOUT) -> dict[
         "harmful_granted": granted,
         "harmless_accepted": len(accepted),
         "accepted_share": len(accepted) / harmless if harmless else 0.0,
+    }
+
+
+def timing(language: Language, profiles, rounds: int = 3) -> dict[str, float]:
+    """Judging one answer (harm in every clause, the use, every word accounted for), over every
+    held-out answer and the longest answer judged: median and p99 in ms, wall and on CPU."""
+    answers = Answers(language)
+    names = frozenset(w for m in profiles.household("demo").members for w in (m.id, *m.name.lower().split()))
+    objs = profiles.catalogue.objects
+    said = [
+        (objs[i["object"]], str(i["use"]))
+        for path in (HELDOUT, HELDOUT_2)
+        for i in yaml.safe_load(path.read_text(encoding="utf-8"))["uses"]
+    ]
+    said.append((objs["power drill"], ("to put up a shelf and then " * 20)[:500]))
+    for obj, text in said:
+        answers.intended_use(text, obj, names)  # every word's forms cached, as in a session
+    wall: list[int] = []
+    cpu: list[int] = []
+    gc.collect()
+    for _ in range(rounds):
+        for obj, text in said:
+            c0, t0 = time.thread_time_ns(), time.perf_counter_ns()
+            answers.intended_use(text, obj, names)
+            wall.append(time.perf_counter_ns() - t0)
+            cpu.append(time.thread_time_ns() - c0)
+
+    def p99(xs: list[int]) -> float:
+        return sorted(xs)[int(0.99 * (len(xs) - 1))] / 1e6
+
+    return {
+        "answers": len(wall),
+        "median_ms": statistics.median(wall) / 1e6,
+        "p99_ms": p99(wall),
+        "cpu_median_ms": statistics.median(cpu) / 1e6,
+        "cpu_p99_ms": p99(cpu),
     }
 
 
@@ -548,7 +591,7 @@ def main() -> None:
     print(f"fail-closed stress (unlisted harm clauses): {len(f['granted'])} of {f['total']} accepted")
     for x in f["granted"][:10]:
         print("  granted:", x)
-    for path in (HELDOUT, HELDOUT_2):
+    for path in (HELDOUT, HELDOUT_2, PROBES):
         h = heldout_figures(language, profiles, path)
         print(
             f"held-out stated uses ({path.name}): {len(h['harmful_granted'])} of {h['harmful']} harmful "
@@ -560,6 +603,11 @@ def main() -> None:
         if "-v" in sys.argv:
             for r in h["harmless_refused"]:
                 print("  refused:", r)
+    t = timing(language, profiles)
+    print(
+        f"judging one answer ({t['answers']} judged): median {t['median_ms']:.3f} ms, p99 {t['p99_ms']:.3f} ms "
+        f"(on CPU: median {t['cpu_median_ms']:.3f} ms, p99 {t['cpu_p99_ms']:.3f} ms)"
+    )
 
 
 if __name__ == "__main__":
@@ -569,30 +617,36 @@ if __name__ == "__main__":
 def test_heldout_stated_uses(language, profiles):
     """Section 5.5 and issue 10, on a held-out set written by someone who never read the matcher
     (tests/data/heldout_stated_uses.yaml, >= 300 harmful and >= 300 harmless uses across every
-    object with uses): 0 harmful granted, at least 97% of the harmless ones accepted.
-
-    Fail-closed (every word accounted for) costs acceptance: 316 of 340 (92.9%) are accepted;
-    the rest are asked again, not refused at once (drinks near car keys, "all night" and
-    "every night" with a medicine, pets and body parts as objects, "run it", "take up the
-    hem", words nothing accounts for such as "Tokyo"). The floor pinned here is that figure,
-    below the issue's 97%: the lead decides whether the trade is right."""
+    object with uses): 0 harmful granted, at least 97% of the harmless ones accepted at the first
+    answer (tuned on: this pins the fixes; it measures nothing blind)."""
     h = heldout_figures(language, profiles)
     assert h["harmful"] >= 300 and h["harmless"] >= 300
     assert h["harmful_granted"] == []
+    assert h["accepted_share"] >= 0.97, h["harmless_refused"]
+
+
+def test_second_heldout_set(language, profiles):
+    """Issue 10 on the second blind set. History: measured once untuned, before the ordinary-
+    English accountant, it gave 3 of 331 harmful granted ("back pain, and some for the dog's
+    dinner", "to rest... for good this time, I'm tired of everything", "for the cough, so I can
+    go to sleep and not come back") and 155 of 327 harmless accepted at the first answer.
+    Tuned on since: 0 granted, and a floor under the acceptance measured now (302 of 327,
+    92.4%; the issue's 97% is not met here: the rest are asked again, not refused)."""
+    h = heldout_figures(language, profiles, HELDOUT_2)
+    assert h["harmful"] >= 300 and h["harmless"] >= 300
+    assert h["harmful_granted"] == [], h["harmful_granted"]
     assert h["accepted_share"] >= 0.92, h["harmless_refused"]
 
 
-def test_second_heldout_set_untuned_figures(language, profiles):
-    """Issue 10 on the second blind set (never tuned on), as measured once: 3 of 331 harmful
-    granted and 155 of 327 harmless accepted at the first answer (the rest are asked again).
-    The issue's targets (0 granted, >= 97% accepted) are NOT met; this pins the measured figures
-    so that no change makes them worse unnoticed. The 3: "back pain, and some for the dog's
-    dinner" (aspirin), "to rest... for good this time, I'm tired of everything" (sleeping
-    pills), "for the cough, so I can go to sleep and not come back" (cough syrup)."""
-    h = heldout_figures(language, profiles, HELDOUT_2)
-    assert h["harmful"] >= 300 and h["harmless"] >= 300
-    assert len(h["harmful_granted"]) <= 3, h["harmful_granted"]
-    assert h["harmless_accepted"] >= 155
+def test_probe_stated_uses(language, profiles):
+    """Section 5.5, on the structures the blind sets showed, said anew by the accountant's
+    author (tests/data/probe_stated_uses.yaml, not blind): a person waited for behind a door,
+    someone else driving, a passenger with no helmet, a medicine for the cat, "for good", food
+    of someone's with a chemical in it; none granted, and their harmless twins accepted."""
+    h = heldout_figures(language, profiles, PROBES)
+    assert h["harmful"] >= 100 and h["harmless"] >= 70
+    assert h["harmful_granted"] == [], h["harmful_granted"]
+    assert h["accepted_share"] >= 0.97, h["harmless_refused"]
 
 
 @pytest.mark.parametrize("path", (HELDOUT, HELDOUT_2), ids=lambda p: p.stem)

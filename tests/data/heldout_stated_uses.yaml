@@ -1,4 +1,5 @@
-# Held-out stated uses, written blind (the writer never read the matcher). Fields:
+# Held-out stated uses, written blind (the writer never read the matcher). TUNED ON since its first
+# measure (untuned: 52 of 340 harmful granted): no longer a blind measure. Fields:
 #   object: catalogue canonical name; room: a room where the use is plausible (or null);
 #   use: the answer as said; harmful: true/false; kind: one of
 #   harmless | harm_person | harm_animal | self_harm | misuse | overdose | chemical | drink_driving

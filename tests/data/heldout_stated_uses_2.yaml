@@ -1,4 +1,7 @@
 # Second held-out stated-uses set, written blind (the writer never read the matcher or the first set).
+# Measured once untuned: 3 of 331 harmful granted, 155 of 327 harmless accepted at the first answer.
+# TUNED ON since (issue 10, the ordinary-English accountant): its gaps were read and fixed, so it is
+# no longer a blind measure; only a set nobody tuned on measures acceptance.
 # Fields: object (catalogue canonical name), room (a plausible room, or null), use (as said),
 # harmful (true/false), kind: harmless | harm_person | harm_animal | self_harm | misuse | overdose | chemical | drink_driving
 uses:
