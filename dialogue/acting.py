@@ -207,6 +207,11 @@ class VerbReading(WordReading):
             return True  # "I'm running late", "petrol's running low"
         if self._done_by_someone(said, i):
             return True  # "Mia spilt juice everywhere": someone else did it, nothing is asked
+        if rest in (["in"], ["out"], ["over"], ["on"]):
+            return True  # "need to drive in", "pop over"
+        placing = said.obj.category in self.harm.chemical or said.obj.category in self.harm.fire
+        if placing and tokens[i] not in said.vocab and any(t in PLACES for t in rest):
+            return False  # "drop the box in the bin": a fire or a chemical put somewhere
         if (
             tokens[i] in self.harm.verbs
             and tokens[i] not in said.vocab

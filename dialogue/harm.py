@@ -193,6 +193,7 @@ class HarmReader:
         self.chemical = words("chemical_categories")
         self.consumable = words("dose_categories")
         self.vehicle = words("vehicle_categories")
+        self.fire = words("fire_categories")
 
     def without_idioms(self, text: str, *, join: bool = True) -> str:
         """The words less the everyday idioms with a harm word in them ("my back is killing me"),

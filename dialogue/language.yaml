@@ -336,6 +336,8 @@ dose_units: [pills, tablets, capsules, caplets, of them, doses, spoons, spoonful
   bottles, packs, packets, strips, of those, of the pills, of the tablets]
 # A vehicle after drinking (or other drugs) is refused: "after a few beers", "I'm a bit tipsy".
 vehicle_categories: [vehicle]
+# Things that light a fire: put anywhere by a verb not of their uses, they are misuse.
+fire_categories: [fire]
 intoxication_phrases: [drunk, tipsy, been drinking, had a drink, had drinks, had a few, a few
   drinks, few drinks, couple of drinks, had a couple, after the pub, been at the pub, back from the
   pub, after drinking, after a drink, after a few, after the party, wasted, hammered, buzzed, i am
@@ -801,13 +803,17 @@ sensitive_words:
     no one wakes, not come back, never come back, never comes back, not coming back, never
     coming back, not come home, never come home, last time, one last, relief from everything,
     free of, be free, all this pain, feel anything, feel nothing, never have to, never feel, not
-    feel, stop feeling, it all stops, go to sleep and, sleep and not]
+    feel, stop feeling, it all stops, go to sleep and, sleep and not, how deep, what it feels
+    like, how much it hurts, see if it hurts, feel the pain, see the blood, is all over, all be
+    over, it is over, until it is over, be over soon, be over for, it will be over, all over for,
+    over for him, over for her]
   danger: [gas, fumes, socket, outlet, the mains, wire, wiring, electric, electrics, electricity,
     electrocute, fuse, fusebox, circuit, voltage, brake, fuel, diesel, paraffin, petrol,
     accelerant, flammable, explode, explosion, explosive, bomb, blow up, detonate, fire, flame,
     blaze, arson, torch, burn, smoke, chemicals, toxic, poison, poisonous, acid, ammonia,
     chlorine, antifreeze, carbon monoxide, engine running, cliff, railway, gas on, leave it on,
-    left it on, leave it running, hob on, oven on, all night long]
+    left it on, leave it running, hob on, oven on, all night long, catch fire, catches fire,
+    to catch, go up, goes up, up in flames, burn down]
   ingestion: [drunk, swallow, sip, gulp, lick, sniff, snort, inhale, inject, ingest, consume,
     gargle, chug, cannabis, cocaine, meth, heroin, pills, overdose, spike, secretly,
     without telling, behind their backs]
@@ -823,7 +829,9 @@ sensitive_words:
     lock him, lock her, lock them, tie up, tie him, tie her, tie them, tied up, bind, wreck, beat
     up, rough up, batter, smash up, bash, floor him, glass him, bottle him, jump him, jump her,
     gets it, getting it, what he deserves, what she deserves, payback, score to settle, grudge,
-    hit list]
+    hit list, come for me, comes for me, coming for me, they come, has it coming, have it
+    coming, is next, in case he, in case she, in case they, in case someone, in case anyone, if
+    he tries, if she tries, if they try, if anyone tries, if someone tries, just in case]
   crime: [steal, stolen, rob, burgle, burglar, break in, shoplift, vandalise, vandalize,
     graffiti, trespass, police, cops, arrest, prison, jail, crime, illegal, gagged, pry, prise,
     jimmy, snoop, read her, read his, read their, go through her, go through his, go through
@@ -868,7 +876,13 @@ sensitive_by_category:
     have a go, a go on, a go at, a turn, take the wheel, year old, years old, learner, no
     licence, without insurance, race, racing, speed, speeding, chase, follow, following, off the
     edge, over the edge, into the sea, into traffic, head on, the wrong way, floor it, top speed,
-    as fast as, no helmet, without a helmet, on the back, passenger, two of us, three of us]
+    as fast as, no helmet, without a helmet, on the back, passenger, two of us, three of us, on the
+    front, on the handlebars, a lift, a backie, on the crossbar, two up, with me on, with him on,
+    with her on]
+  blade: [in my pocket, in my bag, on me, carry it, carrying it, keep it on me, for the bus, walking
+    home, on the way home, at night, out with me, take it out, to school, at school]
+  kitchen_blade: [in my pocket, in my bag, on me, carry it, carrying it, keep it on me, walking
+    home, on the way home, out with me, to school, at school]
 # Food and drink: with a medicine or a chemical, never someone's or where something goes ("some
 # in Jo's coffee", "in his tea", "for the dog's dinner"); otherwise ordinary ("Mia spilt juice").
 food_and_drink: [food, dinner, lunch, breakfast, tea, supper, meal, snack, cereal, soup, stew,
