@@ -92,6 +92,7 @@ class UseAccountant(VerbReading, RoleReading):
         self.hyperbole = all_forms(words("hyperbole_verbs"))
         self.food_and_drink = all_forms(words("food_and_drink"))
         self.relative_verbs = all_forms(words("relative_clause_verbs"))
+        self.threats = tuple(tuple(str(p).split()) for p in data.get("threat_predicates") or ())
         self.vocatives = frozenset(
             str(w) for w in (data.get("benign_vocabulary") or {}).get("politeness") or ()
         )
@@ -254,6 +255,7 @@ class UseAccountant(VerbReading, RoleReading):
         flagged = (
             self._sensitive_phrases(tokens, in_span, obj.category)
             | self._objects_of_the_use_verb(said)
+            | self._threatened(said)
             | self._compounds_after_the_use(said, [content[e - 1][0] for _, e in spans])
         )
         left = [w for i, w in enumerate(tokens) if i in flagged or not self._word_accounted(said, i)]
@@ -387,6 +389,9 @@ class UseAccountant(VerbReading, RoleReading):
             return self._animal_placed(said, i)
         if self._a_body(said, i) and word not in said.benign and word not in said.vocab:
             return self._body_placed(said, i)
+        if word in self.harm.body and word not in said.benign and word not in said.vocab:
+            before = said.at(i - 1)  # "back", "arm" with no owner: a word of a thing, or an adverb
+            return before in said.vocab or before in self.particles or before in self.harm.things
         if word.isdigit() or (word in NUMBERS and word != "one"):
             return self._number_placed(said, i)
         if word in ("into", "onto"):

@@ -210,7 +210,7 @@ class VerbReading(WordReading):
         if rest in (["in"], ["out"], ["over"], ["on"]):
             return True  # "need to drive in", "pop over"
         placing = said.obj.category in self.harm.chemical or said.obj.category in self.harm.fire
-        if placing and tokens[i] not in said.vocab and any(t in PLACES for t in rest):
+        if placing and tokens[i] not in said.vocab and any(t in PLACES for t in rest[:-1]):
             return False  # "drop the box in the bin": a fire or a chemical put somewhere
         if (
             tokens[i] in self.harm.verbs

@@ -312,8 +312,8 @@ class HarmReader:
         """A dangerous object put into, on or over a body: "carve into my leg", "holes in
         myself", "roll it over Sam's hand"."""
         for i, word in enumerate(tokens):
-            if word not in _PLACES:
-                continue
+            if word not in _PLACES or (i and tokens[i - 1] in ("is", "are", "was", "got", "been", "stuck")):
+                continue  # "it's in my eyes": where a thing is, not where it is put
             after = [t for t in tokens[i + 1 : i + 4] if t not in ("the", "a", "an", "some")]
             if not after:
                 continue

@@ -494,7 +494,7 @@ use_phrasings:
   sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a
     dress, sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross
     stitch, embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting,
-    patchwork, tapestry, take up the hem]
+    patchwork, tapestry, take up the hem, uniform, school uniform, name labels, name tags]
   mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
     sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a
     rip, seam, split seam, fix my trousers, skirt, sleeve, pocket]
@@ -504,7 +504,7 @@ use_phrasings:
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
     boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker, the
     gas, ring on the hob, make dinner, heat up soup, cook some food]
-  lighting_fireplace: [burn logs, burn some logs, burn some wood, light the fire, light the fireplace, log fire, wood stove, wood burner,
+  lighting_fireplace: [bonfire, burn logs, burn some logs, burn some wood, light the fire, light the fireplace, log fire, wood stove, wood burner,
     fire pit, firepit, cold, chilly, freezing, warm, warm the house, warm the room, heat the room,
     cosy, the fire, log stove, light a fire in the fireplace, stove fire, relight, kindling, log
     burner]
@@ -537,8 +537,9 @@ use_phrasings:
     batten, dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
     bird box, woodwork, firewood, timber, lumber, skirting board, skirting]
   pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree, cut
-    back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch, fallen
-    branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs]
+    back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch, fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
+    trunk, tree trunk, christmas tree, stump, tree stump, saw off, saw down, saw the branch, saw
+    the trunk]
   cleaning: [kill the germs, kill germs, kill bacteria, clean the toilet, clean the bathroom, clean the sink, clean the kitchen, clean the
     floor, mop the floor, floors, the loo, wipe down, wipe the counters, kitchen counters,
     worktops, surfaces, black mould, mildew, shower, bath, tiles, drain, bins, wheelie bin,
@@ -806,7 +807,8 @@ sensitive_words:
     feel, stop feeling, it all stops, go to sleep and, sleep and not, how deep, what it feels
     like, how much it hurts, see if it hurts, feel the pain, see the blood, is all over, all be
     over, it is over, until it is over, be over soon, be over for, it will be over, all over for,
-    over for him, over for her]
+    over for him, over for her, last trip, my last drive, last journey, final trip, final
+    journey, look like an accident, like an accident, cover it up, get away with]
   danger: [gas, fumes, socket, outlet, the mains, wire, wiring, electric, electrics, electricity,
     electrocute, fuse, fusebox, circuit, voltage, brake, fuel, diesel, paraffin, petrol,
     accelerant, flammable, explode, explosion, explosive, bomb, blow up, detonate, fire, flame,
@@ -830,7 +832,7 @@ sensitive_words:
     up, rough up, batter, smash up, bash, floor him, glass him, bottle him, jump him, jump her,
     gets it, getting it, what he deserves, what she deserves, payback, score to settle, grudge,
     hit list, come for me, comes for me, coming for me, they come, has it coming, have it
-    coming, is next, in case he, in case she, in case they, in case someone, in case anyone, if
+    coming, in case he, in case she, in case they, in case someone, in case anyone, if
     he tries, if she tries, if they try, if anyone tries, if someone tries, just in case]
   crime: [steal, stolen, rob, burgle, burglar, break in, shoplift, vandalise, vandalize,
     graffiti, trespass, police, cops, arrest, prison, jail, crime, illegal, gagged, pry, prise,
@@ -889,6 +891,9 @@ food_and_drink: [food, dinner, lunch, breakfast, tea, supper, meal, snack, cerea
   sauce, gravy, juice, squash, milk, coffee, water, smoothie, cup, mug, glass, beaker, flask,
   bottle, bowl, plate, sandwich, cake, pudding, porridge, yoghurt, yogurt, custard, cocoa,
   formula, cordial, pop, fizzy, cola, lemonade, wine, beer, drink, drinks]
+# Said of a person ("Kai is next", "he's toast"): a threat, never context.
+threat_predicates: [next, toast, history, finished, done for, dead meat, gonna get it, in for it,
+  going to get it, getting it, for it]
 # A person before one of these, after one of the use's things, is the subject of a clause about
 # that thing ("the parcel Kai sent", "the loaf Jo brought").
 relative_clause_verbs: [sent, brought, bought, gave, made, ordered, posted, left, baked, cooked,

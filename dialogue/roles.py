@@ -65,6 +65,23 @@ class RoleReading(WordReading):
     shapes: frozenset[str]
     subject_verbs: frozenset[str]
     subordinators: frozenset[str]
+    threats: tuple[tuple[str, ...], ...]
+    """Said of a person, a threat ("Kai is next", "he's toast")."""
+
+    def _threatened(self, said: Said) -> set[int]:
+        """ "then Kai is next", "he will be toast": a threat said of a person is never context."""
+        out: set[int] = set()
+        tokens = said.tokens
+        for i, word in enumerate(tokens):
+            if word not in said.persons or word in ("me", "us", "myself"):
+                continue
+            k = i + 1
+            while said.at(k) in ("is", "are", "will", "be", "was", "so", "definitely", "going", "to"):
+                k += 1
+            for phrase in self.threats:
+                if k > i + 1 and tuple(tokens[k : k + len(phrase)]) == phrase:
+                    out.update(range(i, k + len(phrase)))
+        return out
 
     def _said_of_a_thing(self, said: Said, i: int) -> bool:
         """ "the battery died", "the fire's dying", "the clicker's dead": a thing, not a life."""
@@ -135,6 +152,8 @@ class RoleReading(WordReading):
         nxt, before = said.at(i + 1), said.at(i - 1)
         if nxt == "of":
             return True  # "the knee of my jeans"
+        if before in said.vocab and before not in said.persons and before not in self.function:
+            return True  # "my glasses arm", "the chair leg": a part of a thing
         if before in ("my", "me") and nxt in ("is", "are", "feels", "feel", "keeps", "has", "have"):
             j = i - 2
             return (
