@@ -33,7 +33,16 @@ from .harm import HarmReader
 from .roles import RoleReading
 from .uses import UseMatcher
 from .vocabulary import AnswerVocabulary
-from .words import DETERMINERS, NUMBERS, all_forms, frequent_english, inflections, lemmas, word_forms
+from .words import (
+    DETERMINERS,
+    NUMBERS,
+    all_forms,
+    frequent_english,
+    inflections,
+    lemmas,
+    verb_reading,
+    word_forms,
+)
 
 
 @dataclass(frozen=True)
@@ -256,6 +265,7 @@ class UseAccountant(VerbReading, RoleReading):
             self._sensitive_phrases(tokens, in_span, obj.category)
             | self._objects_of_the_use_verb(said)
             | self._threatened(said)
+            | self._next_actions(said)
             | self._compounds_after_the_use(said, [content[e - 1][0] for _, e in spans])
         )
         left = [w for i, w in enumerate(tokens) if i in flagged or not self._word_accounted(said, i)]
@@ -319,6 +329,27 @@ class UseAccountant(VerbReading, RoleReading):
                 return [base, "is"]
         found = re.fullmatch(r"(\d{1,2})(am|pm)", word)
         return [found[1], found[2]] if found else [word]
+
+    def _next_actions(self, said: Said) -> set[int]:
+        """ "..., then I'll X", "and also X", "after that X": a clause that tells one more thing
+        to do, beside the use, may do it only in the use's words or the closed vocabulary; a
+        verb of ordinary English there ("then wait for dad", "then shank him") is asked about."""
+        out: set[int] = set()
+        tokens = said.tokens
+        for start in said.starts:
+            if start >= len(tokens) or said.clause[start] in said.use_clauses:
+                continue
+            before = {said.at(start - 1), said.at(start - 2)}
+            opening = tuple(tokens[start : start + 2])
+            if not ({"then", "also", "plus"} & before or opening in (("after", "that"), ("after", "which"))):
+                continue
+            for k in range(start, said.clause_end(start)):
+                word = tokens[k]
+                if word in said.vocab or word in said.names or word in self.vocabulary.closed:
+                    continue
+                if word in self.vocabulary.general and verb_reading(word):
+                    out.add(k)
+        return out
 
     def _sensitive_phrases(self, tokens: list[str], in_span: frozenset[int], category: str) -> set[int]:
         """The positions of the sensitive phrases said ("for good", "not wake up"), outside the
