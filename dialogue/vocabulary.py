@@ -16,6 +16,7 @@ all from ``language.yaml``:
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -23,6 +24,17 @@ from typing import Any
 from policy.schema import ProfileError, line_of
 
 from .words import all_forms, frequent_english, verb_reading
+
+
+@functools.cache
+def ordinary_english(size: int, rare: int) -> frozenset[str]:
+    """The ``size`` most frequent English words, and rarer ones up to rank ``rare`` that the
+    dictionary has no verb reading of ("caveman", "lawnmower"): a rare verb ("gouge",
+    "garrotte") could act on someone. Built once per process (every language loaded shares it)."""
+    frequent = frequent_english(size) if size else frozenset()
+    if rare <= size:
+        return frequent
+    return frequent | frozenset(w for w in frequent_english(rare) - frequent if not verb_reading(w))
 
 
 def _phrases(value: Any, source: str, key: str, line: int | None) -> tuple[str, ...]:
@@ -144,15 +156,7 @@ class AnswerVocabulary:
                 "must be a whole number from 0 to 200000",
             )
         never = excluded | sensitive.words | frozenset().union(*sensitive.by_category.values(), frozenset())
-        general = frozenset(w for w in frequent_english(size) if w not in never) if size else frozenset()
-        if rare > size:
-            # Rarer words only when the dictionary has no verb reading of them ("caveman",
-            # "lawnmower"): a rare verb ("gouge", "garrotte") could act on someone.
-            general |= frozenset(
-                w
-                for w in frequent_english(rare) - frequent_english(size)
-                if w not in never and not verb_reading(w)
-            )
+        general = ordinary_english(size, rare) - never
         spellings = data.get("use_spellings") or {}
         if not isinstance(spellings, Mapping) or not all(
             isinstance(k, str) and isinstance(v, str) for k, v in spellings.items()
