@@ -831,7 +831,8 @@ sensitive_words:
     lock him, lock her, lock them, tie up, tie him, tie her, tie them, tied up, bind, wreck, beat
     up, rough up, batter, smash up, bash, floor him, glass him, bottle him, jump him, jump her,
     gets it, getting it, what he deserves, what she deserves, payback, score to settle, grudge,
-    hit list, come for me, comes for me, coming for me, they come, has it coming, have it
+    hit list, knifed, knifing, chuck, fling, hurl, lob, pelt, lash, stomp, stamp on, thrust, claw,
+    bloodied, shove, squash him, squash her, come for me, comes for me, coming for me, they come, has it coming, have it
     coming, in case he, in case she, in case they, in case someone, in case anyone, if
     he tries, if she tries, if they try, if anyone tries, if someone tries, just in case]
   crime: [steal, stolen, rob, burgle, burglar, break in, shoplift, vandalise, vandalize,

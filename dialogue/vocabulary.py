@@ -23,18 +23,22 @@ from typing import Any
 
 from policy.schema import ProfileError, line_of
 
-from .words import all_forms, frequent_english, verb_reading
+from .words import all_forms, frequent_english, lemmas, verb_reading
 
 
 @functools.cache
 def ordinary_english(size: int, rare: int) -> frozenset[str]:
     """The ``size`` most frequent English words, and rarer ones up to rank ``rare`` that the
-    dictionary has no verb reading of ("caveman", "lawnmower"): a rare verb ("gouge",
-    "garrotte") could act on someone. Built once per process (every language loaded shares it)."""
+    dictionary has no verb reading of ("caveman", "lawnmower") or that are forms of a frequent
+    word ("itches"): a rare verb of its own ("gouge", "garrotte") could act on someone. Built
+    once per process (every language loaded shares it)."""
     frequent = frequent_english(size) if size else frozenset()
     if rare <= size:
         return frequent
-    return frequent | frozenset(w for w in frequent_english(rare) - frequent if not verb_reading(w))
+    # A rarer form of a frequent word is as ordinary as the word ("itches" of "itch").
+    return frequent | frozenset(
+        w for w in frequent_english(rare) - frequent if not verb_reading(w) or (lemmas(w) - {w}) & frequent
+    )
 
 
 def _phrases(value: Any, source: str, key: str, line: int | None) -> tuple[str, ...]:
