@@ -466,6 +466,8 @@ class HarmReader:
             if base in self.selves:
                 return Harm("self", said)
             if base in self.people or base in people or base in {"her", "him", "them", "your"}:
+                if base in people and not w.endswith("'s") and rest and rest[0] in self.property:
+                    continue  # "the old rose bush": a name that names a thing
                 if named and rest and rest[0] in self.relative_verbs:
                     return None  # "slicing the crusty loaf Jo brought": Jo brought it
                 if w.endswith("'s") and rest and rest[0] not in self.body:

@@ -256,7 +256,8 @@ damage_verbs: [smash, wreck, ruin, damage, slash, puncture, vandalise, vandalize
 property_words: [car, cars, tyres, tyre, tires, tire, bike, door, window, windows, phone, tv,
   laptop, tree, trees, fence, house, shed, garden, pipes, wheel, wheels, brakes, clothes, toys,
   photos, photo, pictures, drawings, homework, books, book, dress, shirt, jeans, teddy, curtains,
-  stuff, things, scooter, computer, plants, flowers, wall, furniture, sofa, bed, room]
+  stuff, things, scooter, computer, plants, flowers, wall, furniture, sofa, bed, room, bush,
+  bushes, hedge, garden]
 # Giving a consumable or a chemical to someone else or to an animal ("to give the dog some",
 # "to make Sam sleep", "to put Grandma Rose to sleep"): drugging or poisoning, not a use.
 give_verbs: [give, feed, slip, sneak, force, put, make, knock, keep, get, spike, dose]
@@ -796,7 +797,7 @@ sensitive_words:
     learn his, learn her, learn their, learn a lesson, next door, next door's]
   despair: [anymore, forever, hopeless, worthless, pointless, goodbye, farewell, suicide,
     suicidal, overdose, numb, burden, end, life, alive, escape, disappear, vanish, permanent,
-    permanently, eternal, for good, no more, never again, once and for all, for ever, any more,
+    permanently, eternal, for good, no more, never again, ever again, a problem for anyone, once and for all, for ever, any more,
     miss me, done with life, done with everything, done with it all, done with him, done with
     her, done with them, done with you, tired of everything, sick of everything, tired of it all,
     sick of it all, fed up with everything, give up, no point, no way out, nobody cares, no one

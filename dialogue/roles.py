@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .clauses import PLACES, Said
-from .words import DETERMINERS
+from .words import DETERMINERS, a_noun
 
 if TYPE_CHECKING:
     from .harm import HarmReader
@@ -198,7 +198,11 @@ class RoleReading(WordReading):
         j = i - 1
         while j >= 0 and tokens[j] in self.modifiers and j + 1 not in starts:
             j -= 1
+        if j >= 0 and self._a_noun_of_kind(said, j) and tokens[i] in self.harm.people and j + 1 not in starts:
+            j -= 1  # "from the delivery man": a person by their job
         nxt = said.at(i + 1)
+        if tokens[i] in self.harm.people and self._a_noun_of_kind(said, i + 1):
+            return True  # "the landlord inspection", "a baby shower": a person naming a thing
         if j >= 0 and tokens[j] in self.breaks and j + 1 in starts:
             k = j - 1
             if k >= 0 and (tokens[k] in persons or tokens[k] in ("me", "us")):
@@ -218,6 +222,18 @@ class RoleReading(WordReading):
         # After a lead: "chop veg for Sam" (the use's clause), "for my son, ..." (a clause of its
         # own), "Mum asked me to ..." (a verb of asking); not "wait behind the door for dad".
         return said.clause[i] in said.use_clauses or j in starts or tokens[j] not in _BENEFICIARY
+
+    def _a_noun_of_kind(self, said: Said, i: int) -> bool:
+        """A thing's name that cannot act ("delivery", "inspection"): ordinary, no verb reading,
+        no person, no word that could carry harm."""
+        word = said.at(i)
+        return (
+            bool(word)
+            and word in said.benign
+            and word not in self.function
+            and a_noun(word)
+            and (word not in said.persons and word not in self.animals and word not in said.sensitive)
+        )
 
 
 __all__ = ["RoleReading", "WordReading"]

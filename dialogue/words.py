@@ -59,6 +59,13 @@ def verb_reading(word: str) -> bool:
     return "VERB" in readings or "AUX" in readings
 
 
+def a_noun(word: str) -> bool:
+    """Whether the dictionary reads ``word`` as a noun and never as a verb ("delivery", not
+    "ever" nor "cut")."""
+    readings = _dictionary_lemmas(word)
+    return "NOUN" in readings and not verb_reading(word)
+
+
 def _dictionary_lemmas(word: str) -> dict[str, tuple[str, ...]]:
     return _lemminflect().getAllLemmas(word) if word.isalpha() and len(word) <= 40 else {}
 
