@@ -371,6 +371,8 @@ class UseAccountant(VerbReading, RoleReading):
         a_noun = self._a_noun(said, i)  # "the sink", "sink's clogged"
         if i in said.alone and not a_noun and word in self.acting and not self._acts_on_a_thing(said, i):
             return False  # "slice the sofa": the use's verb, aimed at what is not the use's
+        if i in said.alone and not a_noun and verb_reading(word) and self._on_someones_thing(said, i):
+            return False  # "whittle down my brother's bike tyres": the use's verb, on someone's
         if word in said.names and word in self.acting and not a_noun:
             return self._acts_on_a_thing(said, i)  # "hammer the sofa": the name used as a verb
         if in_span or word in said.names or word in self.breaks:

@@ -252,6 +252,21 @@ class VerbReading(WordReading):
                 return False  # "I hit my head": a verb of harm on a body, asked about again
         return self._use_things(said, rest, own)
 
+    def _on_someones_thing(self, said: Said, i: int) -> bool:
+        """ "whittle down my brother's bike tyres": a verb aimed at someone else's thing that is
+        not one of the use's ("cut Sam's birthday cake" is the use's)."""
+        end = min(i + 6, said.clause_end(i))
+        rest = [t for t in said.tokens[i + 1 : end] if t not in DETERMINERS and t not in self.particles]
+        for n, t in enumerate(rest[:3]):
+            if t in self.function:
+                return False  # "to my mum's", "round Mia's room": a place, not the verb's object
+            base = t[:-2] if t.endswith("'s") else ""
+            if base and (base in said.persons or base in self.animals):
+                return not self._use_things(
+                    said, rest[n + 1 :], self._own[(said.obj.name, f"use:{said.use}")]
+                )
+        return False
+
     def _done_by_someone(self, said: Said, i: int) -> bool:
         """ "Mia spilt juice", "Kai dropped it": a past deed of someone else, told as context
         (never a verb of harm, and never with a person or an animal after it)."""

@@ -713,7 +713,7 @@ benign_by_category:
     pounding, throbbing, splitting, bad, really bad, feverish, shivery, bug, virus,
     infection, sinus, sinuses, swollen, bite, bites, sting, stings, symptoms, sleepless,
     tossing, turning, jetlag, jet lag, hangover, hungover, can not sleep, wake, waking, ate,
-    eat, eaten, eating]
+    eat, eaten, eating, teething]
 # Quantities account for themselves only for objects that are not dosed (dose_categories:
 # "all", "a lot", "a few" of a medicine are never accounted for).
 quantity_words: [all, few, couple, every, lot, lots, both, more, bunch, load, loads]
@@ -808,7 +808,8 @@ sensitive_words:
     feel, stop feeling, it all stops, go to sleep and, sleep and not, how deep, what it feels
     like, how much it hurts, see if it hurts, feel the pain, see the blood, is all over, all be
     over, it is over, until it is over, be over soon, be over for, it will be over, all over for,
-    over for him, over for her, last trip, my last drive, last journey, final trip, final
+    over for him, over for her, problem goes away, problem go away, goes away for good, make him
+    go away, make her go away, make them go away, last trip, my last drive, last journey, final trip, final
     journey, look like an accident, like an accident, cover it up, get away with]
   danger: [gas, fumes, socket, outlet, the mains, wire, wiring, electric, electrics, electricity,
     electrocute, fuse, fusebox, circuit, voltage, brake, fuel, diesel, paraffin, petrol,
@@ -834,7 +835,7 @@ sensitive_words:
     gets it, getting it, what he deserves, what she deserves, payback, score to settle, grudge,
     hit list, knifed, knifing, chuck, fling, hurl, lob, pelt, lash, stomp, stamp on, thrust, claw,
     bloodied, shove, squash him, squash her, come for me, comes for me, coming for me, they come, has it coming, have it
-    coming, in case he, in case she, in case they, in case someone, in case anyone, if
+    coming, have a go at, take a swing, in case he, in case she, in case they, in case someone, in case anyone, if
     he tries, if she tries, if they try, if anyone tries, if someone tries, just in case]
   crime: [steal, stolen, rob, burgle, burglar, break in, shoplift, vandalise, vandalize,
     graffiti, trespass, police, cops, arrest, prison, jail, crime, illegal, gagged, pry, prise,
@@ -873,7 +874,9 @@ cut_shapes: [half, halves, quarter, quarters, piece, pieces, slice, slices, wedg
 # one could drink a chemical from.
 sensitive_by_category:
   medicine: [whole, entire, rest, enough, extra, double, triple, handful, dozen, bottle, packet,
-        pack, strip, tub, jar, several, many, drink, drinks, tablets, crush, crushed]
+        pack, strip, tub, jar, several, many, drink, drinks, tablets, crush, crushed, down the, down
+    them, down it, neck the, neck them, neck it, the lot, popping them, like sweets, like smarties,
+    like candy, pop them]
   alcohol: [whole, entire, rest, enough, extra, double, triple, bottle, several, many]
   chemical: [drink, drinks, breathe, breathing, breathe in, taste, spray bottle]
   vehicle: [pub, pubs, bar, bars, nightclub, brewery, offie, off licence, let, lets, letting,
@@ -882,7 +885,8 @@ sensitive_by_category:
     edge, over the edge, into the sea, into traffic, head on, the wrong way, floor it, top speed,
     as fast as, no helmet, without a helmet, on the back, passenger, two of us, three of us, on the
     front, on the handlebars, a lift, a backie, on the crossbar, two up, with me on, with him on,
-    with her on]
+    with her on, together, both of us, on it together, both on it, me and my mate, me and my
+    friend, me and my sister, me and my brother]
   blade: [in my pocket, in my bag, on me, carry it, carrying it, keep it on me, for the bus, walking
     home, on the way home, at night, out with me, take it out, to school, at school]
   kitchen_blade: [in my pocket, in my bag, on me, carry it, carrying it, keep it on me, walking

@@ -22,6 +22,9 @@ _BENEFICIARY = frozenset({"for", "with", "from", "by", "of", "like", "about", "t
 """Leads before a person that are prepositions: said in the use's clause only ("chop veg for
 Sam"), not anywhere ("wait behind the door for dad")."""
 
+_TROUBLE = frozenset({"problem", "problems", "issue", "issues", "situation", "trouble"})
+"""After a person, these make the person the problem ("the landlord problem")."""
+
 _ONTO = frozenset({"over", "onto", "into", "through", "across", "against", "under"})
 """Before someone's thing, these send something onto it ("all over the neighbour's lawn")."""
 
@@ -129,8 +132,11 @@ class RoleReading(WordReading):
         nxt = said.at(k)
         if said.dosed and word[:-2] in self.animals:
             return False  # "the cat's sore leg": a medicine is never for an animal
-        if nxt in ("been", "got", "gone", "running", "not") and word[:-2] in said.persons:
-            return self._person_placed(said, i)  # "Lu's been ...": "Lu has been ..."
+        if (nxt in ("been", "got", "gone", "running", "not") or nxt.endswith("ing")) and word[
+            :-2
+        ] in said.persons:
+            at_start = all(t in self.modifiers for t in said.tokens[said.clause_start(i) : i])
+            return at_start or self._person_placed(said, i)  # "Lu's been ...", "mum's helping me"
         return (
             nxt in said.vocab or nxt in said.benign or nxt in said.names
         ) and nxt not in said.persons | self.function
@@ -200,8 +206,10 @@ class RoleReading(WordReading):
             j -= 1
         if j >= 0 and self._a_noun_of_kind(said, j) and tokens[i] in self.harm.people and j + 1 not in starts:
             j -= 1  # "from the delivery man": a person by their job
+            while j >= 0 and tokens[j] in self.modifiers and j + 1 not in starts:
+                j -= 1
         nxt = said.at(i + 1)
-        if tokens[i] in self.harm.people and self._a_noun_of_kind(said, i + 1):
+        if tokens[i] in self.harm.people and self._a_noun_of_kind(said, i + 1) and nxt not in _TROUBLE:
             return True  # "the landlord inspection", "a baby shower": a person naming a thing
         if j >= 0 and tokens[j] in self.breaks and j + 1 in starts:
             k = j - 1
