@@ -5,7 +5,8 @@ is accepted only when nothing else in it could be harm. Each answer is split int
 punctuation and at the clause words of ``use_clause_breaks``), and each word must be one of
 the object's use phrases said, a word of the object's own uses, the object's name, or a word
 of the answer vocabulary (``vocabulary.py``: the closed lists and ordinary English, never a
-sensitive word). Words that could act on someone are read by their place in the clause:
+sensitive word). Words that could act on someone are read by their place in the clause
+(``roles.py`` for people, animals, bodies and numbers; ``acting.py`` for verbs):
 
 - a person (a household member, a relation, a pronoun) only as a possessor ("Lu's lunchbox"),
   a clause's subject ("the kids are starving") or after a lead in the clause that says the use
