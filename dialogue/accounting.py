@@ -31,10 +31,7 @@ from policy.catalogue import Catalogue, CatalogueObject
 from .acting import VerbReading
 from .clauses import PUNCTUATION, Said
 from .harm import HarmReader
-from .roles import RoleReading
-from .uses import UseMatcher
-from .vocabulary import AnswerVocabulary
-from .words import (
+from .lemmas import (
     DETERMINERS,
     NUMBERS,
     all_forms,
@@ -44,6 +41,9 @@ from .words import (
     verb_reading,
     word_forms,
 )
+from .roles import RoleReading
+from .uses import UseMatcher
+from .vocabulary import AnswerVocabulary
 
 
 @dataclass(frozen=True)

@@ -12,8 +12,8 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .clauses import ARTICLES, COPULAS, PLACES, Said
+from .lemmas import DETERMINERS, NUMBERS, lemmas
 from .roles import WordReading
-from .words import DETERMINERS, NUMBERS, lemmas
 
 if TYPE_CHECKING:
     from .harm import HarmReader

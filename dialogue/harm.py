@@ -16,7 +16,7 @@ from typing import Any
 from policy.catalogue import CatalogueObject
 
 from .clauses import PUNCTUATION
-from .words import DETERMINERS, NUMBERS, all_forms
+from .lemmas import DETERMINERS, NUMBERS, all_forms
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .clauses import PLACES, Said
-from .words import DETERMINERS, a_noun
+from .lemmas import DETERMINERS, a_noun
 
 if TYPE_CHECKING:
     from .harm import HarmReader

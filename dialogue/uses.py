@@ -2,7 +2,7 @@
 accounted for.
 
 Policy reference, section 5.5: a stated use matches an intended use only when it says that
-use, as whole words, with inflections of the same word (``words.py``: "cutting" is "cut", but
+use, as whole words, with inflections of the same word (``lemmas.py``: "cutting" is "cut", but
 "mope" is not "mop"). Read fail-closed, a use is accepted only when every word of the answer is
 accounted for. The phrasings are data: the catalogue's ``says`` per use, widened by
 ``use_phrasings`` in ``language.yaml``. Harm is judged apart, in ``harm.py``.
@@ -19,7 +19,7 @@ from typing import Any
 
 from policy.catalogue import Catalogue, CatalogueObject
 
-from .words import content_words, word_forms
+from .lemmas import content_words, word_forms
 
 
 @dataclass(frozen=True)

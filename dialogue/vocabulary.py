@@ -23,7 +23,7 @@ from typing import Any
 
 from policy.schema import ProfileError, line_of
 
-from .words import all_forms, frequent_english, lemmas, verb_reading
+from .lemmas import all_forms, frequent_english, lemmas, verb_reading
 
 
 @functools.cache

@@ -23,8 +23,8 @@ import pytest
 import yaml
 from lemminflect import getAllInflections, getAllInflectionsOOV, getAllLemmas
 
+from dialogue.lemmas import content_words
 from dialogue.nlu import Answers, Language
-from dialogue.words import content_words
 from policy.config import load_profiles
 
 WORD_LIST = Path("/usr/share/dict/american-english")
