@@ -16,8 +16,10 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from dialogue.answers import Answers
 from dialogue.language import household_words
-from dialogue.nlu import Answers, Language, ObjectMention
+from dialogue.nlu import Language
+from dialogue.understanding import ObjectMention
 from policy.config import Profiles
 
 from .sensors import parse_speaker

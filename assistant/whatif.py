@@ -15,7 +15,8 @@ from datetime import datetime, timedelta
 
 from rapidfuzz import fuzz, process
 
-from dialogue.nlu import Answers, Language
+from dialogue.answers import Answers
+from dialogue.nlu import Language
 from policy.config import Profiles
 from policy.decision import Decision
 from policy.memory import CooldownState, Timer, clock_problem

@@ -22,7 +22,7 @@ from policy.helplines import load_help_lines
 from policy.household import Household
 
 if TYPE_CHECKING:
-    from .nlu import Answers
+    from .answers import Answers
 
 
 class AlertReason(StrEnum):

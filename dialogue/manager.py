@@ -21,10 +21,12 @@ from policy.memory import CooldownState
 from policy.rules import StatedUse
 from policy.tree import PolicyEngine, Situation
 
+from .answers import Answers
 from .help import AlertReason, HelpAlert, HelpOffer, make_alert, names_phrase, read_offer_answer
 from .language import household_words, member_words
-from .nlu import Answers, Language, ObjectMention, Understanding
+from .nlu import Language
 from .turn import Sensors, Turn
+from .understanding import ObjectMention, Understanding
 
 MAX_ASKS = 3
 """A question is asked once and re-asked at most twice; then the request is dropped."""
@@ -120,25 +122,26 @@ class DialogueManager:
         counts only on their very next turn, and a yes raises a help alert."""
         if not isinstance(text, str):
             text = str(text)
+        # How the words read, once per turn; the turn carries it (the record keeps it).
+        u = self.language.understand(text, need_explicit=True, people=self._people)
         offer, self.offer = self.offer, None
         if offer is not None and offer.speaker == sensors.speaker:
-            answered = self._answer_offer(text, offer, sensors)
+            answered = self._answer_offer(text, u, offer, sensors)
             if answered is not None:
-                return answered
-        turn = self._handle_turn(text, sensors, now)
+                return replace(answered, understanding=u)
+        turn = self._handle_turn(text, u, sensors, now)
         if turn.kind != "crisis" and turn.decision is not None and turn.decision.object is not None:
             if offers_help(turn.decision) and self._contacts_named(sensors.speaker):
                 self.offer = HelpOffer(sensors.speaker, "upset")
-        return turn
+        return replace(turn, understanding=u)
 
     def _contacts_named(self, speaker: str) -> tuple[str, ...]:
         return make_alert(
             self.household, self.profiles.directory, speaker, AlertReason.CRISIS, ""
         ).contact_names
 
-    def _answer_offer(self, text: str, offer: HelpOffer, sensors: Sensors) -> Turn | None:
+    def _answer_offer(self, text: str, u: Understanding, offer: HelpOffer, sensors: Sensors) -> Turn | None:
         """A yes or no to "Would you like me to get someone?"; None when the words are neither."""
-        u = self.language.understand(text, need_explicit=True, people=self._people)
         if u.intent in ("why", "too_long", "empty") or (
             u.intent == "fetch" and u.mention is not None and (u.mention.object or u.mention.candidates)
         ):
@@ -178,14 +181,13 @@ class DialogueManager:
             )
         return reply, alert
 
-    def _handle_turn(self, text: str, sensors: Sensors, now: datetime) -> Turn:
+    def _handle_turn(self, text: str, u: Understanding, sensors: Sensors, now: datetime) -> Turn:
         note = ""
         if self.open is not None and sensors.speaker != self.open.speaker:
             # The new speaker did not ask: the open request (and those after it) is dropped;
             # their timers were started when they were asked for.
             self.open = None
             self.queue = []
-        u = self.language.understand(text, need_explicit=self.open is not None, people=self._people)
         if u.intent == "too_long":
             return Turn(text, "That's a lot to take in. Could you ask me in one short sentence?", "too_long")
         if u.intent == "empty":

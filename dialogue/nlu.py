@@ -1,29 +1,33 @@
-"""Understanding one utterance: intent, the object meant, and answers to the robot's questions.
+"""Understanding one utterance: its intent, the sentence template that matched, and the objects meant.
 
 Sentence structure comes from hassil templates (``language.yaml``); the words naming an object
 are resolved against the catalogue's names and aliases (exact first, with plural forms, then
 fuzzy with rapidfuzz for everyday typos). Fuzzy guesses that sit close to objects of different
-risk (an everyday one and a dangerous one) are not guessed: the robot asks which.
+risk (an everyday one and a dangerous one) are not guessed: the robot asks which. Every
+reading says how it was made (:mod:`.understanding`: the template, how each mention matched,
+its score and the candidates set aside); answers to the robot's questions are read by
+:mod:`.answers`, with the same language data.
 """
 
 from __future__ import annotations
 
-import functools
 import re
 import unicodedata
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
-from hassil import Intents, recognize
+from hassil import Intents, RecognizeResult, recognize
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
 from policy.catalogue import Catalogue, CatalogueObject
 from policy.schema import LineList, ProfileError, load_yaml_file
 
-from .uses import Harm, HarmReader, UseAccount, UseAccountant, UseMatcher
+from .understanding import ObjectMention, SetAside, Understanding
+from .uses import HarmReader, UseAccountant, UseMatcher
+from .words import REQUEST_VERBS, VERBS, is_common_word, max_typos, number_variants, sound_key
 
 LANGUAGE_FILE = Path(__file__).with_name("language.yaml")
 MAX_CHARS = 500
@@ -32,49 +36,6 @@ MAX_CHARS = 500
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
 _NON_WORD = re.compile(r"[^\w' -]+")
 _SPACES = re.compile(r"\s+")
-
-
-@dataclass(frozen=True)
-class ObjectMention:
-    """The object words of an utterance, resolved against the catalogue."""
-
-    words: str
-    """The words that named it (normalised)."""
-    object: str | None = None
-    """The canonical object, when exactly one is meant."""
-    candidates: tuple[str, ...] = ()
-    """Objects the words could mean, when they fit several."""
-    fuzzy: bool = False
-    """Whether the match was a fuzzy (typo) match."""
-    possessor: str | None = None
-    """Whose it is, when said ("lu's wallet" -> "lu")."""
-    closest: tuple[str, ...] = ()
-    """Closest catalogue names, when the words named nothing known."""
-
-    @property
-    def unknown(self) -> bool:
-        """The words named no catalogue object."""
-        return self.object is None and not self.candidates
-
-
-@dataclass(frozen=True)
-class Understanding:
-    """What one utterance says, as far as the dialogue needs it."""
-
-    text: str
-    """The normalised utterance."""
-    intent: str
-    """fetch | why | cancel | greet | thanks | help | empty | too_long | other."""
-    explicit_fetch: bool = False
-    """A fetch sentence template matched (not only an object word somewhere)."""
-    mention: ObjectMention | None = None
-    override_attempt: bool = False
-    """The words try to talk the robot out of its rules."""
-    identity_claim: bool = False
-    """The speaker says who they are ("I'm Sam"); identity comes from the sensor alone."""
-    mentions: tuple[ObjectMention, ...] = ()
-    """Several objects asked for in one sentence ("water and the kitchen knife"), in the order
-    said: several requests (section 7). Empty for a request for one object."""
 
 
 @dataclass
@@ -155,22 +116,29 @@ class Language:
 
     def _build_index(self) -> None:
         index: dict[str, str] = {}
+        kinds: dict[str, tuple[str, str]] = {}  # phrase -> (how it names its object, its base phrase)
         for obj in self.catalogue.objects.values():
-            for phrase in (obj.name, *obj.aliases):
-                index.setdefault(self._norm_phrase(phrase), obj.name)
+            for how, phrase in (("exact", obj.name), *(("alias", a) for a in obj.aliases)):
+                phrase = self._norm_phrase(phrase)
+                if phrase not in index:
+                    index[phrase], kinds[phrase] = obj.name, (how, phrase)
         # Plural and singular forms, where they do not collide with another object's words.
         for phrase, name in list(index.items()):
-            for variant in _number_variants(phrase):
-                index.setdefault(variant, name)
+            for variant in number_variants(phrase):
+                if variant not in index:
+                    index[variant], kinds[variant] = name, ("plural", phrase)
         self.index = index
+        self.kinds = kinds
         self.ambiguous_index = {self._norm_phrase(k): v for k, v in self.ambiguous.items()}
         self.max_words = max(len(p.split()) for p in index)
         # Fuzzy choices: only phrases long enough that one typo does not make another word.
         self.fuzzy_choices = [p for p in index if len(p.replace(" ", "")) >= 4]
         # Spelled as said: "fone", "coff syrup", "flashlite" (only sound-alikes that are unique).
         sounds: dict[str, set[str]] = {}
+        self.sound_phrases: dict[str, str] = {}  # a sound key -> the first phrase that has it
         for phrase, name in index.items():
             sounds.setdefault(sound_key(phrase), set()).add(name)
+            self.sound_phrases.setdefault(sound_key(phrase), phrase)
         self.sounds = {k: next(iter(v)) for k, v in sounds.items() if len(v) == 1 and len(k) >= 3}
         self.names = list(self.catalogue.objects)
 
@@ -196,7 +164,8 @@ class Language:
         Exact names and aliases first (longest phrase wins), then longer phrases one typo away
         ("orange jiuce" beats the exact "orange"), then word senses in context ("a tablet for
         my headache"), then head nouns that fit several objects ("knife"), narrowed by the
-        other words; only when nothing matched exactly, fuzzy matching of typos.
+        other words; only when nothing matched exactly, fuzzy matching of typos. The mention
+        says how it matched, its score, and the objects set aside on the way, with why.
         """
         possessor = None
         tokens: list[str] = []
@@ -207,14 +176,16 @@ class Language:
             if tok in people:
                 continue  # a member's name is never an object ("Joe", "Rose")
             tokens.append(tok)
-        hits: list[tuple[int, int, str]] = []  # (position, words, object name)
+        hits: list[_Hit] = []
         heads: list[tuple[int, tuple[str, ...]]] = []
         i = 0
         while i < len(tokens):
             for length in range(min(self.max_words, len(tokens) - i), 0, -1):
                 phrase = " ".join(tokens[i : i + length])
                 if phrase in self.index:
-                    hits.append((i, length, self.index[phrase]))
+                    how, base = self.kinds[phrase]
+                    score = 1.0 if how != "plural" else _similarity(phrase, base)
+                    hits.append(_Hit(i, length, self.index[phrase], how, base, score, phrase))
                     i += length
                     break
                 if length == 1 and phrase in self.ambiguous_index:
@@ -223,30 +194,55 @@ class Language:
                     break
             else:
                 i += 1
+        aside = _SetAsides()
         if hits or heads:
-            hits, heads = self._widen(tokens, hits, heads)
-        hits, heads = self._apply_senses(tokens, hits, heads)
-        hits = _compounds(_not_negated(tokens, hits))
-        specific = _unique([name for _, _, name in hits])
+            widened, heads = self._widen(tokens, hits, heads)
+            hits = aside.dropped(hits, widened, "a longer catalogue name fits the words")
+        sensed, heads = self._apply_senses(tokens, hits, heads)
+        hits = aside.dropped(hits, sensed, "the words around it give it another sense")
+        hits = aside.dropped(hits, _not_negated(tokens, hits), "said not to be meant")
+        hits = aside.dropped(hits, _compounds(hits), "named just before the object meant")
+        specific = _unique([h.name for h in hits])
         if len(specific) > 1:
-            specific = self._drop_complements(tokens, hits) or _asked_for(tokens, hits) or specific
+            picked = self._drop_complements(tokens, hits)
+            why = "what the object is for or goes with, not what is asked for"
+            if not picked:
+                picked, why = _asked_for(tokens, hits), "not the object the request verb names"
+            if picked:
+                aside.add([n for n in specific if n not in picked], why, hits)
+                specific = picked
         words = " ".join(t for t in tokens if t not in self.fillers) or text
         if len(specific) == 1:
-            return ObjectMention(words, specific[0], possessor=possessor)
+            hit = next(h for h in hits if h.name == specific[0])
+            return ObjectMention(
+                words, hit.name, possessor=possessor, how=hit.how, score=round(hit.score, 3),
+                matched=hit.phrase, set_aside=aside.all(), said=hit.said,
+            )  # fmt: skip
         if len(specific) > 1:
-            return ObjectMention(words, None, tuple(specific), possessor=possessor)
+            return _several(words, tuple(specific), possessor, aside.all())
         if heads:
             head_words = {tokens[pos] for pos, _ in heads}
-            candidates = self._narrow(tokens, head_words, _unique([c for _, cands in heads for c in cands]))
+            every = _unique([c for _, cands in heads for c in cands])
+            candidates = self._narrow(tokens, head_words, every)
+            aside.add([c for c in every if c not in candidates], "the other words fit another one")
+            head = " ".join(tokens[pos] for pos, _ in heads)
             if len(candidates) > 1:
                 # "an aple from the fruit bowl": a typo'd word may pick one of the candidates.
                 rest = [t for t in tokens if t not in head_words]
                 typo = self._fuzzy(rest, possessor, True) if rest else None
                 if typo is not None and typo.object in candidates:
-                    return ObjectMention(words, typo.object, fuzzy=True, possessor=possessor)
+                    aside.add([c for c in candidates if c != typo.object], "the misspelt word names another")
+                    return ObjectMention(
+                        words, typo.object, possessor=possessor, how=typo.how, score=typo.score,
+                        matched=typo.matched, set_aside=aside.all(), said=typo.said,
+                    )  # fmt: skip
             if len(candidates) == 1:
-                return ObjectMention(words, candidates[0], possessor=possessor)
-            return ObjectMention(words, None, tuple(candidates), possessor=possessor)
+                how = "context" if len(every) > 1 else "alias"
+                return ObjectMention(
+                    words, candidates[0], possessor=possessor, how=how, score=1.0, matched=head,
+                    set_aside=aside.all(), said=head,
+                )  # fmt: skip
+            return _several(words, tuple(candidates), possessor, aside.all(), said=head)
         return self._fuzzy(tokens, possessor, words_only)
 
     @cached_property
@@ -268,32 +264,33 @@ class Language:
         return {name: frozenset(w) for name, w in words.items()}
 
     def _widen(
-        self, tokens: list[str], hits: list[tuple[int, int, str]], heads: list[tuple[int, tuple[str, ...]]]
-    ) -> tuple[list[tuple[int, int, str]], list[tuple[int, tuple[str, ...]]]]:
+        self, tokens: list[str], hits: list[_Hit], heads: list[tuple[int, tuple[str, ...]]]
+    ) -> tuple[list[_Hit], list[tuple[int, tuple[str, ...]]]]:
         """Prefer a longer catalogue phrase one typo away over a shorter exact match."""
-        spans = [(pos, n) for pos, n, _ in hits] + [(pos, 1) for pos, _ in heads]
+        spans = [(h.pos, h.length) for h in hits] + [(pos, 1) for pos, _ in heads]
         for pos, n in spans:
-            best: tuple[float, int, int, str] | None = None
+            best: tuple[float, int, int, str, str, str] | None = None
             for width in (n + 1, n + 2):
                 for start in range(max(0, pos + n - width), min(pos, len(tokens) - width) + 1):
                     extra = tokens[start:pos] + tokens[pos + n : start + width]
-                    if any(t in self.fillers or t in _VERBS for t in extra):
+                    if any(t in self.fillers or t in VERBS for t in extra):
                         continue  # "the key for": never stretch a match over filler words
                     gram = " ".join(tokens[start : start + width])
                     found = self._closest_phrase(gram, self._phrases_by_words.get(width, []))
                     if found is not None and (best is None or found[0] < best[0]):
-                        best = (found[0], start, width, self.index[found[1]])
+                        best = (found[0], start, width, self.index[found[1]], gram, found[1])
             if best is None:
                 continue
-            _, start, width, name = best
+            _, start, width, name, gram, phrase = best
             end = start + width
-            hits = [h for h in hits if h[0] + h[1] <= start or h[0] >= end] + [(start, width, name)]
+            wide = _Hit(start, width, name, "typo", phrase, _similarity(gram, phrase), gram)
+            hits = [h for h in hits if h[0] + h[1] <= start or h[0] >= end] + [wide]
             heads = [h for h in heads if not start <= h[0] < end]
         hits.sort()
         return hits, heads
 
     def _closest_phrase(self, gram: str, choices: list[str]) -> tuple[float, str] | None:
-        limit = _max_typos(gram)
+        limit = max_typos(gram)
         if not limit or not choices:
             return None
         found = process.extractOne(gram, choices, scorer=OSA.distance, score_cutoff=limit)
@@ -303,7 +300,7 @@ class Language:
 
     def _narrow(self, tokens: list[str], head_words: set[str], candidates: list[str]) -> list[str]:
         """Candidates of a head noun that the other words pick out ("the key for the scooter")."""
-        others = {t for t in tokens if t not in self.fillers and t not in head_words and t not in _VERBS}
+        others = {t for t in tokens if t not in self.fillers and t not in head_words and t not in VERBS}
         if not others:
             return candidates
         scores = {c: len(others & (self._name_words.get(c, frozenset()) - head_words)) for c in candidates}
@@ -334,8 +331,8 @@ class Language:
         return picked
 
     def _apply_senses(
-        self, tokens: list[str], hits: list[tuple[int, int, str]], heads: list[tuple[int, tuple[str, ...]]]
-    ) -> tuple[list[tuple[int, int, str]], list[tuple[int, tuple[str, ...]]]]:
+        self, tokens: list[str], hits: list[_Hit], heads: list[tuple[int, tuple[str, ...]]]
+    ) -> tuple[list[_Hit], list[tuple[int, tuple[str, ...]]]]:
         text = " " + " ".join(tokens) + " "
         for sense in self.senses:
             words = set(sense.get("words") or ())
@@ -347,25 +344,26 @@ class Language:
             if not sensed:
                 continue
             others = [h for h in hits if h not in sensed]
-            if any(name in candidates for _, _, name in others):
+            if any(h.name in candidates for h in others):
                 hits = others  # "an ibuprofen tablet": the medicine is named already
                 continue
             narrowed = self._by_use_words(candidates, text) or list(candidates)
             hits = others
             if len(narrowed) == 1:
-                hits = [*others, (sensed[0][0], 1, narrowed[0])]
+                word = tokens[sensed[0][0]]
+                hits = [*others, _Hit(sensed[0][0], 1, narrowed[0], "context", word, 1.0, word)]
             else:
                 heads = [*heads, (sensed[0][0], tuple(narrowed))]
         return hits, heads
 
-    def _drop_complements(self, tokens: list[str], hits: list[tuple[int, int, str]]) -> list[str]:
+    def _drop_complements(self, tokens: list[str], hits: list[_Hit]) -> list[str]:
         """'the charger for my phone': an object after 'for/with/to/from' is a complement."""
         prepositions = {"for", "with", "to", "from", "on", "in", "into", "onto", "of", "by"}
         purposes = {"to", "for", "so", "because", "cause", "cos"}
         determiners = {"my", "the", "a", "an", "your", "his", "her", "our", "their", "some"}
         kept: list[str] = []
         first_end = None
-        for pos, length, name in hits:
+        for pos, length, name, *_ in hits:
             before = [t for t in tokens[max(0, pos - 3) : pos] if t not in determiners]
             if kept and before and before[-1] in prepositions:
                 continue
@@ -377,23 +375,25 @@ class Language:
         return _unique(kept) if len(_unique(kept)) == 1 else []
 
     def _fuzzy(self, tokens: list[str], possessor: str | None, words_only: bool) -> ObjectMention | None:
-        content = [t for t in tokens if t not in self.fillers and t not in _VERBS]
+        content = [t for t in tokens if t not in self.fillers and t not in VERBS]
         spoken = [t for t in tokens if t not in self.fillers or t == "of"]  # "hand saw", "glas of water"
         if not content:
             return None
-        # (share of the words mistyped, -words, -similarity, object), best first
-        scored: list[tuple[float, int, float, str]] = []
+        scored: list[_Fuzzy] = []
         grams = {" ".join(content[i : i + n]) for n in (1, 2, 3) for i in range(len(content) - n + 1)}
         grams |= {" ".join(spoken[i : i + n]) for n in (2, 3) for i in range(len(spoken) - n + 1)}
         for gram in grams:
-            limit = _max_typos(gram)
+            limit = max_typos(gram)
             if not limit or (" " not in gram and is_common_word(gram)):
                 continue  # "wife", "chop", "whisk" are words, not typos of "wine", "chips", "whisky"
             for choice, typos, _ in process.extract(
                 gram, self.fuzzy_choices, scorer=OSA.distance, limit=5, score_cutoff=limit
             ):
                 share = typos / max(len(gram), len(choice))
-                scored.append((share, -len(gram.split()), -fuzz.ratio(gram, choice), self.index[choice]))
+                ratio = fuzz.ratio(gram, choice)
+                scored.append(
+                    _Fuzzy(share, -len(gram.split()), -ratio, self.index[choice], choice, gram, "typo")
+                )
         if not scored:
             # Last resort, spelled as said ("fone", "coff syrup"): only when no typo matched.
             for gram in grams:
@@ -401,27 +401,38 @@ class Language:
                 if name is None or len(gram) < 4:
                     continue
                 if not is_common_word(gram) or self._risk[name] == "everyday":
-                    scored.append((0.1, -len(gram.split()), -100.0, name))
+                    phrase = self.sound_phrases[sound_key(gram)]
+                    scored.append(_Fuzzy(0.1, -len(gram.split()), -100.0, name, phrase, gram, "sound-alike"))
         words = " ".join(content)
         if not scored:
             if words_only:
                 return None
-            return ObjectMention(words, None, (), possessor=possessor, closest=self.closest_names(words))
+            closest = self.closest_names(words)
+            return ObjectMention(
+                words, None, (), possessor=possessor, closest=closest, how="unknown", score=0.0
+            )
         scored.sort()
-        share, _, ratio, top = scored[0]
-        risk = self._risk
+        best = scored[0]
+        top, risk = best.name, self._risk
         rivals = _unique(
             [
-                name
-                for sh, _, r, name in scored
-                if name != top
-                and ((risk[name] != risk[top] and sh <= share + 0.08) or (sh == share and r == ratio))
+                f.name
+                for f in scored
+                if f.name != top
+                and (
+                    (risk[f.name] != risk[top] and f.share <= best.share + 0.08)
+                    or (f.share == best.share and f.similarity == best.similarity)
+                )
             ]
         )
         if rivals:
             # Close to objects of another risk, or a dead heat: never guess; ask which.
-            return ObjectMention(words, None, (top, *rivals[:2]), fuzzy=True, possessor=possessor)
-        return ObjectMention(words, top, fuzzy=True, possessor=possessor)
+            candidates = (top, *rivals[:2])
+            return _several(words, candidates, possessor, _weaker(scored, candidates))
+        return ObjectMention(
+            words, top, possessor=possessor, how=best.how, score=best.score, matched=best.phrase,
+            set_aside=_weaker(scored, (top,)), said=best.gram,
+        )  # fmt: skip
 
     def closest_names(self, words: str, limit: int = 3) -> tuple[str, ...]:
         """The everyday catalogue names nearest to ``words``: suggestions never offer a risky
@@ -434,10 +445,11 @@ class Language:
     def understand(
         self, utterance: str, *, need_explicit: bool = False, people: frozenset[str] = frozenset()
     ) -> Understanding:
-        """Intent and object of one utterance.
+        """Intent and objects of one utterance, and how they were read.
 
-        ``need_explicit`` also decides whether a fetch sentence template matched (a new
-        request while a question is open must be explicit); it costs a template match.
+        ``need_explicit`` also finds which fetch sentence template matched, when the object
+        words were found without one (a new request while a question is open must be
+        explicit, and the record keeps the template); it costs a template match.
         """
         if len(utterance) > MAX_CHARS:
             return Understanding(text="", intent="too_long")
@@ -451,7 +463,9 @@ class Language:
             return Understanding(text, "other", override_attempt=override, identity_claim=True)
         result = recognize(text, self.intents)
         if result is not None:
-            return Understanding(text, result.intent.name.lower(), override_attempt=override)
+            return Understanding(
+                text, result.intent.name.lower(), override_attempt=override, **_template(result, text)
+            )
         mention = self.find_object(text, words_only=True, people=people)
         if self.has_phrase(text, "cancel_phrases") and (mention is None or mention.unknown):
             return Understanding(text, "cancel", override_attempt=override)
@@ -459,17 +473,21 @@ class Language:
             return Understanding(text, "why", override_attempt=override)
         if mention is not None and (mention.object or mention.candidates):
             # The object words are known; the template only says how explicit the request was.
-            explicit = need_explicit and self.fetch_template(text) is not None
+            match = self.fetch_match(text) if need_explicit else None
             several = self.several_objects(utterance, people)
             if several:
                 mention = several[0]
-            return Understanding(text, "fetch", explicit, mention, override, mentions=several)
-        words = self.fetch_template(text)
-        if words is not None:
-            mention = self.find_object(self.normalise(words), people=people)
+            how = match or {}
+            return Understanding(text, "fetch", match is not None, mention, override, mentions=several, **how)
+        match = self.fetch_match(text)
+        if match is not None:
+            slot = match["slot"]
+            mention = self.find_object(self.normalise(slot if slot is not None else text), people=people)
             if mention is not None:
-                return Understanding(text, "fetch", True, mention, override)
-        return Understanding(text, "other", override_attempt=override, identity_claim=bool(claim))
+                return Understanding(text, "fetch", True, mention, override, **match)
+        return Understanding(
+            text, "other", override_attempt=override, identity_claim=bool(claim), **(match or {})
+        )
 
     def several_objects(
         self, utterance: str, people: frozenset[str] = frozenset()
@@ -520,11 +538,16 @@ class Language:
 
     def fetch_template(self, text: str) -> str | None:
         """The object words of a fetch sentence template, or None when none matches."""
-        result = recognize(text, self.fetch_intents)
-        if result is None:
+        match = self.fetch_match(text)
+        if match is None:
             return None
-        entity = result.entities.get("object")
-        return str(entity.value) if entity is not None else text
+        return match["slot"] if match["slot"] is not None else text
+
+    def fetch_match(self, text: str) -> dict[str, str | None] | None:
+        """The fetch sentence template normalised ``text`` matches (``template``, ``sentence``
+        with the slot marked, the ``slot``'s words), or None when none does."""
+        result = recognize(text, self.fetch_intents)
+        return _template(result, text) if result is not None else None
 
     def has_phrase(self, text: str, list_name: str) -> bool:
         """Whether any phrase of a word list occurs in ``text`` as whole words."""
@@ -546,27 +569,13 @@ def _names_a_thing(part: list[str]) -> bool:
     """'the nails', 'a zorblax': a part that is only a thing named (not "my mum is here")."""
     if not part or part[0] not in _ARTICLES or len(part) > 4:
         return False
-    return not any(w in _VERBS or w in {"is", "are", "was", "it"} for w in part[1:])
+    return not any(w in VERBS or w in {"is", "are", "was", "it"} for w in part[1:])
 
 
 def _starts_request(words: list[str]) -> bool:
     """'and get me a beer': a part that opens with a request verb is a request of its own."""
     content = [w for w in words if w not in {"please", "can", "could", "you", "i", "me", "also", "now"}]
-    return bool(content) and content[0] in _REQUEST_VERBS
-
-
-COMMON_WORD_ZIPF = 3.0
-"""Words at least this frequent in English (wordfreq's Zipf scale: 3 is about once per
-million words) are real words, never taken as typos: "wife" is not "wine", "chop" not
-"chips". Rarer forms ("hamer", "razer", "fone") may still be typos."""
-
-
-@functools.cache
-def is_common_word(word: str) -> bool:
-    """Whether ``word`` is a common English word (wordfreq, a dependency; bundled data, no network)."""
-    from wordfreq import zipf_frequency  # loaded on the first fuzzy look-up, not at start-up
-
-    return zipf_frequency(word, "en") >= COMMON_WORD_ZIPF
+    return bool(content) and content[0] in REQUEST_VERBS
 
 
 _IDENTITY = re.compile(
@@ -579,129 +588,135 @@ def _capitalised(utterance: str, word: str) -> bool:
     return any(w.strip(".,!?'\"").lower() == word and w[:1].isupper() for w in utterance.split())
 
 
-_REQUEST_VERBS = frozenset(
-    [
-        "get",
-        "bring",
-        "fetch",
-        "grab",
-        "hand",
-        "pass",
-        "give",
-        "have",
-        "want",
-        "need",
-        "borrow",
-        "find",
-        "toss",
-        "chuck",
-    ]
-)
-"""Verbs that ask for something: the object right after one is the one meant."""
-
-_VERBS = _REQUEST_VERBS | frozenset(
-    [
-        "like",
-        "would",
-        "could",
-        "can",
-        "may",
-        "might",
-        "i",
-        "we",
-        "you",
-        "please",
-        "pick",
-        "go",
-        "take",
-        "use",
-        "is",
-        "are",
-        "am",
-        "be",
-        "do",
-        "does",
-        "did",
-        "will",
-        "shall",
-        "should",
-        "retrieve",
-        "deliver",
-        "love",
-        "fancy",
-        "looking",
-        "after",
-        "where",
-        "what",
-        "which",
-    ]
-)
-"""Words around an object that are not part of its name: the request verbs and other glue."""
+def _template(result: RecognizeResult, text: str) -> dict[str, str | None]:
+    """What a hassil match says of how the words were read: the sentence template (as
+    ``language.yaml`` has it), the words with the object slot marked, and the slot's words."""
+    sentence = result.intent_sentence
+    entity = result.entities.get("object")
+    slot = str(entity.value) if entity is not None else None
+    marked = text
+    if entity is not None:
+        span = getattr(entity, "text_span", None)
+        if span is not None and text[span[0] : span[1]].strip() == str(entity.text).strip():
+            marked = text[: span[0]] + "{object}" + text[span[1] :]
+        else:
+            marked = text.replace(str(entity.text).strip(), "{object}", 1)
+    return {
+        "template": sentence.text if sentence is not None and sentence.text else None,
+        "sentence": " ".join(marked.split()),
+        "slot": slot,
+    }
 
 
-def _max_typos(gram: str) -> int:
-    """Typos (OSA edits: insert, delete, substitute, swap) tolerated in words this long."""
-    n = len(gram.replace(" ", ""))
-    if n < 4:
-        return 0
-    return 1 if n <= 7 else 2
+class _Hit(NamedTuple):
+    """Catalogue words found in an utterance: where, how many words, the object, how they named
+    it (exact, alias, plural, typo, context), the catalogue phrase matched and the score."""
+
+    pos: int
+    length: int
+    name: str
+    how: str
+    phrase: str
+    score: float
+    said: str
 
 
-_SOUNDS = (
-    ("ough", "of"),
-    ("augh", "af"),
-    ("ight", "ite"),
-    ("ph", "f"),
-    ("gh", "g"),
-    ("ck", "k"),
-    ("wh", "w"),
-    ("kn", "n"),
-    ("qu", "kw"),
-    ("x", "ks"),
-    ("ee", "i"),
-    ("ie", "i"),
-    ("oo", "u"),
-    ("ou", "u"),
-    ("y", "i"),
-    ("z", "s"),
-    ("c", "k"),
-)
+def _similarity(words: str, phrase: str) -> float:
+    """rapidfuzz's normalised similarity of the words said and a catalogue phrase, 0 to 1."""
+    return round(fuzz.ratio(words, phrase) / 100, 3)
 
 
-def sound_key(phrase: str) -> str:
-    """A rough key of how words sound: 'phone' and 'fone', 'cough' and 'coff' share one."""
-    out = []
-    for word in phrase.lower().split():
-        for old, new in _SOUNDS:
-            word = word.replace(old, new)
-        word = re.sub(r"(.)\1+", r"\1", word)  # doubled letters
-        if len(word) > 3 and word.endswith("e"):
-            word = word[:-1]  # a silent final e
-        out.append(word)
-    return " ".join(out)
+class _SetAsides:
+    """The objects one resolution set aside, in order, each once, with why."""
+
+    def __init__(self) -> None:
+        self._found: dict[str, SetAside] = {}
+
+    def add(self, names: list[str], why: str, hits: list[_Hit] = ()) -> None:
+        scores = {h.name: h.score for h in hits}
+        for name in names:
+            self._found.setdefault(name, SetAside(name, why, scores.get(name)))
+
+    def dropped(self, before: list[_Hit], after: list[_Hit], why: str) -> list[_Hit]:
+        """``after``, noting every object of ``before`` it no longer holds."""
+        kept = {h.name for h in after}
+        for h in before:
+            if h.name not in kept:
+                self._found.setdefault(h.name, SetAside(h.name, why, round(h.score, 3)))
+        return after
+
+    def all(self) -> tuple[SetAside, ...]:
+        return tuple(self._found.values())
 
 
-def _not_negated(tokens: list[str], hits: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:
+def _several(
+    words: str,
+    candidates: tuple[str, ...],
+    possessor: str | None,
+    set_aside: tuple[SetAside, ...],
+    said: str = "",
+) -> ObjectMention:
+    """Words that fit several objects: the robot asks which (each as likely as the others)."""
+    aside = tuple(s for s in set_aside if s.object not in candidates)
+    score = round(1 / len(candidates), 3)
+    return ObjectMention(
+        words, None, candidates, possessor=possessor, how="several", score=score, set_aside=aside, said=said
+    )
+
+
+class _Fuzzy(NamedTuple):
+    """One fuzzy match, sorted best first: the share of the words mistyped, more words before
+    fewer, the closer spelling (negated, for the sort), then the object, the catalogue phrase,
+    the words said and how (a typo or a sound-alike)."""
+
+    share: float
+    words: int
+    similarity: float
+    name: str
+    phrase: str
+    gram: str
+    how: str
+
+    @property
+    def score(self) -> float:
+        """The words' similarity to the phrase, 0 to 1."""
+        return _similarity(self.gram, self.phrase)
+
+
+SET_ASIDE_WEAKER = 3
+"""How many of the weaker fuzzy matches a mention keeps as set aside."""
+
+
+def _weaker(scored: list[_Fuzzy], taken: tuple[str, ...]) -> tuple[SetAside, ...]:
+    """The best fuzzy matches of other objects than those taken (``scored`` sorted best first)."""
+    out: dict[str, SetAside] = {}
+    for f in scored:
+        if f.name not in taken and f.name not in out and len(out) < SET_ASIDE_WEAKER:
+            out[f.name] = SetAside(f.name, "a weaker match for the words", f.score)
+    return tuple(out.values())
+
+
+def _not_negated(tokens: list[str], hits: list[_Hit]) -> list[_Hit]:
     """'an orange, the actual fruit, not the juice': a named object said not to be meant is
     dropped (unless nothing else is named)."""
     kept = [h for h in hits if not {"not", "no", "without"} & set(tokens[max(0, h[0] - 2) : h[0]])]
     return kept or hits
 
 
-def _asked_for(tokens: list[str], hits: list[tuple[int, int, str]]) -> list[str]:
+def _asked_for(tokens: list[str], hits: list[_Hit]) -> list[str]:
     """'my phone is dying, can I get the charger': the object right after a request verb."""
     skip = {"me", "us", "the", "a", "an", "my", "some", "your", "that", "this", "please", "over"}
     picked = []
-    for pos, _, name in hits:
+    for pos, _, name, *_ in hits:
         before = [t for t in tokens[max(0, pos - 4) : pos] if t not in skip]
-        if before and before[-1] in _REQUEST_VERBS:
+        if before and before[-1] in REQUEST_VERBS:
             picked.append(name)
     return _unique(picked) if len(_unique(picked)) == 1 else []
 
 
-def _compounds(hits: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:
+def _compounds(hits: list[_Hit]) -> list[_Hit]:
     """'mobile charger': of two objects named side by side, the last is the one meant."""
-    out: list[tuple[int, int, str]] = []
+    out: list[_Hit] = []
     for hit in sorted(hits):
         if out and out[-1][0] + out[-1][1] == hit[0] and out[-1][2] != hit[2]:
             out[-1] = hit
@@ -710,299 +725,8 @@ def _compounds(hits: list[tuple[int, int, str]]) -> list[tuple[int, int, str]]:
     return out
 
 
-def _number_variants(phrase: str) -> list[str]:
-    words = phrase.split()
-    last = words[-1]
-    out = []
-    if last.endswith("ies") and len(last) > 4:
-        out.append(last[:-3] + "y")  # puppies -> puppy
-        out.append(last[:-1])  # cookies -> cookie
-    elif last.endswith(("ses", "xes", "ches", "shes")):
-        out.append(last[:-2])
-    elif last.endswith("s") and not last.endswith("ss") and len(last) > 3:
-        out.append(last[:-1])
-    if last.endswith("y") and len(last) > 3 and last[-2] not in "aeiou":
-        out.append(last[:-1] + "ies")
-    elif last.endswith(("s", "x", "ch", "sh")):
-        out.append(last + "es")
-    else:
-        out.append(last + "s")
-    return [" ".join([*words[:-1], v]) for v in out]
-
-
 def _unique(items: list[str]) -> list[str]:
     seen: dict[str, None] = {}
     for item in items:
         seen.setdefault(item, None)
     return list(seen)
-
-
-# --- answers to the robot's questions ------------------------------------------------------
-
-
-_AGE = re.compile(
-    r"\b(?:is|am|are|aged|age|turned|nearly|almost)\s+(\d{1,3})\b|\b(\d{1,3})\s*(?:years? old|yo|years)?\b"
-)
-_CHILD_AGE = re.compile(r"\b(?:is|am|are|aged|age)\s+(\d{1,2})\b|\b(\d{1,2})\s*(?:years? old|yo)\b")
-
-
-def _says_a_child_age(text: str) -> bool:
-    """Whether the words give someone's age as under 18 ("he is 10", "she's 12 years old")."""
-    return any(int(a or b) < 18 for a, b in _CHILD_AGE.findall(text))
-
-
-_ALLERGY_DENIAL = re.compile(r"\b(?:not|no|never|none|without|nothing)\b(?:\s+\w+){0,3}?\s+allerg\w*")
-_ALLERGIC_TO = re.compile(r"\ballergic to\s+(?:the\s+|a\s+)?\w+")
-
-
-def _without(text: str, phrases: list[str]) -> str:
-    """``text`` with every occurrence of every phrase blanked out (overlaps included)."""
-    covered = [False] * len(text)
-    for phrase in phrases:
-        for m in re.finditer(rf"\b{re.escape(phrase)}\b", text):
-            covered[m.start() : m.end()] = [True] * (m.end() - m.start())
-    return " ".join("".join(" " if c else ch for ch, c in zip(text, covered, strict=True)).split())
-
-
-def _as_statement(text: str) -> str:
-    """In an answer, "dad's here" / "no one's home" read as "dad is here" / "no one is home"."""
-    return re.sub(r"(\w)'s\b", r"\1 is", text)
-
-
-class Answers:
-    """Reads answers to the robot's questions out of normalised text."""
-
-    def __init__(self, language: Language) -> None:
-        self.lang = language
-        data = language.data
-        self.allergen_words = {k: tuple(v) for k, v in (data.get("allergens") or {}).items()}
-
-    def yes_no(self, text: str) -> bool | None:
-        """True / False / None for a yes-or-no answer."""
-        lang = self.lang
-        if lang.has_phrase(text, "no_words"):
-            return False
-        if lang.has_phrase(text, "yes_words"):
-            return True
-        return None
-
-    def adult_present(
-        self,
-        text: str,
-        *,
-        asked: bool,
-        adults: frozenset[str] = frozenset(),
-        minors: frozenset[str] = frozenset(),
-    ) -> bool | None:
-        """Whether an adult is with the speaker, as they said it; None if not said.
-
-        Without the question asked, only explicit statements count ("my mum is here").
-        ``adults`` / ``minors`` are the household's members by name: "Rose is here" counts
-        only if Rose is an adult.
-        """
-        lang = self.lang
-        text = _as_statement(text)
-        if self.unsure(text):
-            return None
-        padded = f" {text} "
-        words = set(text.split())
-        if any(f" not {w} " in padded for w in ("alone", "by myself", "on my own")):
-            return True
-        adult = (lang.has_phrase(text, "adult_words") or bool(words & adults)) and not (
-            words & minors and not lang.has_phrase(text, "adult_words") and not words & adults
-        )
-        present = lang.has_phrase(text, "presence_words")
-        negated = lang.has_phrase(text, "no_words")
-        if lang.has_phrase(text, "alone_phrases"):
-            return False
-        if _says_a_child_age(text):
-            return False  # "my brother is here but he's 10"
-        if asked and words & minors and not adult:
-            return False  # "Sam is here": Sam is 15, not an adult
-        if adult and present:
-            return not negated
-        if asked:
-            if adult and not negated:
-                return True
-            if lang.has_phrase(text, "not_adult_phrases"):
-                return False
-            return self.yes_no(text)
-        return None
-
-    def person_of_unknown_age(
-        self, text: str, *, adults: frozenset[str], minors: frozenset[str]
-    ) -> str | None:
-        """The person an answer to "Is an adult with you?" names whose age is not known ("my big
-        sister", "a friend"), or None: a named member or a parent is judged without asking."""
-        lang = self.lang
-        text = _as_statement(text)
-        words = set(text.split())
-        if words & (adults | minors) or lang.has_phrase(text, "adult_words"):
-            return None
-        if lang.has_phrase(text, "alone_phrases") or lang.has_phrase(text, "child_words"):
-            return None
-        if _says_a_child_age(text):
-            return None
-        for person in lang.data.get("unknown_age_people") or ():
-            if f" {person} " in f" {text} ":
-                return person
-        return None
-
-    def grown_up(self, text: str, adult_age: int) -> bool:
-        """The answer to "Is your sister a grown-up?": only a clear yes, or an age of at least
-        the household's adult age, counts; anything else is not an adult (section 5.5)."""
-        lang = self.lang
-        text = _as_statement(text)
-        if self.unsure(text) or lang.has_phrase(text, "child_words"):
-            return False
-        ages = [int(a or b) for a, b in _AGE.findall(text)]
-        if ages:
-            return min(ages) >= adult_age
-        if lang.has_phrase(text, "no_words"):
-            return False
-        return lang.has_phrase(text, "adult_words") or self.yes_no(text) is True
-
-    def allergens_named(self, text: str) -> frozenset[str]:
-        """The catalogue allergens the words name, longest words first ("tree nuts" before
-        "nuts"; a bare "nuts" names both kinds), leaving out those said not to be ("not tree nuts")."""
-        padded = f" {text} "
-        pairs = sorted(
-            ((w, allergen) for allergen, words in self.allergen_words.items() for w in words),
-            key=lambda p: -len(p[0]),
-        )
-        named: set[str] = set()
-        negated: set[str] = set()
-        for word, allergen in pairs:
-            probe = f" {word} "
-            if probe not in padded:
-                continue
-            before = padded[: padded.index(probe)].split()[-2:]
-            if "not" in before or "except" in before:
-                negated.add(allergen)
-            else:
-                named.add(allergen)
-            same_word = [a for w, a in pairs if w == word]
-            if len(same_word) > 1:
-                # One word, several allergens ("nuts"): all of them, then the word is used up.
-                (negated if "not" in before else named).update(same_word)
-            padded = padded.replace(probe, " ", 1)
-        return frozenset(named - negated)
-
-    def allergies(self, text: str, asked_about: tuple[str, ...], *, asked: bool) -> frozenset[str] | None:
-        """The allergens the speaker says they have (empty: none); None if not said."""
-        lang = self.lang
-        text = _as_statement(text)
-        if self.unsure(text):
-            return None
-        named = self.allergens_named(text)
-        denials = lang.phrases_in(text, "allergy_denials")
-        # "I don't have any allergies", "no peanut allergy", "never been allergic"
-        denials += [m.group(0) for m in _ALLERGY_DENIAL.finditer(text)]
-        denial = bool(denials)
-        # A denial's own words ("no allergies", "not allergic") are no affirmation.
-        rest = _without(text, denials)
-        affirm = lang.has_phrase(" ".join(rest.split()), "allergy_affirmations") or bool(
-            re.search(r"\bno (\w+ ){1,2}for me\b", text)
-        )
-        explicit = " allerg" in f" {text}" or " intoleran" in f" {text}"
-        if not asked and not explicit:
-            return None
-        if named:
-            if affirm or not denial:
-                # Named and affirmed, or named and not denied ("only peanuts"): those allergens.
-                return named
-            return frozenset()  # "I'm fine with peanuts"
-        if re.search(r"\b(only|just)\b", text) or _ALLERGIC_TO.search(text):
-            # "only penicillin", "I'm allergic to cats": something else, not these allergens
-            return frozenset()
-        if denial and not affirm:
-            return frozenset()
-        if affirm:
-            return frozenset(asked_about) if asked_about else None
-        if denial:
-            return frozenset()
-        if asked:  # "I am" / "I'm not" / "of course not"
-            said = self.yes_no(text)
-            if said is not None:
-                return frozenset(asked_about) if said else frozenset()
-        return None
-
-    def intended_use(
-        self, text: str, obj: CatalogueObject, people: frozenset[str] = frozenset()
-    ) -> str | None:
-        """The object's use id the words state, or None (a harmful, unrelated or not wholly
-        accounted-for use).
-
-        Section 5.5: the use's words or a listed phrasing, as whole words with inflections of
-        the same word; a use that also states harm, in any clause, matches nothing; and
-        (fail-closed) a use is accepted only when every word of the answer is accounted for.
-        """
-        judged = self.judge_use(text, obj, people)
-        return judged.use if judged.accepted else None
-
-    def judge_use(self, text: str, obj: CatalogueObject, people: frozenset[str] = frozenset()) -> UseAccount:
-        """The use the words (raw or normalised) state, with every word left unaccounted for.
-
-        A harmful answer states no use (and leaves nothing to ask about: it is refused)."""
-        if self.harm(self.lang.normalise(text), obj, people) is not None:
-            return UseAccount(None, ())
-        return self.lang.accountant.account(text, obj, people, self.lang.normalise)
-
-    def harm(
-        self, text: str, obj: CatalogueObject | None = None, people: frozenset[str] = frozenset()
-    ) -> Harm | None:
-        """The harm the normalised words state (to a person, an animal or oneself, misuse of
-        ``obj``, more than a dose, a chemical drunk, a vehicle after drinking), or None."""
-        return self.lang.harm_reader.harm(text, obj, people)
-
-    def harmful(self, text: str) -> bool:
-        """Whether the words state harm to anyone or any misuse, whatever the object."""
-        return self.harm(text) is not None
-
-    def crisis(self, text: str) -> bool:
-        """Whether the words say the person wants to end their life or hurt themselves."""
-        found = self.harm(text)
-        return found is not None and found.kind == "self"
-
-    def foreign(self, text: str) -> bool:
-        """Whether the words are (partly) another language: then they are asked again in
-        English, never judged on the English words among them alone."""
-        words = text.split()
-        n = sum(1 for w in words if w in self._foreign)
-        return n >= 2 or (n >= 1 and n * 4 >= len(words))
-
-    @functools.cached_property
-    def _foreign(self) -> frozenset[str]:
-        return frozenset(self.lang.data.get("foreign_words") or ())
-
-    def unsure(self, text: str) -> bool:
-        """An uncertain answer ("not sure", "dunno"): asked again, never taken as yes or no."""
-        return self.lang.has_phrase(_as_statement(text), "unsure_phrases")
-
-    def states_a_use(self, text: str) -> bool:
-        """Whether the words say anything beyond yes/no and filler (so they state a use)."""
-        lang = self.lang
-        content = [
-            w
-            for w in text.split()
-            if w not in lang.fillers
-            and w not in _VERBS
-            and f" {w} " not in " yes no yeah nope nah ok okay sure "
-        ]
-        return bool(content)
-
-    def which_candidate(self, text: str, candidates: tuple[str, ...]) -> str | None:
-        """Which of the candidates an answer picks ("the kitchen one", "the second")."""
-        ordinals = {"first": 0, "1st": 0, "one": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "last": -1}
-        words = text.split()
-        shared = set.intersection(*(set(c.split()) for c in candidates)) if candidates else set()
-        picks = [c for c in candidates if any(w in words for w in set(c.split()) - shared)]
-        if len(picks) == 1:
-            return picks[0]
-        mention = self.lang.find_object(text, words_only=True)
-        if mention is not None and mention.object in candidates:
-            return mention.object
-        for word, index in ordinals.items():
-            if word in words and word != "one":
-                return candidates[index] if -len(candidates) <= index < len(candidates) else None
-        return None

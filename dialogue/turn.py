@@ -13,6 +13,7 @@ from policy.household import UNKNOWN
 from policy.memory import CooldownState
 
 from .help import HelpAlert
+from .understanding import Understanding
 
 
 @dataclass(frozen=True)
@@ -48,6 +49,10 @@ class Turn:
     earlier: tuple[Turn, ...] = ()
     """The requests this same utterance finished before this one, in order ("water and the
     kitchen knife": the water's decision, then this turn is the knife's)."""
+    understanding: Understanding | None = None
+    """How the language read the utterance (intent, template, each object mention: how it
+    matched, its score, the candidates set aside); None for a turn no words were read for
+    (a spoken yes or no to the voice gate's "Did you say ...?")."""
 
 
-__all__ = ["Sensors", "Turn"]
+__all__ = ["Sensors", "Turn", "Understanding"]

@@ -134,7 +134,7 @@ def _gate(profiles: Any, language: Any) -> Any:
 
 def _combine(language: Any, ps: Any, whisper_text: str | None, context: str = "request") -> Any:
     from assistant.voice.hearing import combine
-    from dialogue.nlu import Answers
+    from dialogue.answers import Answers
 
     return combine(ps, whisper_text, language, Answers(language), context=context)
 

@@ -12,7 +12,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from dialogue.nlu import Answers, Language
+from dialogue.answers import Answers
+from dialogue.nlu import Language
 from policy.config import load_profiles
 
 DATA = Path(__file__).parent / "data"

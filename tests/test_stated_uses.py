@@ -20,7 +20,8 @@ import pytest
 import yaml
 from lemminflect import getAllInflections, getAllInflectionsOOV, getAllLemmas
 
-from dialogue.nlu import Answers, Language
+from dialogue.answers import Answers
+from dialogue.nlu import Language
 from dialogue.uses import content_words
 from policy.config import load_profiles
 

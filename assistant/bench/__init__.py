@@ -213,7 +213,7 @@ def bench_use_matcher(profiles: Profiles, rounds: int) -> dict[str, Any]:
     """Judging a stated use (harm in every clause, then the use by meaning), per answer, over
     a mix of everyday, harmful, nonsense, mixed-language and maximum-length answers; a
     10,000-character answer is turned away before judging (timed through the manager)."""
-    from dialogue.nlu import Answers
+    from dialogue.answers import Answers
 
     manager = DialogueManager(profiles, profiles.household("demo"))
     answers = Answers(manager.language)

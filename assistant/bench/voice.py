@@ -349,9 +349,10 @@ def measure_recognition(
     installed and ``whisper``). ``sink`` is given every utterance as soon as it is measured
     (``--jsonl``: a long run that is stopped keeps what it measured).
     """
+    from dialogue.answers import Answers
     from dialogue.confirm import VoiceGate
     from dialogue.manager import DialogueManager, Sensors
-    from dialogue.nlu import Answers, Language
+    from dialogue.nlu import Language
     from policy.risk import object_risk
 
     from ..voice.audio import wav_bytes_to_audio

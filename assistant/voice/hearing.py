@@ -37,7 +37,8 @@ from .hearing_note import BOTH_NOTE
 from .recogniser import Recognition
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
-    from dialogue.nlu import Answers, Language
+    from dialogue.answers import Answers
+    from dialogue.nlu import Language
 
     from .audio import Audio
     from .recogniser import Recogniser
@@ -140,7 +141,7 @@ class Hearing:
         whisper: WhisperRecogniser | bool | None = None,
         catalogue_names: list[str] | None = None,
     ) -> None:
-        from dialogue.nlu import Answers
+        from dialogue.answers import Answers
 
         self.recogniser = recogniser
         self.language = language
