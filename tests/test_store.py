@@ -3,6 +3,8 @@ export to a replayable transcript, and bad databases left untouched. Real SQLite
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import sqlite3
 import stat
 import subprocess
@@ -313,4 +315,89 @@ def test_a_record_made_before_alerts_were_kept_still_opens(profiles, tmp_path, c
     readonly.close()
     store = Store.open(tmp_path)
     assert "alerts" in store._tables()
+    store.close()
+
+
+READINGS = [
+    ("get me the painkillers", CALM, 0),
+    ("scisors", CALM, 1),
+    ("bring me the knife", CALM, 2),
+    ("the kitchen one", CALM, 2),
+    ("why?", CALM, 3),
+]
+
+
+def test_every_turn_keeps_how_its_words_were_read(profiles, tmp_path):
+    """Issue 12, item 6: each turn's understanding (intent, template, each mention: how it
+    matched, its score, the candidates set aside) is in the turn's row, read back from the
+    SQLite file as it was made, and covered by the hash chain."""
+    household = profiles.household("demo")
+    manager = DialogueManager(profiles, household)
+    store = Store.open(tmp_path)
+    sid = store.start_session(household, "demo", NOW)
+    made = []
+    for text, sensors, minutes in READINGS:
+        clock = NOW + timedelta(minutes=minutes)
+        turn = manager.handle(text, sensors, clock)
+        made.append(turn.understanding)
+        store.record_turn(sid, clock, sensors, turn)
+    store.close()
+    readonly = Store.open(tmp_path, create=False)  # a fresh connection to the real file
+    turns = readonly.session(sid).turns
+    readonly.close()
+    assert [t.understanding for t in turns] == made
+    pills, scissors, knife = (t.understanding.mention for t in turns[:3])
+    assert (pills.object, pills.how, pills.named_by, pills.score) == (
+        "ibuprofen",
+        "alias",
+        "painkillers",
+        1.0,
+    )
+    assert turns[0].understanding.sentence == "get me {object}"
+    assert (scissors.object, scissors.how) == ("scissors", "typo") and 0.8 < scissors.score < 1
+    assert knife.how == "several" and "kitchen knife" in knife.candidates
+    assert turns[4].understanding.intent == "why"
+    conn = sqlite3.connect(tmp_path / "arbor.db")
+    raw = json.loads(conn.execute("select understanding from turns where seq = 1").fetchone()[0])
+    conn.close()
+    assert raw["mentions"][0]["how"] == "alias" and raw["template"].startswith("[<lead>] <fetch_verb>")
+    store = Store.open(tmp_path)
+    assert store.verify().ok
+    store.close()
+    _tamper(
+        tmp_path / "arbor.db",
+        "update turns set understanding = replace(understanding, 'alias', 'exact') where seq = 1",
+    )
+    store = Store.open(tmp_path, create=False)
+    problems = [(p.where, p.problem) for p in store.verify().problems]
+    store.close()
+    assert problems == [(f"turn {turns[0].id}", "was changed after it was recorded")]
+
+
+def test_a_record_made_before_readings_were_kept_still_opens(profiles, tmp_path):
+    """A schema-2 record whose turns table has no understanding column (its rows' digests never
+    named one) reads with no readings and checks out; written to, it gains the column, and
+    both kinds of turn check out and read back."""
+    household = profiles.household("demo")
+    manager = DialogueManager(profiles, household)
+    store = Store.open(tmp_path)
+    sid = store.start_session(household, "demo", NOW)
+    for text, sensors, minutes in CONVERSATION[:3]:
+        clock = NOW + timedelta(minutes=minutes)
+        turn = dataclasses.replace(manager.handle(text, sensors, clock), understanding=None)
+        store.record_turn(sid, clock, sensors, turn)
+    store.close()
+    _tamper(tmp_path / "arbor.db", "alter table turns drop column understanding")
+    readonly = Store.open(tmp_path, create=False)
+    assert [t.understanding for t in readonly.session(sid).turns] == [None, None, None]
+    assert readonly.verify().ok
+    readonly.close()
+    store = Store.open(tmp_path)  # a writer adds the column
+    clock = NOW + timedelta(minutes=60)
+    turn = manager.handle("get me the painkillers", CALM, clock)
+    store.record_turn(sid, clock, CALM, turn)
+    turns = store.session(sid).turns
+    assert [t.understanding is None for t in turns] == [True, True, True, False]
+    assert turns[-1].understanding == turn.understanding
+    assert store.verify().ok
     store.close()

@@ -46,6 +46,7 @@ from typing import TYPE_CHECKING, Any
 
 from dialogue.help import AlertReason, HelpAlert
 from dialogue.turn import Sensors, Turn
+from dialogue.understanding import Understanding
 from policy.decision import Decision
 from policy.explain import reviewer_explanation
 from policy.household import Household
@@ -102,12 +103,20 @@ def chain_hash(prev_hash: str, content: dict[str, Any]) -> str:
     return hashlib.sha256((prev_hash + _canonical(content)).encode()).hexdigest()
 
 
+LATER_COLUMNS = frozenset({"understanding"})
+"""Chained columns added after records were first written with their table (a turn's
+understanding): a NULL one is left out of the row's digest, so a row written before the
+column existed still checks out; a value put in or taken out later changes the digest."""
+
+
 def _digest(content: dict[str, Any]) -> str:
     """sha256 over a row's columns, sorted by name, each value typed and length-prefixed (as
     unambiguous as canonical JSON, without escaping long traces: the audit reads every row)."""
     h = hashlib.sha256()
     for key in sorted(content):
         value = content[key]
+        if value is None and key in LATER_COLUMNS:
+            continue
         if value is None:
             encoded = b"n"
         elif isinstance(value, bool | int | float):
@@ -139,6 +148,7 @@ CHAINED: dict[str, tuple[str, tuple[str, ...]]] = {
             "object",
             "memory_changed",
             "created_at",
+            "understanding",
         ),
     ),
     "decision": (
@@ -183,7 +193,7 @@ chain position itself, a decision's copy of its hash and a session's end, itself
 
 JSON_COLUMNS = {
     "session": ("household_ref", "memory_at_start"),
-    "turn": ("sensors", "memory_changed"),
+    "turn": ("sensors", "memory_changed", "understanding"),
     "decision": ("allowed_groups", "trace"),
     "event": ("body",),
     "alert": ("contacts", "contact_names"),
@@ -226,6 +236,9 @@ class TurnRecord:
     chain_hash: str | None
     alert: HelpAlert | None = None
     """The help alert this turn raised (a chained row of its own), if any."""
+    understanding: Understanding | None = None
+    """How the words were read (None for a turn recorded before readings were kept, or one
+    no words were read for)."""
 
 
 @dataclass(frozen=True)
@@ -501,6 +514,8 @@ class Store:
                     if "alerts" not in _table_names(db):
                         with self.db.atomic():
                             self._create_alerts(self.db)
+            if "turns" in tables and create:
+                self._add_later_columns(db)
         except sqlite3.DatabaseError as exc:
             raise StoreError(_db_message(self.path, exc)) from exc
         return db
@@ -550,6 +565,7 @@ class Store:
                     "memory_changed": str,
                     "created_at": str,
                     "chain_seq": int,
+                    "understanding": str,
                 },
                 pk="id",
                 foreign_keys=[("session_id", "sessions", "id")],
@@ -596,6 +612,16 @@ class Store:
                 pk=("household", "requester"),
             )
             self._create_alerts(db)
+
+    def _add_later_columns(self, db: sqlite3.Connection) -> None:
+        """A schema-2 record made before turns kept their understanding: add the column (its
+        old rows stay NULL, and their digests leave it out: :data:`LATER_COLUMNS`)."""
+        if "understanding" in _column_names(db, "turns"):
+            return
+        with self._locked():
+            if "understanding" not in _column_names(db, "turns"):
+                with db:
+                    db.execute("alter table turns add column understanding text")
 
     @staticmethod
     def _create_alerts(db: sqlite_utils.Database) -> None:
@@ -830,6 +856,7 @@ class Store:
                     "object": turn.object,
                     "memory_changed": _canonical(changed) if changed else None,
                     "created_at": datetime.now().isoformat(timespec="milliseconds"),
+                    "understanding": _canonical(u.to_dict()) if (u := turn.understanding) else None,
                 },
             )
             d = turn.decision if turn.kind in ("request", "answer") else None
@@ -1081,11 +1108,12 @@ class Store:
         found = self.conn.execute("select * from sessions where id = ?", [sid])
         s = dict(zip([c[0] for c in found.description], found.fetchone(), strict=True))
         alerts = self._alerts_of(sid)
+        understood = "t.understanding" if "understanding" in _column_names(self.conn, "turns") else "null"
         turns = []
         for row in self.conn.execute(
-            """
+            f"""
             select t.id, t.seq, t.clock, t.speaker, t.text, t.sensors, t.reply, t.kind, t.object,
-                   d.trace, d.hash, d.id
+                   d.trace, d.hash, d.id, {understood}
             from turns t left join decisions d on d.turn_id = t.id
             where t.session_id = ? order by t.seq
             """,
@@ -1097,6 +1125,8 @@ class Store:
                 decision = Decision.from_dict(trace) if trace else None
                 sensors = _sensors_from(_decode(row[5], f"the sensors of {where}", self.path))
                 clock = datetime.fromisoformat(row[2])
+                reading = _decode(row[12], f"the understanding of {where}", self.path)
+                understanding = Understanding.from_dict(reading) if reading is not None else None
             except RecordUnreadable:
                 raise
             except (AttributeError, KeyError, TypeError, ValueError) as exc:
@@ -1118,6 +1148,7 @@ class Store:
                     decision=decision,
                     chain_hash=row[10],
                     alert=alerts.get(row[0]),
+                    understanding=understanding,
                 )
             )
         at_start = _decode(
@@ -1196,7 +1227,9 @@ class Store:
             kind: {
                 str(r[0]): r
                 for r in (
-                    self.conn.execute(f"select {', '.join(columns)}, chain_seq from {table}").fetchall()
+                    self.conn.execute(
+                        f"select {_select_list(self.conn, table, columns)}, chain_seq from {table}"
+                    ).fetchall()
                     if table in present
                     else ()  # a record made before alerts were kept has no alerts table
                 )
@@ -1444,6 +1477,16 @@ def read_session(data_dir: str | Path | None, ref: str) -> SessionRecord:
         raise StoreError(f"session '{ref}' in {db} cannot be read: {exc!r}") from exc
     finally:
         store.close()
+
+
+def _column_names(conn: sqlite3.Connection, table: str) -> set[str]:
+    return {row[1] for row in conn.execute(f"pragma table_info({table})").fetchall()}
+
+
+def _select_list(conn: sqlite3.Connection, table: str, columns: tuple[str, ...]) -> str:
+    """The columns to select, NULL for a later column a record made before it does not have."""
+    present = _column_names(conn, table)
+    return ", ".join(c if c in present or c not in LATER_COLUMNS else f"null as {c}" for c in columns)
 
 
 def _table_names(conn: sqlite3.Connection) -> set[str]:
