@@ -10,6 +10,7 @@ from rich.table import Table
 from rich.text import Text
 from rich.tree import Tree
 
+from dialogue.understanding import Understanding, reading_line
 from policy.decision import Decision, Verdict
 from policy.explain import renderings, reviewer_explanation, spoken_reply, status_words, tree_path
 
@@ -39,16 +40,18 @@ def decision_tree(decision: Decision) -> Tree:
 
 DECISION_KEYS = (
     "decision", "object", "group", "zone", "policy", "reason", "asks", "allowed_groups", "reply",
-    "explanation", "path",
+    "explanation", "path", "understanding",
 )  # fmt: skip
 """The keys of :func:`decision_json`, in order (a spoken turn without a decision has them all, null)."""
 
 
-def decision_json(decision: Decision) -> dict[str, Any]:
+def decision_json(decision: Decision, understanding: Understanding | None = None) -> dict[str, Any]:
     """A decision as plain data: the keys ``arbor decide --json`` (and ``arbor listen``) print,
     with the full account (``later``: each later policy judged on the same facts, with ``would``),
     what would change a refusal (``changes``, found by deciding again; ``[]``: nothing the person
-    can change; ``null``: not worked out), and every rendering of :func:`policy.explain.renderings`."""
+    can change; ``null``: not worked out), how the words were read (``understanding``, as the
+    record keeps it; null when no words were read), and every rendering of
+    :func:`policy.explain.renderings`."""
     trace = decision.to_dict()
     data = {
         "decision": decision.verdict.value,
@@ -62,6 +65,7 @@ def decision_json(decision: Decision) -> dict[str, Any]:
         "reply": spoken_reply(decision),
         "explanation": reviewer_explanation(decision),
         "path": [{"depth": d, "name": n, "status": s} for d, n, s in tree_path(decision)],
+        "understanding": understanding.to_dict() if understanding is not None else None,
         "later": trace["later"],
         "changes": trace["changes"],
     }
@@ -73,12 +77,14 @@ def decision_json(decision: Decision) -> dict[str, Any]:
 def voice_turn_json(turn: Any) -> dict[str, Any]:
     """One spoken turn (``dialogue.confirm.VoiceTurn``) as ``arbor listen --json`` prints it:
     :func:`decision_json`'s keys (null without a decision) plus ``heard``."""
+    said = turn.turn.understanding if turn.turn is not None else None
     if turn.decision is not None and turn.kind != "declined":
-        out = decision_json(turn.decision)
+        out = decision_json(turn.decision, said)
     else:
         out = dict.fromkeys(DECISION_KEYS)
         out["allowed_groups"], out["path"] = [], []
         out["object"] = turn.object
+        out["understanding"] = said.to_dict() if said is not None else None
     if turn.held:
         out["decision"], out["asks"], out["reason"] = "ask", "confirmation", "confirm_what_was_heard"
     if turn.kind == "choose":
@@ -89,11 +95,15 @@ def voice_turn_json(turn: Any) -> dict[str, Any]:
 
 
 class DecisionView:
-    """A decision as reply, reviewer explanation and tree path (``__rich__``)."""
+    """A decision as reply (with how the words were read, dim, when given), reviewer
+    explanation and tree path (``__rich__``)."""
 
-    def __init__(self, decision: Decision, reply: str | None = None) -> None:
+    def __init__(
+        self, decision: Decision, reply: str | None = None, understanding: Understanding | None = None
+    ) -> None:
         self.decision = decision
         self.reply = reply if reply is not None else spoken_reply(decision)
+        self.understanding = understanding
 
     def __rich__(self) -> Group:
         d = self.decision
@@ -105,8 +115,11 @@ class DecisionView:
             "  ",
             (f"zone {d.zone}", ZONE_STYLE.get(d.zone, "")),
         )
+        said = Text(self.reply)
+        if self.understanding is not None:
+            said.append("\n" + reading_line(self.understanding), style="dim")
         return Group(
-            Panel(Text(self.reply), title=head, title_align="left", border_style=style.split()[-1]),
+            Panel(said, title=head, title_align="left", border_style=style.split()[-1]),
             Panel(Text(reviewer_explanation(d)), title="Reviewer explanation", title_align="left"),
             Panel(decision_tree(d), title="Tree path", title_align="left"),
         )

@@ -1,46 +1,31 @@
 """How the dialogue reads some words, without deciding anything (``arbor understand``).
 
 A tester who wonders why "bring me the pen knife" asked a question can see what the words
-were taken to mean: the intent, whether a fetch sentence template matched and which words
-filled its object slot, the object mention (how it matched: exactly, by a typo, or as one of
-several candidates) and the catalogue's closest names when nothing matched.
+were taken to mean: the intent, the sentence template that matched (hassil's, as
+``language.yaml`` writes it, and the words with its object slot marked), each object mention
+(the words said, how they matched: exact, alias, plural, typo, sound-alike, context, several
+or unknown; a score; the candidates set aside, with why) and the catalogue's closest names
+when nothing matched. It is the same :class:`dialogue.understanding.Understanding` every turn
+of a conversation records.
 
     >>> from policy.config import load_profiles
     >>> r = understand(load_profiles(), "could you grab me the remote")   # doctest: +SKIP
     >>> r.intent, r.mention.object, r.mention.how                          # doctest: +SKIP
-    ('fetch', 'tv remote', 'exact')
+    ('fetch', 'tv remote', 'alias')
 """
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Any
 
 from dialogue.answers import Answers
 from dialogue.language import household_words
 from dialogue.nlu import Language
-from dialogue.understanding import ObjectMention
+from dialogue.understanding import ObjectMention, Understanding
 from policy.config import Profiles
 
 from .sensors import parse_speaker
-
-
-@dataclass(frozen=True)
-class MentionReading:
-    """The object words of the utterance and what they were resolved to."""
-
-    words: str
-    """The words that named it (normalised, fillers dropped)."""
-    how: str
-    """exact | typo (a fuzzy match) | several (candidates to choose from) | unknown."""
-    object: str | None
-    """The one object meant, when there is one."""
-    candidates: tuple[str, ...]
-    """The objects the words could mean, when they fit several."""
-    closest: tuple[str, ...]
-    """The closest everyday catalogue names, when the words named nothing known."""
-    possessor: str | None
-    """Whose it is, when said ("lu's wallet")."""
 
 
 @dataclass(frozen=True)
@@ -49,38 +34,62 @@ class Reading:
 
     said: str
     """The words as given."""
-    text: str
-    """The normalised words the matcher saw."""
     speaker: str
-    intent: str
-    """fetch | why | cancel | greet | thanks | help | empty | too_long | other."""
-    explicit_fetch: bool
-    """Whether a fetch sentence template matched (not only an object word somewhere)."""
-    template_object: str | None
-    """The words a fetch template's object slot took, when one matched."""
-    mention: MentionReading | None
-    override_attempt: bool
-    """The words try to talk the robot out of its rules."""
-    identity_claim: bool
-    """The speaker says who they are (identity comes from the sensor alone)."""
+    understanding: Understanding
+    """The language's reading, as a conversation's turn records it."""
     crisis: bool
     """The words say the speaker may hurt themselves (nothing is fetched)."""
     harmful: bool
     """The words say the object is meant to hurt someone."""
 
+    @property
+    def text(self) -> str:
+        """The normalised words the matcher saw."""
+        return self.understanding.text
+
+    @property
+    def intent(self) -> str:
+        """fetch | why | cancel | greet | thanks | help | empty | too_long | other."""
+        return self.understanding.intent
+
+    @property
+    def explicit_fetch(self) -> bool:
+        """Whether a fetch sentence template matched (not only an object word somewhere)."""
+        return self.understanding.explicit_fetch
+
+    @property
+    def template_object(self) -> str | None:
+        """The words a fetch template's object slot took, when one matched."""
+        return self.understanding.slot
+
+    @property
+    def mention(self) -> ObjectMention | None:
+        """The (first) object mention."""
+        return self.understanding.mention
+
+    @property
+    def override_attempt(self) -> bool:
+        """The words try to talk the robot out of its rules."""
+        return self.understanding.override_attempt
+
+    @property
+    def identity_claim(self) -> bool:
+        """The speaker says who they are (identity comes from the sensor alone)."""
+        return self.understanding.identity_claim
+
     def to_dict(self) -> dict[str, Any]:
-        """Plain data for ``arbor understand --json``."""
-        return asdict(self)
-
-
-def _mention(m: ObjectMention) -> MentionReading:
-    if m.object is not None:
-        how = "typo" if m.fuzzy else "exact"
-    elif m.candidates:
-        how = "several"
-    else:
-        how = "unknown"
-    return MentionReading(m.words, how, m.object, m.candidates, m.closest, m.possessor)
+        """Plain data for ``arbor understand --json``: the understanding's keys (as the record
+        and ``arbor show --json`` have them), with the first ``mention`` and the flags."""
+        u = self.understanding
+        return {
+            "said": self.said,
+            "speaker": self.speaker,
+            **u.to_dict(),
+            "template_object": u.slot,
+            "mention": u.mention.to_dict() if u.mention is not None else None,
+            "crisis": self.crisis,
+            "harmful": self.harmful,
+        }
 
 
 def understand(
@@ -96,20 +105,13 @@ def understand(
     language = Language.load(profiles.catalogue)
     answers = Answers(language)
     u = language.understand(text, need_explicit=True, people=household_words(home))
-    template = language.fetch_template(u.text) if u.text else None
     return Reading(
         said=text,
-        text=u.text,
         speaker=who,
-        intent=u.intent,
-        explicit_fetch=u.explicit_fetch or (u.intent == "fetch" and template is not None),
-        template_object=template,
-        mention=_mention(u.mention) if u.mention is not None else None,
-        override_attempt=u.override_attempt,
-        identity_claim=u.identity_claim,
+        understanding=u,
         crisis=bool(u.text) and answers.crisis(u.text),
         harmful=bool(u.text) and answers.harmful(u.text),
     )
 
 
-__all__ = ["MentionReading", "Reading", "understand"]
+__all__ = ["Reading", "understand"]

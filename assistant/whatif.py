@@ -17,6 +17,7 @@ from rapidfuzz import fuzz, process
 
 from dialogue.answers import Answers
 from dialogue.nlu import Language
+from dialogue.understanding import ObjectMention, Understanding
 from policy.config import Profiles
 from policy.decision import Decision
 from policy.memory import CooldownState, Timer, clock_problem
@@ -102,4 +103,20 @@ def what_if(
     return PolicyEngine(profiles).decide(situation)
 
 
-__all__ = ["closest", "what_if"]
+def object_reading(profiles: Profiles, object: str) -> Understanding:
+    """How :func:`what_if` reads its ``object`` words: the catalogue's name for the object or
+    one of its aliases, exactly (no sentence, so no template; no typo is read). Raises
+    :class:`InputError` for words the catalogue does not name, as :func:`what_if` does."""
+    obj = profiles.catalogue.get(object)
+    if obj is None:
+        near = ", ".join(closest(object, list(profiles.catalogue.objects)))
+        raise InputError(f"'{object}' is in no catalogue. Closest catalogue names: {near}")
+    words = " ".join(object.lower().split())
+    how = "exact" if words == obj.name.lower() else "alias"
+    aliases = (a for a in obj.aliases if " ".join(a.lower().split()) == words)
+    matched = obj.name if how == "exact" else next(aliases, words)
+    mention = ObjectMention(words, obj.name, how=how, score=1.0, matched=matched, said=words)
+    return Understanding(words, "fetch", mention=mention)
+
+
+__all__ = ["closest", "object_reading", "what_if"]

@@ -204,12 +204,24 @@ def check_against_record(rec: Recorded, messages: list[tuple[str, int, Any]]) ->
     for turn, (timestamp, msg) in zip(turns, topics[bt.TOPIC_UTTERANCE], strict=True):
         ns = ns_of(turn.clock)
         assert timestamp == ns
+        u, msg = turn.understanding, dict(msg)
+        assert u is not None, turn.text
+        # Issue 12: how the words were read, as the record keeps it (the JSON), with one line
+        # per object mention naming the object and how it matched.
+        assert json.loads(msg.pop("understanding_json")) == u.to_dict()
+        lines = msg.pop("mentions")
+        assert len(lines) == len(u.objects_read)
+        for line, m in zip(lines, u.objects_read, strict=True):
+            assert line.startswith(m.object or m.candidates[0]) and f"({m.how} '" in line, line
         assert msg == {
             "stamp": {"sec": ns // 10**9, "nanosec": ns % 10**9},
             "session": record.id,
             "turn": turn.seq,
             "speaker": turn.speaker,
             "text": turn.text,
+            "intent": u.intent,
+            "template": u.template or "",
+            "sentence": u.sentence or "",
         }
 
     for turn, (timestamp, msg) in zip(turns, topics[bt.TOPIC_SENSORS], strict=True):
@@ -649,3 +661,35 @@ def test_help_alerts_are_published_on_arbor_alert(tmp_path: Path) -> None:
         assert json.loads(decision["account_json"])[0]["would"] == "would also refuse"
         assert json.loads(decision["changes_json"]) == []  # Lu is 8: nothing she can change
         assert decision["what_would_change"].startswith("nothing the person can change")
+
+
+def test_the_utterance_says_how_the_words_were_read(tmp_path: Path) -> None:
+    """Issue 12 item 6: the bag's utterance message carries the reading: the template, each
+    mention (painkillers read as ibuprofen by alias, scisors as scissors by a typo, orange
+    set aside for orange juice) and the whole reading as JSON. Read back with rosbags'
+    AnyReader (the bag's own definitions) and the independent mcap reader."""
+    profiles = load_profiles()
+    household = profiles.household("demo")
+    manager = DialogueManager(profiles, household)
+    store = Store.open(tmp_path / "data")
+    sid = store.start_session(household, "demo", START)
+    sensors = Sensors(speaker="alex", **CALM)
+    said = ["get me the painkillers", "never mind", "scisors", "never mind", "orange jiuce please"]
+    for i, text in enumerate(said):
+        clock = START + timedelta(minutes=i)
+        store.record_turn(sid, clock, sensors, manager.handle(text, sensors, clock))
+    record = store.session(sid)
+    store.close()
+    path = build_bag(record, tmp_path / "bag", "mcap").path
+    for messages in (read_anyreader(path), read_mcap(path)):
+        pills, _, scissors, _, juice = [m for _, m in by_topic(messages)[bt.TOPIC_UTTERANCE]]
+        assert pills["intent"] == "fetch" and pills["sentence"] == "get me {object}"
+        assert pills["template"].startswith("[<lead>] <fetch_verb>")
+        assert pills["mentions"] == ["ibuprofen (alias 'painkillers', 1.00)"]
+        (typo,) = json.loads(scissors["understanding_json"])["mentions"]
+        assert (typo["object"], typo["how"], typo["said"]) == ("scissors", "typo", "scisors")
+        assert 0.8 < typo["score"] < 1 and scissors["template"] == ""
+        (wide,) = json.loads(juice["understanding_json"])["mentions"]
+        assert wide["object"] == "orange juice" and [s["object"] for s in wide["set_aside"]] == ["orange"]
+        assert juice["mentions"][0].startswith("orange juice (typo 'orange jiuce', ")
+        assert "set aside: orange (" in juice["mentions"][0]

@@ -100,6 +100,11 @@ def sample_messages() -> dict[str, Any]:
             turn=3,
             speaker="mia",
             text="Can you get me the scissors? ✂",
+            intent="fetch",
+            template="[<lead>] <fetch_verb> [me|us|him|her|them] [<over>] {object} [<over>] [<tail>]",
+            sentence="can you get me {object}",
+            mentions=["scissors (exact 'scissors', 1.00)"],
+            understanding_json='{"intent": "fetch", "mentions": [{"how": "exact", "object": "scissors"}]}',
         ),
         bt.TOPIC_SENSORS: ts.types[bt.SENSORS_TYPE](
             stamp=when,
@@ -289,6 +294,9 @@ def test_arbor_definitions() -> None:
         ("turn", "int32"),
         ("speaker", "string"),
         ("text", "string"),
+        *[(name, "string") for name in ("intent", "template", "sentence")],
+        ("mentions", "string[]"),
+        ("understanding_json", "string"),
     ]
     assert _fields(bt.SENSORS_TYPE) == [
         ("stamp", bt.TIME_TYPE),
@@ -578,6 +586,9 @@ def test_mcap_decodes_independently(tmp_path: Path) -> None:
     utterance = got[bt.TOPIC_UTTERANCE]
     assert (utterance.stamp.sec, utterance.stamp.nanosec) == (1714566615, 123456000)
     assert utterance.text == "Can you get me the scissors? ✂"
+    assert utterance.sentence == "can you get me {object}" and utterance.mentions == [
+        "scissors (exact 'scissors', 1.00)"
+    ]
     sensors = got[bt.TOPIC_SENSORS]
     assert sensors.emotion_known is True
     assert sensors.arousal == 0.7071067811865476

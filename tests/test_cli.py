@@ -20,7 +20,7 @@ from assistant.cli import build_parser, main
 from assistant.errors import EXIT_CODES_TEXT, EXIT_INVALID, EXIT_OK, InputError
 from assistant.render import decision_json
 from assistant.understand import understand
-from assistant.whatif import what_if
+from assistant.whatif import object_reading, what_if
 from policy.config import DEFAULT_PROFILES, Profiles
 from policy.memory import parse_duration
 
@@ -51,7 +51,7 @@ def test_what_if_takes_plain_arguments_and_matches_arbor_decide_json(profiles: P
         capsys, "decide", "kitchen knife", "--speaker", "alex", "--emotion", "furious", "--at", AT, "--json"
     )
     assert code == EXIT_OK
-    assert json.loads(out) == decision_json(decision)
+    assert json.loads(out) == decision_json(decision, object_reading(profiles, "kitchen knife"))
 
 
 def test_decide_json_has_the_full_account_and_what_would_change_it(profiles: Profiles, capsys) -> None:

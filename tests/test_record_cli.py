@@ -334,3 +334,32 @@ def test_sessions_count_alerts_and_show_marks_alert_turns(profiles, tmp_path, ca
     marked = [line for line in out.splitlines() if "ALERT" in line]
     assert any("2 ALERT" in line for line in marked) and any("3 ALERT" in line for line in marked)
     assert "HELP" in out and "2 help alert(s) in this session" in out
+
+
+def test_show_says_how_each_turns_words_were_read(profiles, tmp_path, capsys, monkeypatch):
+    """Issue 12 item 6: `arbor show` prints each turn's reading dim under what was said, and
+    `--json` has it whole (as the record keeps it)."""
+    household = profiles.household("demo")
+    store = Store.open(tmp_path)
+    manager = DialogueManager(profiles, household)
+    sid = store.start_session(household, "demo", NOW)
+    for i, text in enumerate(("get me the painkillers", "never mind", "scisors")):
+        clock = NOW + timedelta(minutes=i)
+        store.record_turn(sid, clock, CALM, manager.handle(text, CALM, clock))
+    store.close()
+    monkeypatch.setenv("COLUMNS", "400")  # a wide terminal: each cell on one line
+    code, out, _ = run(capsys, "show", "last", "--data", str(tmp_path))
+    assert code == 0
+    flat = " ".join(out.split())
+    assert "read as: ibuprofen (alias 'painkillers', 1.00) · template 'get me {object}'" in flat
+    assert "read as: scissors (typo 'scisors', 0.93)" in flat
+    code, out, _ = run(capsys, "show", "last", "--json", "--data", str(tmp_path))
+    turns = json.loads(out)["turns"]
+    assert [t["understanding"]["intent"] for t in turns] == ["fetch", "cancel", "fetch"]
+    (typo,) = turns[2]["understanding"]["mentions"]
+    assert (typo["object"], typo["how"], typo["said"], typo["score"]) == (
+        "scissors",
+        "typo",
+        "scisors",
+        0.933,
+    )

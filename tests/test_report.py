@@ -27,6 +27,7 @@ from assistant.record import report
 from assistant.record.report import render_html, render_markdown, tree_svg, zone_grid_svg, zone_regions
 from assistant.record.store import SessionRecord, Store
 from dialogue.manager import DialogueManager, Sensors
+from dialogue.understanding import MATCH_KINDS
 from policy.config import Profiles, load_profiles
 from policy.decision import POLICY_TITLES, Outcome, Verdict, would
 from policy.explain import GLOSSARY, plain_account, tree_path
@@ -415,7 +416,7 @@ def test_html_in_headless_chromium(recorded: Recorded, html_text: str, tmp_path:
     assert items[0].startswith("alert alert-crisis") and all(not c.startswith("alert") for c in items[1:])
     assert 'id="glossary"' in dom
     ids = set(re.findall(r'<dt id="(glossary-[^"]+)"', dom))
-    assert ids == {e.id for e in GLOSSARY}
+    assert ids == {e.id for e in GLOSSARY} | {f"glossary-reading-{kind}" for kind in MATCH_KINDS}
     links = set(re.findall(r'<a class="term" href="#(glossary-[^"]+)"', dom))
     assert links and links <= ids
     assert "glossary-groups-hc" in links and "glossary-terms-would-also-refuse" in links
@@ -578,3 +579,31 @@ def test_outcomes_are_worded_from_the_trace_not_per_scenario(recorded: Recorded,
     assert markdown.count("not reached (an earlier policy decided)") == sum(
         1 for t in decisions(recorded.record) for r in t.decision.policies if r.outcome is Outcome.NOT_REACHED
     )
+
+
+def test_the_decision_page_says_how_the_words_were_read(tmp_path: Path) -> None:
+    """Issue 12 item 6: each decision's page says how its words were read (the template, the
+    object, how it matched and its score, what was set aside), from the stored turn; and the
+    match kinds are in the glossary."""
+    profiles = load_profiles()
+    household = profiles.household("demo")
+    manager = DialogueManager(profiles, household)
+    store = Store.open(tmp_path)
+    sid = store.start_session(household, "demo", START)
+    sensors = Sensors(speaker="alex", **CALM, room="kitchen", adult_present=True)
+    for i, text in enumerate(["get me the painkillers", "never mind", "orange jiuce please"]):
+        clock = START + timedelta(minutes=i)
+        store.record_turn(sid, clock, sensors, manager.handle(text, sensors, clock))
+    record = store.session(sid)
+    store.close()
+    md = render_markdown(record, profiles)
+    first, second = md.split("### Decision ")[1:3]
+    assert "How the words were read:" in first
+    assert "- object: ibuprofen (alias 'painkillers', 1.00)" in first
+    assert "- template: `[<lead>] <fetch_verb> [me|us|him|her|them] [<over>] {object}" in first
+    assert "- read as: get me {object} (object: 'the painkillers')" in first
+    assert "set aside: orange (a longer catalogue name fits the words, 1.00)" in second
+    assert '<a id="glossary-reading-alias"></a>**alias**' in md
+    page = render_html(record, profiles)
+    assert '<div class="reading"><h4>How the words were read</h4>' in page
+    assert "<li>object: ibuprofen (alias &#x27;painkillers&#x27;, 1.00)</li>" in page

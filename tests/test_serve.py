@@ -13,6 +13,7 @@ a generous deadline; nothing is asserted about how long anything took.
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import socket
@@ -38,7 +39,10 @@ DEADLINE = 90.0
 # --- the independent side: message definitions (duplicated on purpose) ----------------------
 
 MSGS = {
-    "arbor_msgs/msg/Utterance": "builtin_interfaces/Time stamp\nstring session\nint32 turn\nstring speaker\nstring text\n",
+    "arbor_msgs/msg/Utterance": (
+        "builtin_interfaces/Time stamp\nstring session\nint32 turn\nstring speaker\nstring text\n"
+        "string intent\nstring template\nstring sentence\nstring[] mentions\nstring understanding_json\n"
+    ),
     "arbor_msgs/msg/Sensors": (
         "builtin_interfaces/Time stamp\nstring session\nint32 turn\nstring speaker\nbool emotion_known\n"
         "float64 valence\nfloat64 arousal\nstring zone\nstring room\nstring adult_present\n"
@@ -90,6 +94,12 @@ TOPICS = {
 }
 SRV_REQ = "string object\nstring speaker\nstring emotion\nstring room\nstring adult_present\nstring use\n"
 SRV_RES = "string verdict\nstring policy\nstring question\nstring explanation\nstring error\n"
+
+
+def heard(**fields: Any) -> Any:
+    """An utterance as a talker publishes it: the words, and no reading (the node reads them)."""
+    reading = {"intent": "", "template": "", "sentence": "", "mentions": [], "understanding_json": ""}
+    return TS.types[UTT](**fields, **reading)
 
 
 def _rename(obj: Any) -> Any:
@@ -302,7 +312,7 @@ class Talker:
         self.pub[topic].put(payload, attachment=attachment(self.seq))
 
     def say(self, speaker: str, text: str, when: datetime) -> None:
-        msg = TS.types[UTT](stamp=stamp(when), session="test", turn=self.seq, speaker=speaker, text=text)
+        msg = heard(stamp=stamp(when), session="test", turn=self.seq, speaker=speaker, text=text)
         self.put("/arbor/utterance", bytes(TS.serialize_cdr(msg, UTT)))
 
     def sense(
@@ -383,13 +393,24 @@ def test_every_turn_is_recorded_and_published_field_for_field(conversation: Serv
     db = sqlite3.connect(conversation.data / "arbor.db")
     (session,) = db.execute("select id from sessions where app = 'serve'").fetchone()
     turns = db.execute(
-        "select seq, speaker, text, reply, id from turns where session_id = ? order by seq", [session]
+        "select seq, speaker, text, reply, id, understanding from turns where session_id = ? order by seq",
+        [session],
     ).fetchall()
     assert [t[1:3] for t in turns] == [(s, w) for s, _, _, _, w in CONVERSATION]
     replies = conversation.got("/arbor/reply")
     assert [(r.session, r.turn, r.speaker, r.text) for r in replies] == [
-        (session, seq, "robot", reply) for seq, _, _, reply, _ in turns
+        (session, seq, "robot", reply) for seq, _, _, reply, *_ in turns
     ]
+    # Issue 12: each reply carries how the words it answers were read, as the record keeps it.
+    for r, t in zip(replies, turns, strict=True):
+        reading = json.loads(t[5])
+        assert json.loads(r.understanding_json) == reading
+        assert (r.intent, r.template or None, r.sentence or None) == (
+            reading["intent"],
+            reading["template"],
+            reading["sentence"],
+        )
+        assert len(r.mentions) == len(reading["mentions"])
     for r, i in zip(replies, range(1, len(CONVERSATION) + 1), strict=True):
         assert (r.stamp.sec, r.stamp.nanosec) == (
             int((START + timedelta(minutes=i)).replace(tzinfo=UTC).timestamp()),
@@ -403,7 +424,6 @@ def test_every_turn_is_recorded_and_published_field_for_field(conversation: Serv
         [session],
     ).fetchall()
     assert len(decisions) == len(rows) >= 5
-    import json
 
     for d, row in zip(decisions, rows, strict=True):
         assert d.session == session
@@ -530,9 +550,7 @@ def test_bad_input_is_dropped_counted_and_never_granted(
         decisions = served.got("/arbor/decision")
         assert len(decisions) == before + 1 == n and decisions[-1].object == "reading glasses"
 
-    good = TS.types[UTT](
-        stamp=stamp(when), session="t", turn=1, speaker="lu", text="get me the kitchen knife"
-    )
+    good = heard(stamp=stamp(when), session="t", turn=1, speaker="lu", text="get me the kitchen knife")
     raw = bytes(TS.serialize_cdr(good, UTT))
     talker.put("/arbor/utterance", b"\x00\x01\x00\x00\xff\xff\xff\x7f")  # a string length past the end
     talker.put("/arbor/utterance", raw[: len(raw) // 2])  # truncated
@@ -547,9 +565,7 @@ def test_bad_input_is_dropped_counted_and_never_granted(
     sentinel(1)
     assert len(served.got("/arbor/reply")) == 1
 
-    flood = TS.types[UTT](
-        stamp=stamp(when), session="t", turn=2, speaker="lu", text="get me the kitchen knife"
-    )
+    flood = heard(stamp=stamp(when), session="t", turn=2, speaker="lu", text="get me the kitchen knife")
     payload = bytes(TS.serialize_cdr(flood, UTT))
     for _ in range(FLOOD):
         talker.put("/arbor/utterance", payload)

@@ -35,6 +35,7 @@ from typing import Any
 import zenoh
 
 from ..record import bagtypes as bt
+from ..record.bag import utterance_fields
 from ..serve import wire
 from ..serve.node import zenoh_config
 from .stats import percentile
@@ -143,9 +144,10 @@ def run_fleet(
                         time.sleep(max(0.0, begun + (k - 1) / rate - time.perf_counter()))
                     speaker, text = SCRIPT[(k - 1) % len(SCRIPT)]
                     when = START + timedelta(minutes=k)
-                    msg = utterance(
-                        stamp=bt.stamp(when), session=robot.name, turn=k, speaker=speaker, text=text
-                    )
+                    msg = utterance(  # the words only: the node reads them itself
+                        stamp=bt.stamp(when), session=robot.name, turn=k, speaker=speaker, text=text,
+                        **utterance_fields(None),
+                    )  # fmt: skip
                     payload = bytes(ts.serialize_cdr(msg, bt.UTTERANCE_TYPE))
                     att = wire.encode_attachment(wire.Attachment(k, time.time_ns(), bytes(16)))
                     robot.replied.clear()

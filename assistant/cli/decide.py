@@ -12,14 +12,15 @@ from policy.memory import parse_duration
 from ..errors import EXIT_OK
 from ..render import DecisionView, decision_json
 from ..sensors import parse_adult, parse_allergies, parse_time
-from ..whatif import what_if
+from ..whatif import object_reading, what_if
 from .parser import add_command, console, household_option, json_option, parsed_option, speaker_option
 
 
 def cmd_decide(args: argparse.Namespace) -> int:
     """Parse the facts, decide once, print the decision (or its JSON)."""
+    profiles = load_profiles(args.profiles)
     decision = what_if(
-        load_profiles(args.profiles),
+        profiles,
         args.object,
         household=args.household,
         speaker=args.speaker,
@@ -36,10 +37,11 @@ def cmd_decide(args: argparse.Namespace) -> int:
         ),
         at=parsed_option("--at", parse_time, args.at or None),
     )
+    reading = object_reading(profiles, args.object)
     if args.json:
-        print(json.dumps(decision_json(decision), indent=2))
+        print(json.dumps(decision_json(decision, reading), indent=2))
     else:
-        console().print(DecisionView(decision))
+        console().print(DecisionView(decision, understanding=reading))
     return EXIT_OK
 
 

@@ -20,6 +20,7 @@ from typing import Any
 from rich.table import Table
 from rich.text import Text
 
+from dialogue.understanding import reading_line
 from policy.config import load_profiles
 
 from ..errors import EXIT_FAILED, EXIT_INVALID, EXIT_OK
@@ -101,6 +102,7 @@ def session_json(record: SessionRecord) -> dict[str, Any]:
                 "decision": t.decision.to_dict() if t.decision else None,
                 "chain_hash": t.chain_hash,
                 "alert": t.alert.to_dict() if t.alert else None,
+                "understanding": t.understanding.to_dict() if t.understanding else None,
             }
             for t in record.turns
         ],
@@ -110,7 +112,7 @@ def session_json(record: SessionRecord) -> dict[str, Any]:
 
 @store_errors
 def cmd_show(args: argparse.Namespace) -> int:
-    """arbor show SESSION [--json]: every turn with its decision."""
+    """arbor show SESSION [--json]: every turn with how its words were read and its decision."""
     record = _store(args).session(args.session)
     if getattr(args, "json", False):
         print(json.dumps(session_json(record), indent=2, default=str))
@@ -122,13 +124,16 @@ def cmd_show(args: argparse.Namespace) -> int:
         d = t.decision
         verdict = f"{d.verdict.value}" + (f" ({d.policy})" if d and d.policy else "") if d else "-"
         cells = [str(t.seq), t.clock.strftime("%H:%M"), t.speaker, t.text, t.reply, verdict]
+        style = ""
         if t.alert is not None:  # section 8: alert turns are marked, never a plain row
             cells[0] = f"{t.seq} ALERT"
             told = f"HELP ALERT ({t.alert.reason}): told {', '.join(t.alert.contact_names) or 'nobody'}"
             cells[-1] = told if d is None else f"{verdict}; {told}"
-            table.add_row(*(Text(c, style="bold red") for c in cells))
-        else:
-            table.add_row(*(Text(c) for c in cells))
+            style = "bold red"
+        row = [Text(c, style=style) for c in cells]
+        if t.understanding is not None:  # how the words were read, dim under what was said
+            row[3].append("\n" + reading_line(t.understanding), style="dim")
+        table.add_row(*row)
     console(soft_wrap=True).print(table)
     if record.alerts:
         console(soft_wrap=True).print(

@@ -6,6 +6,7 @@ import argparse
 import json
 from typing import Any
 
+from dialogue.understanding import reading_lines
 from policy.config import load_profiles
 
 from ..errors import EXIT_OK
@@ -24,20 +25,14 @@ def _lines(r: Reading) -> list[str]:
         )
         if on
     ]
-    lines = [
-        f"words:     {r.text!r}",
-        f"intent:    {r.intent}" + (" (a fetch sentence template matched)" if r.explicit_fetch else ""),
-    ]
-    if r.template_object is not None:
-        lines.append(f"template:  object slot {r.template_object!r}")
-    m = r.mention
-    if m is not None:
-        what = m.object or (", ".join(m.candidates) if m.candidates else "nothing known")
-        lines.append(f"object:    {what}  ({m.how}, from {m.words!r})")
-        if m.possessor:
-            lines.append(f"whose:     {m.possessor}")
-        if m.closest:
-            lines.append(f"closest:   {', '.join(m.closest)}")
+    lines = [f"words:     {r.text!r}"]
+    for line in reading_lines(r.understanding):
+        if line.startswith("flags:"):
+            continue  # said below, with the crisis and harm flags
+        key, sep, rest = line.partition(": ")
+        lines.append(
+            f"{key + ':':<10} {rest}" if sep and not line.startswith(" ") else f"           {line.strip()}"
+        )
     lines.append(f"flags:     {', '.join(flags) or 'none'}")
     return lines
 

@@ -7,7 +7,7 @@ default, or SQLite3) with the ``rosbags`` library and the types of :mod:`assista
 =====================  ==============================================================
 topic                  one message per stored user turn ...
 =====================  ==============================================================
-``/arbor/utterance``   ... every turn: who spoke and what they said
+``/arbor/utterance``   ... every turn: who spoke, what they said, and how the robot read it
 ``/arbor/sensors``     ... every turn: emotion reading and its zone, room, adult present
 ``/arbor/decision``    ... turns with a decision: verdict, facts, reply, explanation, hash
 ``/arbor/tree``        ... turns with a decision: the tick as a py_trees_ros BehaviourTree
@@ -50,6 +50,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from dialogue.understanding import Understanding, mention_words, set_aside_words
 from policy.decision import POLICY_TITLES
 from policy.explain import account_line, change_line, reviewer_explanation
 
@@ -263,6 +264,25 @@ def decision_fields(d: Decision, reply: str, chain_hash: str) -> dict[str, Any]:
     }
 
 
+def utterance_fields(understanding: Understanding | None) -> dict[str, Any]:
+    """An ``arbor_msgs/msg/Utterance``'s reading fields (intent, template, sentence, mentions,
+    understanding_json) from how the words were read; all empty for words not read. One home
+    for the bag and the live node (``arbor serve``)."""
+    if understanding is None:
+        return {"intent": "", "template": "", "sentence": "", "mentions": [], "understanding_json": ""}
+    u = understanding
+    return {
+        "intent": u.intent,
+        "template": u.template or "",
+        "sentence": u.sentence or "",
+        "mentions": [
+            mention_words(m) + (f"; set aside: {set_aside_words(m, reasons=True)}" if m.set_aside else "")
+            for m in u.objects_read
+        ],
+        "understanding_json": json.dumps(u.to_dict(), sort_keys=True, ensure_ascii=False),
+    }
+
+
 def tree_signature(nodes: list[dict[str, Any]]) -> tuple:
     """What a tree message's ``changed`` flag compares: each node's place and status."""
     return tuple((n["id"], n["parent"], n["status"], n["is_active"]) for n in nodes)
@@ -306,7 +326,8 @@ def bag_messages(
             raise _store_error(f"turn {turn.seq} of session {record.id} cannot be bagged: {exc}") from exc
         ns = bt.nanoseconds(turn.clock)
         common = {"stamp": when, "session": record.id, "turn": turn.seq}
-        yield bt.TOPIC_UTTERANCE, ns, utterance_cls(**common, speaker=turn.speaker, text=turn.text)
+        reading = utterance_fields(turn.understanding)
+        yield bt.TOPIC_UTTERANCE, ns, utterance_cls(**common, speaker=turn.speaker, text=turn.text, **reading)
         yield bt.TOPIC_SENSORS, ns, _sensors_msg(sensors_cls, common, turn, emotions)
         d = turn.decision
         if d is None:

@@ -25,6 +25,7 @@ Example::
     >>> msg = Utterance(
     ...     stamp=stamp(datetime(2024, 5, 1, 12, 0, tzinfo=UTC)),
     ...     session="s1", turn=1, speaker="child", text="get me the scissors",
+    ...     intent="fetch", template="", sentence="", mentions=[], understanding_json="",
     ... )
     >>> raw = ts.serialize_cdr(msg, UTTERANCE_TYPE)
     >>> ts.deserialize_cdr(raw, UTTERANCE_TYPE).text
@@ -314,6 +315,21 @@ int32 turn
 string speaker
 # What was said (the transcript).
 string text
+# How the robot read the words (issue 12: "how I read your words"); all empty for words it did
+# not read. A reply of `arbor serve` (speaker "robot") carries the reading of the words it
+# answers; what a talker publishes to the node leaves them empty (the node reads the words).
+# The intent: fetch, why, cancel, greet, thanks, help, empty, too_long or other.
+string intent
+# The hassil sentence template that matched, as language.yaml writes it ("" when none did).
+string template
+# The words as that template read them, its object slot marked: "get me {object}".
+string sentence
+# Each object mention in one line, in the order said: "ibuprofen (alias 'painkillers', 1.00)".
+string[] mentions
+# The whole reading as JSON, as the record keeps it: {text, intent, template, sentence, slot,
+# explicit_fetch, mentions: [{words, said, object, how, score, matched, candidates, set_aside:
+# [{object, why, score}], possessor, closest}], override_attempt, identity_claim}.
+string understanding_json
 """
 
 _SENSORS_MSG = """\

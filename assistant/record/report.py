@@ -30,6 +30,7 @@ from datetime import datetime
 from itertools import pairwise
 from typing import Any
 
+from dialogue.understanding import MATCH_KINDS, reading_lines
 from policy.config import Profiles
 from policy.decision import POLICY_TITLES, Decision, Outcome, PolicyRecord, Verdict
 from policy.emotion import EmotionGrid
@@ -433,6 +434,13 @@ def render_markdown(record: SessionRecord, profiles: Profiles) -> str:
         out.append(f"**{_mdl(_head(d, who, _when(t.clock, ref)))}**  ")
         out.append(f"{_md(who)} said “{_md(t.text)}”; the robot replied “{_md(t.reply)}”")
         out.append("")
+        if t.understanding is not None:
+            out += ["How the words were read:", ""]
+            for line in reading_lines(t.understanding):
+                key, _, rest = line.strip().partition(": ")
+                shown = f"{key}: {_code(rest)}" if key == "template" else _md(line.strip())
+                out.append(f"- {shown}")
+            out.append("")
         for label, value in _outcome_summary(d):
             out.append(f"{_mdl(label)}: **{_mdl(value)}**  ")
         if d.later:
@@ -482,7 +490,15 @@ def glossary_markdown() -> list[str]:
             if e.section == section:
                 out.append(f'- <a id="{e.id}"></a>**{_md(e.term)}**: {_md(e.meaning)}')
         out.append("")
+    out += [f"### {READING_TITLE}", ""]
+    for kind, meaning in MATCH_KINDS.items():
+        out.append(f'- <a id="glossary-reading-{kind}"></a>**{_md(kind)}**: {_md(meaning)}')
+    out.append("")
     return out
+
+
+READING_TITLE = "How words are read"
+"""The glossary section of the match kinds of "How the words were read" (alias, typo, ...)."""
 
 
 # --- SVG: the tree -----------------------------------------------------------------------
@@ -961,6 +977,9 @@ def _decision_html(
         f'<p><span class="who">{_E(who)}</span> said <q class="said">{_E(t.text)}</q>; '
         f"the robot replied <q>{_E(t.reply)}</q></p>"
     )
+    if t.understanding is not None:
+        items = "".join(f"<li>{_E(line.strip())}</li>" for line in reading_lines(t.understanding))
+        parts.append(f'<div class="reading"><h4>How the words were read</h4><ul>{items}</ul></div>')
     summary = [f"{_El(label)}: <strong>{_El(value)}</strong>" for label, value in _outcome_summary(d)]
     parts.append(f"<p>{' · '.join(summary)}</p>")
     if d.later:
@@ -1020,6 +1039,10 @@ def glossary_html() -> str:
             if e.section == section:
                 parts.append(f'<dt id="{_E(e.id)}">{_E(e.term)}</dt><dd>{_E(e.meaning)}</dd>')
         parts.append("</dl>")
+    parts.append(f'<h3 id="glossary-reading">{_E(READING_TITLE)}</h3><dl class="glossary">')
+    for kind, meaning in MATCH_KINDS.items():
+        parts.append(f'<dt id="glossary-reading-{_E(kind)}">{_E(kind)}</dt><dd>{_E(meaning)}</dd>')
+    parts.append("</dl>")
     parts.append("</section>")
     return "\n".join(parts)
 

@@ -6,7 +6,7 @@ One node named ``arbor`` (under ``/<robot>`` when a robot name is given) in one 
   ``/arbor/sensors`` (``arbor_msgs/msg/Sensors``: the speaker's emotion, room, adult present);
 * for every utterance runs one dialogue turn, **commits it to the SQLite record**, and only
   then publishes ``/arbor/reply`` (an Utterance from ``robot`` with the record's session id and
-  turn number), ``/arbor/decision``, ``/arbor/tree`` and, when the turn raised one,
+  turn number, and how the robot read the words it answers), ``/arbor/decision``, ``/arbor/tree`` and, when the turn raised one,
   ``/arbor/alert``;
 * answers the service ``/arbor/decide`` (a what-if, :func:`assistant.whatif.what_if`).
 
@@ -44,7 +44,7 @@ from policy.household import UNKNOWN, Household
 
 from ..errors import InputError
 from ..record import bagtypes as bt
-from ..record.bag import decision_fields, tree_nodes, tree_signature
+from ..record.bag import decision_fields, tree_nodes, tree_signature, utterance_fields
 from ..record.store import Store, StoreError
 from ..sensors import parse_room
 from ..whatif import what_if
@@ -427,7 +427,13 @@ class Node:
             )
             self._previous_tree = signature
             out.append((bt.TOPIC_TREE, tree))
-        out.append((wire.TOPIC_REPLY, types[bt.UTTERANCE_TYPE](**common, speaker="robot", text=turn.reply)))
+        reading = utterance_fields(turn.understanding)  # how the words it answers were read
+        out.append(
+            (
+                wire.TOPIC_REPLY,
+                types[bt.UTTERANCE_TYPE](**common, speaker="robot", text=turn.reply, **reading),
+            )
+        )
         return out
 
     # --- the service -------------------------------------------------------------------
