@@ -237,6 +237,9 @@ def set_aside_words(m: ObjectMention, *, reasons: bool = False) -> str:
     )
 
 
+_OTHER = " (no request or question words: an answer, when the robot asked something)"
+
+
 def reading_line(u: Understanding) -> str:
     """The whole reading in one line, as the chat shows it dim under the utterance:
     "read as: ibuprofen (alias 'painkillers', 1.00) · template 'get me {object}'"."""
@@ -246,7 +249,7 @@ def reading_line(u: Understanding) -> str:
         aside = set_aside_words(m)
         parts.append(part + (f", set aside: {aside}" if aside else ""))
     if not parts:
-        parts.append(f"intent {u.intent}")
+        parts.append(f"intent {u.intent}" + (_OTHER if u.intent == "other" else ""))
     if u.sentence is not None:
         parts.append(f"template '{u.sentence}'")
     elif u.intent == "fetch":

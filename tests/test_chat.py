@@ -40,7 +40,9 @@ from assistant.scenarios.transcript import load_transcript
 from assistant.voice.api import Availability, Voice, VoiceUnavailable
 from dialogue.confirm import Heard
 from dialogue.manager import DialogueManager, Sensors
+from dialogue.understanding import MATCH_KINDS, reading_line
 from policy.config import Profiles
+from policy.explain import GLOSSARY, GLOSSARY_SECTIONS, tree_text
 
 START = datetime(2026, 3, 1, 18, 0)
 SIZE = (160, 50)
@@ -1074,3 +1076,77 @@ async def test_a_help_alert_shows_a_banner_naming_who_is_told_until_dismissed(
         assert "HELP ALERT" in " ".join(screen_rows(app))
     record = store.session(app.session_id)
     assert [str(a.reason) for a in record.alerts] == ["asked_for_help", "crisis"]
+
+
+# --- issue 12: how the words were read, the glossary, "not visited" ------------------------------
+
+
+async def test_a_dim_line_under_what_was_said_tells_how_the_words_were_read(
+    app: ChatApp, store: Store
+) -> None:
+    """Item 6: under each utterance a dim line says how it was read ("painkillers" as ibuprofen
+    by alias, "scisors" as scissors by a typo, with a score; the template), as the record keeps
+    it; the decision panel shows the reading too, line by line."""
+    async with app.run_test(size=SIZE) as pilot:
+        for line in ("/as alex", "/feel calm", "get me the painkillers", "never mind", "scisors"):
+            await enter(pilot, line)
+        entries = [(c.role, c.text) for c in app.conversation.lines() if c.role != "note"]
+        assert [role for role, _ in entries] == ["said", "reading", "robot"] * 3
+        assert entries[:2] == [
+            ("said", "Alex › get me the painkillers"),
+            ("reading", "read as: ibuprofen (alias 'painkillers', 1.00) · template 'get me {object}'"),
+        ]
+        readings = app.conversation.lines("reading")
+        assert [r.text for r in readings][1:] == [
+            "read as: intent cancel · template 'never mind'",
+            "read as: scissors (typo 'scisors', 0.93) · no template (the object words alone)",
+        ]
+        assert readings[0].styles.text_style.dim  # dim, as chat.tcss has it
+        rows = screen_rows(app)
+        assert any("read as: scissors (typo 'scisors', 0.93)" in row for row in rows)
+        recorded = [t.understanding for t in store.session(app.session_id).turns]
+        assert [r.text for r in readings] == [reading_line(u) for u in recorded]
+        # The decision panel: the summary under what was said, and every line of the reading.
+        assert "words read as: scissors (typo 'scisors', 0.93)" in str(app.query_one("#read").content)
+        words = str(app.query_one("#words").content)
+        assert "object: scissors (typo 'scisors', 0.93), matched 'scissors'" in words
+        await pilot.press("f7")  # the ibuprofen question, from the history
+        await settle(pilot)
+        words = str(app.query_one("#words").content)
+        assert (
+            "template: [<lead>] <fetch_verb>" in words and "object: ibuprofen (alias 'painkillers'" in words
+        )
+
+
+async def test_help_lists_the_glossary_of_the_reviewer_words(app: ChatApp) -> None:
+    """Item 7: /help lists the report's glossary (group codes like HC, the zones, the
+    explanation's words, "not visited") and how words are read (alias, typo, ...)."""
+    async with app.run_test(size=SIZE) as pilot:
+        await enter(pilot, "/help")
+        text = app.screen.text
+        for entry in GLOSSARY:
+            assert f"  {entry.term}  {entry.meaning}" in text, entry.term
+        for title in GLOSSARY_SECTIONS.values():
+            assert f"Glossary: {title}" in text
+        hc = next(e for e in GLOSSARY if e.term == "HC")
+        assert f"  HC  {hc.meaning}" in text
+        for kind, meaning in MATCH_KINDS.items():
+            assert f"  {kind}  {meaning}" in text
+        assert "○ not visited" in text and "· not reached" not in text
+
+
+async def test_nodes_the_tick_did_not_visit_read_not_visited(app: ChatApp) -> None:
+    """Item 7: in the decision panel's tree, a node the tick did not visit reads "not visited"
+    (as the report and the reviewer's tree text do), never a bare mark."""
+    async with app.run_test(size=SIZE) as pilot:
+        for line in ("/as alex", "/feel furious", "can I have the kitchen knife"):
+            await enter(pilot, line)
+        nodes = [n for n in tree_nodes(app) if n.data is not None]
+        unvisited = [n for n in nodes if n.data.status == "INVALID"]
+        assert unvisited  # the denial stops the tick before the later policies
+        for n in unvisited:
+            assert str(n.label).startswith("○ ") and str(n.label).endswith("  not visited"), str(n.label)
+        assert all("not visited" not in str(n.label) for n in nodes if n.data.status != "INVALID")
+        decision = app.history.steps[-1].decision
+        assert tree_text(decision).count("[not visited]") == len(unvisited)
+        assert "INVALID" not in app.query_one(DecisionPanel).explanation

@@ -38,6 +38,7 @@ from textual.screen import Screen
 from textual.widgets import Footer, Input, Tab, Tabs
 
 from dialogue.manager import DialogueManager, Sensors, Turn
+from dialogue.understanding import reading_line
 from policy.config import Profiles
 from policy.household import Household
 from policy.memory import CooldownState, format_duration, parse_duration
@@ -384,12 +385,15 @@ class ChatApp(SlashCommands, App[None]):
                 f"The session record could not store this turn, so its reply is withheld: {exc}", kind="error"
             )
             return None
+        if turn.understanding is not None:  # how the words were read, dim under them (as recorded)
+            log.reading(reading_line(turn.understanding))
         decision = turn.decision if turn.kind in ("request", "answer") else None
         if decision is not None:
             title = f"Robot · {decision.verdict.value}" + (f" ({decision.policy})" if decision.policy else "")
             log.reply(turn.reply, verdict=decision.verdict.value, title=title)
             zone = self.profiles.emotions.zone(sensors.valence, sensors.arousal)
-            self.history.add(now, self.speaker_name(sensors.speaker), text, sensors, zone, decision)
+            name = self.speaker_name(sensors.speaker)
+            self.history.add(now, name, text, sensors, zone, decision, turn.understanding)
         else:
             log.reply(turn.reply, verdict="info", title="Robot")
         if turn.alert is not None:  # section 8: a help alert is shown at once, naming who is told

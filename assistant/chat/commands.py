@@ -26,8 +26,9 @@ from textual.screen import ModalScreen
 from textual.widgets import Button, Static
 
 from dialogue.manager import NO_DECISION_YET
+from dialogue.understanding import MATCH_KINDS
 from policy.catalogue import ROOMS
-from policy.explain import reviewer_explanation, why_reply
+from policy.explain import GLOSSARY, GLOSSARY_SECTIONS, reviewer_explanation, why_reply
 from policy.memory import parse_duration
 
 from ..errors import InputError
@@ -270,18 +271,29 @@ def palette_commands(app: Any) -> Iterator[SystemCommand]:
 
 HELP_INTRO = (
     "Talk to the robot in the input line; play its sensors in the Sensors panel or with slash "
-    "commands; the Decision panel shows a decision's tree, the readings it read, its reviewer "
-    "explanation and the running cool-downs. Each turn is stored before its reply is shown. "
-    "In the tree: ✔ success, ✘ failure, · not reached."
+    "commands; the Decision panel shows a decision's tree, the readings it read, how the words "
+    "were read, its reviewer explanation and the running cool-downs. Each turn is stored before "
+    "its reply is shown. Under what you say, a dim line says how the robot read your words "
+    "(the object, how it matched and a score, the sentence template). In the tree: ✔ success, "
+    "✘ failure, … running, ○ not visited. The glossary below explains the codes and words of "
+    "the reviewer explanation."
 )
 
 
 def help_sections(keys: list[tuple[str, str]]) -> list[tuple[str, list[tuple[str, str]]]]:
-    """The help's tables: commands, things to say, keys (the keys given by the app)."""
+    """The help's tables: commands, things to say, keys (the keys given by the app), then the
+    glossary the report has (group codes, zones, the explanation's words, node statuses) and
+    how words are read (the match kinds of the dim line under each utterance)."""
+    glossary = [
+        (f"Glossary: {title}", [(e.term, e.meaning) for e in GLOSSARY if e.section == section])
+        for section, title in GLOSSARY_SECTIONS.items()
+    ]
     return [
         ("Commands", [(c.line, c.summary) for c in COMMANDS]),
         ("Things to say besides requests", list(PHRASES)),
         ("Keys", keys),
+        *glossary,
+        ("Glossary: How words are read", list(MATCH_KINDS.items())),
     ]
 
 

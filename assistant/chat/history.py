@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from datetime import datetime
 
 from dialogue.manager import Sensors
+from dialogue.understanding import Understanding
 from policy.decision import Decision
 
 
@@ -30,6 +31,8 @@ class Step:
     zone: str
     """The emotion zone of those readings."""
     decision: Decision
+    understanding: Understanding | None = None
+    """How the words were read."""
 
     @property
     def speaker(self) -> str:
@@ -64,10 +67,17 @@ class History:
         return self._chosen is None
 
     def add(
-        self, at: datetime, speaker_name: str, text: str, sensors: Sensors, zone: str, decision: Decision
+        self,
+        at: datetime,
+        speaker_name: str,
+        text: str,
+        sensors: Sensors,
+        zone: str,
+        decision: Decision,
+        understanding: Understanding | None = None,
     ) -> Step:
         """Record a decision; the panel goes back to following the conversation."""
-        step = Step(len(self._steps) + 1, at, speaker_name, text, sensors, zone, decision)
+        step = Step(len(self._steps) + 1, at, speaker_name, text, sensors, zone, decision, understanding)
         self._steps.append(step)
         self._chosen = None
         return step

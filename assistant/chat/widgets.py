@@ -26,11 +26,12 @@ from textual.widgets import Button, Input, Label, RadioButton, RadioSet, Select,
 from textual.widgets.tree import TreeNode
 
 from dialogue.manager import Sensors
+from dialogue.understanding import reading_line, reading_lines
 from policy.catalogue import ROOMS
 from policy.config import Profiles
 from policy.decision import Decision, NodeRecord, Verdict
 from policy.emotion import EmotionGrid
-from policy.explain import reviewer_explanation
+from policy.explain import reviewer_explanation, status_words
 from policy.household import UNKNOWN, Household
 from policy.memory import Timer, format_duration, parse_duration
 
@@ -47,8 +48,9 @@ GRID_BIG_STEP = 0.25
 ADULT_VALUES: dict[str, bool | None] = {w: ADULT_WORDS[w] for w in ("yes", "no", "unknown")}
 """The adult-present choices the panel shows (the words :mod:`assistant.sensors` reads)."""
 ADULT_WORD = {value: word for word, value in ADULT_VALUES.items()}
-STATUS_MARK = {"SUCCESS": "✔", "FAILURE": "✘", "RUNNING": "…", "INVALID": "·"}
-"""The tree's mark for each node status (the colour says it too; the mark keeps labels short)."""
+STATUS_MARK = {"SUCCESS": "✔", "FAILURE": "✘", "RUNNING": "…", "INVALID": "○"}
+"""The tree's mark for each node status (the colour says it too; the mark keeps labels short).
+A node the tick did not visit also says so in words: "not visited"."""
 
 
 def signed(value: float) -> str:
@@ -82,7 +84,7 @@ class ChatLine(Static):
         self.text = text
         """The entry's words (what the tests and a reader see)."""
         self.role = role
-        """said | robot | note."""
+        """said | reading (how the words were read, dim under them) | robot | note."""
         self.key = key
         """Notes with a key replace the previous note with the same key (a sensor dragged along)."""
 
@@ -110,6 +112,10 @@ class ConversationLog(VerticalScroll):
     def said(self, who: str, text: str) -> ChatLine:
         """What the speaker said."""
         return self._add(ChatLine(f"{who} › {text}", role="said"))
+
+    def reading(self, text: str) -> ChatLine:
+        """How the speaker's words were read (dim, under what they said)."""
+        return self._add(ChatLine(text, role="reading"))
 
     def reply(self, text: str, *, verdict: str, title: str) -> ChatLine:
         """The robot's reply; ``verdict`` is grant, deny, ask or info (no decision)."""
@@ -357,10 +363,14 @@ class SensorPanel(Vertical):
 
 
 def _node_label(node: NodeRecord) -> Text:
-    """A node's mark and name in its status colour; a behaviour's message dim after it."""
+    """A node's mark and name in its status colour; a behaviour's message dim after it, and
+    "not visited" after a node the tick did not reach."""
     style = STATUS_STYLE.get(node.status, "")
     label = Text.assemble((STATUS_MARK.get(node.status, "?"), style), " ", (node.name, style))
-    if node.message and node.kind == "behaviour":  # a composite's message only repeats its status
+    if node.status == "INVALID":
+        label.append("  ")
+        label.append(status_words(node.status), "dim italic")
+    elif node.message and node.kind == "behaviour":  # a composite's message only repeats its status
         label.append("  ")
         label.append(node.message, "dim italic")
     return label
@@ -411,6 +421,8 @@ class DecisionPanel(VerticalScroll):
         yield Label("Reviewer explanation", classes="section")
         with VerticalScroll(id="explanation-box"):
             yield Static("", id="explanation")
+        yield Label("How the words were read", classes="section")
+        yield Static("", id="words", markup=False)
         yield Label("Cool-downs", id="cooldown-title", classes="section")
         yield Static("", id="cooldowns", markup=False)
 
@@ -451,6 +463,7 @@ class DecisionPanel(VerticalScroll):
             verdict.update(f"No decision for {who} yet this session: ask the robot to fetch something.")
             verdict.set_classes("")
             self.query_one("#read", Static).update("")
+            self.query_one("#words", Static).update("")
             self.query_one("#tree", Tree).reset("(no decision yet)")
             self.explanation = ""
             self.query_one("#explanation", Static).update("")
@@ -458,10 +471,14 @@ class DecisionPanel(VerticalScroll):
         self.border_title = f"Decision · {step.speaker_name}"
         self._show_decision(step.decision)
         said = step.text if len(step.text) <= 60 else step.text[:59] + "…"
+        u = step.understanding
+        words = f"\nwords {reading_line(u)}" if u is not None else ""
         self.query_one("#read", Static).update(
-            f"{step.at:%H:%M:%S} · {step.speaker_name} said '{said}'\n"
+            f"{step.at:%H:%M:%S} · {step.speaker_name} said '{said}'{words}\n"
             f"read: {describe_readings(step.sensors, step.zone)}"
         )
+        how = "\n".join(reading_lines(u)) if u is not None else "(no words were read for this turn)"
+        self.query_one("#words", Static).update(how)
 
     def _show_decision(self, decision: Decision) -> None:
         """Verdict line, tree (path expanded, deciding node under the cursor), explanation."""
