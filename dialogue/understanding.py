@@ -92,12 +92,16 @@ class ObjectMention:
     """Objects the words came close to but were not read as."""
     said: str = ""
     """The words that named the object, as said (normalised): "painkillers" of "get me the
-    painkillers"; "" when they are all of :attr:`words`."""
+    painkillers"; all of :attr:`words` when not given."""
+
+    def __post_init__(self) -> None:
+        if not self.said:
+            object.__setattr__(self, "said", self.words)
 
     @property
     def named_by(self) -> str:
-        """The words that named the object (:attr:`said`, else :attr:`words`)."""
-        return self.said or self.words
+        """The words that named the object (:attr:`said`)."""
+        return self.said
 
     @property
     def unknown(self) -> bool:

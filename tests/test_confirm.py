@@ -264,8 +264,14 @@ def test_a_spoken_turns_json_has_the_decide_keys(profiles, household, language):
     gate = gate_for(profiles, household, language)
     turn = gate.handle_text("can i have a glass of water", sensors("alex"), NOW)
     js = voice_turn_json(turn)
-    assert js == {**decision_json(turn.decision), "reply": turn.reply, "heard": "can i have a glass of water"}
+    heard = "can i have a glass of water"
+    assert js == {
+        **decision_json(turn.decision, turn.turn.understanding),
+        "reply": turn.reply,
+        "heard": heard,
+    }
     assert js["decision"] == "grant" and js["object"] == "glass of water" and js["path"]
+    assert js["understanding"]["sentence"] == "can i have {object}"  # how the heard words were read
 
 
 def test_importing_the_gate_needs_no_audio_stack():
