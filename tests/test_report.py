@@ -607,3 +607,18 @@ def test_the_decision_page_says_how_the_words_were_read(tmp_path: Path) -> None:
     page = render_html(record, profiles)
     assert '<div class="reading"><h4>How the words were read</h4>' in page
     assert "<li>object: ibuprofen (alias &#x27;painkillers&#x27;, 1.00)</li>" in page
+
+
+def test_nodes_never_visited_read_not_visited_outside_the_glossary(
+    recorded: Recorded, markdown: str, html_text: str
+) -> None:
+    """Item 7: "Nodes the tick did not visit read 'not visited', not 'INVALID'": in the
+    markdown, and in the HTML page's visible text (its SVG boxes included); only the glossary
+    says what py_trees calls them."""
+    unvisited = sum(1 for t in decisions(recorded.record) for n in t.decision.nodes if n.status == "INVALID")
+    assert unvisited > 0
+    body = markdown.split("## Glossary")[0]
+    assert "INVALID" not in body
+    assert len(re.findall(r" \[not visited\]$", body, re.M)) == unvisited  # the whole tree, as text
+    visible = re.sub(r"<[^>]+>", " ", html_text.split('<section id="glossary">')[0])
+    assert "INVALID" not in visible and visible.count("NOT VISITED") >= unvisited
