@@ -130,6 +130,10 @@ class Recogniser:
         phone_config = {k: v for k, v in config.items() if k not in ("lw", "wip")}
         self._phones = pocketsphinx.Decoder(**phone_config)
         self._phones.add_allphone_file("phones", None)
+        # A one-word search for the feature-only passes of _own_mean: with no search run, the
+        # phone loop's decoder still costs ~8x a trivial search's per pass; the features, and
+        # so the cepstral mean, are the same whichever search is active.
+        self._phones.add_fsg("features", self._phones.create_fsg("features", 0, 1, [(0, 1, 1.0, "a")]))
         self._phones.activate_search("phones")
         self._initial_cmn = self.decoder.get_cmn()
         self._initial_mean = [float(x) for x in self._initial_cmn.split(",")]
@@ -252,7 +256,11 @@ class Recogniser:
             return [float(x) for x in d.get_cmn().split(",")]
 
         c0 = self._initial_mean
-        f0, f1 = after_pass(c0), after_pass([x + 10.0 for x in c0])
+        d.activate_search("features")
+        try:
+            f0, f1 = after_pass(c0), after_pass([x + 10.0 for x in c0])
+        finally:
+            d.activate_search("phones")
         a = sum(y1 - y0 for y0, y1 in zip(f0, f1, strict=True)) / (10.0 * len(c0))
         if not 0.0 <= a < 0.99:
             return None
