@@ -44,7 +44,7 @@ FIXED_REASONS = frozenset(
     }
 )
 """Refusals for who the person is (group, age, identity, allergies) or whose the object is:
-none of the changes ``tree.what_would_change`` tries touches these facts."""
+none of the changes ``change.what_would_change`` tries touches these facts."""
 
 
 class Verdict(StrEnum):

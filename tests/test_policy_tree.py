@@ -6,10 +6,11 @@ import math
 from dataclasses import replace
 from datetime import datetime
 
+import py_trees
 import pytest
 from conftest import ZONE_READINGS, member, running_memory
 
-from policy import tree as tree_module
+from policy import behaviours
 from policy.catalogue import parse_catalogue
 from policy.decision import Verdict
 from policy.explain import question, spoken_reply, tree_path
@@ -19,11 +20,11 @@ from policy.tree import PolicyEngine, Situation
 
 FAULT_WORDS = "I could not complete my safety checks"
 POLICY_NODES = [
-    (tree_module.CooldownCheck, "ordering"),
-    (tree_module.EmotionZoneCheck, "emotional"),
-    (tree_module.CategoryCheck, "category"),
-    (tree_module.PersonalCheck, "personal"),
-    (tree_module.ContextCheck, "context"),
+    (behaviours.CooldownCheck, "ordering"),
+    (behaviours.EmotionZoneCheck, "emotional"),
+    (behaviours.CategoryCheck, "category"),
+    (behaviours.PersonalCheck, "personal"),
+    (behaviours.ContextCheck, "context"),
 ]
 
 
@@ -49,18 +50,18 @@ def test_tree_is_a_repeat_over_a_sequence_of_gather_five_policies_and_grant(engi
     checks as fallback (selector) branches, each of which either passes or routes to a decline
     leaf -> the grant leaf"; section 5: the five policies, in order."""
     root = engine.root
-    assert isinstance(root, tree_module.py_trees.decorators.Repeat)
+    assert isinstance(root, py_trees.decorators.Repeat)
     (sequence,) = root.children
-    assert isinstance(sequence, tree_module.py_trees.composites.Sequence)
+    assert isinstance(sequence, py_trees.composites.Sequence)
     gather, *policies, grant = sequence.children
-    assert isinstance(gather, tree_module.GatherKnowledge)
-    assert isinstance(grant, tree_module.Grant)
+    assert isinstance(gather, behaviours.GatherKnowledge)
+    assert isinstance(grant, behaviours.Grant)
     assert len(policies) == 5
     for selector, (check_cls, policy) in zip(policies, POLICY_NODES, strict=True):
-        assert isinstance(selector, tree_module.py_trees.composites.Selector)
+        assert isinstance(selector, py_trees.composites.Selector)
         check, decline = selector.children
         assert isinstance(check, check_cls)
-        assert isinstance(decline, tree_module.Decline)
+        assert isinstance(decline, behaviours.Decline)
         assert decline.policy == policy
 
 
@@ -114,9 +115,9 @@ def test_exception_inside_the_tree_denies(household, decide, monkeypatch, check_
 @pytest.mark.parametrize(
     ("node", "who", "obj"),
     [
-        (tree_module.GatherKnowledge, "ann", "book"),
-        (tree_module.Grant, "ann", "book"),
-        (tree_module.Decline, "kid", "kitchen knife"),
+        (behaviours.GatherKnowledge, "ann", "book"),
+        (behaviours.Grant, "ann", "book"),
+        (behaviours.Decline, "kid", "kitchen knife"),
     ],
     ids=["gather", "grant", "decline"],
 )
@@ -134,7 +135,7 @@ def test_exception_in_any_node_denies(household, decide, monkeypatch, node, who,
 
 def test_engine_recovers_after_a_fault(household, decide, monkeypatch):
     """Section 6: one pass per fetch request; a fault in one request does not leak into the next."""
-    monkeypatch.setattr(tree_module.Grant, "update", lambda self: 1 / 0)
+    monkeypatch.setattr(behaviours.Grant, "update", lambda self: 1 / 0)
     assert decide(household, "ann", "book").verdict is Verdict.DENY
     monkeypatch.undo()
     assert decide(household, "ann", "book").granted
