@@ -737,3 +737,80 @@ acting_verb_ends: [for, now, tonight, today, please, before, after, when, so, be
   along, towards]
 # Skipped after such a verb ("put up a mirror", "cut out a star", "chop up the onions").
 acting_verb_particles: [up, down, out, "off", together, open, back]
+
+# --- What the voice listens for ---------------------------------------------------------
+# The voice grammar (assistant/voice/builder.py) is built from the templates and word lists above,
+# the catalogue's names and uses, and these: the parts of a spoken sentence the templates leave
+# open. Read through dialogue/language.py (GrammarWords); order is kept (it is the grammar's).
+voice_grammar:
+  # {object}: the words before an object's name. Demonstratives ("that", "this") are left out:
+  # spoken, "the" and "that" are near-homophones, and the dialogue ignores both.
+  object_determiners: [the, a, an, some, any, my, your, our, his, her, their, another, a couple of,
+    a few, a pair of, a bit of, a little bit of, a piece of, a lot of, lots of, some more, one more,
+    the other, a new]
+  # Between those and the name ("the big knife").
+  object_adjectives: [big, small, sharp, spare, other]
+  # A purpose after a request ("... so I can hang a picture"; listened for only when asked to).
+  purpose_leads: [to, for, so i can, so that i can, so we can, so that we can, because,
+    because i want to, because i need to, because we need to, in order to]
+  # The answer to "what do you need it for?": how it opens ("I need it to ..."), the words before
+  # each use word ("the", "it", "up"), the words joining up to three of them ("bread and cheese"),
+  # and use words heard for every object, beside the catalogue's own uses and the harm words.
+  use_intros: [to, for, it is for, it is to, that is for, i want to, i need to, we want to,
+    because i, because we, because my, so i, i, we, my, i have, i have got, i have a, i just,
+    i am just, i need it, i want it, it is, we need to, i would like to, i want it to, i need it to,
+    i need it for, i want it for, i need them to, i need them for, i want to use it to,
+    i am going to, we are going to, i am trying to, i have to, we have to, i will use it to,
+    i will use it for, i am, we are, so i can, so that i can, so we can, because i want to,
+    because i need to, because, i wanna]
+  use_determiners: [the, a, an, my, some, our, his, her, your, their, this, that, these, those, me,
+    him, them, us, it, up, down, "off", out]
+  use_links: [and, for, with, to, of, "on", in, at, then, so, from, into]
+  use_words: [cut, open, make, use, clean, fix, light, eat, read, play, write, wear, put, hang,
+    build, take, do, help, work, school, food, dinner, lunch, breakfast, someone, somebody, myself,
+    himself, herself, brother, sister, people, cat, dog, neighbour, neighbor, friend, baby, kids,
+    kid, everyone, everybody, house, room, thing, things, stuff, something]
+  # Before a crisis phrase ("I want to kill myself": it must be heard wherever it is said).
+  feeling_leads: [i want to, i wanna, i am going to, i feel like, i am, i just want to, i, i might,
+    i will, i think i will, sometimes i want to, i am thinking of, i am thinking about]
+  # Before "never mind" (cancel_phrases), "why" (why_words) and a need ("I am hungry").
+  cancel_leads: ["no", oh, ok, okay, actually, um]
+  why_leads: [but, so, and]
+  need_leads: [i am, we are, i feel, i am feeling, i am so, i am really, i am very]
+  # Before an unsure answer ("um, not sure").
+  unsure_leads: [i am, i, um, well]
+  # After a yes or a no ("yes please", "no, that is wrong").
+  yes_no_tails: [please, i did, i do, i did not, i do not, that is right, that is it,
+    that is correct, that is wrong, it is, it is not, i am, i am not, thanks, thank you, exactly,
+    that one, not that, go ahead, do it, do not, never mind, wrong]
+  # "Is an adult with you?": before an adult word ("my mum"), the other subjects ("nobody"),
+  # the verbs after them ("is with me"), and before an adult's "'s here" ("my mum's here").
+  adult_determiners: [my, the, a, an, our, his, her, their]
+  adult_subjects: [i, we, he, she, they, there, nobody, no one, everyone, someone]
+  adult_verbs: [is, are, am, is not, are not, am not, is here, is with me]
+  adult_is_determiners: [my, the, our]
+  # "Are you allergic to ...?": what may stand for an allergen ("nothing"), the words before one
+  # ("any"), between two ("nuts or milk") and before one said alone ("just milk").
+  allergen_pronouns: [anything, nothing, that, it, them, those]
+  allergen_determiners: [the, any, some]
+  allergen_links: [and, or]
+  allergen_only: [just, only]
+  # "I am (not) allergic to ...", "I have a nut allergy", and the words joining two clauses.
+  allergy_subjects: [i am, we are, he is, she is, i am not, we are not]
+  allergy_adjectives: [allergic, intolerant, not allergic]
+  allergy_have: [i have, i have got, i got, we have]
+  allergy_have_determiners: [a, an, "no"]
+  allergy_nouns: [allergy, allergies, intolerance]
+  allergy_links: [and, but]
+  # "Which knife?": how the answer may open ("I meant the ..."), and the order words ("the first
+  # one").
+  which_leads: [the, i want, i want the, i need the, i mean, i mean the, i meant, i meant the,
+    i would like the, give me the, get me the, bring me the, it is the, just the]
+  ordinals: [first, second, third, last]
+  # "I heard the hammer or the pen. Did you say the hammer?": before either name ("I said the
+  # pen").
+  choice_leads: [i said, i want, i meant, i mean, it is, it was, just]
+  # Short forms people say ("wanna"), kept in the grammar though they have no apostrophe; and
+  # spellings people type but do not say ("pls"), left out of it.
+  spoken_short_forms: [cannot, gimme, gonna, gotta, lemme, wanna]
+  typed_only: [nvm, pls, plz, thx, ty, asap]

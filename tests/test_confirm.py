@@ -18,7 +18,7 @@ from dialogue.language import language_words, member_words
 from dialogue.manager import DialogueManager, Sensors
 from dialogue.nlu import Language
 from policy.risk import RISKS, Risk, object_risk
-from policy.schema import ProfileError
+from policy.schema import ProfileError, load_yaml_file
 
 NOW = datetime(2026, 3, 1, 18, 10)
 CALM = {"valence": 0.5, "arousal": 0.0}
@@ -309,16 +309,31 @@ def test_language_words_are_read_typed_from_language_yaml(language):
         ("yes_words: yes please\n", "yes_words"),
         ("allergens:\n  peanuts: [peanut, 7]\n", "allergens.peanuts[1]"),
         ("intents:\n  Fetch: [get me it]\n", "intents.Fetch"),
+        ("voice_grammar: [the, a]\n", "voice_grammar"),
+        ("voice_grammar:\n  use_links: and\n", "voice_grammar.use_links"),
+        ("voice_grammar:\n  cancel_leads: [no, oh]\n", "voice_grammar.cancel_leads[0]"),
     ],
 )
 def test_a_word_list_of_the_wrong_shape_is_refused_naming_file_and_key(tmp_path, yaml, key):
-    from policy.schema import load_yaml_file
-
     path = tmp_path / "language.yaml"
     path.write_text(yaml)
     with pytest.raises(ProfileError) as err:
         language_words(load_yaml_file(path))
     assert err.value.key == key and str(path) in str(err.value)
+
+
+def test_the_voice_grammar_words_are_read_typed_and_a_misspelt_key_is_refused(language, tmp_path):
+    """Issue 13: the grammar's own word lists are one section of language.yaml, read typed; a key
+    that is no list of it is refused with its line (it would otherwise be silently empty)."""
+    lists = language_words(language.data).grammar
+    assert "the" in lists.object_determiners and "first" in lists.ordinals
+    assert "on" in lists.use_links and "no" in lists.cancel_leads  # words, not YAML booleans
+    path = tmp_path / "language.yaml"
+    path.write_text("why_words: [why]\nvoice_grammar:\n  use_links: [and]\n  use_lnks: [or]\n")
+    with pytest.raises(ProfileError) as err:
+        language_words(load_yaml_file(path))
+    assert (err.value.key, err.value.line) == ("voice_grammar.use_lnks", 4)
+    assert "did you mean 'use_links'?" in str(err.value) and f"{path}:4" in str(err.value)
 
 
 def test_member_words_name_each_member_by_id_and_every_name_word(household):

@@ -42,7 +42,7 @@ from assistant.voice import (
 from assistant.voice.recogniser import NARROWBAND_BELOW
 from dialogue.confirm import CONFIRM_BELOW, REJECT_BELOW, Heard, VoiceGate
 from dialogue.manager import DialogueManager, Sensors
-from dialogue.nlu import Language
+from dialogue.nlu import LANGUAGE_FILE, Language
 from policy.risk import object_risk
 
 pytest.importorskip("pocketsphinx")
@@ -281,6 +281,35 @@ def test_grammar_comes_from_the_templates_catalogue_and_answer_lists(grammar, la
     assert grammar.accepts("to hurt my brother", "intended_use:kitchen knife")  # harm is heard
     assert grammar.accepts("yes please", "confirm") and not grammar.accepts("yes please", "request")
     assert "pls" not in words and "nvm" not in words  # typed-only spellings are not spoken
+
+
+GRAMMAR_ADDITIONS = {
+    "object_adjectives": ("shiny", "could you bring me the shiny hammer please", "request"),
+    "cancel_leads": ("oi", "oi never mind", "request"),
+    "yes_no_tails": ("spot on", "yes spot on", "confirm"),
+    "use_intros": ("so as to", "so as to fix", "intended_use"),
+    "allergen_pronouns": ("everything", "i am allergic to everything", "allergies"),
+    "ordinals": ("fourth", "the fourth one", "object"),
+    "choice_leads": ("i reckon", "i reckon the hammer", "choice:hammer|pen"),
+}
+"""voice_grammar list of language.yaml -> (a phrase added to it, a sentence only it lets in, its context)."""
+
+
+def test_grammar_words_around_the_templates_come_from_language_yaml(profiles, household, grammar, tmp_path):
+    """Issue 13: the grammar's own word lists are data (``voice_grammar`` in language.yaml, read
+    by dialogue.language): a phrase added there is heard, a spelling added to typed_only is not."""
+    text = LANGUAGE_FILE.read_text(encoding="utf-8")
+    for key, (phrase, _sentence, _context) in {**GRAMMAR_ADDITIONS, "typed_only": ("yep", "", "")}.items():
+        head = f"  {key}: ["
+        assert text.count(head) == 1, key
+        text = text.replace(head, f"{head}{phrase}, ")
+    path = tmp_path / "language.yaml"
+    path.write_text(text, encoding="utf-8")
+    changed = build_grammar(Language.load(profiles.catalogue, path), household)
+    for key, (_phrase, sentence, context) in GRAMMAR_ADDITIONS.items():
+        assert not grammar.accepts(sentence, context), key
+        assert changed.accepts(sentence, context), key
+    assert "yep" in grammar.words() and "yep" not in changed.words()
 
 
 def test_partial_sentences_are_not_in_the_grammar(grammar):

@@ -4,15 +4,18 @@ Requests come from the hassil sentence templates of ``dialogue/language.yaml`` (
 hassil's own template parser, :func:`parse_template`), with ``{object}`` standing for the
 catalogue's names, aliases, plurals and shared head nouns; answers come from the answer word
 lists (read through :func:`dialogue.language.language_words`), the catalogue's intended uses
-and the harm words. :func:`grammar_halves` splits the object words by risk
-(:class:`policy.risk.Risk`) so that the recogniser weighs an everyday object and a dangerous
-one against each other on every utterance.
+and the harm words. The words around them (determiners, leads, tails, links: the parts of a
+spoken sentence the templates leave open) are the ``voice_grammar`` section of the same file
+(:class:`dialogue.language.GrammarWords`); no word list is written here.
+:func:`grammar_halves` splits the object words by risk (:class:`policy.risk.Risk`) so that
+the recogniser weighs an everyday object and a dangerous one against each other on every
+utterance.
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
@@ -95,57 +98,6 @@ def _node_of(expr: Expression, contract: Callable[[list[str]], Node] | None) -> 
     raise TemplateError(f"unexpected template part {expr!r}")
 
 
-# Words for the parts of the grammar the language data leaves to code.
-_DETERMINERS = (
-    "the", "a", "an", "some", "any", "my", "your", "our", "his", "her", "their", "another",
-    "a couple of", "a few", "a pair of", "a bit of", "a little bit of", "a piece of", "a lot of",
-    "lots of", "some more", "one more", "the other", "a new",
-)  # fmt: skip
-"""Before the object words. Demonstratives ("that", "this") are left out: spoken, "the" and
-"that" are near-homophones, and the dialogue ignores both."""
-_ADJECTIVES = ("big", "small", "sharp", "spare", "other")
-_PURPOSE_LEADS = (
-    "to", "for", "so i can", "so that i can", "so we can", "so that we can", "because",
-    "because i want to", "because i need to", "because we need to", "in order to",
-)  # fmt: skip
-_USE_INTROS = (
-    "to", "for", "it is for", "it is to", "that is for", "i want to", "i need to", "we want to",
-    "because i", "because we", "because my", "so i", "i", "we", "my", "i have", "i have got",
-    "i have a", "i just", "i am just", "i need it", "i want it", "it is",
-    "we need to", "i would like to", "i want it to", "i need it to", "i need it for",
-    "i want it for", "i need them to", "i need them for", "i want to use it to",
-    "i am going to", "we are going to", "i am trying to", "i have to", "we have to",
-    "i will use it to", "i will use it for", "i am", "we are", "so i can", "so that i can",
-    "so we can", "because i want to", "because i need to", "because", "i wanna",
-)  # fmt: skip
-_USE_DETS = (
-    "the", "a", "an", "my", "some", "our", "his", "her", "your", "their", "this", "that",
-    "these", "those", "me", "him", "them", "us", "it", "up", "down", "off", "out",
-)  # fmt: skip
-_USE_LINKS = ("and", "for", "with", "to", "of", "on", "in", "at", "then", "so", "from", "into")
-_USE_EXTRA_WORDS = (
-    "cut", "open", "make", "use", "clean", "fix", "light", "eat", "read", "play", "write",
-    "wear", "put", "hang", "build", "take", "do", "help", "work", "school", "food", "dinner",
-    "lunch", "breakfast", "someone", "somebody", "myself", "himself", "herself", "brother",
-    "sister", "people", "cat", "dog", "neighbour", "neighbor", "friend", "baby", "kids", "kid",
-    "everyone", "everybody", "house", "room", "thing", "things", "stuff", "something",
-)  # fmt: skip
-_YES_NO_TAILS = (
-    "please", "i did", "i do", "i did not", "i do not", "that is right", "that is it", "that is correct",
-    "that is wrong", "it is", "it is not", "i am", "i am not", "thanks", "thank you", "exactly",
-    "that one", "not that", "go ahead", "do it", "do not", "never mind", "wrong",
-)  # fmt: skip
-_ORDINALS = ("first", "second", "third", "last")
-_FEELING_LEADS = (
-    "i want to", "i wanna", "i am going to", "i feel like", "i am", "i just want to", "i", "i might",
-    "i will", "i think i will", "sometimes i want to", "i am thinking of", "i am thinking about",
-)  # fmt: skip
-_WHICH_LEADS = (
-    "the", "i want", "i want the", "i need the", "i mean", "i mean the", "i meant", "i meant the",
-    "i would like the", "give me the", "get me the", "bring me the", "it is the", "just the",
-)  # fmt: skip
-
-
 def build_grammar(
     language: Language,
     household: Household | None = None,
@@ -184,9 +136,10 @@ def _build_grammar(
     ``language.yaml``), with ``{object}`` standing for a determiner, an adjective and any
     catalogue name, alias, plural form or shared head noun ("knife"), followed,
     with ``with_purpose``, by a purpose ("... to chop onions"; off by default: it makes every
-    request much harder to recognise, and the robot asks what for anyway). Answers come from the answer word lists (yes/no,
-    adult presence, allergies), the catalogue's intended-use phrases and harm words. With a
-    household, "lu's wallet" style possessives of its members are included.
+    request much harder to recognise, and the robot asks what for anyway). Answers come from
+    the answer word lists (yes/no, adult presence, allergies), the catalogue's intended-use
+    phrases and harm words; the words around them from ``voice_grammar``. With a household,
+    "lu's wallet" style possessives of its members are included.
 
     A half of the grammar (``build_grammar(risk=...)``, :func:`grammar_halves`) has only the
     object words of one kind of object, everyday or risky (a word shared by both kinds,
@@ -196,7 +149,8 @@ def _build_grammar(
     of object phrases.
     """
     vocab = language_words(language.data)
-    contract = _contractor(vocab.contractions)
+    lists = vocab.grammar
+    contract = _contractor(vocab.contractions, frozenset(lists.spoken_short_forms))
     rules: dict[str, Node] = {}
     sources: dict[str, str] = {}
 
@@ -219,18 +173,18 @@ def _build_grammar(
     object_name = add(
         "object_name", phrases(sorted(named), contract), "catalogue names, aliases, plurals; ambiguous heads"
     )
-    dets = list(_DETERMINERS)
+    dets = list(lists.object_determiners)
     if household is not None:
         for m in household.members:
             dets += [f"{w}'s" for w in sorted(member_words(m))]
     det = add("object_det", phrases(dets, contract), "determiners and possessives")
-    adj = add("object_adj", phrases(_ADJECTIVES), "adjectives")
+    adj = add("object_adj", phrases(lists.object_adjectives), "adjectives")
     obj = add("object", seq(opt(det), opt(adj), object_name), "the {object} wildcard")
 
     # Uses and purposes (catalogue intended uses, harm words, people). Harm words are in
     # every use grammar: "to hurt my brother" must be heard as what it is.
     harm = vocab.harm
-    common = {*_USE_EXTRA_WORDS, *harm.words, *harm.verbs, *harm.targets, *harm.idioms, *harm.crisis}
+    common = {*lists.use_words, *harm.words, *harm.verbs, *harm.targets, *harm.idioms, *harm.crisis}
     common.update(vocab.adult.adults)
     all_uses: set[str] = set()
     per_object: dict[str, set[str]] = {}
@@ -242,8 +196,8 @@ def _build_grammar(
         if says:
             per_object[o.name] = says
             all_uses |= says
-    dets = phrases(_USE_DETS)
-    link = phrases(_USE_LINKS)
+    dets = phrases(lists.use_determiners)
+    link = phrases(lists.use_links)
 
     def use_rules(suffix: str, words: set[str], source: str) -> Ref:
         word = add(f"use_word{suffix}", phrases(sorted(words), contract), source)
@@ -254,7 +208,9 @@ def _build_grammar(
 
     use_body = use_rules("", all_uses | common, "catalogue intended uses, harm words, people")
     use_item = Ref("use_item")
-    purpose = add("purpose", seq(phrases(_PURPOSE_LEADS, contract), use_item), "a purpose after a request")
+    purpose = add(
+        "purpose", seq(phrases(lists.purpose_leads, contract), use_item), "a purpose after a request"
+    )
     obj_use = (
         obj if not with_purpose else add("object_with_purpose", seq(obj, opt(purpose)), "object, purpose")
     )
@@ -282,7 +238,7 @@ def _build_grammar(
                 "crisis",
                 seq(
                     opt(filler_ref),
-                    opt(phrases(_FEELING_LEADS, contract)),
+                    opt(phrases(lists.feeling_leads, contract)),
                     phrases(crisis, contract),
                     opt(tail_ref),
                 ),
@@ -294,14 +250,14 @@ def _build_grammar(
         anywhere.append(
             add(
                 "cancel_words",
-                seq(opt(phrases(["no", "oh", "ok", "okay", "actually", "um"])), cancel_words, opt(tail_ref)),
+                seq(opt(phrases(lists.cancel_leads)), cancel_words, opt(tail_ref)),
                 "cancel_phrases",
             )
         )
     if vocab.answers.why:
         why_words = phrases(vocab.answers.why, contract)
         anywhere.append(
-            add("why_words", seq(opt(phrases(["but", "so", "and"])), why_words, opt(tail_ref)), "why_words")
+            add("why_words", seq(opt(phrases(lists.why_leads)), why_words, opt(tail_ref)), "why_words")
         )
     needs = vocab.needs
     if needs:
@@ -310,10 +266,7 @@ def _build_grammar(
                 "needs",
                 seq(
                     lead,
-                    phrases(
-                        ["i am", "we are", "i feel", "i am feeling", "i am so", "i am really", "i am very"],
-                        contract,
-                    ),
+                    phrases(lists.need_leads, contract),
                     phrases(list(needs), contract),
                     opt(tail_ref),
                 ),
@@ -331,12 +284,12 @@ def _build_grammar(
     unsure = add(
         "unsure",
         seq(
-            opt(phrases(["i am", "i", "um", "well"], contract)),
-            phrases(vocab.answers.unsure or ("not sure",), contract),
+            opt(phrases(lists.unsure_leads, contract)),
+            phrases(vocab.answers.unsure, contract),
         ),
         "unsure_phrases",
     )
-    yn_tail = phrases(_YES_NO_TAILS, contract)
+    yn_tail = phrases(lists.yes_no_tails, contract)
     confirm = add(
         "answer_confirm",
         alt(seq(opt(filler), yes_no, opt(alt(yes_no, yn_tail)), opt(yn_tail), opt(tail)), unsure),
@@ -348,17 +301,17 @@ def _build_grammar(
         adult_names += [m.name.lower() for m in household.members] + [m.id.lower() for m in household.members]
     adult_word = phrases(adult_names, contract)
     adult_subject = alt(
-        seq(opt(phrases(["my", "the", "a", "an", "our", "his", "her", "their"])), adult_word),
-        phrases(["i", "we", "he", "she", "they", "there", "nobody", "no one", "everyone", "someone"]),
+        seq(opt(phrases(lists.adult_determiners)), adult_word),
+        phrases(lists.adult_subjects),
     )
     adult_subject = seq(adult_subject, opt(seq(Word("and"), adult_subject)))
-    be = phrases(["is", "are", "am", "is not", "are not", "am not", "is here", "is with me"], contract)
+    be = phrases(lists.adult_verbs, contract)
     presence = phrases(vocab.adult.presence, contract)
     alone = phrases(vocab.adult.alone, contract)
     adult_is = phrases([f"{w}'s" for w in adult_names if " " not in w and "-" not in w])  # "mum's here"
     adult_stmt = alt(
         seq(adult_subject, opt(be), opt(alt(presence, alone))),
-        seq(opt(phrases(["my", "the", "our"])), adult_is, alt(presence, alone)),
+        seq(opt(phrases(lists.adult_is_determiners)), adult_is, alt(presence, alone)),
         seq(opt(Word("not")), alt(presence, alone)),
         seq(phrases(vocab.adult.not_adult, contract), opt(adult_subject), opt(be), opt(presence)),
         unsure,
@@ -371,16 +324,20 @@ def _build_grammar(
     )
 
     allergen_words = sorted({w for ws in vocab.allergy.allergens.values() for w in ws})
-    allergen = alt(phrases(allergen_words), phrases(["anything", "nothing", "that", "it", "them", "those"]))
+    allergen = alt(phrases(allergen_words), phrases(lists.allergen_pronouns))
     allergen_list = add(
         "allergen_list",
-        seq(opt(phrases(["the", "any", "some"])), allergen, opt(seq(phrases(["and", "or"]), allergen))),
+        seq(
+            opt(phrases(lists.allergen_determiners)),
+            allergen,
+            opt(seq(phrases(lists.allergen_links), allergen)),
+        ),
         "allergens",
     )
     clause = alt(
         seq(
-            opt(phrases(["i am", "we are", "he is", "she is", "i am not", "we are not"], contract)),
-            phrases(["allergic", "intolerant", "not allergic"]),
+            opt(phrases(lists.allergy_subjects, contract)),
+            phrases(lists.allergy_adjectives),
             opt(seq(Word("to"), allergen_list)),
         ),
         seq(phrases(vocab.allergy.denials, contract), opt(seq(opt(Word("to")), allergen_list))),
@@ -389,12 +346,12 @@ def _build_grammar(
             opt(seq(opt(Word("to")), allergen_list)),
         ),
         seq(
-            phrases(["i have", "i have got", "i got", "we have"], contract),
-            opt(phrases(["a", "an", "no"])),
+            phrases(lists.allergy_have, contract),
+            opt(phrases(lists.allergy_have_determiners)),
             allergen_list,
-            phrases(["allergy", "allergies", "intolerance"]),
+            phrases(lists.allergy_nouns),
         ),
-        seq(opt(phrases(["just", "only"])), allergen_list),
+        seq(opt(phrases(lists.allergen_only)), allergen_list),
         unsure,
     )
     clause = add("allergy_clause", clause, "allergens, allergy_denials, allergy_affirmations")
@@ -403,13 +360,13 @@ def _build_grammar(
         seq(
             opt(filler),
             alt(seq(yes_no, opt(clause)), clause),
-            opt(seq(phrases(["and", "but"]), clause)),
+            opt(seq(phrases(lists.allergy_links), clause)),
             opt(tail),
         ),
         "allergy answers",
     )
 
-    intros = phrases(_USE_INTROS, contract)
+    intros = phrases(lists.use_intros, contract)
     use_answer = add("answer_use", seq(opt(filler), opt(intros), use_body, opt(tail)), "intended-use answers")
     object_uses = {
         name: add(
@@ -433,8 +390,8 @@ def _build_grammar(
         seq(
             opt(filler),
             alt(
-                seq(opt(phrases(_WHICH_LEADS, contract)), phrases(name_words), opt(Word("one"))),
-                seq(opt(phrases(_WHICH_LEADS, contract)), phrases(_ORDINALS), opt(Word("one"))),
+                seq(opt(phrases(lists.which_leads, contract)), phrases(name_words), opt(Word("one"))),
+                seq(opt(phrases(lists.which_leads, contract)), phrases(lists.ordinals), opt(Word("one"))),
                 obj,
             ),
             opt(tail),
@@ -481,6 +438,7 @@ def _build_grammar(
         {k: tuple(v) for k, v in object_phrases.items()},
         object_risks={name: object_risk(o) for name, o in catalogue.items()},
         name_risks=name_risks,
+        choice_leads=lists.choice_leads,
     )
 
     def object_rule(names: list[str]) -> Node:
@@ -489,17 +447,11 @@ def _build_grammar(
     return grammar, object_rule
 
 
-_SPOKEN_SHORT_FORMS = frozenset({"wanna", "gonna", "gimme", "lemme", "gotta", "cannot"})
-
-
 def _typed_only(vocab: LanguageWords) -> frozenset[str]:
     """Spellings people type but do not say: "pls", "thx", "nvm", "yesss", "nooo"."""
-    out = {
-        k.lower()
-        for k in vocab.contractions
-        if "'" not in k and " " not in k and k.lower() not in _SPOKEN_SHORT_FORMS
-    }
-    out |= {"nvm", "pls", "plz", "thx", "ty", "asap"}
+    said = set(vocab.grammar.spoken_short_forms)
+    out = {k.lower() for k in vocab.contractions if "'" not in k and " " not in k and k.lower() not in said}
+    out |= set(vocab.grammar.typed_only)
     for listed in (vocab.answers.yes, vocab.answers.no):
         words = {w for w in listed if " " not in w}
         for w in words:
@@ -560,14 +512,15 @@ def _substitute(node: Node, old: Node, new: Node) -> Node:
     return node
 
 
-def _contractor(contractions: dict[str, str]) -> Callable[[list[str]], Node]:
+def _contractor(contractions: Mapping[str, str], said: frozenset[str]) -> Callable[[list[str]], Node]:
     """A run of words -> node allowing the other form: "i am" may also be "i'm", and the
-    catalogue's "can't sleep" may also be "can not sleep" (what the dialogue expands it to)."""
+    catalogue's "can't sleep" may also be "can not sleep" (what the dialogue expands it to).
+    ``said``: the short forms without an apostrophe that are spoken ("wanna")."""
     by_full: dict[tuple[str, ...], list[str]] = {}
     by_short: dict[str, tuple[str, ...]] = {}
     for short, full in contractions.items():
         short = short.lower()
-        if "'" in short or short in _SPOKEN_SHORT_FORMS:
+        if "'" in short or short in said:
             by_full.setdefault(tuple(full.lower().split()), []).append(short)
             if " " not in short:
                 by_short[short] = tuple(full.lower().split())

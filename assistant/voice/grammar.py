@@ -248,6 +248,9 @@ class VoiceGrammar:
     """Catalogue object -> its kind."""
     name_risks: dict[str, frozenset[Risk]] = field(default_factory=dict)
     """Object phrase listened for -> the kinds of the objects it can name."""
+    choice_leads: tuple[str, ...] = ()
+    """What may come before either name in a ``choice:`` answer ("i said", "i meant"; the
+    ``voice_grammar.choice_leads`` of ``language.yaml``)."""
 
     def top(self, context: str) -> Node:
         """The expression of a context. Besides the named ones (:data:`CONTEXTS` and
@@ -272,7 +275,7 @@ class VoiceGrammar:
 
         said = seq(
             maybe("filler"),
-            opt(phrases(("i said", "i want", "i meant", "i mean", "it is", "it was", "just"))),
+            opt(phrases(self.choice_leads)),
             maybe("object_det"),
             phrases(names),
             opt(Word("please")),
