@@ -12,6 +12,7 @@ from datetime import datetime
 
 import py_trees
 
+from .catalogue import normalise_room
 from .decision import Verdict
 from .household import Household
 from .memory import CooldownState
@@ -117,3 +118,28 @@ class Outcome_:
     asks: str | None = None
     ask_about: tuple[str, ...] = ()
     error: str | None = None
+
+
+def entries(s: Situation) -> dict[str, object]:
+    """The blackboard a situation gives, key by key: :data:`INPUT_KEYS` in order, then this
+    tick's ``judgement`` (none yet) and ``outcome`` (empty). Allergens are compared in lower
+    case, with single spaces."""
+    member = s.household.member(s.requester)
+    out: dict[str, object] = {
+        "request": Request(s.object, tuple(s.candidates), s.request_at or s.now),
+        "requester": Requester(
+            s.requester, member.age if member else None, member.relation if member else None
+        ),
+        "household": s.household,
+        "emotion": Emotion(s.valence, s.arousal),
+        "context": Context(normalise_room(s.room), s.adult_present),
+    }
+    allergies = s.allergies
+    if isinstance(allergies, frozenset | set | list | tuple):
+        allergies = frozenset(" ".join(str(a).lower().split()) for a in allergies)
+    out["answers"] = KnownAnswers(s.intended_use, allergies)
+    out["memory"] = s.memory
+    out["clock"] = s.now
+    out["judgement"] = None
+    out["outcome"] = Outcome_()
+    return out

@@ -42,13 +42,9 @@ from .blackboard import (
     K_OUTCOME,
     NAMESPACE,
     STORAGE,
-    Context,
-    Emotion,
-    KnownAnswers,
     Outcome_,
-    Request,
-    Requester,
     Situation,
+    entries,
 )
 from .catalogue import normalise_room
 from .change import what_would_change
@@ -97,24 +93,10 @@ class PolicyEngine:
             self._walk(child, index, depth + 1)
 
     def write_blackboard(self, s: Situation) -> None:
-        """Fill the blackboard from the caller's situation."""
-        member = s.household.member(s.requester)
+        """Fill the blackboard from the caller's situation (:func:`policy.blackboard.entries`)."""
         bb = self.bb
-        bb.request = Request(s.object, tuple(s.candidates), s.request_at or s.now)
-        bb.requester = Requester(
-            s.requester, member.age if member else None, member.relation if member else None
-        )
-        bb.household = s.household
-        bb.emotion = Emotion(s.valence, s.arousal)
-        bb.context = Context(normalise_room(s.room), s.adult_present)
-        allergies = s.allergies
-        if isinstance(allergies, frozenset | set | list | tuple):
-            allergies = frozenset(" ".join(str(a).lower().split()) for a in allergies)
-        bb.answers = KnownAnswers(s.intended_use, allergies)
-        bb.memory = s.memory
-        bb.clock = s.now
-        bb.judgement = None
-        bb.outcome = Outcome_()
+        for key, value in entries(s).items():
+            setattr(bb, key, value)
 
     def tick(self) -> list[py_trees.behaviour.Behaviour]:
         """Tick the root once; the nodes visited this tick, in the order they finished."""

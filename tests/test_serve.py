@@ -13,6 +13,7 @@ a generous deadline; nothing is asserted about how long anything took.
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import socket
@@ -166,14 +167,16 @@ def wait_for(check: Callable[[], Any], what: str, deadline: float = DEADLINE) ->
 
 
 def zconfig(mode: str, connect: list[str] = (), listen: list[str] = ()) -> Any:  # type: ignore[assignment]
-    import json
-
-    c = zenoh.Config()
-    c.insert_json5("mode", json.dumps(mode))
-    c.insert_json5("scouting/multicast/enabled", "false")
-    c.insert_json5("connect/endpoints", json.dumps(list(connect)))
-    c.insert_json5("listen/endpoints", json.dumps(list(listen)))
-    return c
+    """The subscriber's own session config, written as the JSON5 document rmw_zenoh's session
+    config is (not ``assistant.serve.node.zenoh_config``: this side imports no serve code). No
+    multicast scouting, so that nothing else on the machine joins in."""
+    document = {
+        "mode": mode,
+        "scouting": {"multicast": {"enabled": False}},
+        "connect": {"endpoints": list(connect)},
+        "listen": {"endpoints": list(listen)},
+    }
+    return zenoh.Config.from_json5(json.dumps(document))
 
 
 @dataclass
@@ -403,7 +406,6 @@ def test_every_turn_is_recorded_and_published_field_for_field(conversation: Serv
         [session],
     ).fetchall()
     assert len(decisions) == len(rows) >= 5
-    import json
 
     for d, row in zip(decisions, rows, strict=True):
         assert d.session == session
@@ -598,7 +600,6 @@ def test_watch_json_streams_robots_decisions_and_alerts(
 ) -> None:
     """``arbor watch --json``: a robot seen by its liveliness token, then its decisions and
     alerts as JSON lines, the same fields the node published."""
-    import json
 
     proc = subprocess.Popen(
         [sys.executable, "-m", "assistant.cli", "watch", "--json", "--connect", router],

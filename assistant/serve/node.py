@@ -23,6 +23,7 @@ could not be used: the speaker's state is then not known, and the policy's cauti
 from __future__ import annotations
 
 import contextlib
+import json
 import queue
 import sqlite3
 import sys
@@ -75,8 +76,6 @@ class NodeConfig:
 def zenoh_config(mode: str, connect: tuple[str, ...] = (), listen: tuple[str, ...] = ()) -> zenoh.Config:
     """A Zenoh configuration as rmw_zenoh's session config has it: no multicast scouting (the
     router is the rendezvous), the given endpoints."""
-    import json
-
     config = zenoh.Config()
     config.insert_json5("mode", json.dumps(mode))
     config.insert_json5("scouting/multicast/enabled", "false")
