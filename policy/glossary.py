@@ -13,9 +13,13 @@ class GlossaryEntry:
     """One term the reviewer parts use, with a stable anchor id (``glossary-<section>-<slug>``)."""
 
     id: str
+    """The anchor id, stable across versions ("glossary-terms-use-check")."""
     section: str
+    """A key of :data:`GLOSSARY_SECTIONS`."""
     term: str
+    """The term as the explanation writes it ("HA", "use check", "not visited")."""
     meaning: str
+    """What it means, in one or two plain sentences."""
 
 
 GLOSSARY_SECTIONS = {
@@ -24,6 +28,7 @@ GLOSSARY_SECTIONS = {
     "terms": "Words in the explanation",
     "statuses": "Tree node statuses",
 }
+"""Section key -> its heading, in the order the report shows them."""
 
 
 def _slug(text: str) -> str:
