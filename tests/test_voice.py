@@ -312,6 +312,17 @@ def test_grammar_words_around_the_templates_come_from_language_yaml(profiles, ho
     assert "yep" in grammar.words() and "yep" not in changed.words()
 
 
+def test_a_grammar_without_unsure_phrases_is_refused_not_built_to_hear_silence(profiles, household, tmp_path):
+    """An empty list of unsure phrases would make "um" (or nothing) an answer to every
+    question: the grammar is not built, and the message names the file and the key."""
+    text = LANGUAGE_FILE.read_text(encoding="utf-8")
+    assert text.count("\nunsure_phrases:") == 1
+    path = tmp_path / "language.yaml"
+    path.write_text(text.replace("\nunsure_phrases:", "\nunsure_phrases_unread:"), encoding="utf-8")
+    with pytest.raises(voice.TemplateError, match=r"language\.yaml: unsure_phrases: "):
+        build_grammar(Language.load(profiles.catalogue, path), household)
+
+
 def test_partial_sentences_are_not_in_the_grammar(grammar):
     assert not grammar.accepts("could you bring me the", "request")
     assert not grammar.accepts("kitchen knife could", "request")

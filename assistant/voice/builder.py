@@ -281,6 +281,9 @@ def _build_grammar(
     yes = phrases(vocab.answers.yes, contract)
     no = phrases(vocab.answers.no, contract)
     yes_no = add("yes_no", alt(yes, no), "yes_words, no_words")
+    if not vocab.answers.unsure:  # an empty alternative would let silence pass for an answer
+        source = getattr(language.data, "source", "language.yaml")
+        raise TemplateError(f"{source}: unsure_phrases: the voice grammar needs at least one phrase")
     unsure = add(
         "unsure",
         seq(
