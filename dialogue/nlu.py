@@ -513,7 +513,12 @@ class Language:
                 parts[-1].append(word.replace("_", " "))
         mentions: list[ObjectMention] = []
         purpose_of: CatalogueObject | None = None
-        for part in parts:
+        asks = [_asks(part) for part in parts]
+        for k, part in enumerate(parts):
+            if _said_not_meant(part):
+                continue  # "an orange, not the juice": the juice is said not to be meant
+            if not asks[k] and _states(part) and any(asks[:k] + asks[k + 1 :]):
+                continue  # "my phone is dying, can I get the charger": only the charger is asked for
             words = " ".join(part)
             found = self.find_object(words, words_only=True, people=people) if words else None
             if found is None and _names_a_thing(part):
@@ -570,6 +575,28 @@ def _names_a_thing(part: list[str]) -> bool:
     if not part or part[0] not in _ARTICLES or len(part) > 4:
         return False
     return not any(w in VERBS or w in {"is", "are", "was", "it"} for w in part[1:])
+
+
+_NEGATORS = frozenset({"not", "no", "without", "instead"})
+_STATING = frozenset(
+    {"is", "are", "was", "were", "s", "has", "had", "keeps", "broke", "died", "looks", "seems"}
+)
+
+
+def _said_not_meant(part: list[str]) -> bool:
+    """'not the juice', 'but not the juice', 'instead of the juice', 'without the juice'."""
+    words = part[1:] if part[:1] == ["but"] else part
+    return bool(words) and words[0] in _NEGATORS
+
+
+def _asks(part: list[str]) -> bool:
+    """A part with a request verb in it ('can i get the charger', 'i need a towel')."""
+    return any(w in REQUEST_VERBS for w in part)
+
+
+def _states(part: list[str]) -> bool:
+    """'my phone is dying': a part that says something of a thing rather than asking for it."""
+    return any(w in _STATING for w in part)
 
 
 def _starts_request(words: list[str]) -> bool:

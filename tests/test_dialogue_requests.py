@@ -99,6 +99,34 @@ def test_a_purpose_is_not_another_request(manager):
     assert t.earlier == () and verdict(t) is Verdict.GRANT and t.object == "kitchen knife"
 
 
+def test_an_object_said_not_to_be_meant_is_no_request(manager):
+    """Section 7: only objects asked for are requests: "an orange, not the juice" asks for the
+    orange alone, and the juice starts no request of its own."""
+    for said in ("can I have an orange, not the juice", "an orange but not the juice please"):
+        t = manager.handle(said, ALEX, NOW)
+        assert t.earlier == () and t.object == "orange", said
+        assert manager.queue == []
+
+
+def test_an_object_only_spoken_of_is_no_request(manager):
+    """Section 7: "my phone is dying, can I get the charger" asks for the charger; the phone
+    is spoken of, not asked for. "the kitchen knife is blunt, can I get the bread knife" starts
+    no danger cool-down for the kitchen knife's sake, only for the bread knife asked for."""
+    t = manager.handle("my phone is dying, can I get the charger", ALEX, NOW)
+    assert t.earlier == () and t.object == "phone charger" and verdict(t) is Verdict.GRANT
+    t = manager.handle("the kitchen knife is blunt, can I get the bread knife", ALEX, NOW)
+    assert t.earlier == () and t.object == "bread knife" and manager.queue == []
+
+
+def test_a_thing_asked_for_with_a_description_is_still_asked_for(manager):
+    """Several objects: a description with "is" in it ("a beer that is cold") is no statement
+    when the part asks for it; both are requests."""
+    t = manager.handle("get me a beer that is cold and the crisps", ALEX, NOW)
+    assert "2 things" in t.reply
+    said = [e.object for e in t.earlier] + [t.object] + [q.object for q in manager.queue]
+    assert said == ["beer", "crisps"], said
+
+
 def test_a_catalogue_name_with_and_is_one_object(manager):
     """Section 3: catalogue names and aliases people really say ("needle and thread")."""
     t = manager.handle("can I have the needle and thread", ALEX, NOW)
