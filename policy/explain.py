@@ -35,10 +35,6 @@ from .review import (
 )
 from .wording import GROUP_WORDS, STATUS_WORDS, TIMER_WORDS, clock, groups_phrase, status_words
 
-# The names assistant/record/report.py imports today (private ones, from before the split).
-_fact_lines = fact_lines
-_outcome_line = outcome_line
-
 
 def renderings(decision: Decision) -> dict[str, Any]:
     """Every rendering of one decision, JSON-ready, for `--json`, the report and the bag: the

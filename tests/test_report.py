@@ -23,8 +23,16 @@ from pathlib import Path
 
 import pytest
 
-from assistant.record import report
-from assistant.record.report import render_html, render_markdown, tree_svg, zone_grid_svg, zone_regions
+from assistant.record.report import (
+    figures,
+    render_html,
+    render_markdown,
+    tree_svg,
+    zone_grid_svg,
+    zone_regions,
+)
+from assistant.record.report.markdown import md as escape_md
+from assistant.record.report.reading import UNKNOWN_WORDS
 from assistant.record.store import SessionRecord, Store
 from dialogue.manager import DialogueManager, Sensors
 from dialogue.understanding import MATCH_KINDS
@@ -129,12 +137,12 @@ def test_the_session_has_grants_denials_and_asks(recorded: Recorded) -> None:
 def test_markdown_summary_says_who_when_what_and_why(recorded: Recorded, markdown: str) -> None:
     summary = markdown.split("## Decision by decision")[0]
     assert "## In plain words" in summary
-    names = {"alex": "Alex", "lu": "Lu", "sam": "Sam", "jo": "Jo", "unknown": report.UNKNOWN_WORDS}
+    names = {"alex": "Alex", "lu": "Lu", "sam": "Sam", "jo": "Jo", "unknown": UNKNOWN_WORDS}
     for t in recorded.record.turns:
         line = f"**{t.clock:%H:%M}, {names[t.speaker]}**"
         assert line in summary, line
-        assert report._md(t.text) in summary
-        assert report._md(t.reply) in summary
+        assert escape_md(t.text) in summary
+        assert escape_md(t.reply) in summary
     assert "The robot declined to fetch the kitchen knife." in summary
     # Issue 12 item 7: the family's part is plain_words, with no codes or tree words
     plain = summary.split("## In plain words")[1]
@@ -142,7 +150,7 @@ def test_markdown_summary_says_who_when_what_and_why(recorded: Recorded, markdow
     for t in decisions(recorded.record):
         if t.decision.verdict is Verdict.DENY:
             for sentence in plain_account(t.decision)[1:]:
-                assert report._md(sentence) in plain, sentence
+                assert escape_md(sentence) in plain, sentence
     words = set(re.findall(r"[\w-]+", plain))
     codes = {"HA", "HT", "HC", "FAA", "FAT", "FAC", "FRA", "FRT", "FRC", "HI", "INVALID", "SUCCESS"}
     assert not words & codes, words & codes
@@ -228,7 +236,7 @@ def _svg(text: str) -> ET.Element:
 
 
 def test_tree_svg_colours_statuses_and_highlights_the_path(recorded: Recorded) -> None:
-    colours = {s: report.STATUS_COLOURS[s][0] for s in report.STATUS_COLOURS}
+    colours = {s: figures.STATUS_COLOURS[s][0] for s in figures.STATUS_COLOURS}
     for t in decisions(recorded.record):
         d = t.decision
         root = _svg(tree_svg(d))
@@ -265,8 +273,8 @@ def test_zone_grid_svg_marks_the_reading_or_says_none(recorded: Recorded) -> Non
     reading = [g for g in root.iter(f"{{{SVG_NS}}}g") if g.get("class") == "reading"]
     assert len(reading) == 1 and reading[0].get("data-zone") == "red"
     circle = reading[0].find(f"{{{SVG_NS}}}circle")
-    assert float(circle.get("cx")) == pytest.approx(report.G_LEFT + (1 - 0.65) / 2 * report.PLOT, abs=0.1)
-    assert float(circle.get("cy")) == pytest.approx(report.G_TOP + (1 - 1.79 / 2) * report.PLOT, abs=0.1)
+    assert float(circle.get("cx")) == pytest.approx(figures.G_LEFT + (1 - 0.65) / 2 * figures.PLOT, abs=0.1)
+    assert float(circle.get("cy")) == pytest.approx(figures.G_TOP + (1 - 1.79 / 2) * figures.PLOT, abs=0.1)
     labels = " ".join(t.text or "" for t in root.iter(f"{{{SVG_NS}}}text"))
     assert "valence" in labels and "arousal" in labels and "furious (-0.65, +0.79)" in labels
     none = zone_grid_svg(grid, None, None)
@@ -402,8 +410,8 @@ def test_html_in_headless_chromium(recorded: Recorded, html_text: str, tmp_path:
             assert grid["absent"] and grid["dot"] is None
             continue
         assert grid["zone"] == t.decision.zone
-        assert grid["dot"]["x"] == pytest.approx(report.G_LEFT + (v + 1) / 2 * report.PLOT, abs=1.5)
-        assert grid["dot"]["y"] == pytest.approx(report.G_TOP + (1 - (a + 1) / 2) * report.PLOT, abs=1.5)
+        assert grid["dot"]["x"] == pytest.approx(figures.G_LEFT + (v + 1) / 2 * figures.PLOT, abs=1.5)
+        assert grid["dot"]["y"] == pytest.approx(figures.G_TOP + (1 - (a + 1) / 2) * figures.PLOT, abs=1.5)
 
     # Issue 12: alerts come first, under "Needs attention", before the plain words; the glossary
     # is there, and every code link in the page lands on one of its entries.
