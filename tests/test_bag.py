@@ -141,7 +141,7 @@ def bags(recorded: Recorded, tmp_path_factory: pytest.TempPathFactory) -> dict[s
 
 
 def ns_of(clock: datetime) -> int:
-    """Nanoseconds since the epoch, computed apart from bagtypes (naive = local time)."""
+    """Nanoseconds since the epoch, computed apart from bagtypes (naive = UTC)."""
     aware = clock if clock.tzinfo else clock.replace(tzinfo=UTC)  # naive clocks are UTC
     return (aware - datetime(1970, 1, 1, tzinfo=UTC)) // timedelta(microseconds=1) * 1000
 

@@ -2,7 +2,7 @@
 
 The session store is the durable record; a bag is a rendering of one session that can be
 rebuilt from it at any time, byte for byte. :func:`build_bag` writes one rosbag2 bag (MCAP by
-default, or SQLite3) with the ``rosbags`` library and the types of :mod:`assistant.bagtypes`:
+default, or SQLite3) with the ``rosbags`` library and the types of :mod:`assistant.record.bagtypes`:
 
 =====================  ==============================================================
 topic                  one message per stored user turn ...
@@ -14,7 +14,7 @@ topic                  one message per stored user turn ...
 =====================  ==============================================================
 
 Every message is stamped (header field and bag timestamp) with the turn's clock. A naive
-clock is taken as local time, as :func:`assistant.bagtypes.nanoseconds` does.
+clock is taken as UTC, as :func:`assistant.record.bagtypes.nanoseconds` does.
 
 The bag is written into a temporary directory next to the target (``.NAME.PID.XXXX.bagtmp``)
 and renamed into place only when it is complete and synced, with a rename that never replaces
@@ -194,7 +194,7 @@ def node_uuid(session_id: str, index: int, name: str) -> uuid.UUID:
 
 
 def tree_nodes(session_id: str, decision: Decision) -> list[dict[str, Any]]:
-    """The decision's trace as node dicts for :func:`assistant.bagtypes.behaviour_tree_msg`.
+    """The decision's trace as node dicts for :func:`assistant.record.bagtypes.behaviour_tree_msg`.
 
     ``decision.nodes`` is in pre-order with parent indices. The dicts come in the order
     py_trees_ros publishes (``root.iterate()``: children before their parent, root last).
