@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import pytest
 
-from dialogue.nlu import Answers, Language
+from dialogue.answers import Answers
+from dialogue.nlu import Language
 from dialogue.vocabulary import AnswerVocabulary
 from policy.config import load_profiles
 from policy.schema import ProfileError

@@ -23,8 +23,9 @@ import pytest
 import yaml
 from lemminflect import getAllInflections, getAllInflectionsOOV, getAllLemmas
 
+from dialogue.answers import Answers
 from dialogue.lemmas import content_words
-from dialogue.nlu import Answers, Language
+from dialogue.nlu import Language
 from policy.config import load_profiles
 
 WORD_LIST = Path("/usr/share/dict/american-english")

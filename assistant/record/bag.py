@@ -2,19 +2,19 @@
 
 The session store is the durable record; a bag is a rendering of one session that can be
 rebuilt from it at any time, byte for byte. :func:`build_bag` writes one rosbag2 bag (MCAP by
-default, or SQLite3) with the ``rosbags`` library and the types of :mod:`assistant.bagtypes`:
+default, or SQLite3) with the ``rosbags`` library and the types of :mod:`assistant.record.bagtypes`:
 
 =====================  ==============================================================
 topic                  one message per stored user turn ...
 =====================  ==============================================================
-``/arbor/utterance``   ... every turn: who spoke and what they said
+``/arbor/utterance``   ... every turn: who spoke, what they said, and how the robot read it
 ``/arbor/sensors``     ... every turn: emotion reading and its zone, room, adult present
 ``/arbor/decision``    ... turns with a decision: verdict, facts, reply, explanation, hash
 ``/arbor/tree``        ... turns with a decision: the tick as a py_trees_ros BehaviourTree
 =====================  ==============================================================
 
 Every message is stamped (header field and bag timestamp) with the turn's clock. A naive
-clock is taken as local time, as :func:`assistant.bagtypes.nanoseconds` does.
+clock is taken as UTC, as :func:`assistant.record.bagtypes.nanoseconds` does.
 
 The bag is written into a temporary directory next to the target (``.NAME.PID.XXXX.bagtmp``)
 and renamed into place only when it is complete and synced, with a rename that never replaces
@@ -50,6 +50,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from dialogue.understanding import Understanding, mention_words, set_aside_words
 from policy.decision import POLICY_TITLES
 from policy.explain import account_line, change_line, reviewer_explanation
 
@@ -193,7 +194,7 @@ def node_uuid(session_id: str, index: int, name: str) -> uuid.UUID:
 
 
 def tree_nodes(session_id: str, decision: Decision) -> list[dict[str, Any]]:
-    """The decision's trace as node dicts for :func:`assistant.bagtypes.behaviour_tree_msg`.
+    """The decision's trace as node dicts for :func:`assistant.record.bagtypes.behaviour_tree_msg`.
 
     ``decision.nodes`` is in pre-order with parent indices. The dicts come in the order
     py_trees_ros publishes (``root.iterate()``: children before their parent, root last).
@@ -263,6 +264,25 @@ def decision_fields(d: Decision, reply: str, chain_hash: str) -> dict[str, Any]:
     }
 
 
+def utterance_fields(understanding: Understanding | None) -> dict[str, Any]:
+    """An ``arbor_msgs/msg/Utterance``'s reading fields (intent, template, sentence, mentions,
+    understanding_json) from how the words were read; all empty for words not read. One home
+    for the bag and the live node (``arbor serve``)."""
+    if understanding is None:
+        return {"intent": "", "template": "", "sentence": "", "mentions": [], "understanding_json": ""}
+    u = understanding
+    return {
+        "intent": u.intent,
+        "template": u.template or "",
+        "sentence": u.sentence or "",
+        "mentions": [
+            mention_words(m) + (f"; set aside: {set_aside_words(m, reasons=True)}" if m.set_aside else "")
+            for m in u.objects_read
+        ],
+        "understanding_json": json.dumps(u.to_dict(), sort_keys=True, ensure_ascii=False),
+    }
+
+
 def tree_signature(nodes: list[dict[str, Any]]) -> tuple:
     """What a tree message's ``changed`` flag compares: each node's place and status."""
     return tuple((n["id"], n["parent"], n["status"], n["is_active"]) for n in nodes)
@@ -306,7 +326,8 @@ def bag_messages(
             raise _store_error(f"turn {turn.seq} of session {record.id} cannot be bagged: {exc}") from exc
         ns = bt.nanoseconds(turn.clock)
         common = {"stamp": when, "session": record.id, "turn": turn.seq}
-        yield bt.TOPIC_UTTERANCE, ns, utterance_cls(**common, speaker=turn.speaker, text=turn.text)
+        reading = utterance_fields(turn.understanding)
+        yield bt.TOPIC_UTTERANCE, ns, utterance_cls(**common, speaker=turn.speaker, text=turn.text, **reading)
         yield bt.TOPIC_SENSORS, ns, _sensors_msg(sensors_cls, common, turn, emotions)
         d = turn.decision
         if d is None:
