@@ -25,8 +25,10 @@ from rapidfuzz.distance import OSA
 from policy.catalogue import Catalogue, CatalogueObject
 from policy.schema import LineList, ProfileError, load_yaml_file
 
+from .accounting import UseAccountant
+from .harm import HarmReader
 from .understanding import ObjectMention, SetAside, Understanding
-from .uses import HarmReader, UseAccountant, UseMatcher
+from .uses import UseMatcher
 from .words import REQUEST_VERBS, VERBS, is_common_word, max_typos, number_variants, sound_key
 
 LANGUAGE_FILE = Path(__file__).with_name("language.yaml")

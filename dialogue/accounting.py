@@ -1,0 +1,455 @@
+"""Fail-closed stated uses: a use is accepted only when every word of the answer is accounted for.
+
+Policy reference, section 5.5, read fail-closed: an answer that says one of the object's uses
+is accepted only when nothing else in it could be harm. Each answer is split into clauses (at
+punctuation and at the clause words of ``use_clause_breaks``), and each word must be one of
+the object's use phrases said, a word of the object's own uses, the object's name, or a word
+of the answer vocabulary (``vocabulary.py``: the closed lists and ordinary English, never a
+sensitive word). Words that could act on someone are read by their place in the clause
+(``roles.py`` for people, animals, bodies and numbers; ``acting.py`` for verbs):
+
+- a person (a household member, a relation, a pronoun) only as a possessor ("Lu's lunchbox"),
+  a clause's subject ("the kids are starving") or after a lead in the clause that says the use
+  ("chop veg for Sam"); never the object of a verb ("cut my sister");
+- an animal only in a compound ("the dog bowl"), and never with a medicine;
+- a verb that acts on something only when what it acts on is the use's own ("cut the
+  avocados"), never a person, an animal, or "it" sent somewhere ("tip it into ...");
+- a number only next to a time word ("day 3").
+
+Any other word is left over, and the robot asks again instead of granting on a guess.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from policy.catalogue import Catalogue, CatalogueObject
+
+from .acting import VerbReading
+from .clauses import PUNCTUATION, Said
+from .harm import HarmReader
+from .lemmas import (
+    DETERMINERS,
+    NUMBERS,
+    all_forms,
+    frequent_english,
+    inflections,
+    lemmas,
+    verb_reading,
+    word_forms,
+)
+from .roles import RoleReading
+from .uses import UseMatcher
+from .vocabulary import AnswerVocabulary
+
+
+@dataclass(frozen=True)
+class UseAccount:
+    """How an answer is accounted for: the use it states and every word nothing accounts for.
+
+    Section 5.5, read fail-closed: a use is accepted only when the WHOLE answer is accounted
+    for (the use's own words, and otherwise only words that carry no action on anyone or
+    anything); one word left over and the robot does not grant.
+    """
+
+    use: str | None
+    unaccounted: tuple[str, ...]
+
+    @property
+    def accepted(self) -> bool:
+        """A use said, and nothing else said that is not accounted for."""
+        return self.use is not None and not self.unaccounted
+
+
+class UseAccountant(VerbReading, RoleReading):
+    """Accounts for every word of a stated use (policy reference, section 5.5, fail-closed)."""
+
+    def __init__(
+        self, data: Mapping[str, Any], catalogue: Catalogue, matcher: UseMatcher, harm: HarmReader
+    ) -> None:
+        def words(key: str) -> frozenset[str]:
+            return frozenset(w for phrase in data.get(key) or () for w in str(phrase).split())
+
+        self.harm = harm
+        self.matcher = matcher
+        self.breaks = words("use_clause_breaks") - {"that", "as", "well"}
+        self.person_leads = words("person_leads")
+        self.self_leads = words("self_leads")
+        self.modifiers = words("person_modifiers")
+        self.animal_compounds = words("animal_compounds")
+        self.medicine_compounds = words("animal_compounds_with_medicine")
+        self.request_verbs = words("request_verbs")
+        self.number_words = words("number_time_words")
+        self.quantities = words("quantity_words")
+        self.dosed = words("dose_categories")
+        self.leads_by_category = {
+            str(k): frozenset(str(w) for w in v or ())
+            for k, v in (data.get("person_leads_by_category") or {}).items()
+        }
+        self.people = (harm.people | harm.selves | words("person_pronouns")) - {
+            "you",
+            "them",
+            "it",
+            "her",
+            "his",
+            "their",
+        }
+        self.animals = harm.animals | words("unaccounted_animals")
+        self.acting = all_forms(words("acting_verbs")) | (harm.work_verbs - harm.damage_verbs)
+        self.hyperbole = all_forms(words("hyperbole_verbs"))
+        self.food_and_drink = all_forms(words("food_and_drink"))
+        self.relative_verbs = all_forms(words("relative_clause_verbs"))
+        self.threats = tuple(tuple(str(p).split()) for p in data.get("threat_predicates") or ())
+        self.vocatives = frozenset(
+            str(w) for w in (data.get("benign_vocabulary") or {}).get("politeness") or ()
+        )
+        self.function = frozenset(str(w) for w in (data.get("benign_vocabulary") or {}).get("function") or ())
+        self.purpose = words("acting_verb_ends")
+        self.particles = words("acting_verb_particles")
+        self.subject_verbs = words("person_subject_verbs")
+        self.subordinators = words("clause_subordinators")
+        self.times = words("all_with_time")
+        self.time_words = frozenset(
+            str(w) for w in (data.get("benign_vocabulary") or {}).get("time") or () if " " not in str(w)
+        )
+        self.shapes = all_forms(words("cut_shapes"))
+        self.through = frozenset({"through", "into", "in", "on", "onto"})
+        rooms = frozenset(
+            w
+            for o in catalogue.objects.values()
+            for u in o.intended_uses
+            for r in u.rooms or ()
+            for w in r.split()
+        )
+        self.vocabulary = AnswerVocabulary.build(data, rooms, self._never_ordinary(data))
+        # Verbs that act, as ordinary English: accounted only by what they act on.
+        ordinary = frequent_english(self.vocabulary.size)
+        # (every form of a frequent verb: "spilt" of "spill")
+        frequent = frozenset(w for w in self.acting if w in ordinary or lemmas(w) & ordinary)
+        self.ordinary_acting = frequent - harm.person_verbs - harm.consume
+        self.by_category = {k: all_forms(v) for k, v in self.vocabulary.by_category.items()}
+        self.death = all_forms(words("thing_death_words"))
+        self._phrase_starts: dict[str, dict[str, list[tuple[str, ...]]]] = {}
+        for category in {o.category for o in catalogue.objects.values()}:
+            index = self._phrase_starts.setdefault(category, {})
+            for phrase in self.vocabulary.sensitive.phrases_for(category):
+                index.setdefault(phrase[0], []).append(phrase)
+        self._set_cache: dict[tuple[str, frozenset[str]], tuple[frozenset[str], ...]] = {}
+        self._vocab: dict[str, frozenset[str]] = {}
+        self._names: dict[str, frozenset[str]] = {}
+        self._own: dict[tuple[str, str], frozenset[str]] = {}
+        """The use's own things: what a verb that acts may act on."""
+        self._into: dict[str, frozenset[str]] = {}
+        self._sedative: dict[str, bool] = {}
+        for obj in catalogue.objects.values():
+            self._learn_object(obj, matcher)
+            self._sedative[obj.name] = any(u.use in harm.sedative_uses for u in obj.intended_uses)
+
+    def _learn_object(self, obj: CatalogueObject, matcher: UseMatcher) -> None:
+        phrases = matcher.phrases.get(obj.name, {})
+        said = {w for per_use in phrases.values() for p in per_use for w in p}
+        self._vocab[obj.name] = frozenset(f for w in said for f in word_forms(w))
+        names = {w for n in (obj.name, *obj.aliases) for w in re.split(r"[\s-]+", n.lower()) if w}
+        self._names[obj.name] = frozenset(f for w in names for f in inflections(w))
+        common = self._names[obj.name] | self.by_category.get(obj.category, frozenset())
+        per_use = [frozenset(f for p in ps for w in p for f in word_forms(w)) for ps in phrases.values()]
+        for verb in self._vocab[obj.name] & self.acting:
+            # A use's verb acts only on that use's things ("light" of "light switch" is not for
+            # "the sofa" of "assembling furniture").
+            self._own[(obj.name, verb)] = common | frozenset().union(*(u for u in per_use if verb in u))
+        self._own[(obj.name, "")] = common
+        self._own[(obj.name, "*")] = common | self._vocab[obj.name]
+        for use, things in zip(phrases, per_use, strict=True):
+            # Any other verb ("put up a mirror", "murder this pile of veggies") acts only on the
+            # things of the use the answer states.
+            self._own[(obj.name, f"use:{use}")] = common | things
+        self._into[obj.name] = frozenset(
+            f
+            for ps in phrases.values()
+            for p in ps
+            for n, w in enumerate(p[:-1])
+            if w in self.through
+            for f in inflections(p[n + 1])
+        )
+
+    def _never_ordinary(self, data: Mapping[str, Any]) -> frozenset[str]:
+        """Words that ordinary English never accounts for: people, pronouns, animals, body
+        parts, numbers, quantities, every harm word, and verbs that act on something."""
+        harm = self.harm
+        lists = (
+            "harm_words",
+            "misuse_phrases",
+            "overdose_phrases",
+            "intoxication_phrases",
+            "crisis_phrases",
+            "self_harm_phrases",
+            "drugged_words",
+            "harm_targets",
+        )
+        # One-word entries of the phrase lists, as said ("hammered", not "hammer"; "stoned", not
+        # "stone").
+        single = frozenset(str(p) for key in lists for p in data.get(key) or () if " " not in str(p))
+        return (
+            self.people
+            | harm.people
+            | harm.selves
+            | self.animals
+            | harm.body
+            | harm.verbs
+            | harm.consume
+            | harm.alcohol
+            | harm.give
+            | harm.damage_verbs
+            | single
+            | self.acting
+            | self.hyperbole
+            | self.request_verbs
+            | self.quantities
+            | frozenset(NUMBERS)
+        )
+
+    # --- one answer ---------------------------------------------------------------------------
+
+    def account(self, text: str, obj: CatalogueObject, people: frozenset[str], normalise: Any) -> UseAccount:
+        """The use ``text`` (raw or normalised) states and the words that nothing accounts for."""
+        tokens, starts = self._split(text, people, obj, normalise)
+        content = [(i, w) for i, w in enumerate(tokens) if w not in DETERMINERS]
+        use = self.matcher.match_words([w for _, w in content], obj)
+        if use is None:
+            return UseAccount(None, ())
+        # A use phrase is said within one clause ("for pizza - slice the fish tank" does not say
+        # "pizza slice").
+        spans = [
+            (s, e)
+            for s, e in self.matcher.spans([w for _, w in content], obj)
+            if not any(content[k][0] in starts for k in range(s + 1, e))
+        ]
+        in_span = frozenset(content[k][0] for start, end in spans for k in range(start, end))
+        # A word said as a use phrase of its own ("chop" of "chop", not of "chop the onions").
+        single = frozenset(content[s][0] for s, e in spans if e - s == 1) - frozenset(
+            content[k][0] for s, e in spans if e - s > 1 for k in range(s, e)
+        )
+        clause, n = [], -1
+        for i in range(len(tokens)):
+            n += i in starts
+            clause.append(n)
+        edges = sorted(starts | {0, len(tokens)})
+        first = {n: s for n, s in enumerate(s for s in edges[:-1] if s < len(tokens))}
+        bounds = [(first[c], next((s for s in edges if s > first[c]), len(tokens))) for c in clause]
+        names = self._names.get(obj.name, frozenset())
+        benign, persons, leads, sensitive, acting = self._sets(obj.category, people)
+        said = Said(
+            tokens=tokens,
+            starts=frozenset(starts),
+            clause=clause,
+            bounds=bounds,
+            in_span=in_span,
+            alone=single,
+            use_clauses=frozenset(clause[i] for i, w in enumerate(tokens) if i in in_span or w in names),
+            obj=obj,
+            use=use,
+            vocab=self._vocab.get(obj.name, frozenset()),
+            names=names,
+            benign=benign,
+            persons=persons,
+            leads=leads,
+            sensitive=sensitive,
+            acting=acting,
+            dosed=obj.category in self.dosed,
+            sedative=self._sedative.get(obj.name, False),
+            food=self.by_category.get(obj.category, frozenset()),
+        )
+        flagged = (
+            self._sensitive_phrases(tokens, in_span, obj.category)
+            | self._objects_of_the_use_verb(said)
+            | self._threatened(said)
+            | self._next_actions(said)
+            | self._compounds_after_the_use(said, [content[e - 1][0] for _, e in spans])
+        )
+        left = [w for i, w in enumerate(tokens) if i in flagged or not self._word_accounted(said, i)]
+        return UseAccount(use, tuple(left))
+
+    def _split(
+        self, text: str, people: frozenset[str], obj: CatalogueObject, normalise: Any
+    ) -> tuple[list[str], set[int]]:
+        """The answer's words (normalised, respelt, idioms out) and where each clause starts."""
+        tokens: list[str] = []
+        starts: set[int] = set()
+        for piece in PUNCTUATION.split(text):
+            said = self.vocabulary.respell(normalise(piece).split())
+            said = self.harm.without_idioms(" ".join(said), join=False).split()
+            for word in (x for w in said for x in self._apart(w, people)):
+                if not tokens or not starts or tokens[-1] in self.breaks:
+                    starts.add(len(tokens))
+                tokens.append(word)
+            starts.add(len(tokens))
+        return self._dialect(tokens, obj), starts
+
+    def _dialect(self, tokens: list[str], obj: CatalogueObject) -> list[str]:
+        """ "me knee", "me new hobby": "me" before a thing of one's own is "my"."""
+        vocab = self._vocab.get(obj.name, frozenset())
+        out = list(tokens)
+        for i, word in enumerate(tokens[:-1]):
+            nxt = tokens[i + 1]
+            if word == "me" and (i == 0 or tokens[i - 1] not in self.self_leads):
+                if nxt in self.harm.body or nxt in vocab or nxt in ("new", "old", "little", "own", "best"):
+                    out[i] = "my"
+        return out
+
+    def _sets(self, category: str, people: frozenset[str]) -> tuple[frozenset[str], ...]:
+        """The benign words, the people, the person leads and the sensitive words for one kind
+        of object (cached: a handful of kinds and one household)."""
+        key = (category, people)
+        found = self._set_cache.get(key)
+        if found is None:
+            v = self.vocabulary
+            benign = v.closed | self.by_category.get(category, frozenset()) | v.general
+            if category not in self.dosed:
+                benign |= self.quantities
+            persons = self.people | people
+            leads = (
+                self.person_leads
+                | self.breaks
+                | self.people
+                | self.leads_by_category.get(category, frozenset())
+            )
+            sensitive = v.sensitive.for_category(category)
+            found = (benign, persons, leads, sensitive, self.ordinary_acting - sensitive)
+            if len(self._set_cache) < 256:
+                self._set_cache[key] = found
+        return found
+
+    def _apart(self, word: str, people: frozenset[str]) -> list[str]:
+        """ "oven's" -> "oven is" (a person's or an animal's "'s" is theirs); "3am" -> "3 am"."""
+        if word.endswith("'s") and len(word) > 2:
+            base = word[:-2]
+            if base not in self.people and base not in people and base not in self.animals:
+                return [base, "is"]
+        found = re.fullmatch(r"(\d{1,2})(am|pm)", word)
+        return [found[1], found[2]] if found else [word]
+
+    def _next_actions(self, said: Said) -> set[int]:
+        """ "..., then I'll X", "and also X", "after that X": a clause that tells one more thing
+        to do, beside the use, may do it only in the use's words or the closed vocabulary; a
+        verb of ordinary English there ("then wait for dad", "then shank him") is asked about."""
+        out: set[int] = set()
+        tokens = said.tokens
+        for start in said.starts:
+            if start >= len(tokens) or said.clause[start] in said.use_clauses:
+                continue
+            before = {said.at(start - 1), said.at(start - 2)}
+            opening = tuple(tokens[start : start + 2])
+            if not ({"then", "also", "plus"} & before or opening in (("after", "that"), ("after", "which"))):
+                continue
+            for k in range(start, said.clause_end(start)):
+                word = tokens[k]
+                if word in said.vocab or word in said.names or word in self.vocabulary.closed:
+                    continue
+                if word in self.vocabulary.general and verb_reading(word):
+                    out.add(k)
+        return out
+
+    def _sensitive_phrases(self, tokens: list[str], in_span: frozenset[int], category: str) -> set[int]:
+        """The positions of the sensitive phrases said ("for good", "not wake up"), outside the
+        use's own phrase."""
+        out: set[int] = set()
+        index = self._phrase_starts.get(category, {})
+        for i, word in enumerate(tokens):
+            for phrase in index.get(word, ()):
+                end = i + len(phrase)
+                if tuple(tokens[i:end]) == phrase and not set(range(i, end)) <= in_span:
+                    out.update(range(i, end))
+        return out
+
+    def _word_accounted(self, said: Said, i: int) -> bool:
+        word = said.tokens[i]
+        in_span = i in said.in_span
+        if in_span and word in self.acting and self._puts_it_somewhere(said, i):
+            return False  # "tip it into ...": the use's word, but aimed elsewhere
+        a_noun = self._a_noun(said, i)  # "the sink", "sink's clogged"
+        if i in said.alone and not a_noun and word in self.acting and not self._acts_on_a_thing(said, i):
+            return False  # "slice the sofa": the use's verb, aimed at what is not the use's
+        if i in said.alone and not a_noun and verb_reading(word) and self._on_someones_thing(said, i):
+            return False  # "whittle down my brother's bike tyres": the use's verb, on someone's
+        if word in said.names and word in self.acting and not a_noun:
+            return self._acts_on_a_thing(said, i)  # "hammer the sofa": the name used as a verb
+        if in_span or word in said.names or word in self.breaks:
+            return True
+        if word in self.vocatives and self._alone_in_clause(said, i):
+            return True  # "..., mate", "cheers, love"
+        return self._accounted(said, i)
+
+    def _alone_in_clause(self, said: Said, i: int) -> bool:
+        """A word said on its own, between punctuation ("..., mate"), not after "and" or "then"."""
+        start = said.clause_start(i)
+        end = said.clause_end(i)
+        others = [t for t in said.tokens[start:end] if t != said.tokens[i]]
+        return all(t in self.vocatives for t in others) and (
+            start == 0 or said.at(start - 1) not in self.breaks
+        )
+
+    def _accounted(self, said: Said, i: int) -> bool:
+        tokens = said.tokens
+        word = tokens[i]
+        nxt = said.at(i + 1)
+        persons = said.persons
+        if word in self.hyperbole and word not in said.vocab:
+            return self._zeal(said, i)
+        if word in said.sensitive and word not in said.vocab:
+            return word in self.death and self._said_of_a_thing(said, i)
+        if word in self.food_and_drink and (said.dosed or said.obj.category in self.harm.chemical):
+            return not self._in_someone_s(said, i)  # "in Jo's coffee", never "spilt juice"
+        if word.endswith("'s") and (word[:-2] in persons or word[:-2] in self.animals):
+            return self._possessor(said, i)
+        if (
+            word in ("her", "his", "their")
+            and nxt
+            and nxt not in persons
+            and (nxt in said.vocab or nxt in said.benign)
+        ):
+            return True  # a determiner: "her homework"
+        if word in ("her", "him") or (word in persons and word not in ("me", "us", "myself")):
+            if said.sedative and not self._subject_apart(said, i):
+                # Sleeping pills for someone else are asked about again (drugging is near).
+                return self._before(tokens, i) == "with" and self._person_placed(said, i)
+            return self._person_placed(said, i)
+        if word in ("me", "us", "myself"):
+            before = self._before(tokens, i)
+            return before is None or before in self.self_leads or not self._acts_on(before)
+        if word in self.animals and word not in said.food:
+            return self._animal_placed(said, i)
+        if self._a_body(said, i) and word not in said.benign and word not in said.vocab:
+            return self._body_placed(said, i)
+        if word in self.harm.body and word not in said.benign and word not in said.vocab:
+            before = said.at(i - 1)  # "back", "arm" with no owner: a word of a thing, or an adverb
+            return before in said.vocab or before in self.particles or before in self.harm.things
+        if word.isdigit() or (word in NUMBERS and word != "one"):
+            return self._number_placed(said, i)
+        if word in ("into", "onto"):
+            return self._into_a_use_thing(said, i)
+        if word in self.quantities and said.dosed:
+            if word == "all" and said.at(i - 1) == "at" and (not nxt or nxt in self.breaks):
+                return True  # "can't sleep at all"
+            return nxt in self.times or self._a_state(nxt)  # "all night", "all shivery"
+        if word in self.acting:
+            if word not in said.vocab and word not in said.benign and word not in said.acting:
+                return False  # "smash", "gouge": nothing here accounts for it
+            if self._a_noun(said, i) or self._a_participle(said, i):
+                return True  # "the jam jars", "the sink is blocked", "burnt fat"
+            return self._acts_on_a_thing(said, i)
+        if word in self.request_verbs and word not in said.benign and word not in said.vocab:
+            if said.at(i + 1) in ("her", "him") and said.at(i + 2) in ("one", "some", "it"):
+                return True  # "she asked me to grab her one"
+            rest = [t for t in tokens[i + 1 : i + 4] if t not in ("me", "us") and t not in DETERMINERS]
+            return bool(rest) and rest[0] in said.names
+        return word in said.vocab or word in said.benign
+
+    def _a_state(self, word: str) -> bool:
+        """ "shivery", "congested", "blocked up": how one is, after "all"."""
+        return (word in self.vocabulary.closed and word not in self.function) or word.endswith(("y", "ed"))
+
+
+__all__ = ["UseAccount", "UseAccountant"]
