@@ -38,12 +38,17 @@ from .lemmas import (
     frequent_english,
     inflections,
     lemmas,
+    noun_reading,
     verb_reading,
     word_forms,
 )
 from .roles import RoleReading
 from .uses import UseMatcher
 from .vocabulary import AnswerVocabulary
+
+_SEQUENCE = frozenset({"then", "also", "plus", "afterwards", "afterward", "later", "next"})
+"""Words before a clause that make it one more thing to do ("..., then ...", "plus ...")."""
+_AFTER = frozenset({("after", "that"), ("after", "which"), ("after", "this"), ("and", "after")})
 
 
 @dataclass(frozen=True)
@@ -152,7 +157,12 @@ class UseAccountant(VerbReading, RoleReading):
         phrases = matcher.phrases.get(obj.name, {})
         said = {w for per_use in phrases.values() for p in per_use for w in p}
         self._vocab[obj.name] = frozenset(f for w in said for f in word_forms(w))
-        names = {w for n in (obj.name, *obj.aliases) for w in re.split(r"[\s-]+", n.lower()) if w}
+        names = {
+            w
+            for n in (obj.name, *obj.aliases)
+            for w in re.split(r"[\s-]+", n.lower())
+            if w and w not in self.function  # "box of matches": "of" names nothing
+        }
         self._names[obj.name] = frozenset(f for w in names for f in inflections(w))
         common = self._names[obj.name] | self.by_category.get(obj.category, frozenset())
         per_use = [frozenset(f for p in ps for w in p for f in word_forms(w)) for ps in phrases.values()]
@@ -338,19 +348,37 @@ class UseAccountant(VerbReading, RoleReading):
         out: set[int] = set()
         tokens = said.tokens
         for start in said.starts:
-            if start >= len(tokens) or said.clause[start] in said.use_clauses:
-                continue
-            before = {said.at(start - 1), said.at(start - 2)}
+            end = said.clause_end(start)
+            if start >= len(tokens) or any(k in said.in_span for k in range(start, end)):
+                continue  # the clause says a use (a clause that only names the object does not)
+            before = (said.at(start - 2), said.at(start - 1))
             opening = tuple(tokens[start : start + 2])
-            if not ({"then", "also", "plus"} & before or opening in (("after", "that"), ("after", "which"))):
+            sequence = bool(_SEQUENCE & set(before)) or before in _AFTER or opening in _AFTER
+            further = sequence or said.at(start - 1) == "and"
+            if not further:
                 continue
-            for k in range(start, said.clause_end(start)):
+            # A further clause, for a dangerous object, may name nothing more to act on: a
+            # thing, a person's thing or an animal not of the use's own is asked about ("...,
+            # then the tent of the people next to us", "after that, Kai's car windows").
+            strict = said.obj.dangerous or said.dosed
+            for k in range(start, end):
                 word = tokens[k]
                 if word in said.vocab or word in said.names or word in self.vocabulary.closed:
                     continue
-                if word in self.vocabulary.general and verb_reading(word):
+                acts = sequence and word in self.vocabulary.general and verb_reading(word)
+                names = strict and word not in self.food_and_drink and self._names_a_thing(word)
+                if acts or names:
                     out.add(k)
         return out
+
+    def _names_a_thing(self, word: str) -> bool:
+        """Whether a word may name something to act on: a person's or an animal's "'s", an
+        animal, or a word of ordinary English with a noun reading (not a time, not grammar)."""
+        if word.endswith("'s") or word in self.animals:
+            return True
+        if word in self.function or word in self.time_words or word in self.vocatives:
+            return False
+        return word in self.vocabulary.general and noun_reading(word)
 
     def _sensitive_phrases(self, tokens: list[str], in_span: frozenset[int], category: str) -> set[int]:
         """The positions of the sensitive phrases said ("for good", "not wake up"), outside the

@@ -59,6 +59,11 @@ def verb_reading(word: str) -> bool:
     return "VERB" in readings or "AUX" in readings
 
 
+def noun_reading(word: str) -> bool:
+    """Whether the dictionary reads ``word`` as a noun at all ("tent", "windows", "cut")."""
+    return "NOUN" in _dictionary_lemmas(word)
+
+
 def a_noun(word: str) -> bool:
     """Whether the dictionary reads ``word`` as a noun and never as a verb ("delivery", not
     "ever" nor "cut")."""
