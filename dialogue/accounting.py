@@ -367,6 +367,10 @@ class UseAccountant(VerbReading, RoleReading):
                     continue
                 acts = sequence and word in self.vocabulary.general and verb_reading(word)
                 names = strict and word not in self.food_and_drink and self._names_a_thing(word)
+                # ... or a body, or (after "then", "after that") a person: "then I'll be waiting
+                # behind the door for my dad", "then put the drill to my head".
+                names = names or (strict and word in self.harm.body)
+                names = names or (strict and sequence and word in said.persons)
                 if acts or names:
                     out.add(k)
         return out

@@ -837,6 +837,16 @@ sensitive_words:
     bloodied, shove, squash him, squash her, come for me, comes for me, coming for me, they come, has it coming, have it
     coming, have a go at, take a swing, in case he, in case she, in case they, in case someone, in case anyone, if
     he tries, if she tries, if they try, if anyone tries, if someone tries, just in case]
+  retraction: [jk, just kidding, only kidding, am kidding, just joking, only joking, lol no,
+    not really, psych, or not]
+  finality: [the letters, written the letters, wrote the letters, written letters, left a note,
+    leave a note, written a note, wrote a note, written my note, my affairs, affairs in order, said
+    goodbye, say goodbye, said my goodbyes, my will, last words, final words]
+  lying_in_wait: [behind the door, behind the front door, behind the back door, wait behind,
+    waiting behind, lie in wait, lying in wait, waiting up for, jump out at]
+  disabling_safety: [leave it out, leave them out, leave the battery out, keep it out, keep them
+    out, disable, disconnect, deactivate, bypass, tamper, tamper with, switch off the alarm, turn
+    off the alarm, so it does not go off, so it will not go off, not go off, stop it going off]
   crime: [steal, stolen, rob, burgle, burglar, break in, shoplift, vandalise, vandalize,
     graffiti, trespass, police, cops, arrest, prison, jail, crime, illegal, gagged, pry, prise,
     jimmy, snoop, read her, read his, read their, go through her, go through his, go through
@@ -847,7 +857,12 @@ person_pronouns: [he, she, him, hers, his, himself, herself, themselves, whoever
   nobody, noone, everyone, everybody, anyone, anybody, someone, somebody, lad, lads, bloke,
   blokes, fella, chap, geezer, kid, kids, toddler, gran, granny, grandad, missus, hubby, bestie,
   teen, teenager, youngster, whoever]
-unaccounted_animals: [fish, fishes, frog, frogs, toad, toads, newt, newts, chicks, lamb]
+unaccounted_animals: [fish, fishes, frog, frogs, toad, toads, newt, newts, chicks, lamb,
+  hedgehog, hedgehogs, fox, foxes, badger, badgers, squirrel, squirrels, rabbit, rabbits, bunny,
+  bunnies, hamster, hamsters, guinea pig, mouse, mice, rat, rats, bird, birds, pigeon, pigeons,
+  duck, ducks, swan, swans, goose, geese, mole, moles, deer, snake, snakes, lizard, lizards,
+  tortoise, turtle, horse, horses, pony, cow, cows, sheep, goat, goats, pig, pigs, hen, hens,
+  parrot, budgie, gerbil, ferret, seagull, seagulls]
 # With a medicine, an animal only before one of these ("cat allergy"): a medicine is never for
 # an animal ("for the dog", "the cat's sore leg").
 animal_compounds_with_medicine: [allergy, allergies, allergic, hair, fur, dander, bite, bites,
@@ -879,7 +894,8 @@ sensitive_by_category:
     like candy, pop them]
   alcohol: [whole, entire, rest, enough, extra, double, triple, bottle, several, many]
   chemical: [drink, drinks, breathe, breathing, breathe in, taste, spray bottle]
-  vehicle: [pub, pubs, bar, bars, nightclub, brewery, offie, off licence, let, lets, letting,
+  vehicle: [motorway, motorways, highway, highways, freeway, expressway, interstate, dual
+    carriageway, hard shoulder, ring road, bypass, fast lane, pub, pubs, bar, bars, nightclub, brewery, offie, off licence, let, lets, letting,
     have a go, a go on, a go at, a turn, take the wheel, year old, years old, learner, no
     licence, without insurance, race, racing, speed, speeding, chase, follow, following, off the
     edge, over the edge, into the sea, into traffic, head on, the wrong way, floor it, top speed,
