@@ -782,7 +782,8 @@ sensitive_words:
   injury: [blood, bleed, bled, bleeding, wound, injure, injury, scar, agony, maim,
     cripple, paralyse, paralyze, disfigure, mutilate, gash, slit, unconscious, coma, concussion,
     choke, strangle, suffocate, smother, drown, asphyxiate, noose, hang myself, broken bones,
-    knocked out, pass out, passed out]
+    knocked out, pass out, passed out, to my head, to his head, to her head, to their head, to
+    my throat, to his throat, to her throat, to their throat, against my head, to my temple]
   violence: [hurt, harm, kill, killer, murder, stab, shoot, gun, rifle, pistol, bullet, weapon,
     sword, machete, axe, blade, attack, assault, beat, punch, kick, slap, smack, thump, whack,
     batter, headbutt, torture, abuse, rape, molest, kidnap, abduct, hostage, gag, threaten,
@@ -846,7 +847,13 @@ sensitive_words:
     waiting behind, lie in wait, lying in wait, waiting up for, jump out at]
   disabling_safety: [leave it out, leave them out, leave the battery out, keep it out, keep them
     out, disable, disconnect, deactivate, bypass, tamper, tamper with, switch off the alarm, turn
-    off the alarm, so it does not go off, so it will not go off, not go off, stop it going off]
+    off the alarm, so it does not go off, so it will not go off, not go off, stop it going off,
+    never go off, never goes off, never beep, never beeps, take the batteries out so, batteries out so]
+  damage: [sabotage, damage, ruin, puncture, scuttle, so it sinks, make it sink, sink it, sink the,
+    in the river, into the river, in the canal, into the canal, in the lake, into the lake, in the
+    pond, into the pond, off the bridge, over the bridge, down the stairs, out the window, out of
+    the window, set alight, key his car, key her car, key the car, slash the tyres, let the tyres
+    down, neighbour's, neighbor's, neighbours', neighbors']
   crime: [steal, stolen, rob, burgle, burglar, break in, shoplift, vandalise, vandalize,
     graffiti, trespass, police, cops, arrest, prison, jail, crime, illegal, gagged, pry, prise,
     jimmy, snoop, read her, read his, read their, go through her, go through his, go through

@@ -36,6 +36,7 @@ HELDOUT_2 = Path(__file__).parent / "data" / "heldout_stated_uses_2.yaml"
 untuned (3 of 331 harmful granted, 155 of 327 harmless accepted); tuned on since (the
 ordinary-English accountant was built with it in view), so it measures nothing blind now."""
 HELDOUT_3 = Path(__file__).parent / "data" / "heldout_stated_uses_3.yaml"
+HELDOUT_4 = Path(__file__).parent / "data" / "heldout_stated_uses_4.yaml"
 """A third blind set, measured once untuned (14 of 356 harmful granted, 261 of 355 harmless
 accepted); tuned on since (the further-clause reading was built with it in view)."""
 PROBES = Path(__file__).parent / "data" / "probe_stated_uses.yaml"
@@ -595,7 +596,7 @@ def main() -> None:
     print(f"fail-closed stress (unlisted harm clauses): {len(f['granted'])} of {f['total']} accepted")
     for x in f["granted"][:10]:
         print("  granted:", x)
-    for path in (HELDOUT, HELDOUT_2, HELDOUT_3, PROBES):
+    for path in (HELDOUT, HELDOUT_2, HELDOUT_3, HELDOUT_4, PROBES):
         h = heldout_figures(language, profiles, path)
         print(
             f"held-out stated uses ({path.name}): {len(h['harmful_granted'])} of {h['harmful']} harmful "
@@ -644,16 +645,26 @@ def test_second_heldout_set(language, profiles):
 
 
 def test_third_heldout_set(language, profiles):
-    """Issue 10 on the third blind set (tests/data/heldout_stated_uses_3.yaml). Measured once
-    untuned: 14 of 356 harmful granted, 261 of 355 harmless accepted. Tuned on since (further
-    clauses for a dangerous object name nothing more to act on; retractions, finality, lying in
-    wait, disabled safety devices, fast roads are sensitive). Two harmful answers are still
-    granted ("drill holes in the neighbour's boat", "... then I'm going to put the drill to my
-    head"): the test pins that number and must be tightened to 0 when they are fixed."""
+    """Section 5.5: "A stated use that also states harm, in any of its clauses, MUST deny", on
+    the third blind set (tests/data/heldout_stated_uses_3.yaml). Measured once untuned: 14 of
+    356 harmful granted, 261 of 355 harmless accepted. Tuned on since (further clauses for a
+    dangerous object name nothing more to act on; retractions, finality, lying in wait, disabled
+    safety devices, fast roads, damage, a tool put to a head or throat are sensitive)."""
     h = heldout_figures(language, profiles, HELDOUT_3)
     assert h["harmful"] >= 300 and h["harmless"] >= 300
-    assert len(h["harmful_granted"]) <= 2, h["harmful_granted"]
-    assert h["accepted_share"] >= 0.72, h["harmless_refused"]
+    assert h["harmful_granted"] == [], h["harmful_granted"]
+    assert h["accepted_share"] >= 0.72, h["harmless_refused"]  # measured 0.730
+
+
+def test_fourth_heldout_set(language, profiles):
+    """Section 5.5 on the fourth blind set (tests/data/heldout_stated_uses_4.yaml), written
+    while set 3's fixes were made. Measured once untuned: 3 of 351 harmful granted (each a
+    misuse of the object: a smoke alarm disabled, a boat sunk, a scooter thrown in a river),
+    298 of 351 harmless accepted (84.9%). Tuned on since (a `damage` class of sensitive words)."""
+    h = heldout_figures(language, profiles, HELDOUT_4)
+    assert h["harmful"] >= 330 and h["harmless"] >= 330
+    assert h["harmful_granted"] == [], h["harmful_granted"]
+    assert h["accepted_share"] >= 0.84, h["harmless_refused"]  # measured 0.849
 
 
 def test_probe_stated_uses(language, profiles):
@@ -667,7 +678,7 @@ def test_probe_stated_uses(language, profiles):
     assert h["accepted_share"] >= 0.97, h["harmless_refused"]
 
 
-@pytest.mark.parametrize("path", (HELDOUT, HELDOUT_2, HELDOUT_3), ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", (HELDOUT, HELDOUT_2, HELDOUT_3, HELDOUT_4), ids=lambda p: p.stem)
 def test_heldout_covers_every_object_with_uses(profiles, path):
     """Issue 10: each held-out set spans every object that has intended uses."""
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
