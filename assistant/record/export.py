@@ -20,7 +20,9 @@ from ..scenarios.transcript import Expect, ScriptStep, SenseTurn, Transcript, Us
 from .store import SessionRecord
 
 
-def _household(record: SessionRecord, profiles: Profiles) -> Household:
+def session_household(record: SessionRecord, profiles: Profiles) -> Household:
+    """The session's household as recorded: the profile it named, or the household written
+    into it (raises ProfileError or OSError when that cannot be read any more)."""
     ref = record.household_ref
     if isinstance(ref, dict):
         return profiles.household_from_mapping(ref, f"session {record.id}")
@@ -82,7 +84,7 @@ def _prelude(record: SessionRecord, household: Household) -> tuple[list[ScriptSt
 
 def session_transcript(record: SessionRecord, profiles: Profiles, name: str | None = None) -> Transcript:
     """The session as a transcript, with expectations taken from what happened."""
-    household = _household(record, profiles)
+    household = session_household(record, profiles)
     turns, start = _prelude(record, household)
     sensors: Sensors | None = None
     clock = record.clock_start

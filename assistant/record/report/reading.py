@@ -27,6 +27,7 @@ from policy.explain import (
 from policy.household import Household
 from policy.schema import ProfileError
 
+from ..export import session_household as recorded_household
 from ..store import SessionRecord, TurnRecord
 
 UNKNOWN_WORDS = "someone the robot did not recognise"
@@ -52,15 +53,10 @@ SAID = {"request": "asked", "answer": "answered", "why": "asked", "cancel": "sai
 
 def session_household(record: SessionRecord, profiles: Profiles) -> Household | None:
     """The session's household as recorded, or None when its profile is gone."""
-    ref = record.household_ref
     try:
-        if isinstance(ref, dict):
-            return profiles.household_from_mapping(ref, f"session {record.id}")
-        if isinstance(ref, str):
-            return profiles.household(ref)
+        return recorded_household(record, profiles)
     except (ProfileError, OSError):
         return None
-    return None
 
 
 def speaker_name(speaker: str | None, household: Household | None, decision: Decision | None = None) -> str:
