@@ -1,16 +1,19 @@
-"""The record's hot path, measured: ``python -m assistant.record.bench [--turns N] [--json]``.
+"""The record's hot path, measured: ``python -m assistant.record.bench [--turns N] [--sync MODE] [--json]``.
 
 Times :meth:`Store.record_turn` (the turn, its decision, their chain entries, the memory cache
-and the head file, in one transaction) against a baseline in the same process and on the same
-disk: the bare cost of one durable SQLite commit of the same turn row (WAL, ``synchronous=FULL``),
-interleaved turn by turn so both see the same machine. Also times ``verify()`` over the record
-written (what every chat start runs). Medians and the ratio are printed.
+and the head file written before and after the commit, in one transaction) against a baseline
+in the same process and on the same disk: the bare cost of one SQLite commit of the same turn
+row (WAL, the same ``synchronous`` setting as the store: ``NORMAL`` for ``--sync normal``, the
+default, ``FULL`` for ``--sync full``), interleaved turn by turn so both see the same machine.
+Also times ``verify()`` over the record written (what every chat start runs). Medians, p99s
+and the ratio of the medians are printed, with the machine's load average (it is shared).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sqlite3
 import statistics
 import tempfile
@@ -22,11 +25,15 @@ from typing import Any
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 
-from .store import Store
+from .store import SYNC_MODES, Store
 
 
-def run(turns: int = 200, directory: str | Path | None = None) -> dict[str, Any]:
-    """Medians in milliseconds: record_turn, the bare commit, their ratio, and verify."""
+def _p99(values: list[float]) -> float:
+    return statistics.quantiles(values, n=100, method="inclusive")[98]
+
+
+def run(turns: int = 200, directory: str | Path | None = None, sync: str = "normal") -> dict[str, Any]:
+    """Figures in milliseconds: record_turn, the bare commit, their ratio, and verify."""
     profiles = load_profiles()
     household = profiles.household("demo")
     sensors = Sensors("alex", 0.47, -0.83, "kitchen", True, "calm")
@@ -38,10 +45,10 @@ def run(turns: int = 200, directory: str | Path | None = None) -> dict[str, Any]
         "some cookies please",
     ]
     with tempfile.TemporaryDirectory(dir=directory) as tmp:
-        store = Store.open(Path(tmp) / "record")
+        store = Store(Path(tmp) / "record.db", sync=sync)
         bare = sqlite3.connect(Path(tmp) / "bare.db", isolation_level=None)
         bare.execute("PRAGMA journal_mode=WAL")
-        bare.execute("PRAGMA synchronous=FULL")
+        bare.execute(f"PRAGMA synchronous={sync.upper()}")
         bare.execute(
             "create table turns (id integer primary key, clock text, text text, reply text, trace text)"
         )
@@ -70,18 +77,22 @@ def run(turns: int = 200, directory: str | Path | None = None) -> dict[str, Any]
             t0 = time.perf_counter()
             report = store.verify()
             verify_ms.append((time.perf_counter() - t0) * 1e3)
-        assert report.ok
+        assert report.ok, report.problems
         rows = report.checked
         store.close()
         bare.close()
     record, baseline = statistics.median(record_ms), statistics.median(bare_ms)
     return {
+        "sync": sync,
         "turns": turns,
-        "record_turn_ms": round(record, 2),
-        "bare_commit_ms": round(baseline, 2),
+        "record_turn_ms": round(record, 3),
+        "record_turn_ms_p99": round(_p99(record_ms), 3),
+        "bare_commit_ms": round(baseline, 3),
+        "bare_commit_ms_p99": round(_p99(bare_ms), 3),
         "ratio": round(record / baseline, 2),
         "verify_ms": round(statistics.median(verify_ms), 1),
         "verify_rows": rows,
+        "load_average_1m": round(os.getloadavg()[0], 2),
     }
 
 
@@ -90,17 +101,24 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m assistant.record.bench", description=__doc__)
     parser.add_argument("--turns", type=int, default=200, help="turns to record (default 200)")
     parser.add_argument("--dir", metavar="DIR", help="where to write (default: the temp dir)")
-    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument(
+        "--sync", choices=(*SYNC_MODES, "both"), default="both", help="the store's ARBOR_SYNC (default: both)"
+    )
+    parser.add_argument("--json", action="store_true", help="print JSON lines, one per mode")
     args = parser.parse_args(argv)
-    figures = run(args.turns, args.dir)
-    if args.json:
-        print(json.dumps(figures))
-    else:
-        print(
-            f"record_turn median {figures['record_turn_ms']} ms against a bare durable commit of "
-            f"{figures['bare_commit_ms']} ms (x{figures['ratio']}); verify of {figures['verify_rows']} "
-            f"rows median {figures['verify_ms']} ms"
-        )
+    for mode in SYNC_MODES if args.sync == "both" else (args.sync,):
+        figures = run(args.turns, args.dir, mode)
+        if args.json:
+            print(json.dumps(figures), flush=True)
+        else:
+            print(
+                f"sync={mode}: record_turn median {figures['record_turn_ms']} ms "
+                f"(p99 {figures['record_turn_ms_p99']}) against a bare commit of "
+                f"{figures['bare_commit_ms']} ms (p99 {figures['bare_commit_ms_p99']}): "
+                f"x{figures['ratio']}; verify of {figures['verify_rows']} rows median "
+                f"{figures['verify_ms']} ms; load average {figures['load_average_1m']}",
+                flush=True,
+            )
     return 0
 
 

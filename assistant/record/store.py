@@ -36,7 +36,6 @@ import json
 import os
 import re
 import sqlite3
-import tempfile
 import uuid
 from dataclasses import asdict, dataclass, field
 from datetime import datetime, timedelta
@@ -50,6 +49,8 @@ from policy.decision import Decision
 from policy.explain import reviewer_explanation
 from policy.household import Household
 from policy.memory import CooldownState, Timer
+
+from .headfile import HeadFile
 
 if TYPE_CHECKING:
     import sqlite_utils
@@ -69,6 +70,10 @@ ADMIN_LOCK = timedelta(minutes=15)
 HEAD_PATTERN = re.compile(r"record[._ -]?head[\s:=\"'`]{0,40}(?:<code>)?(\d+):([0-9a-f]{64})", re.IGNORECASE)
 """How a published head reads in a bag's metadata, an export and a report: ``record_head 12:<sha256>``."""
 INSPECT = "inspect it with `arbor audit verify`"
+SYNC_MODES = ("normal", "full")
+"""``ARBOR_SYNC``: ``normal`` (the default) survives the process being killed at any moment;
+``full`` also survives an OS crash or a power cut, at the cost of flushing to the disk with
+every commit (see :meth:`Store.__init__`)."""
 
 
 class StoreError(Exception):
@@ -372,28 +377,6 @@ def _state(data: Any, where: str, path: Path) -> CooldownState:
         ) from exc
 
 
-def _write_file(path: Path, text: str, *, sync: bool = True) -> None:
-    """Write ``text`` to ``path`` whole: a temporary file, renamed over it; with ``sync``, the
-    file and then its folder are fsynced, so the new content survives a power cut too."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-            if sync:
-                fh.flush()
-                os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    if sync:
-        dfd = os.open(path.parent, os.O_RDONLY)
-        try:
-            os.fsync(dfd)
-        finally:
-            os.close(dfd)
-
-
 def published_heads(path: str | Path) -> list[tuple[int, str]]:
     """The record heads a bag (its ``metadata.yaml``), an export or a report names."""
     path = Path(path)
@@ -409,11 +392,26 @@ def published_heads(path: str | Path) -> list[tuple[int, str]]:
 class Store:
     """The session record in one SQLite file, its chain head also in ``arbor.head`` beside it."""
 
-    def __init__(self, path: str | Path, *, create: bool = True) -> None:
+    def __init__(self, path: str | Path, *, create: bool = True, sync: str | None = None) -> None:
+        """``sync``: ``normal`` or ``full`` (default: ``ARBOR_SYNC``, else ``normal``).
+
+        ``normal``: SQLite's ``synchronous=NORMAL`` in WAL mode, and the head file is not
+        flushed: every commit is in the operating system's hands before the reply goes out,
+        so killing the process at any moment loses nothing; an OS crash or a power cut can
+        lose the last commits (those since the last WAL checkpoint). ``full``: every commit
+        and the head file written before it are flushed to the disk (``synchronous=FULL``,
+        ``fdatasync``) and survive a power cut too."""
         self.path = Path(path)
         self.head_path = self.path.with_name(HEAD_NAME)
+        self.sync = sync or os.environ.get("ARBOR_SYNC") or "normal"
+        if self.sync not in SYNC_MODES:
+            raise StoreError(f"ARBOR_SYNC is one of {', '.join(SYNC_MODES)}, not {self.sync!r}")
         self._households: dict[str, str] = {}
-        self._appended = False
+        self._head: tuple[int, str] | None = None
+        """The chain head inside a write's transaction (read once at its start)."""
+        self._head_file = HeadFile(self.head_path)
+        self.last_decision_hash: str | None = None
+        """The chain hash of the decision the last :meth:`record_turn` stored (None: none)."""
         self._lock_fd: int | None = None
         self.conn = self._connect(create)
         """The connection every read goes through (standard ``sqlite3``)."""
@@ -462,7 +460,8 @@ class Store:
             except OSError as exc:
                 raise StoreError(f"cannot create {self.path}: {exc.strerror}") from exc
         try:
-            db = self.conn = sqlite3.connect(str(self.path), timeout=10)  # self.db (the schema) wraps it
+            # Statements are prepared once and kept (the write path runs a dozen a turn).
+            db = self.conn = sqlite3.connect(str(self.path), timeout=10, cached_statements=256)
             tables = _table_names(db)
         except sqlite3.DatabaseError as exc:
             raise StoreError(f"{self.path} is not an Arbor database (damaged or not SQLite: {exc})") from exc
@@ -490,7 +489,7 @@ class Store:
                 )
         try:
             db.execute("PRAGMA journal_mode=WAL")
-            db.execute("PRAGMA synchronous=FULL")
+            db.execute(f"PRAGMA synchronous={self.sync.upper()}")
             db.execute("PRAGMA foreign_keys=ON")
             if "arbor_meta" not in tables:
                 with self._locked():  # two processes starting on a new record make it once
@@ -621,8 +620,9 @@ class Store:
         db["alerts"].create_index(["session_id"])
 
     def close(self) -> None:
-        """Close the connection (checkpoints the WAL)."""
+        """Close the connection (checkpoints the WAL) and the head file."""
         self.conn.close()
+        self._head_file.close()
         if self._lock_fd is not None:
             os.close(self._lock_fd)
             self._lock_fd = None
@@ -644,10 +644,11 @@ class Store:
         return f"{length}:{digest}"
 
     def _chain(self, kind: str, content: dict[str, Any]) -> str:
-        """Append the chain entry of a row just written (inside the write's transaction)."""
-        length, head = self.head()
+        """Append the chain entry of a row just written (inside the write's transaction, which
+        read the head once: :attr:`_head` follows the entries appended since)."""
+        length, head = self._head
         seq = length + 1
-        table, columns = CHAINED[kind]
+        _, columns = CHAINED[kind]
         ref = str(content["id"])
         entry = {
             "seq": seq,
@@ -656,27 +657,23 @@ class Store:
             "digest": _digest({c: content.get(c) for c in columns}),
         }
         digest = chain_hash(head, entry)
-        self.db.execute(
+        self.conn.execute(
             "insert into chain (seq, kind, ref, digest, prev_hash, hash) values (?, ?, ?, ?, ?, ?)",
             [seq, kind, ref, entry["digest"], head, digest],
         )
-        self.db.execute(f"update {table} set chain_seq = ? where id = ?", [seq, content["id"]])
-        self.db.execute("update arbor_meta set value = ? where key = 'chain_head'", [digest])
-        self.db.execute("update arbor_meta set value = ? where key = 'chain_length'", [str(seq)])
-        self._appended = True
+        self._head = (seq, digest)
         return digest
 
-    def _write_head(self, pending_from: tuple[int, str] | None = None) -> None:
+    def _write_head(self, head: tuple[int, str], pending_from: tuple[int, str] | None = None) -> None:
         """The head file: the head, and while a commit is under way the head it replaces.
 
-        The file written before the commit is synced (it must be on disk before the commit
-        is); the one after it is not: should a power cut lose it, the synced one still names
-        this head, as the pending one."""
-        length, digest = self.head()
-        data: dict[str, Any] = {"app": APP_ID, "length": length, "head": digest}
+        With ``sync`` full, the file written before the commit is flushed (it must be on disk
+        before the commit is); the one after it is not: should a power cut lose it, the
+        flushed one still names this head, as the pending one."""
+        data: dict[str, Any] = {"app": APP_ID, "length": head[0], "head": head[1]}
         if pending_from is not None:
             data["pending_from"] = {"length": pending_from[0], "head": pending_from[1]}
-        _write_file(self.head_path, json.dumps(data) + "\n", sync=pending_from is not None)
+        self._head_file.write(data, sync=pending_from is not None and self.sync == "full")
 
     def _write(self, fn):
         """Run ``fn`` in one transaction; chained writes publish the head file around the commit.
@@ -685,24 +682,31 @@ class Store:
         leaves either, both are whole records); after it, the new head alone. Writers of other
         processes wait (``BEGIN IMMEDIATE``, and a lock file held until the head file is
         written), so the chain never forks and the head file never goes back."""
-        self._appended = False
-        conn = self.db.conn
+        conn = self.conn
         try:
             with self._locked():
                 conn.execute("BEGIN IMMEDIATE")
                 try:
-                    before = self.head()
+                    before = self._head = self.head()
                     result = fn()
-                    if self._appended:
-                        self._write_head(pending_from=before)
+                    after = self._head
+                    if after != before:
+                        conn.execute(
+                            "update arbor_meta set value = case key when 'chain_head' then ? else ? end "
+                            "where key in ('chain_head', 'chain_length')",
+                            [after[1], str(after[0])],
+                        )
+                        self._write_head(after, pending_from=before)
                     conn.execute("COMMIT")
                 except BaseException:
                     if conn.in_transaction:
                         conn.execute("ROLLBACK")
                     raise
-                if self._appended:
+                finally:
+                    self._head = None
+                if after != before:
                     with contextlib.suppress(OSError):  # the file still names this head (as the pending one)
-                        self._write_head()
+                        self._write_head(after)
         except sqlite3.DatabaseError as exc:
             raise StoreError(_db_message(self.path, exc)) from exc
         except OSError as exc:
@@ -722,10 +726,30 @@ class Store:
         finally:
             fcntl.flock(self._lock_fd, fcntl.LOCK_UN)
 
+    @contextlib.contextmanager
+    def _reading_head(self):
+        """Hold ``arbor.lock`` shared while the head file is read, so no write is under way
+        (it is rewritten in place); without a lock file (nothing wrote here) nothing is made."""
+        try:
+            fd = os.open(self.path.with_name(LOCK_NAME), os.O_RDONLY)
+        except OSError:
+            yield
+            return
+        try:
+            fcntl.flock(fd, fcntl.LOCK_SH)
+            yield
+        finally:
+            os.close(fd)
+
     def _insert(self, kind: str, row: dict[str, Any]) -> dict[str, Any]:
+        """Insert a chained row (its values as stored: text, numbers, None) and chain it."""
         table, _ = CHAINED[kind]
-        pk = self.db[table].insert(row).last_pk
-        content = {**row, "id": row.get("id", pk)}
+        names = [*row, "chain_seq"]
+        cursor = self.conn.execute(
+            f"insert into {table} ({', '.join(names)}) values ({', '.join('?' * len(names))})",
+            [*row.values(), self._head[0] + 1],
+        )
+        content = {**row, "id": row.get("id", cursor.lastrowid)}
         content["hash"] = self._chain(kind, content)
         return content
 
@@ -771,7 +795,7 @@ class Store:
         ended = datetime.now().isoformat(timespec="seconds")
 
         def write() -> None:
-            self.db["sessions"].update(session_id, {"ended_at": ended})
+            self.conn.execute("update sessions set ended_at = ? where id = ?", [ended, session_id])
             self._event("session_end", self._household_of(session_id), {"ended_at": ended}, session_id)
 
         self._write(write)
@@ -779,7 +803,7 @@ class Store:
     def _household_of(self, session_id: str) -> str:
         name = self._households.get(session_id)
         if name is None:
-            row = self.db.execute("select household from sessions where id = ?", [session_id]).fetchone()
+            row = self.conn.execute("select household from sessions where id = ?", [session_id]).fetchone()
             if row is None:
                 raise StoreError(f"no session '{session_id}' in {self.path}")
             name = self._households[session_id] = row[0]
@@ -787,14 +811,11 @@ class Store:
 
     def _cache(self, household: str, states: dict[str, CooldownState], clock: str) -> None:
         for requester, state in states.items():
-            self.db["memory"].upsert(
-                {
-                    "household": household,
-                    "requester": requester,
-                    "state": json.dumps(state.to_dict()),
-                    "updated_at": clock,
-                },
-                pk=("household", "requester"),
+            self.conn.execute(
+                "insert into memory (household, requester, state, updated_at) values (?, ?, ?, ?) "
+                "on conflict (household, requester) do update set state = excluded.state, "
+                "updated_at = excluded.updated_at",
+                [household, requester, json.dumps(state.to_dict()), clock],
             )
 
     def record_turn(
@@ -810,9 +831,8 @@ class Store:
         ``household`` is accepted for callers of the first schema; the session names it."""
 
         def write() -> int:
-            db = self.db
             name = self._household_of(session_id)
-            seq = db.execute(
+            seq = self.conn.execute(
                 "select coalesce(max(seq), 0) + 1 from turns where session_id = ?", [session_id]
             ).fetchone()[0]
             changed = {k: v.to_dict() for k, v in turn.memory_changed.items()}
@@ -833,8 +853,9 @@ class Store:
                 },
             )
             d = turn.decision if turn.kind in ("request", "answer") else None
+            self.last_decision_hash = None
             if d is not None:
-                self._append_decision(session_id, row["id"], d, turn.reply)
+                self.last_decision_hash = self._append_decision(session_id, row["id"], d, turn.reply)
             if turn.alert is not None:
                 self._append_alert(session_id, int(row["id"]), clock, turn.alert)
             self._cache(name, turn.memory_changed, clock.isoformat())
@@ -842,7 +863,7 @@ class Store:
 
         return self._write(write)
 
-    def _append_decision(self, session_id: str, turn_id: int, d: Decision, reply: str) -> None:
+    def _append_decision(self, session_id: str, turn_id: int, d: Decision, reply: str) -> str:
         content = {
             "session_id": session_id,
             "turn_id": turn_id,
@@ -859,7 +880,8 @@ class Store:
             "trace": _canonical(d.to_dict()),
         }
         row = self._insert("decision", content)
-        self.db.execute("update decisions set hash = ? where id = ?", [row["hash"], row["id"]])
+        self.conn.execute("update decisions set hash = ? where id = ?", [row["hash"], row["id"]])
+        return row["hash"]
 
     def _append_alert(self, session_id: str, turn_id: int, clock: datetime, alert: HelpAlert) -> None:
         """The alert's chained row, in its turn's transaction (so neither is kept without the other)."""
@@ -1286,7 +1308,8 @@ class Store:
                 )
             return
         try:
-            data = json.loads(self.head_path.read_text(encoding="utf-8"))
+            with self._reading_head():
+                data = json.loads(self.head_path.read_text(encoding="utf-8"))
             heads = [(int(data["length"]), str(data["head"]))]
             if data.get("pending_from"):
                 heads.append((int(data["pending_from"]["length"]), str(data["pending_from"]["head"])))

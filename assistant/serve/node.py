@@ -375,7 +375,10 @@ class Node:
         self._publish_turn(self.turns, now, turn)
 
     def _chain_hash(self, decision_turn: int) -> str:
-        """The record's hash of this turn's decision (the decision message carries it)."""
+        """The record's hash of this turn's decision (the decision message carries it): the
+        one the commit just made, else read back from the record."""
+        if decision_turn == self.turns and self.store.last_decision_hash:
+            return self.store.last_decision_hash
         try:
             row = self.store.db.execute(
                 "select d.hash from decisions d join turns t on t.id = d.turn_id "
