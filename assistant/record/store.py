@@ -50,6 +50,7 @@ from policy.explain import reviewer_explanation
 from policy.household import Household
 from policy.memory import CooldownState, Timer
 
+from .checkpoint import BACKSTOP_PAGES, Checkpointer
 from .headfile import HeadFile
 
 if TYPE_CHECKING:
@@ -413,6 +414,7 @@ class Store:
         self.last_decision_hash: str | None = None
         """The chain hash of the decision the last :meth:`record_turn` stored (None: none)."""
         self._lock_fd: int | None = None
+        self._checkpointer: Checkpointer | None = None
         self.conn = self._connect(create)
         """The connection every read goes through (standard ``sqlite3``)."""
 
@@ -619,8 +621,18 @@ class Store:
         )
         db["alerts"].create_index(["session_id"])
 
+    def checkpoint_in_background(self) -> None:
+        """Checkpoint the WAL from a thread from now on, not in the commit that fills it
+        (:mod:`assistant.record.checkpoint`; ``arbor serve`` does this)."""
+        if self._checkpointer is None:
+            self.conn.execute(f"PRAGMA wal_autocheckpoint = {BACKSTOP_PAGES}")
+            self._checkpointer = Checkpointer(self.path, self.sync).start()
+
     def close(self) -> None:
         """Close the connection (checkpoints the WAL) and the head file."""
+        if self._checkpointer is not None:
+            self._checkpointer.stop()
+            self._checkpointer = None
         self.conn.close()
         self._head_file.close()
         if self._lock_fd is not None:
@@ -707,6 +719,8 @@ class Store:
                 if after != before:
                     with contextlib.suppress(OSError):  # the file still names this head (as the pending one)
                         self._write_head(after)
+                if self._checkpointer is not None:
+                    self._checkpointer.committed()
         except sqlite3.DatabaseError as exc:
             raise StoreError(_db_message(self.path, exc)) from exc
         except OSError as exc:

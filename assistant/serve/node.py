@@ -275,6 +275,7 @@ class Node:
     def _open(self) -> None:
         self._warm_up()
         store = self.store = self.open_store()
+        store.checkpoint_in_background()  # a checkpoint's flushes never hold up a turn
         self.manager = DialogueManager(
             self.profiles, self.household, memories=store.load_memories(self.household)
         )
