@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import contextlib
 import errno
+import functools
 import itertools
 import json
 import os
@@ -189,7 +190,13 @@ def node_uuid(session_id: str, index: int, name: str) -> uuid.UUID:
     The same node keeps its id across the session's snapshots, as a live py_trees_ros tree's
     behaviours do, and rebuilding a bag gives the same ids.
     """
-    return uuid.uuid5(NODE_NAMESPACE, f"{session_id}\x1f{index}\x1f{name}")
+    return _node_uuid(f"{session_id}\x1f{index}\x1f{name}")
+
+
+@functools.lru_cache(maxsize=4096)
+def _node_uuid(key: str) -> uuid.UUID:
+    """uuid5 of a node's key (a live session asks for the same ids with every decision)."""
+    return uuid.uuid5(NODE_NAMESPACE, key)
 
 
 def tree_nodes(session_id: str, decision: Decision) -> list[dict[str, Any]]:
@@ -241,9 +248,12 @@ def tree_nodes(session_id: str, decision: Decision) -> list[dict[str, Any]]:
     return [build(i) for i in order]
 
 
-def decision_fields(d: Decision, reply: str, chain_hash: str) -> dict[str, Any]:
+def decision_fields(
+    d: Decision, reply: str, chain_hash: str, explanation: str | None = None
+) -> dict[str, Any]:
     """An ``arbor_msgs/msg/Decision``'s fields (less stamp, session and turn) from a decision:
-    one home for the bag and the live node (``arbor serve``)."""
+    one home for the bag and the live node (``arbor serve``, which passes the ``explanation``
+    its record just stored rather than make it again)."""
     trace = d.to_dict()
     return {
         "verdict": d.verdict.value,
@@ -254,7 +264,7 @@ def decision_fields(d: Decision, reply: str, chain_hash: str) -> dict[str, Any]:
         "question": d.asks or "",
         "allowed_groups": list(d.allowed_groups),
         "reply": reply,
-        "explanation": reviewer_explanation(d),
+        "explanation": reviewer_explanation(d) if explanation is None else explanation,
         "chain_hash": chain_hash,
         "account": [f"{POLICY_TITLES.get(r.policy, r.policy)}: {account_line(r, d)}" for r in d.later],
         "account_json": json.dumps(trace["later"], sort_keys=True),

@@ -63,7 +63,7 @@ from __future__ import annotations
 import uuid
 from collections.abc import Iterable, Mapping
 from datetime import UTC, datetime
-from functools import cache
+from functools import cache, lru_cache
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -541,17 +541,29 @@ def uuid_msg(value: str | uuid.UUID | None) -> UUID:
         ValueError: ``value`` is not a valid UUID string.
     """
     raw = bytes(16) if value is None else _as_uuid(value).bytes
-    return typestore().types[UUID_TYPE](uuid=np.frombuffer(raw, dtype=np.uint8).copy())
+    return _uuid_msg_of(raw)
+
+
+@lru_cache(maxsize=8192)
+def _uuid_msg_of(raw: bytes) -> UUID:
+    """One message per id (a tree names each id three or four times, in every snapshot); its
+    array is read-only, so a message shared between snapshots cannot be changed by one."""
+    return typestore().types[UUID_TYPE](uuid=np.frombuffer(raw, dtype=np.uint8))
 
 
 def _as_uuid(value: str | uuid.UUID) -> uuid.UUID:
     """Parse a UUID, and say which value was bad if it won't parse."""
     if isinstance(value, uuid.UUID):
         return value
+    return _parse_uuid(str(value))
+
+
+@lru_cache(maxsize=8192)
+def _parse_uuid(text: str) -> uuid.UUID:
     try:
-        return uuid.UUID(str(value))
+        return uuid.UUID(text)
     except ValueError:
-        raise ValueError(f"not a valid UUID: {value!r}") from None
+        raise ValueError(f"not a valid UUID: {text!r}") from None
 
 
 # --------------------------------------------------------------------------------------------

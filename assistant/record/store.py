@@ -411,8 +411,9 @@ class Store:
         self._head: tuple[int, str] | None = None
         """The chain head inside a write's transaction (read once at its start)."""
         self._head_file = HeadFile(self.head_path)
-        self.last_decision_hash: str | None = None
-        """The chain hash of the decision the last :meth:`record_turn` stored (None: none)."""
+        self.last_decision: dict[str, Any] | None = None
+        """The decision row the last :meth:`record_turn` stored, with its chain ``hash`` (None:
+        the turn had no decision), so a caller need not read it back or compute it again."""
         self._lock_fd: int | None = None
         self._checkpointer: Checkpointer | None = None
         self.conn = self._connect(create)
@@ -867,9 +868,9 @@ class Store:
                 },
             )
             d = turn.decision if turn.kind in ("request", "answer") else None
-            self.last_decision_hash = None
+            self.last_decision = None
             if d is not None:
-                self.last_decision_hash = self._append_decision(session_id, row["id"], d, turn.reply)
+                self.last_decision = self._append_decision(session_id, row["id"], d, turn.reply)
             if turn.alert is not None:
                 self._append_alert(session_id, int(row["id"]), clock, turn.alert)
             self._cache(name, turn.memory_changed, clock.isoformat())
@@ -877,7 +878,7 @@ class Store:
 
         return self._write(write)
 
-    def _append_decision(self, session_id: str, turn_id: int, d: Decision, reply: str) -> str:
+    def _append_decision(self, session_id: str, turn_id: int, d: Decision, reply: str) -> dict[str, Any]:
         content = {
             "session_id": session_id,
             "turn_id": turn_id,
@@ -895,7 +896,7 @@ class Store:
         }
         row = self._insert("decision", content)
         self.conn.execute("update decisions set hash = ? where id = ?", [row["hash"], row["id"]])
-        return row["hash"]
+        return row
 
     def _append_alert(self, session_id: str, turn_id: int, clock: datetime, alert: HelpAlert) -> None:
         """The alert's chained row, in its turn's transaction (so neither is kept without the other)."""

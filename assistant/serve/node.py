@@ -378,8 +378,9 @@ class Node:
     def _chain_hash(self, decision_turn: int) -> str:
         """The record's hash of this turn's decision (the decision message carries it): the
         one the commit just made, else read back from the record."""
-        if decision_turn == self.turns and self.store.last_decision_hash:
-            return self.store.last_decision_hash
+        stored = self.store.last_decision
+        if decision_turn == self.turns and stored is not None:
+            return str(stored["hash"])
         try:
             row = self.store.db.execute(
                 "select d.hash from decisions d join turns t on t.id = d.turn_id "
@@ -392,6 +393,11 @@ class Node:
             pass
         record = self.store.session(self.session_id)
         return next((t.chain_hash or "" for t in record.turns if t.seq == decision_turn), "")
+
+    def _explanation(self, seq: int) -> str | None:
+        """The explanation the record just stored for turn ``seq``'s decision (None: make it)."""
+        stored = self.store.last_decision if self.store is not None and seq == self.turns else None
+        return str(stored["explanation"]) if stored is not None else None
 
     def _publish_turn(self, seq: int, now: datetime, turn: Turn) -> None:
         """Alert first, then decision and tree, and the reply last: a reply ends its turn."""
@@ -421,7 +427,9 @@ class Node:
             out.append((wire.TOPIC_ALERT, alert))
         d = turn.decision if turn.kind in ("request", "answer") else None
         if d is not None:
-            decision = types[bt.DECISION_TYPE](**common, **decision_fields(d, turn.reply, chain_hash()))
+            decision = types[bt.DECISION_TYPE](
+                **common, **decision_fields(d, turn.reply, chain_hash(), self._explanation(seq))
+            )
             out.append((bt.TOPIC_DECISION, decision))
             nodes = tree_nodes(self.session_id, d)
             signature = tree_signature(nodes)
