@@ -692,6 +692,58 @@ async def test_watch_console_shows_alerts_first_and_explains(
         assert not isinstance(app.screen, ExplainScreen)
 
 
+KILL_ROUNDS = 3
+FLOOD = 200
+"""Utterances put at once in each round (under the node's queue of 256: none is dropped)."""
+
+
+def test_a_killed_serve_keeps_every_reply_it_published(
+    tmp_path_factory: Any, router: str, client: Any, tokens: set[str]
+) -> None:
+    """``kill -9`` in the middle of a burst of turns, three times on one record: every reply the
+    subscriber received is a turn in the record (the commit comes before the reply), the
+    record and its head file check out after every kill (``arbor audit verify``), and the node
+    starts again on it. Where the kill lands is left to chance; what is asserted holds
+    wherever it lands (the head file is rewritten in place, WAL commits are not flushed)."""
+    tmp = tmp_path_factory.mktemp("kill")
+    received: list[tuple[str, int, str]] = []
+    for round_ in range(1, KILL_ROUNDS + 1):
+        served = serve(tmp, router, client, tokens, "rk")
+        talker = Talker(client, "rk")
+        before = len(served.got("/arbor/reply"))
+        for i in range(FLOOD):
+            speaker, words = [("sam", "bring me the scissors"), ("lu", "get me the kitchen knife")][i % 2]
+            talker.say(speaker, words, START + timedelta(days=round_, minutes=i))
+        wait_for(
+            lambda s=served, n=before + 10: len(s.got("/arbor/reply")) >= n, "the first replies of the burst"
+        )
+        served.proc.kill()  # SIGKILL, while the rest of the burst is queued or being committed
+        assert served.proc.wait(timeout=DEADLINE) == -signal.SIGKILL
+        served.sub.undeclare()  # type: ignore[attr-defined]
+        received += [(r.session, r.turn, r.text) for r in served.got("/arbor/reply")]
+        db = sqlite3.connect(f"file:{served.data / 'arbor.db'}?mode=ro", uri=True)
+        try:
+            recorded = set(db.execute("select session_id, seq, reply from turns").fetchall())
+        finally:
+            db.close()
+        missing = [r for r in received if r not in recorded]
+        assert not missing, f"round {round_}: replies published but not recorded: {missing[:3]}"
+        done = subprocess.run(
+            [sys.executable, "-m", "assistant.cli", "audit", "verify", "--data", str(served.data)],
+            cwd=ROOT,
+            env={**os.environ, "PYTHONPATH": str(ROOT)},
+            capture_output=True,
+            text=True,
+            timeout=DEADLINE,
+        )
+        assert done.returncode == 0, f"round {round_}: {done.stdout}{done.stderr}"
+        wait_for(
+            lambda: not any("/%rk/arbor" in t for t in list(tokens)),
+            "the killed node's liveliness tokens to go",
+        )
+    assert len({r[0] for r in received}) == KILL_ROUNDS  # a session each round, each answered
+
+
 def test_fleet_bench_smoke() -> None:
     """``arbor bench --fleet``'s machinery on two robots and a few turns: every turn answered,
     none lost (the figures themselves are the benchmark's, not a test's)."""

@@ -9,7 +9,10 @@ timeout passed), the way a person waits for the robot. Measured in this process:
 * **latency**: from putting an utterance to receiving its reply (the reply is published only
   after the turn is committed to the robot's SQLite record), median and p99 over every turn;
 * **turns/s**: replies received over the wall time of the run, all robots together;
-* **lost**: utterances whose reply did not arrive within the timeout.
+* **lost**: utterances whose reply did not arrive within the timeout;
+* **CPU per turn**: the processor time the robots' processes (from ``/proc``) and this
+  process (the router and the drivers) used during the run, over the turns: what a turn
+  costs, whatever else the shared machine was doing meanwhile (the latencies depend on that).
 
 The robots start before the clock starts (their start-up is not in the figures). The first
 figures are over every turn; the ``steady_*`` figures leave out each robot's first pass through
@@ -55,6 +58,15 @@ SCRIPT: tuple[tuple[str, str], ...] = (
 
 WARM_UP = len(SCRIPT)
 START = datetime(2026, 3, 1, 9, 0)
+
+
+def _cpu_seconds(pid: int) -> float:
+    """User and system time of a process so far (``/proc/<pid>/stat``), 0 when unreadable."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except (OSError, IndexError):
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 def _free_port() -> int:
@@ -158,12 +170,18 @@ def run_fleet(
                     robot.latencies.append((k, time.perf_counter() - t0))
 
             threads = [threading.Thread(target=drive, args=(r,), daemon=True) for r in drivers.values()]
+            robots_cpu = sum(_cpu_seconds(p.pid) for p in procs)
+            own = os.times()
+            load_before = os.getloadavg()[0]
             started = time.perf_counter()
             for t in threads:
                 t.start()
             for t in threads:
                 t.join()
             wall = time.perf_counter() - started
+            robots_cpu = sum(_cpu_seconds(p.pid) for p in procs) - robots_cpu
+            done = os.times()
+            driver_cpu = done.user + done.system - own.user - own.system
         finally:
             for p in procs:
                 if p.poll() is None:
@@ -198,7 +216,10 @@ def run_fleet(
         "latency_ms_max": ms(every, 1.0),
         "steady_latency_ms_median": ms(steady, 0.5),
         "steady_latency_ms_p99": ms(steady, 0.99),
+        "cpu_ms_per_turn_robots": round(robots_cpu * 1000 / replied, 2) if replied else None,
+        "cpu_ms_per_turn_driver": round(driver_cpu * 1000 / replied, 2) if replied else None,
         "cpus": os.cpu_count(),
+        "load_average_1m_before": round(load_before, 2),
         "load_average_1m": round(os.getloadavg()[0], 2),
         "targets": {"lost": 0, "latency_ms_p99": 20.0},
     }

@@ -79,6 +79,8 @@ def _fleet(args: argparse.Namespace) -> int:
             f"{report['latency_ms_median']} ms, p99 {report['latency_ms_p99']} ms (target <= 20), max "
             f"{report['latency_ms_max']} ms (after each robot's first pass through the script: median "
             f"{report['steady_latency_ms_median']} ms, p99 {report['steady_latency_ms_p99']} ms); lost {report['lost']} (target 0); "
-            f"{report['cpus']} CPUs, load average {report['load_average_1m']} at the end"
+            f"CPU per turn {report['cpu_ms_per_turn_robots']} ms in the robots + "
+            f"{report['cpu_ms_per_turn_driver']} ms in the router and drivers; {report['cpus']} CPUs, "
+            f"load average {report['load_average_1m_before']} before, {report['load_average_1m']} at the end"
         )
     return EXIT_OK
