@@ -1,7 +1,9 @@
-"""The durable session record: one SQLite file (WAL mode), read with ``sqlite3``, written with sqlite-utils.
+"""The durable session record: one SQLite file (WAL mode), read and written with ``sqlite3``.
 
 Every user turn is stored with its clock, sensor readings, reply, cool-down changes and
-decision (full trace) in one transaction that commits before the reply is shown. Everything a
+decision (full trace) in one transaction that commits before the reply is shown (plain
+prepared statements, about ten a turn; ``synchronous=NORMAL`` unless ``ARBOR_SYNC=full``:
+see :meth:`Store.__init__` for what each survives). Everything a
 decision depends on is in one hash chain (table ``chain``): session starts, turns, decisions,
 session ends, admin attempts and memory rows; each entry holds the hash of its row's content
 and of the entry before, so ``verify()`` finds any changed, removed, added or re-ordered row.
@@ -14,10 +16,10 @@ The cool-down memory is derived from the chain (the turns' changes, then memory 
 where the two disagree the stricter holds and a chained memory row records it. Files are
 readable by their owner only. Schema 2; a record of schema 1 is refused with a message.
 
-Opening and reading (``arbor sessions``, ``show``, ``audit verify``, ``export``) use the
-standard ``sqlite3`` connection :attr:`Store.conn` alone; :attr:`Store.db`, the sqlite-utils
-view of the same connection, is made on the first write, because sqlite-utils imports numpy
-whenever numpy is installed, and a command that only reads should not pay for it.
+Everything goes through the standard ``sqlite3`` connection :attr:`Store.conn`;
+:attr:`Store.db`, the sqlite-utils view of the same connection, is made only to create a new
+record's schema, because sqlite-utils imports numpy whenever numpy is installed, and neither a
+command that only reads nor the commit path should pay for it.
 
 Example::
 

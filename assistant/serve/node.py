@@ -382,7 +382,7 @@ class Node:
         if decision_turn == self.turns and stored is not None:
             return str(stored["hash"])
         try:
-            row = self.store.db.execute(
+            row = self.store.conn.execute(
                 "select d.hash from decisions d join turns t on t.id = d.turn_id "
                 "where t.session_id = ? and t.seq = ?",
                 [self.session_id, decision_turn],
