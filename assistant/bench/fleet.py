@@ -106,8 +106,12 @@ def run_fleet(
     Without ``rate`` each robot's next utterance goes as soon as the last reply is in (the
     fleet's throughput, every robot talking at once, without pause); with ``rate`` a robot
     speaks at most ``rate`` times a second (people pause; the latency of a fleet that is
-    not saturated)."""
+    not saturated), robot ``k`` of ``N`` offset by ``k / (N * rate)`` seconds, so the fleet's
+    utterances come spread over each ``1 / rate`` seconds, not all twenty in the same
+    instant (robots in lock-step measured a burst of twenty turns on two cores every half
+    second, not people talking)."""
     say = progress or (lambda line: None)
+    load_before = os.getloadavg()[0]  # before the robots start: the machine's other work
     endpoint = f"tcp/127.0.0.1:{_free_port()}"
     router = zenoh.open(zenoh_config("router", (), (endpoint,)))
     client = zenoh.open(zenoh_config("client", (endpoint,)))
@@ -148,8 +152,8 @@ def run_fleet(
                 time.sleep(0.1)
             say(f"{robots} robots up; {turns} turns each")
 
-            def drive(robot: _Robot) -> None:
-                begun = time.perf_counter()
+            def drive(robot: _Robot, index: int) -> None:
+                begun = time.perf_counter() + (index / (robots * rate) if rate else 0.0)
                 for k in range(1, turns + 1):
                     if rate:
                         time.sleep(max(0.0, begun + (k - 1) / rate - time.perf_counter()))
@@ -169,10 +173,12 @@ def run_fleet(
                         continue
                     robot.latencies.append((k, time.perf_counter() - t0))
 
-            threads = [threading.Thread(target=drive, args=(r,), daemon=True) for r in drivers.values()]
+            threads = [
+                threading.Thread(target=drive, args=(r, i), daemon=True)
+                for i, r in enumerate(drivers.values())
+            ]
             robots_cpu = sum(_cpu_seconds(p.pid) for p in procs)
             own = os.times()
-            load_before = os.getloadavg()[0]
             started = time.perf_counter()
             for t in threads:
                 t.start()

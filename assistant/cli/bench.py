@@ -81,6 +81,7 @@ def _fleet(args: argparse.Namespace) -> int:
             f"{report['steady_latency_ms_median']} ms, p99 {report['steady_latency_ms_p99']} ms); lost {report['lost']} (target 0); "
             f"CPU per turn {report['cpu_ms_per_turn_robots']} ms in the robots + "
             f"{report['cpu_ms_per_turn_driver']} ms in the router and drivers; {report['cpus']} CPUs, "
-            f"load average {report['load_average_1m_before']} before, {report['load_average_1m']} at the end"
+            f"load average {report['load_average_1m_before']} before the robots started, "
+            f"{report['load_average_1m']} at the end"
         )
     return EXIT_OK
