@@ -693,8 +693,8 @@ async def test_watch_console_shows_alerts_first_and_explains(
 
 
 KILL_ROUNDS = 3
-FLOOD = 200
-"""Utterances put at once in each round (under the node's queue of 256: none is dropped)."""
+BURST = 200
+"""Utterances put at once in each kill round (under the node's queue of 256: none is dropped)."""
 
 
 def test_a_killed_serve_keeps_every_reply_it_published(
@@ -711,7 +711,7 @@ def test_a_killed_serve_keeps_every_reply_it_published(
         served = serve(tmp, router, client, tokens, "rk")
         talker = Talker(client, "rk")
         before = len(served.got("/arbor/reply"))
-        for i in range(FLOOD):
+        for i in range(BURST):
             speaker, words = [("sam", "bring me the scissors"), ("lu", "get me the kitchen knife")][i % 2]
             talker.say(speaker, words, START + timedelta(days=round_, minutes=i))
         wait_for(
