@@ -215,6 +215,7 @@ def run_fleet(
         "robots": robots,
         "turns_per_robot": turns,
         "rate_per_robot": rate,
+        "record_sync": os.environ.get("ARBOR_SYNC") or "full",  # the robots' record (see Store)
         "turns": replied,
         "lost": sum(r.lost for r in drivers.values()),
         "wall_s": round(wall, 2),

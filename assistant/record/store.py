@@ -2,7 +2,7 @@
 
 Every user turn is stored with its clock, sensor readings, reply, cool-down changes and
 decision (full trace) in one transaction that commits before the reply is shown (plain
-prepared statements, about ten a turn; ``synchronous=NORMAL`` unless ``ARBOR_SYNC=full``:
+prepared statements, about ten a turn; ``synchronous=FULL`` unless ``ARBOR_SYNC=normal``:
 see :meth:`Store.__init__` for what each survives). Everything a
 decision depends on is in one hash chain (table ``chain``): session starts, turns, decisions,
 session ends, admin attempts and memory rows; each entry holds the hash of its row's content
@@ -75,9 +75,9 @@ HEAD_PATTERN = re.compile(r"record[._ -]?head[\s:=\"'`]{0,40}(?:<code>)?(\d+):([
 """How a published head reads in a bag's metadata, an export and a report: ``record_head 12:<sha256>``."""
 INSPECT = "inspect it with `arbor audit verify`"
 SYNC_MODES = ("normal", "full")
-"""``ARBOR_SYNC``: ``normal`` (the default) survives the process being killed at any moment;
-``full`` also survives an OS crash or a power cut, at the cost of flushing to the disk with
-every commit (see :meth:`Store.__init__`)."""
+"""``ARBOR_SYNC``: ``full`` (the default: the record is durable, as the architecture asks)
+survives an OS crash or a power cut too, flushing to the disk with every commit; ``normal``
+survives the process being killed at any moment, and is faster (see :meth:`Store.__init__`)."""
 
 
 class StoreError(Exception):
@@ -409,7 +409,7 @@ class Store:
     """The session record in one SQLite file, its chain head also in ``arbor.head`` beside it."""
 
     def __init__(self, path: str | Path, *, create: bool = True, sync: str | None = None) -> None:
-        """``sync``: ``normal`` or ``full`` (default: ``ARBOR_SYNC``, else ``normal``).
+        """``sync``: ``normal`` or ``full`` (default: ``ARBOR_SYNC``, else ``full``).
 
         ``normal``: SQLite's ``synchronous=NORMAL`` in WAL mode, and the head file is not
         flushed: every commit is in the operating system's hands before the reply goes out,
@@ -419,7 +419,7 @@ class Store:
         ``fdatasync``) and survive a power cut too."""
         self.path = Path(path)
         self.head_path = self.path.with_name(HEAD_NAME)
-        self.sync = sync or os.environ.get("ARBOR_SYNC") or "normal"
+        self.sync = sync or os.environ.get("ARBOR_SYNC") or "full"
         if self.sync not in SYNC_MODES:
             raise StoreError(f"ARBOR_SYNC is one of {', '.join(SYNC_MODES)}, not {self.sync!r}")
         self._households: dict[str, str] = {}
