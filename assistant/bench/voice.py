@@ -9,9 +9,14 @@
 - :func:`bench_voice` times the live path from the end of a 3-second utterance to the first
   audio of the spoken reply (``arbor bench`` calls it).
 
-``python -m assistant.bench.voice [--accuracy [--heldout | --set 3]] [--quick] [--no-whisper]``
+``python -m assistant.bench.voice [--accuracy [--set 1|2|3]] [--quick] [--no-whisper]``
 prints either as JSON. With Whisper installed the spoken sets are heard by both recognisers
-(:class:`~assistant.voice.hearing.Hearing`: acted on only when they agree).
+(:class:`~assistant.voice.hearing.Hearing`: acted on only when they agree; ``--no-snap``:
+Whisper's answers compared word for word, as before they were snapped to the grammar).
+``--recall FILE`` keeps what the recognisers heard and hears it from there again
+(:mod:`assistant.bench.recall`), so another rule, or pocketsphinx alone, is measured on the same
+hearings in minutes. All three sets have been tuned on (the third since its untuned run: see
+:data:`SET3_PATH`); none is a blind measure any more.
 """
 
 from __future__ import annotations
@@ -112,7 +117,10 @@ suite does not have (``--heldout``). Alex asks, calm, in the living room."""
 
 SET3_PATH = Path(__file__).resolve().parents[2] / "tests" / "data" / "spoken_heldout_3.yaml"
 """The third spoken set (issue 15), written blind by someone who never read the recogniser:
-304 scripts, 12 espeak-ng voices each with its own rate. Never tuned on."""
+304 scripts, 12 espeak-ng voices each with its own rate. Measured untuned once (decision =
+typed 0.72 with both recognisers, 2026-12-15); its figures have been known since, and the
+snapping of Whisper's answers (:mod:`assistant.voice.snap`) was built knowing them, so it
+counts as tuned on now: it no longer says how voices never heard are heard."""
 
 
 def load_set3(path: Path = SET3_PATH) -> tuple[tuple[tuple[str, int], ...], tuple[Script, ...]]:
@@ -187,6 +195,12 @@ class Utterance:
     recognisers, agreement, gate, dialogue and policy (espeak-ng's first audio not included)."""
     agreed: bool | None = None
     """Whether the two recognisers agreed (None: pocketsphinx heard alone)."""
+    pocketsphinx_heard: str | None = None
+    """pocketsphinx's own words (``heard`` is '' when the gate was not to act on them)."""
+    whisper_heard: str | None = None
+    """Whisper's words (None: Whisper did not hear)."""
+    snapped: str = ""
+    """The grammar sentence Whisper's answer was snapped to, when it was."""
 
     @property
     def agrees(self) -> bool:
@@ -335,6 +349,8 @@ def measure_recognition(
     plan: Sequence[tuple[str, int, Sequence[Script]]] | None = None,
     whisper: bool = True,
     sink: Callable[[Utterance], None] | None = None,
+    snap: bool = True,
+    recall: str | Path | None = None,
 ) -> Report:
     """Speak every script turn in every voice and speed, and compare decisions with typing.
 
@@ -346,8 +362,10 @@ def measure_recognition(
     ``plan`` replaces voices x speeds x scripts with (voice, speed, scripts) groups (the third
     set: each voice its own rate and scripts). Without ``recogniser`` the hearing is built as
     the voice builds it (:class:`~assistant.voice.hearing.Hearing`: with Whisper when it is
-    installed and ``whisper``). ``sink`` is given every utterance as soon as it is measured
-    (``--jsonl``: a long run that is stopped keeps what it measured).
+    installed and ``whisper``; ``snap``: Whisper's answers snapped to the grammar). ``sink`` is
+    given every utterance as soon as it is measured (``--jsonl``: a long run that is stopped
+    keeps what it measured). ``recall`` keeps what the recognisers heard in a file and hears
+    it from there again (:class:`~assistant.bench.recall.RecalledHearing`).
     """
     from dialogue.confirm import VoiceGate
     from dialogue.manager import DialogueManager, Sensors
@@ -357,13 +375,19 @@ def measure_recognition(
     from ..voice.audio import wav_bytes_to_audio
     from ..voice.hearing import Hearing
     from ..voice.speech import synthesise
+    from .recall import RecalledHearing
 
     home = profiles.household(household)
     language = Language.load(profiles.catalogue)
     answers = Answers(language)
     for name, obj in profiles.catalogue.objects.items():
         _RISK[name] = object_risk(obj)
-    rec = recogniser or Hearing.for_language(language, home, whisper=whisper)
+    if recogniser is not None:
+        rec = recogniser
+    elif recall is not None:
+        rec = RecalledHearing.for_language(language, home, whisper=whisper, snap=snap, recall=recall)
+    else:
+        rec = Hearing.for_language(language, home, whisper=whisper, snap=snap)
     report = Report()
     norm = language.normalise
     reply_ms: dict[int, float] = {}  # id(turn) -> end of speech to the gate's reply
@@ -423,6 +447,9 @@ def measure_recognition(
                 d.object if d is not None and heard_turn.granted else None,
                 reply_ms.get(id(heard_turn)),
                 getattr(heard_as, "agreed", None),
+                getattr(heard_as, "pocketsphinx_text", None),
+                getattr(heard_as, "whisper_text", None),
+                getattr(heard_as, "whisper_snapped", ""),
             )
         )
         if sink is not None:
@@ -432,7 +459,8 @@ def measure_recognition(
         audio = wav_bytes_to_audio(synthesise(text, voice=voice, speed=speed))
         start = time.perf_counter()  # the whole utterance is in: the speaker has stopped
         turn = gate.handle(rec.recognise(audio, gate.context), sensors, NOW)
-        reply_ms[id(turn)] = (time.perf_counter() - start) * 1000
+        if not getattr(rec, "recalled", False):  # heard from a --recall file: no time to tell
+            reply_ms[id(turn)] = (time.perf_counter() - start) * 1000
         return turn
 
     groups = plan if plan is not None else [(v, s, scripts) for v in voices for s in speeds]
@@ -624,6 +652,17 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--no-whisper", action="store_true", help="hear with pocketsphinx alone")
     parser.add_argument(
+        "--no-snap",
+        action="store_true",
+        help="compare Whisper's answers with pocketsphinx's word for word (the rule before snapping)",
+    )
+    parser.add_argument(
+        "--recall",
+        metavar="FILE",
+        help="keep what the recognisers hear in FILE (JSON lines) and hear it from there when the "
+        "same utterance comes again (other rules or pocketsphinx alone over the same audio)",
+    )
+    parser.add_argument(
         "--part",
         help="I/N: every N-th script of the plan from the I-th (parallel runs; each script heard fresh)",
     )
@@ -684,6 +723,8 @@ def main(argv: list[str] | None = None) -> int:
             whisper=not args.no_whisper,
             progress=lambda m: print(m, file=sys.stderr),
             sink=sink,
+            snap=not args.no_snap,
+            recall=args.recall,
         )
         print(json.dumps(report.to_dict(), indent=2))
     else:

@@ -15,7 +15,11 @@ combined by :func:`combine` (plain data, no audio: tested with fixed words):
 - an **answer** (every other context: yes/no, uses, allergies, which one; Whisper without a
   prompt) is passed on only when both hear the same yes or no (or neither) and name the same
   objects; a yes or no only one of them heard, or two different objects, is not heard at all
-  (reason ``disagreed``: the gate says so and asks its question again).
+  (reason ``disagreed``: the gate says so and asks its question again). When Whisper's words
+  hold no yes or no but pocketsphinx heard one, they are snapped to the context's grammar
+  (:mod:`assistant.voice.snap`: the nearest sentence by sound, "U.S." to "yes"); the snapped
+  sentence counts as Whisper's answer when it is near, no answer of the other polarity is
+  nearly as near, and it is pocketsphinx's yes or no: a yes both heard, never one only one did.
 
 Dangerous and mind-altering grants are still confirmed by the gate, whatever was agreed.
 Without Whisper (the ``whisper`` extra not installed, or the model refused), pocketsphinx is
@@ -35,6 +39,7 @@ from dialogue.confirm import CONFIRM_BELOW
 from .agreement import named_objects
 from .hearing_note import BOTH_NOTE
 from .recogniser import Recognition
+from .snap import Snapper
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from dialogue.nlu import Answers, Language
@@ -60,6 +65,9 @@ class HeardTwice(Recognition):
     """pocketsphinx's own words (``text`` is '' when the gate is not to act on them)."""
     whisper_ms: float = 0.0
     """Whisper's own time on this utterance (on its thread, overlapping pocketsphinx)."""
+    whisper_snapped: str = ""
+    """For an answer whose words held no yes or no: the grammar sentence nearest them by sound
+    ('' when none was near, or none was looked for)."""
 
 
 def combine(
@@ -70,8 +78,13 @@ def combine(
     *,
     context: str,
     whisper_ms: float = 0.0,
+    snapper: Snapper | None = None,
 ) -> HeardTwice:
-    """What the gate gets from pocketsphinx's result and Whisper's words (None: no Whisper)."""
+    """What the gate gets from pocketsphinx's result and Whisper's words (None: no Whisper).
+
+    ``snapper`` (the hearing's, over pocketsphinx's grammar) snaps an answer's words that hold
+    no yes or no to the nearest sentence of the context (see :mod:`assistant.voice.snap`);
+    without it, answers are compared word for word."""
     base = HeardTwice(**{f: getattr(ps, f) for f in ps.__dataclass_fields__}, pocketsphinx_text=ps.text)
     if whisper_text is None:
         return base
@@ -117,6 +130,15 @@ def combine(
         return replace(base, agreed=False)
     yes_ours = answers.yes_no(language.normalise(ps.text))
     yes_theirs = answers.yes_no(whisper_words) if whisper_words else None
+    if yes_theirs is None and yes_ours is not None and whisper_words and snapper is not None:
+        # Whisper's words hold no yes or no ("U.S." for a lone "yes"): the sentence of this
+        # context nearest them by sound may. It counts only when it is near, no answer of the
+        # other polarity is nearly as near, and it is pocketsphinx's polarity: both heard it.
+        snap = snapper.snap(whisper_text, context, seed=ps.text)
+        base = replace(base, whisper_snapped=snap.sentence)
+        if snap.found and snap.clear and snap.polarity is yes_ours:
+            yes_theirs = snap.polarity
+            theirs = theirs or named_objects(snap.sentence, language)
     if yes_ours != yes_theirs or (ours and theirs and ours != theirs):
         # A yes (or a no: "no allergies" grants too) only one recogniser heard, or two
         # different objects: not heard, and the question is asked again.
@@ -139,9 +161,13 @@ class Hearing:
         *,
         whisper: WhisperRecogniser | bool | None = None,
         catalogue_names: list[str] | None = None,
+        snap: bool = True,
     ) -> None:
         from dialogue.nlu import Answers
 
+        self.snap = snap
+        """Whether Whisper's answers are snapped to the grammar (False: compared word for
+        word, the rule before snapping; the spoken bench's ``--no-snap``)."""
         self.recogniser = recogniser
         self.language = language
         self.answers = Answers(language)
@@ -174,6 +200,8 @@ class Hearing:
 
         self.prompt = request_prompt(names)
         self._whisper_lock = threading.Lock()
+        self._snapper: Snapper | None = None
+        self._snapper_lock = threading.Lock()
 
     @classmethod
     def for_language(cls, language: Language, household: Any = None, **kwargs: Any) -> Hearing:
@@ -186,8 +214,24 @@ class Hearing:
         try:
             self._whisper, note = load_whisper()
             self.note = note
+            if self._whisper is not None:
+                self.snapper  # noqa: B018 - built now, beside the start-up, not on the first answer
         finally:
             self._loaded.set()
+
+    @property
+    def snapper(self) -> Snapper | None:
+        """Whisper's answers snapped to pocketsphinx's grammar (None for a recogniser without
+        a grammar and dictionary, such as the tests' fixed-word ones)."""
+        with self._snapper_lock:
+            if self._snapper is None:
+                grammar = getattr(self.recogniser, "grammar", None)
+                pronounce = getattr(self.recogniser, "pronunciations", None)
+                if grammar is None or pronounce is None:
+                    return None
+                self._snapper = Snapper(grammar, pronounce, self.answers)
+                self._snapper.prepare()
+            return self._snapper
 
     @property
     def whisper(self) -> WhisperRecogniser | None:
@@ -224,23 +268,20 @@ class Hearing:
         start = time.perf_counter()
         whisper = None if is_silent(audio) else self.whisper  # silence never waits for Whisper
         if whisper is None:
-            ps = self.recogniser.recognise(audio, context)
+            ps = self.pocketsphinx(audio, context)
             return combine(ps, None, self.language, self.answers, context=context)
         box: dict[str, Any] = {}
         prompt = self.prompt if context == REQUEST_CONTEXT else None
 
         def run() -> None:
             try:
-                with self._whisper_lock:
-                    heard = whisper.transcribe(audio, prompt=prompt)
-                box["text"] = "" if heard.repetitive else heard.text
-                box["ms"] = heard.elapsed_ms
+                box["text"], box["ms"] = self.transcribe(whisper, audio, prompt)
             except Exception as exc:  # a failing Whisper is a missing one: never a grant
                 box["error"] = exc
 
         thread = threading.Thread(target=run, name="arbor-whisper", daemon=True)
         thread.start()
-        ps = self.recogniser.recognise(audio, context)
+        ps = self.pocketsphinx(audio, context)
         thread.join()
         text = box.get("text")
         if "error" in box:
@@ -248,9 +289,26 @@ class Hearing:
             # so a request or answer it cannot check is not acted on.
             text = ""
         result = combine(
-            ps, text, self.language, self.answers, context=context, whisper_ms=box.get("ms", 0.0)
+            ps,
+            text,
+            self.language,
+            self.answers,
+            context=context,
+            whisper_ms=box.get("ms", 0.0),
+            snapper=self.snapper if self.snap else None,
         )
         return replace(result, decode_ms=(time.perf_counter() - start) * 1000)
+
+    def pocketsphinx(self, audio: Audio, context: str) -> Recognition:
+        """pocketsphinx's hearing of one utterance (on the calling thread: it holds the GIL)."""
+        return self.recogniser.recognise(audio, context)
+
+    def transcribe(self, whisper: WhisperRecogniser, audio: Audio, prompt: str | None) -> tuple[str, float]:
+        """Whisper's words for one utterance ('' when its decoder looped) and its time in ms
+        (on Whisper's thread: CTranslate2 lets go of the GIL while it encodes and decodes)."""
+        with self._whisper_lock:
+            heard = whisper.transcribe(audio, prompt=prompt)
+        return ("" if heard.repetitive else heard.text), heard.elapsed_ms
 
 
 def load_whisper() -> tuple[WhisperRecogniser | None, str]:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import re
 import threading
 import time
 from collections.abc import Iterable, Sequence
@@ -26,7 +27,7 @@ from .audio import SAMPLE_RATE, Audio, is_silent, prepared, speechlike
 from .builder import build_grammar, grammar_halves
 from .errors import VoiceError, VoiceUnavailable
 from .grammar import CONTEXTS, VoiceGrammar
-from .pronunciation import cached_pronunciations
+from .pronunciation import cached_pronunciations, espeak_pronunciations
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from dialogue.nlu import Language
@@ -164,6 +165,7 @@ class Recogniser:
                 search.decoder.add_word(w, " ".join(phones), i == len(additions) - 1)
         self._phone_frames: list[float] = []
         self._lock = threading.RLock()
+        self._pronounced: dict[str, tuple[tuple[str, ...], ...]] = {}
 
     @property
     def decoder(self) -> Any:
@@ -190,6 +192,26 @@ class Recogniser:
             return cls(build_grammar(language, household), **kwargs)
         grammar, halves = grammar_halves(language, household)
         return cls(grammar, halves=halves, **kwargs)
+
+    def pronunciations(self, word: str) -> tuple[tuple[str, ...], ...]:
+        """A word's pronunciations as CMU phones: every one the dictionary pocketsphinx decodes
+        with has ("word", "word(2)", ...: the grammar's words and their accents included), or
+        espeak-ng's for a word it lacks (kept for the next time)."""
+        word = word.lower()
+        known = self._pronounced.get(word)
+        if known is not None:
+            return known
+        found: list[tuple[str, ...]] = []
+        with self._lock:
+            k = 1
+            while (entry := self.decoder.lookup_word(word if k == 1 else f"{word}({k})")) is not None:
+                found.append(tuple(entry.split()))
+                k += 1
+        if not found and re.fullmatch(r"[a-z0-9][a-z0-9']*", word):
+            found = [tuple(espeak_pronunciations([word])[word])]
+        result = tuple(dict.fromkeys(found))
+        self._pronounced[word] = result
+        return result
 
     def _activate(self, context: str) -> str:
         if context not in self.grammar.contexts and not context.startswith("choice:"):

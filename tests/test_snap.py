@@ -1,0 +1,186 @@
+"""Whisper's answers snapped to the grammar by sound (assistant/voice/snap.py), and the rule
+that uses them: a yes is agreed on only when both recognisers heard it.
+
+The snapper runs over pocketsphinx's real grammar and dictionary (no audio needed: Whisper's
+words are given as text); the last test hears real espeak-ng speech through the bench's
+recall file (assistant/bench/recall.py).
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from datetime import datetime
+from typing import Any
+
+import pytest
+
+from assistant.voice.snap import SNAP_MARGIN, Snapper, phone_distance, tokens
+
+pytest.importorskip("pocketsphinx")
+
+NOW = datetime(2026, 3, 1, 18, 10)
+
+
+@pytest.fixture(scope="module")
+def language(profiles: Any) -> Any:
+    from dialogue.nlu import Language
+
+    return Language.load(profiles.catalogue)
+
+
+@pytest.fixture(scope="module")
+def recogniser(profiles: Any, language: Any) -> Any:
+    from assistant.voice.recogniser import Recogniser
+
+    return Recogniser.for_language(language, profiles.household("demo"))
+
+
+@pytest.fixture(scope="module")
+def snapper(recogniser: Any, language: Any) -> Snapper:
+    from dialogue.nlu import Answers
+
+    return Snapper(recogniser.grammar, recogniser.pronunciations, Answers(language))
+
+
+def test_phone_distance_counts_edits_and_vowels_cost_half() -> None:
+    assert phone_distance(("Y", "EH", "S"), ("Y", "EH", "S")) == 0
+    assert phone_distance(("Y", "UW", "EH", "S"), ("Y", "EH", "S")) == 1  # one phone more
+    assert phone_distance(("N", "AA"), ("N", "OW")) == 0.5  # a vowel for a vowel
+    assert phone_distance(("N", "OW"), ("Y", "EH", "S")) == 2.5
+
+
+def test_whispers_text_becomes_words_to_pronounce() -> None:
+    assert tokens("U.S.") == ["u.s."]
+    assert tokens("No, thank you.") == ["no", "thank", "you"]
+    assert tokens("An e-scooter, please!") == ["an", "e", "scooter", "please"]
+
+
+def test_us_snaps_to_yes_far_from_any_no(snapper: Snapper) -> None:
+    """Whisper's "U.S." for a lone yes (en-gb-x-gbclan): one phone from "yes", no no near."""
+    snap = snapper.snap("U.S.", "confirm", seed="yes")
+    assert snap.sentence == "yes" and snap.polarity is True and snap.distance == 1 and snap.clear
+
+
+def test_a_word_as_near_a_yes_as_a_no_snaps_to_neither(snapper: Snapper) -> None:
+    """ "nah" (N AA) is one phone from "yah" (Y AA), a yes: not clear, so no agreement."""
+    snap = snapper.snap("Nah.", "confirm", seed="no")
+    assert snap.polarity is False and snap.opposite is not None
+    assert snap.opposite < snap.distance + SNAP_MARGIN and not snap.clear
+
+
+def test_words_far_from_every_sentence_snap_to_nothing(snapper: Snapper) -> None:
+    assert not snapper.snap("Nice.", "confirm", seed="no").found
+    assert not snapper.snap("", "confirm").found
+
+
+def test_a_misspelt_no_snaps_in_the_allergy_question(snapper: Snapper) -> None:
+    snap = snapper.snap("Know allergies.", "allergies", seed="no allergies")
+    assert snap.sentence == "no allergies" and snap.polarity is False and snap.clear
+
+
+def test_the_choice_context_is_searched_as_the_recogniser_searches_it(snapper: Snapper) -> None:
+    assert snapper.snap("U.S.", "choice:hammer|pen", seed="yes").sentence == "yes"
+
+
+def _ps(text: str, context: str) -> Any:
+    from assistant.voice.recogniser import Recognition
+
+    return Recognition(text, 0.9, True, None, context=context)
+
+
+def _combine(
+    language: Any, snapper: Snapper, ps_text: str, whisper_text: str, context: str = "confirm"
+) -> Any:
+    from assistant.voice.hearing import combine
+    from dialogue.nlu import Answers
+
+    return combine(
+        _ps(ps_text, context), whisper_text, language, Answers(language), context=context, snapper=snapper
+    )
+
+
+@pytest.mark.parametrize(
+    ("ps_words", "whisper_words", "agreed"),
+    [
+        ("yes", "U.S.", True),  # snapped: both heard a yes
+        ("no", "U.S.", False),  # snapped to a yes, pocketsphinx heard a no
+        ("yes", "Nice.", False),  # near nothing
+        ("yes", "No.", False),  # Whisper's own words say no: never snapped over
+        ("yes", "", False),  # a yes only one recogniser heard
+        ("yes", "Hello.", False),  # Whisper heard a greeting, not a yes
+        ("no", "Nye.", False),  # as near a yes ("aye") as a no ("nay")
+        ("yes please", "Yes, please.", True),  # word for word, as before
+    ],
+)
+def test_a_yes_counts_only_when_both_heard_it(
+    language: Any, snapper: Snapper, ps_words: str, whisper_words: str, agreed: bool
+) -> None:
+    heard = _combine(language, snapper, ps_words, whisper_words)
+    assert heard.agreed is agreed
+    assert heard.usable is agreed and (heard.reason == "disagreed") is not agreed
+
+
+def test_a_snapped_yes_confirms_a_held_grant(profiles: Any, language: Any, snapper: Snapper) -> None:
+    """ "Did you say the beer?" pocketsphinx "yes", Whisper "U.S.": confirmed; the snapped
+    sentence is kept beside Whisper's own words."""
+    from dialogue.confirm import VoiceGate
+    from dialogue.manager import DialogueManager, Sensors
+
+    gate = VoiceGate(DialogueManager(profiles, profiles.household("demo"), language=language))
+    sensors = Sensors(speaker="alex", room="living room", valence=0.5, arousal=0.0)
+    assert gate.handle_text("get me a beer", sensors, NOW).kind == "confirm"
+    heard = _combine(language, snapper, "yes", "U.S.", gate.context)
+    assert heard.whisper_text == "U.S." and heard.whisper_snapped == "yes"
+    turn = gate.handle(heard, sensors, NOW)
+    assert turn.kind == "confirmed" and turn.granted
+
+
+def test_without_a_snapper_answers_are_compared_word_for_word(language: Any) -> None:
+    from assistant.voice.hearing import combine
+    from dialogue.nlu import Answers
+
+    heard = combine(_ps("yes", "confirm"), "U.S.", language, Answers(language), context="confirm")
+    assert heard.agreed is False and heard.reason == "disagreed"
+
+
+# --- the bench's recall file ------------------------------------------------------------------
+
+
+@pytest.mark.skipif(shutil.which("espeak-ng") is None, reason="espeak-ng is not installed")
+def test_a_recalled_hearing_is_the_hearing_a_fresh_run_gets(
+    tmp_path: Any, profiles: Any, language: Any
+) -> None:
+    """Utterances heard from the file leave pocketsphinx where a live run would have it: an
+    utterance the file lacks, after two it had, is heard as a fresh recogniser hears it after
+    the same two."""
+    from assistant.bench.recall import RecalledHearing
+    from assistant.voice import synthesise, wav_bytes_to_audio
+    from assistant.voice.hearing import Hearing
+
+    def say(text: str) -> Any:
+        return wav_bytes_to_audio(synthesise(text, voice="en-gb-x-gbclan", speed=150))
+
+    first, second, third = say("get me the hammer"), say("no"), say("to hang a picture")
+    home = profiles.household("demo")
+    path = tmp_path / "recall.jsonl"
+    keep = RecalledHearing.for_language(language, home, whisper=False, recall=path)
+    keep.reset_adaptation()
+    heard = [keep.recognise(first, "request"), keep.recognise(second, "confirm")]
+    assert not keep.recalled and len(path.read_text().splitlines()) == 2
+
+    again = RecalledHearing.for_language(language, home, whisper=False, recall=path)
+    again.reset_adaptation()
+    assert [again.recognise(first, "request"), again.recognise(second, "confirm")] == heard
+    assert again.recalled
+    late = again.recognise(third, "intended_use:hammer")  # not in the file: heard after a replay
+    assert not again.recalled
+
+    live = Hearing.for_language(language, home, whisper=False)
+    live.reset_adaptation()
+    live.recognise(first, "request")
+    live.recognise(second, "confirm")
+    expected = live.recognise(third, "intended_use:hammer")
+    assert (late.text, late.confidence) == (expected.text, expected.confidence)
+    rows = [json.loads(line) for line in path.read_text().splitlines()]
+    assert len(rows) == 3 and all(r["key"].startswith("ps:") for r in rows)
