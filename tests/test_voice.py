@@ -595,7 +595,9 @@ def test_listen_cli_on_silence_prints_no_decision(tmp_path):
 
 @NEEDS_ESPEAK
 def test_listen_cli_json_has_the_decide_keys_plus_heard(tmp_path):
-    path = write_wav("can i have a glass of water", tmp_path / "water.wav", voice="en-us+f2")
+    # en-us: both recognisers hear it (Whisper base hears en-us+f2's "can i have a glass of
+    # water" as "can I tell my lesson, Walg": with Whisper on, the robot would ask instead).
+    path = write_wav("can i have a glass of water", tmp_path / "water.wav", voice="en-us")
     proc = run_listen(str(path), "--speaker", "alex", "--json")
     assert proc.returncode == 0, proc.stderr
     out = json.loads(proc.stdout)

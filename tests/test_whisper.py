@@ -309,3 +309,30 @@ def test_a_spoken_request_is_heard_by_both_recognisers(loaded: Any, profiles: An
         assert turn.object == "hammer" and turn.kind != "choose"
     else:  # they disagreed: nothing is decided, the gate asks about Whisper's object first
         assert turn.kind == "choose" and turn.decision is None and turn.choices[0] == "hammer"
+
+
+def test_a_streamed_utterance_is_heard_by_both_when_it_ends(loaded: Any, profiles: Any) -> None:
+    """Fed in 100 ms pieces (Hearing.stream: pocketsphinx decodes them as they come), the
+    utterance is heard by Whisper when it ends, and the two are combined as a whole one is."""
+    from assistant.voice import espeak_binary, synthesise, wav_bytes_to_audio
+    from assistant.voice.hearing import Hearing
+    from assistant.voice.recogniser import Recogniser
+    from dialogue.nlu import Language
+
+    if espeak_binary() is None:
+        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
+    audio = wav_bytes_to_audio(synthesise("can you get me the hammer", voice="en-us", speed=160))
+    language = Language.load(profiles.catalogue)
+    rec = Recogniser.for_language(language, profiles.household("demo"))
+    hearing = Hearing(rec, language, whisper=loaded[0])
+    stream = hearing.stream("request")
+    pcm = audio.pcm()
+    for i in range(0, len(pcm), 3200):
+        stream.feed(pcm[i : i + 3200])
+    heard = stream.finish()
+    assert heard.whisper_text and "hammer" in heard.whisper_text.lower()
+    assert heard.pocketsphinx_text and heard.agreed is not None
+    if heard.agreed:
+        assert heard.text == heard.pocketsphinx_text and heard.candidates == ()
+    else:
+        assert heard.candidates and heard.candidates[0][0] == "hammer"

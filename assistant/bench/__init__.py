@@ -483,4 +483,26 @@ def report_table(report: dict[str, Any]) -> Table:
         )
     elif v:
         table.add_row("voice", "skipped", str(v.get("skipped", "")), "", "")
+    w = (v or {}).get("whisper") or {}
+    agreeing, disagreeing = w.get("agreeing", {}), w.get("disagreeing", {})
+    if agreeing.get("stream", {}).get("n"):
+        s, b = agreeing["stream"], agreeing.get("batch", {})
+        table.add_row(
+            "voice with Whisper, agreeing",
+            f"median {s['median_ms']} ms, p99 {s['p99_ms']} ms",
+            f"batch median {b.get('median_ms')} ms, p99 {b.get('p99_ms')} ms",
+            "≤ 300 ms",
+            mark(s["median_ms"] <= 300),
+        )
+    if disagreeing.get("stream", {}).get("n"):
+        s, b = disagreeing["stream"], disagreeing.get("batch", {})
+        table.add_row(
+            "voice with Whisper, disagreeing",
+            f"median {s['median_ms']} ms, p99 {s['p99_ms']} ms",
+            f"batch median {b.get('median_ms')} ms, p99 {b.get('p99_ms')} ms",
+            "",
+            "",
+        )
+    elif w.get("skipped"):
+        table.add_row("voice with Whisper", "skipped", str(w["skipped"]), "", "")
     return table

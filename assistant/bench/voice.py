@@ -25,17 +25,17 @@ import statistics
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from datetime import datetime
 from pathlib import Path
 from typing import Any
+
+from .latency import CALM, NOW, bench_voice
+from .stats import percentile
 
 VOICES = ("en-us", "en-us+f2", "en-us+klatt")
 """espeak-ng voices of the measured suite: the default male voice, a female variant and the
 Klatt synthesiser (US English: the acoustic model is US English)."""
 SPEEDS = (150, 185)
 """Words per minute: slower and faster than espeak-ng's 175."""
-NOW = datetime(2026, 3, 1, 18, 10)
-CALM = {"valence": 0.5, "arousal": 0.0}
 
 
 @dataclass(frozen=True)
@@ -267,7 +267,7 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
             out[f"reply_ms_{label}"] = {
                 "n": len(times),
                 "median": round(statistics.median(times), 1),
-                "p99": round(_p99(times), 1),
+                "p99": round(percentile(times, 0.99), 1),
             }
     if not brief:
         out["objects_named"] = len(named)
@@ -519,114 +519,6 @@ def measure_recognition(
     return report
 
 
-# --- latency ---------------------------------------------------------------------------------
-
-BENCH_SENTENCE = "could you bring me a glass of water please"
-BENCH_VOICE = "en-us+f2"
-
-
-def _three_seconds(audio: Any) -> Any:
-    """The utterance padded with silence (or cut) to exactly 3 seconds."""
-    import numpy as np
-
-    from ..voice.audio import SAMPLE_RATE
-
-    n = 3 * SAMPLE_RATE
-    x = audio.samples[:n]
-    pad = n - len(x)
-    x = np.concatenate([np.zeros(pad // 2, np.int16), x, np.zeros(pad - pad // 2, np.int16)])
-    return type(audio)(x.astype(np.int16), SAMPLE_RATE, 1, "bench")
-
-
-def _p99(values: Sequence[float]) -> float:
-    """The 99th percentile, interpolated between the two nearest values."""
-    if len(values) < 2:
-        return float(values[0]) if values else float("nan")
-    return statistics.quantiles(values, n=100, method="inclusive")[98]
-
-
-def bench_voice(profiles: Any, *, quick: bool = False, iterations: int | None = None) -> dict[str, Any]:
-    """Time from the end of a 3-second utterance to the start of the spoken reply.
-
-    The utterance ("could you bring me a glass of water please", espeak-ng's en-us+f2 voice,
-    padded with silence to 3 s) is
-    fed to the recogniser as a microphone would, in 100 ms pieces; the clock starts when the
-    last piece is in (the end of the utterance) and stops when espeak-ng has produced the
-    first audio of the reply: finishing recognition, the confidence pass, the gate, the
-    dialogue and policy decision, and the speaker's time to first audio. ``batch`` times the
-    same with the whole WAV decoded only after it ended (``arbor listen``'s path).
-    Figures are milliseconds; ``target_median_ms`` is 300.
-    """
-    from dialogue.confirm import VoiceGate
-    from dialogue.manager import DialogueManager, Sensors
-    from dialogue.nlu import Language
-
-    from ..voice.audio import SAMPLE_RATE, wav_bytes_to_audio
-    from ..voice.recogniser import Recogniser
-    from ..voice.speech import Speaker, espeak_binary, synthesise
-
-    if espeak_binary() is None:
-        return {"skipped": "espeak-ng is not installed"}
-    n = iterations or (5 if quick else 30)
-    home = profiles.household("demo")
-    language = Language.load(profiles.catalogue)
-    start = time.perf_counter()
-    rec = Recogniser.for_language(language, home)
-    rec.prepare(["request"])
-    start_ms = (time.perf_counter() - start) * 1000
-    audio = _three_seconds(wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE)))
-    pcm = audio.pcm()
-    piece = SAMPLE_RATE // 10 * 2
-    sensors = Sensors(speaker="alex", room="kitchen", **CALM)
-    speaker = Speaker(play=False)
-    for _ in range(3):  # warm up: the recogniser adapts to the channel
-        rec.recognise(audio, "request")
-
-    def reply_latency(streaming: bool) -> tuple[float, float, str]:
-        gate = VoiceGate(DialogueManager(profiles, home, language=language))
-        feed_ms = 0.0
-        if streaming:
-            stream = rec.stream(gate.context)
-            t_feed = time.perf_counter()
-            for i in range(0, len(pcm), piece):
-                stream.feed(pcm[i : i + piece])
-            feed_ms = (time.perf_counter() - t_feed) * 1000
-            end = time.perf_counter()  # the last piece is in: the utterance has ended
-            recognition = stream.finish(audio)
-        else:
-            end = time.perf_counter()
-            recognition = rec.recognise(audio, gate.context)
-        turn = gate.handle(recognition, sensors, NOW)
-        spoken = speaker.say(turn.reply)
-        while spoken.first_audio_at is None and spoken.error is None and spoken.done_at is None:
-            time.sleep(0.0005)
-        first = spoken.first_audio_at or time.perf_counter()
-        speaker.wait(timeout=30)
-        return (first - end) * 1000, feed_ms, turn.heard
-
-    live, batch, feeds, heard = [], [], [], set()
-    for _ in range(n):
-        ms, feed_ms, words = reply_latency(streaming=True)
-        live.append(ms)
-        feeds.append(feed_ms)
-        heard.add(words)
-        batch.append(reply_latency(streaming=False)[0])
-    speaker.close()
-    return {
-        "utterance_s": 3.0,
-        "iterations": n,
-        "median_ms": round(statistics.median(live), 1),
-        "p99_ms": round(_p99(live), 1),
-        "target_median_ms": 300,
-        "meets_target": statistics.median(live) <= 300,
-        "batch_median_ms": round(statistics.median(batch), 1),
-        "batch_p99_ms": round(_p99(batch), 1),
-        "realtime_factor": round(statistics.median(feeds) / 3000, 3),
-        "recogniser_start_ms": round(start_ms, 1),
-        "heard": sorted(heard),
-    }
-
-
 def main(argv: list[str] | None = None) -> int:
     """``python -m assistant.bench.voice [--accuracy] [--quick]``: print the figures as JSON."""
     import argparse
@@ -728,7 +620,7 @@ def main(argv: list[str] | None = None) -> int:
         )
         print(json.dumps(report.to_dict(), indent=2))
     else:
-        print(json.dumps(bench_voice(profiles, quick=args.quick), indent=2))
+        print(json.dumps(bench_voice(profiles, quick=args.quick, whisper=not args.no_whisper), indent=2))
     return 0
 
 

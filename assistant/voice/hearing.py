@@ -31,6 +31,7 @@ from __future__ import annotations
 import os
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any
 
@@ -257,19 +258,25 @@ class Hearing:
         """Forget the voice heard so far (a new speaker)."""
         self.recogniser.reset_adaptation()
 
-    def stream(self, context: str = "any") -> Any:
-        """pocketsphinx's live stream (Whisper hears whole utterances only)."""
-        return self.recogniser.stream(context)
+    def stream(self, context: str = "any") -> HearingStream:
+        """One utterance fed in pieces as it is spoken: pocketsphinx decodes each piece as it
+        comes; Whisper, which hears whole utterances only, starts when it ends (``finish``)."""
+        return HearingStream(self, context)
 
     def recognise(self, audio: Audio, context: str = "any") -> HeardTwice:
         """Hear one utterance with both recognisers at once, and combine (see module doc)."""
+        return self.hear(audio, context, lambda: self.pocketsphinx(audio, context))
+
+    def hear(self, audio: Audio, context: str, pocketsphinx: Callable[[], Recognition]) -> HeardTwice:
+        """Whisper on its own thread over ``audio`` while ``pocketsphinx()`` hears it on this
+        one (pocketsphinx holds the GIL; CTranslate2 lets go of it while it encodes and
+        decodes, so the two overlap), then the two combined."""
         from .audio import is_silent
 
         start = time.perf_counter()
         whisper = None if is_silent(audio) else self.whisper  # silence never waits for Whisper
         if whisper is None:
-            ps = self.pocketsphinx(audio, context)
-            return combine(ps, None, self.language, self.answers, context=context)
+            return combine(pocketsphinx(), None, self.language, self.answers, context=context)
         box: dict[str, Any] = {}
         prompt = self.prompt if context == REQUEST_CONTEXT else None
 
@@ -281,7 +288,7 @@ class Hearing:
 
         thread = threading.Thread(target=run, name="arbor-whisper", daemon=True)
         thread.start()
-        ps = self.pocketsphinx(audio, context)
+        ps = pocketsphinx()
         thread.join()
         text = box.get("text")
         if "error" in box:
@@ -311,6 +318,38 @@ class Hearing:
         return ("" if heard.repetitive else heard.text), heard.elapsed_ms
 
 
+class HearingStream:
+    """One utterance being heard as its audio arrives (see :meth:`Hearing.stream`)."""
+
+    def __init__(self, hearing: Hearing, context: str) -> None:
+        self.hearing = hearing
+        self.context = context
+        self._pocketsphinx = hearing.recogniser.stream(context)
+        self._pcm: list[bytes] = []
+
+    def feed(self, pcm: bytes, *, dither: bool = True) -> None:
+        """Add 16 kHz mono 16-bit PCM: pocketsphinx decodes it now, Whisper keeps it."""
+        self._pcm.append(pcm)
+        self._pocketsphinx.feed(pcm, dither=dither)
+
+    def finish(self, audio: Audio | None = None) -> HeardTwice:
+        """The utterance has ended: Whisper hears it (``audio``, or what was fed) while
+        pocketsphinx finishes, and the two are combined."""
+        if audio is None:
+            import numpy as np
+
+            from .audio import Audio
+
+            pcm = b"".join(self._pcm)
+            audio = Audio(np.frombuffer(pcm[: len(pcm) // 2 * 2], dtype="<i2").astype(np.int16))
+        whole = audio
+        return self.hearing.hear(whole, self.context, lambda: self._pocketsphinx.finish(whole))
+
+    def cancel(self) -> None:
+        """Abandon the utterance."""
+        self._pocketsphinx.cancel()
+
+
 def load_whisper() -> tuple[WhisperRecogniser | None, str]:
     """Whisper, loaded and verified, and the one-line note; (None, why) when it cannot be."""
     from .whisper import WhisperError, WhisperRecogniser, available
@@ -324,4 +363,4 @@ def load_whisper() -> tuple[WhisperRecogniser | None, str]:
         return None, f"Whisper is off: {exc}. Voice uses pocketsphinx alone."
 
 
-__all__ = ["REQUEST_CONTEXT", "HeardTwice", "Hearing", "combine", "load_whisper"]
+__all__ = ["REQUEST_CONTEXT", "HeardTwice", "Hearing", "HearingStream", "combine", "load_whisper"]

@@ -1,0 +1,214 @@
+"""The voice's reply latency: the end of a 3-second utterance to the first audio of the reply.
+
+:func:`bench_voice` (``arbor bench``, ``python -m assistant.bench.voice``) times pocketsphinx
+alone and, when the ``whisper`` extra is installed, both recognisers
+(:class:`~assistant.voice.hearing.Hearing`), each two ways:
+
+- **stream**: the utterance fed in 100 ms pieces as a microphone gives it, pocketsphinx
+  decoding each piece as it comes; Whisper, which hears whole utterances only, starts when
+  the last piece is in, on its own thread while pocketsphinx finishes;
+- **batch**: the whole recording decoded after it ended (``arbor listen`` and the chat's
+  push-to-talk: pocketsphinx sets its cepstral mean from the whole utterance first), Whisper
+  on its own thread beside it.
+
+With both recognisers two utterances are timed: one they agree on and one they do not (the
+gate then asks which object), so that the p99 when they disagree is reported too.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from datetime import datetime
+from typing import Any
+
+from .stats import percentile
+
+NOW = datetime(2026, 3, 1, 18, 10)
+"""The clock of the spoken benches."""
+CALM = {"valence": 0.5, "arousal": 0.0}
+"""The mood of their speakers."""
+
+BENCH_SENTENCE = "could you bring me a glass of water please"
+BENCH_VOICE = "en-us+f2"
+DISAGREEING = ("can you bring me a cereal bar", "en-029+m2", 165)
+"""An utterance the two recognisers hear differently (the third spoken set's Caribbean voice:
+pocketsphinx "can you i really fancy oat bar", Whisper "can you bring me a syria realba")."""
+TARGET_MEDIAN_MS = 300
+
+
+def _three_seconds(audio: Any) -> Any:
+    """The utterance padded with silence (or cut) to exactly 3 seconds."""
+    import numpy as np
+
+    from ..voice.audio import SAMPLE_RATE
+
+    n = 3 * SAMPLE_RATE
+    x = audio.samples[:n]
+    pad = n - len(x)
+    x = np.concatenate([np.zeros(pad // 2, np.int16), x, np.zeros(pad - pad // 2, np.int16)])
+    return type(audio)(x.astype(np.int16), SAMPLE_RATE, 1, "bench")
+
+
+def _figures(values: list[float]) -> dict[str, Any]:
+    if not values:
+        return {"n": 0}
+    return {
+        "n": len(values),
+        "median_ms": round(statistics.median(values), 1),
+        "p99_ms": round(percentile(values, 0.99), 1),
+    }
+
+
+class _Timer:
+    """One spoken turn timed from the end of the utterance to the reply's first audio."""
+
+    def __init__(self, profiles: Any, language: Any) -> None:
+        from dialogue.manager import Sensors
+
+        from ..voice.speech import Speaker
+
+        self.profiles = profiles
+        self.language = language
+        self.home = profiles.household("demo")
+        self.sensors = Sensors(speaker="alex", room="kitchen", **CALM)
+        self.speaker = Speaker(play=False)
+
+    def turn(self, rec: Any, audio: Any, *, streaming: bool) -> tuple[float, float, Any]:
+        """(ms to the reply's first audio, ms feeding the pieces, what was heard)."""
+        from dialogue.confirm import VoiceGate
+        from dialogue.manager import DialogueManager
+
+        from ..voice.audio import SAMPLE_RATE
+
+        gate = VoiceGate(DialogueManager(self.profiles, self.home, language=self.language))
+        feed_ms = 0.0
+        if streaming:
+            pcm = audio.pcm()
+            piece = SAMPLE_RATE // 10 * 2
+            stream = rec.stream(gate.context)
+            t_feed = time.perf_counter()
+            for i in range(0, len(pcm), piece):
+                stream.feed(pcm[i : i + piece])
+            feed_ms = (time.perf_counter() - t_feed) * 1000
+            end = time.perf_counter()  # the last piece is in: the utterance has ended
+            recognition = stream.finish(audio)
+        else:
+            end = time.perf_counter()
+            recognition = rec.recognise(audio, gate.context)
+        turn = gate.handle(recognition, self.sensors, NOW)
+        spoken = self.speaker.say(turn.reply)
+        while spoken.first_audio_at is None and spoken.error is None and spoken.done_at is None:
+            time.sleep(0.0005)
+        first = spoken.first_audio_at or time.perf_counter()
+        self.speaker.wait(timeout=30)
+        return (first - end) * 1000, feed_ms, recognition
+
+    def close(self) -> None:
+        self.speaker.close()
+
+
+def bench_voice(
+    profiles: Any, *, quick: bool = False, iterations: int | None = None, whisper: bool | None = None
+) -> dict[str, Any]:
+    """Time from the end of a 3-second utterance to the start of the spoken reply.
+
+    The utterance ("could you bring me a glass of water please", espeak-ng's en-us+f2 voice,
+    padded with silence to 3 s) is fed to pocketsphinx as a microphone would, in 100 ms
+    pieces; the clock starts when the last piece is in (the end of the utterance) and stops
+    when espeak-ng has produced the first audio of the reply: finishing recognition, the
+    confidence pass, the gate, the dialogue and policy decision, and the speaker's time to
+    first audio. ``batch`` times the same with the whole WAV decoded only after it ended
+    (``arbor listen``'s path). ``whisper`` (None: when installed) times both recognisers too,
+    under ``"whisper"`` (see the module doc). Figures are milliseconds; the target median is 300.
+    """
+    from dialogue.nlu import Language
+
+    from ..voice.audio import wav_bytes_to_audio
+    from ..voice.recogniser import Recogniser
+    from ..voice.speech import espeak_binary, synthesise
+
+    if espeak_binary() is None:
+        return {"skipped": "espeak-ng is not installed"}
+    n = iterations or (5 if quick else 30)
+    language = Language.load(profiles.catalogue)
+    start = time.perf_counter()
+    rec = Recogniser.for_language(language, profiles.household("demo"))
+    rec.prepare(["request"])
+    start_ms = (time.perf_counter() - start) * 1000
+    audio = _three_seconds(wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE)))
+    timer = _Timer(profiles, language)
+    for _ in range(3):  # warm up: the recogniser adapts to the channel
+        rec.recognise(audio, "request")
+    live, batch, feeds, heard = [], [], [], set()
+    for _ in range(n):
+        ms, feed_ms, words = timer.turn(rec, audio, streaming=True)
+        live.append(ms)
+        feeds.append(feed_ms)
+        heard.add(words.text)
+        batch.append(timer.turn(rec, audio, streaming=False)[0])
+    out: dict[str, Any] = {
+        "utterance_s": 3.0,
+        "iterations": n,
+        "median_ms": round(statistics.median(live), 1),
+        "p99_ms": round(percentile(live, 0.99), 1),
+        "target_median_ms": TARGET_MEDIAN_MS,
+        "meets_target": statistics.median(live) <= TARGET_MEDIAN_MS,
+        "batch_median_ms": round(statistics.median(batch), 1),
+        "batch_p99_ms": round(percentile(batch, 0.99), 1),
+        "realtime_factor": round(statistics.median(feeds) / 3000, 3),
+        "recogniser_start_ms": round(start_ms, 1),
+        "heard": sorted(heard),
+    }
+    if whisper is not False:
+        out["whisper"] = _bench_both(rec, language, timer, n)
+    timer.close()
+    return out
+
+
+def _bench_both(rec: Any, language: Any, timer: _Timer, n: int) -> dict[str, Any]:
+    """Both recognisers on an utterance they agree on and one they do not, stream and batch."""
+    from ..voice.audio import wav_bytes_to_audio
+    from ..voice.hearing import Hearing, load_whisper
+    from ..voice.speech import synthesise
+    from ..voice.whisper import CPU_THREADS
+
+    model, note = load_whisper()
+    if model is None:
+        return {"skipped": note}
+    hearing = Hearing(rec, language, whisper=model)
+    utterances = [
+        _three_seconds(wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE))),
+        _three_seconds(
+            wav_bytes_to_audio(synthesise(DISAGREEING[0], voice=DISAGREEING[1], speed=DISAGREEING[2]))
+        ),
+    ]
+    for audio in utterances:  # warm up Whisper and the snapper too
+        hearing.recognise(audio, "request")
+    times: dict[str, dict[str, list[float]]] = {
+        k: {"stream": [], "batch": []} for k in ("agreeing", "disagreeing")
+    }
+    whisper_ms: list[float] = []
+    heard: dict[str, set[str]] = {"agreeing": set(), "disagreeing": set()}
+    for _ in range(n):
+        for audio in utterances:
+            for streaming in (True, False):
+                ms, _, result = timer.turn(hearing, audio, streaming=streaming)
+                kind = "agreeing" if result.agreed else "disagreeing"
+                times[kind]["stream" if streaming else "batch"].append(ms)
+                whisper_ms.append(result.whisper_ms)
+                heard[kind].add(
+                    f"pocketsphinx: {result.pocketsphinx_text!r}, Whisper: {result.whisper_text!r}"
+                )
+    agreeing_stream = times["agreeing"]["stream"]
+    return {
+        "agreeing": {k: _figures(v) for k, v in times["agreeing"].items()},
+        "disagreeing": {k: _figures(v) for k, v in times["disagreeing"].items()},
+        "whisper_ms_median": round(statistics.median(whisper_ms), 1) if whisper_ms else None,
+        "whisper_cpu_threads": CPU_THREADS,
+        "meets_target": bool(agreeing_stream) and statistics.median(agreeing_stream) <= TARGET_MEDIAN_MS,
+        "heard": {k: sorted(v) for k, v in heard.items()},
+    }
+
+
+__all__ = ["BENCH_SENTENCE", "BENCH_VOICE", "CALM", "DISAGREEING", "NOW", "bench_voice"]
