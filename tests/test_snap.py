@@ -184,3 +184,69 @@ def test_a_recalled_hearing_is_the_hearing_a_fresh_run_gets(
     assert (late.text, late.confidence) == (expected.text, expected.confidence)
     rows = [json.loads(line) for line in path.read_text().splitlines()]
     assert len(rows) == 3 and all(r["key"].startswith("ps:") for r in rows)
+
+
+# --- answers with no yes or no in them: the words must be ones both heard ----------------------
+
+
+def _use_gate(profiles: Any, language: Any, request: str) -> Any:
+    from dialogue.confirm import VoiceGate
+    from dialogue.manager import DialogueManager, Sensors
+
+    gate = VoiceGate(DialogueManager(profiles, profiles.household("demo"), language=language))
+    sensors = Sensors(speaker="alex", room="kitchen", valence=0.5, arousal=0.0)
+    gate.handle_text(request, sensors, NOW)  # "What do you need it for?"
+    assert gate.context.startswith("intended_use")
+    return gate, sensors
+
+
+def test_a_use_pocketsphinx_heard_far_from_whispers_is_whispers_and_confirmed(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """pocketsphinx "to burn eat on a boxes", Whisper "to break down boxes." (a sentence of the
+    context): Whisper's words, confirmed before the grant, the use quoted."""
+    from assistant.voice.hearing import ONE_HEARING_CONFIDENCE
+
+    gate, sensors = _use_gate(profiles, language, "get me the box cutter")
+    heard = _combine(language, snapper, "to burn eat on a boxes", "to break down boxes.", gate.context)
+    assert heard.text == "to break down boxes" and heard.agreed is False
+    assert heard.confidence == min(0.9, ONE_HEARING_CONFIDENCE) and heard.usable
+    turn = gate.handle(heard, sensors, NOW)
+    assert turn.kind == "confirm" and not turn.granted
+    assert turn.reply == 'Did you say the box cutter, "to break down boxes"?'
+
+
+def test_a_use_both_heard_alike_is_acted_on_in_whispers_words(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """ "to a kill to some rope" is near "To cut some rope." by sound: agreed, Whisper's words."""
+    gate, _ = _use_gate(profiles, language, "get me the pocket knife")
+    heard = _combine(language, snapper, "to a kill to some rope", "To cut some rope.", gate.context)
+    assert heard.agreed is True and heard.text == "to cut some rope" and heard.confidence == 0.9
+
+
+def test_a_use_near_whispers_words_is_pocketsphinxs_when_the_grammar_lacks_whispers(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    gate, _ = _use_gate(profiles, language, "get me the kitchen knife")
+    heard = _combine(language, snapper, "to slice that cheese", "to slice the team.", gate.context)
+    assert heard.agreed is True and heard.text == "to slice that cheese"
+
+
+@pytest.mark.parametrize(
+    ("ps_words", "whisper_words"),
+    [
+        ("to light the candles", ""),
+        ("hello to a me", "Forshamein"),
+        ("to up beat my eat my eat", "To fix my mic."),
+    ],
+)
+def test_a_use_heard_two_ways_is_not_heard(
+    profiles: Any, language: Any, snapper: Snapper, ps_words: str, whisper_words: str
+) -> None:
+    """Far apart by sound and Whisper's words no sentence of the context (or no words at all):
+    neither is acted on, and the question is asked again."""
+    gate, sensors = _use_gate(profiles, language, "get me the lighter")
+    heard = _combine(language, snapper, ps_words, whisper_words, gate.context)
+    assert heard.reason == "disagreed" and not heard.usable
+    assert gate.handle(heard, sensors, NOW).kind == "not_heard"

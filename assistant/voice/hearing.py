@@ -20,6 +20,12 @@ combined by :func:`combine` (plain data, no audio: tested with fixed words):
   (:mod:`assistant.voice.snap`: the nearest sentence by sound, "U.S." to "yes"); the snapped
   sentence counts as Whisper's answer when it is near, no answer of the other polarity is
   nearly as near, and it is pocketsphinx's yes or no: a yes both heard, never one only one did.
+  An answer with no yes or no in it (a use: "to break down boxes") is read by the dialogue word
+  for word, so its words must be ones both heard: pocketsphinx's sentence when it is near
+  Whisper's words by sound (Whisper's own words instead when the grammar has them as they are:
+  it misreads unseen voices less often); when the two are far apart but Whisper's words are a
+  sentence of the context, Whisper's, below the gate's ``CONFIRM_BELOW`` (any grant is
+  confirmed first: "Did you say the box cutter, 'to break down boxes'?"); otherwise not heard.
 
 Dangerous and mind-altering grants are still confirmed by the gate, whatever was agreed.
 Without Whisper (the ``whisper`` extra not installed, or the model refused), pocketsphinx is
@@ -40,7 +46,7 @@ from dialogue.confirm import CONFIRM_BELOW
 from .agreement import named_objects
 from .hearing_note import BOTH_NOTE
 from .recogniser import Recognition
-from .snap import Snapper
+from .snap import SNAP_RATIO, Snapper, phone_distance
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from dialogue.nlu import Answers, Language
@@ -49,6 +55,10 @@ if TYPE_CHECKING:  # pragma: no cover - typing only
     from .recogniser import Recogniser
     from .whisper import WhisperRecogniser
 
+ONE_HEARING_CONFIDENCE = 0.45
+"""The confidence an answer gets when it is Whisper's words alone (pocketsphinx heard a
+sentence far from them): below the gate's ``CONFIRM_BELOW``, so any grant it leads to is
+confirmed ("Did you say the box cutter, 'to break down boxes'?"), and above ``REJECT_BELOW``."""
 REQUEST_CONTEXT = "request"
 """The one context Whisper is prompted with the catalogue (issue 15: the prompt lures object
 names into answers and hurts yes/no)."""
@@ -67,8 +77,10 @@ class HeardTwice(Recognition):
     whisper_ms: float = 0.0
     """Whisper's own time on this utterance (on its thread, overlapping pocketsphinx)."""
     whisper_snapped: str = ""
-    """For an answer whose words held no yes or no: the grammar sentence nearest them by sound
-    ('' when none was near, or none was looked for)."""
+    """Whisper's answer as a sentence of the context's grammar, when one was looked for: for a
+    yes or no pocketsphinx heard that Whisper's words lack, the sentence nearest them by sound;
+    for an answer with no yes or no in it, Whisper's own words when the grammar has them ('' when
+    there was none)."""
 
 
 def combine(
@@ -140,10 +152,33 @@ def combine(
         if snap.found and snap.clear and snap.polarity is yes_ours:
             yes_theirs = snap.polarity
             theirs = theirs or named_objects(snap.sentence, language)
+    disagreed = replace(base, text="", confidence=0.0, reason="disagreed", agreed=False)
     if yes_ours != yes_theirs or (ours and theirs and ours != theirs):
         # A yes (or a no: "no allergies" grants too) only one recogniser heard, or two
         # different objects: not heard, and the question is asked again.
-        return replace(base, text="", confidence=0.0, reason="disagreed", agreed=False)
+        return disagreed
+    if yes_ours is None and snapper is not None:
+        # An answer with no yes or no in it (a use, who is here, what they are allergic to):
+        # its words are what the dialogue reads, so they must be words both heard.
+        heard = snapper.phones(whisper_text)
+        near = bool(heard) and phone_distance(heard, snapper.phones(ps.text)) <= SNAP_RATIO * len(heard)
+        said = snapper.accepts(whisper_text, context)  # Whisper's words, if a sentence of the context
+        if said and answers.yes_no(language.normalise(said)) is None:
+            # Whisper's spelling of what both heard (it misreads unseen voices less often);
+            # when pocketsphinx heard a sentence far from it, Whisper's alone, and below the
+            # gate's CONFIRM_BELOW, so that any grant it leads to is confirmed first.
+            return replace(
+                base,
+                text=said,
+                confidence=ps.confidence if near else min(ps.confidence, ONE_HEARING_CONFIDENCE),
+                words=(),
+                rival="",
+                rival_margin=None,
+                whisper_snapped=said,
+                agreed=near,
+            )
+        if not near:
+            return disagreed  # far apart, and Whisper's words are no sentence of the context
     return replace(base, agreed=True)
 
 

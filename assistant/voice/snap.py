@@ -30,7 +30,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
-from .grammar import Alt, Node, Opt, Ref, Rep, Seq, VoiceGrammar, Word, prune
+from .grammar import Alt, Node, Opt, Ref, Rep, Seq, VoiceGrammar, Word, prune, words_of
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from dialogue.nlu import Answers
@@ -41,6 +41,10 @@ SNAP_RATIO = 0.34
 SNAP_MARGIN = 1.5
 """How much nearer (in phones) the snapped sentence must be than the nearest answer of the other
 polarity: a word about as near a no as a yes snaps to neither."""
+SEARCH_BUDGET = 2500
+"""The most word alignments one search may make (a few tens of milliseconds on an idle core):
+a search that would need more gives up, and nothing is snapped (the answer is then not heard,
+as without snapping). Short answers need a few hundred."""
 INSERT = 1.0
 """Cost of a phone Whisper heard that the sentence lacks."""
 DELETE = 1.0
@@ -153,6 +157,10 @@ def _then(first: _Result, second: _Result) -> _Result:
     return _Result(second.costs, back)
 
 
+class _OverBudget(Exception):
+    """A search needed more than :data:`SEARCH_BUDGET` word alignments."""
+
+
 class _Search:
     """One nearest-sentence search: Whisper's phones, a bound, a memo.
 
@@ -176,8 +184,19 @@ class _Search:
         self.need = need
         self.width = len(self.x) + 1
         self.memo: dict[tuple[int, tuple[float, ...]], _Result | None] = {}
+        self.budget = SEARCH_BUDGET
+        self._rows: dict[str, list[float]] = {}
+        """A grammar phone -> its substitution cost against each of Whisper's phones."""
 
     def run(self, node: Node) -> tuple[float, str] | None:
+        """The nearest sentence of ``node`` within the bound (distance, words), or None (none
+        within it, or the search over its budget)."""
+        try:
+            return self._run(node)
+        except _OverBudget:
+            return None
+
+    def _run(self, node: Node) -> tuple[float, str] | None:
         m = len(self.x)
         start = [j * INSERT if j * INSERT <= self.bound else _INF for j in range(self.width)]
         if self.need is not None:
@@ -266,17 +285,24 @@ class _Search:
 
     def _align(self, phones: Sequence[str], costs: list[float], offset: int) -> tuple[list[float], list[int]]:
         """One word's phones after ``costs`` (one half): the costs out, and where each began."""
-        x, bound, m = self.x, self.bound, len(self.x)
+        bound, m = self.bound, len(self.x)
         c = costs
         origin = list(range(offset, offset + m + 1))
         if min(c) > bound:
             return [_INF] * (m + 1), origin
+        self.budget -= 1
+        if self.budget < 0:
+            raise _OverBudget
+        rows = self._rows
         for p in phones:
+            row = rows.get(p)
+            if row is None:
+                row = rows[p] = [0.0, *(_sub(p, q) for q in self.x)]
             nc = [c[0] + DELETE]
             no = [origin[0]]
             for j in range(1, m + 1):
                 v, o = c[j] + DELETE, origin[j]
-                t = c[j - 1] + _sub(p, x[j - 1])
+                t = c[j - 1] + row[j]
                 if t < v:
                     v, o = t, origin[j - 1]
                 t = nc[j - 1] + INSERT
@@ -288,6 +314,15 @@ class _Search:
             if min(c) > bound:
                 return [_INF] * (m + 1), origin
         return c, origin
+
+
+def searched_context(grammar: VoiceGrammar, context: str) -> str:
+    """The context of ``grammar`` an utterance heard in ``context`` is searched in (as
+    :class:`~assistant.voice.recogniser.Recogniser` maps it: an object's use question without
+    a rule of its own is the general one, anything else unknown is "any")."""
+    if context in grammar.contexts or context.startswith("choice:"):
+        return context
+    return "intended_use" if context.startswith("intended_use:") else "any"
 
 
 class Snapper:
@@ -321,9 +356,7 @@ class Snapper:
 
     def top(self, grammar: VoiceGrammar, context: str) -> Node:
         """A context's expression, as the recogniser searches it."""
-        if context not in grammar.contexts and not context.startswith("choice:"):
-            context = "intended_use" if context.startswith("intended_use:") else "any"
-        return grammar.top(context)
+        return grammar.top(searched_context(grammar, context))
 
     def nearest(
         self, phones: Sequence[str], context: str, bound: float, grammar: VoiceGrammar | None = None
@@ -331,6 +364,13 @@ class Snapper:
         """The nearest sentence of ``context`` within ``bound`` phones (distance, words), or None."""
         g = grammar or self.grammar
         return _Search(g, self.pronounce, phones, bound).run(self.top(g, context))
+
+    def accepts(self, text: str, context: str) -> str:
+        """``text`` as the context's grammar words when the grammar accepts it as it is ('' if not)."""
+        words = " ".join(words_of(text))
+        if not words:
+            return ""
+        return words if self.grammar.accepts(words, searched_context(self.grammar, context)) else ""
 
     def polar_words(self, polarity: bool) -> frozenset[str]:
         """The grammar's words that are a yes (``True``) or a no on their own, as the dialogue reads them."""
@@ -396,5 +436,6 @@ __all__ = [
     "Snap",
     "Snapper",
     "phone_distance",
+    "searched_context",
     "tokens",
 ]
