@@ -228,9 +228,11 @@ def test_a_use_both_heard_alike_is_acted_on_in_whispers_words(
 def test_a_use_near_whispers_words_is_pocketsphinxs_when_the_grammar_lacks_whispers(
     profiles: Any, language: Any, snapper: Snapper
 ) -> None:
-    gate, _ = _use_gate(profiles, language, "get me the kitchen knife")
-    heard = _combine(language, snapper, "to slice that cheese", "to slice the team.", gate.context)
-    assert heard.agreed is True and heard.text == "to slice that cheese"
+    gate, _ = _use_gate(profiles, language, "get me the wrench")
+    heard = _combine(
+        language, snapper, "to fix the leak and a sink", "To fix my leak under the sink.", gate.context
+    )
+    assert heard.agreed is True and heard.text == "to fix the leak and a sink"
 
 
 @pytest.mark.parametrize(
@@ -239,6 +241,8 @@ def test_a_use_near_whispers_words_is_pocketsphinxs_when_the_grammar_lacks_whisp
         ("to light the candles", ""),
         ("hello to a me", "Forshamein"),
         ("to up beat my eat my eat", "To fix my mic."),
+        ("pick up the ice bag to us", "To cut out the picture."),  # an object only one heard
+        ("to slice that cheese", "to slice the team."),  # the cheese only one heard
     ],
 )
 def test_a_use_heard_two_ways_is_not_heard(

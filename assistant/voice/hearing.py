@@ -143,21 +143,29 @@ def combine(
         return replace(base, agreed=False)
     yes_ours = answers.yes_no(language.normalise(ps.text))
     yes_theirs = answers.yes_no(whisper_words) if whisper_words else None
-    if yes_theirs is None and yes_ours is not None and whisper_words and snapper is not None:
+    disagreed = replace(base, text="", confidence=0.0, reason="disagreed", agreed=False)
+    if snapper is None:
+        # Word for word (the rule before snapping; recognisers without a grammar): a yes or a
+        # no only one recogniser heard, or two different objects, is not heard.
+        if yes_ours != yes_theirs or (ours and theirs and ours != theirs):
+            return disagreed
+        return replace(base, agreed=True)
+    if yes_theirs is None and yes_ours is not None and whisper_words:
         # Whisper's words hold no yes or no ("U.S." for a lone "yes"): the sentence of this
         # context nearest them by sound may. It counts only when it is near, no answer of the
         # other polarity is nearly as near, and it is pocketsphinx's polarity: both heard it.
         snap = snapper.snap(whisper_text, context, seed=ps.text)
         base = replace(base, whisper_snapped=snap.sentence)
+        disagreed = replace(disagreed, whisper_snapped=snap.sentence)
         if snap.found and snap.clear and snap.polarity is yes_ours:
             yes_theirs = snap.polarity
             theirs = theirs or named_objects(snap.sentence, language)
-    disagreed = replace(base, text="", confidence=0.0, reason="disagreed", agreed=False)
-    if yes_ours != yes_theirs or (ours and theirs and ours != theirs):
-        # A yes (or a no: "no allergies" grants too) only one recogniser heard, or two
+    if yes_ours != yes_theirs or ours != theirs:
+        # A yes (or a no: "no allergies" grants too) only one recogniser heard, or an object
+        # only one of them named ("to cut out pictures" heard as "pick up the ice bag"), or two
         # different objects: not heard, and the question is asked again.
         return disagreed
-    if yes_ours is None and snapper is not None:
+    if yes_ours is None:
         # An answer with no yes or no in it (a use, who is here, what they are allergic to):
         # its words are what the dialogue reads, so they must be words both heard.
         heard = snapper.phones(whisper_text)
