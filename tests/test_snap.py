@@ -203,12 +203,12 @@ def _use_gate(profiles: Any, language: Any, request: str) -> Any:
 def test_a_use_pocketsphinx_heard_far_from_whispers_is_whispers_and_confirmed(
     profiles: Any, language: Any, snapper: Snapper
 ) -> None:
-    """pocketsphinx "to burn eat on a boxes", Whisper "to break down boxes." (a sentence of the
-    context): Whisper's words, confirmed before the grant, the use quoted."""
+    """pocketsphinx "the runny nose the cut spike", Whisper "to break down boxes." (a sentence
+    of the context): Whisper's words, confirmed before the grant, the use quoted."""
     from assistant.voice.hearing import ONE_HEARING_CONFIDENCE
 
     gate, sensors = _use_gate(profiles, language, "get me the box cutter")
-    heard = _combine(language, snapper, "to burn eat on a boxes", "to break down boxes.", gate.context)
+    heard = _combine(language, snapper, "the runny nose the cut spike", "to break down boxes.", gate.context)
     assert heard.text == "to break down boxes" and heard.agreed is False
     assert heard.confidence == min(0.9, ONE_HEARING_CONFIDENCE) and heard.usable
     turn = gate.handle(heard, sensors, NOW)
@@ -233,6 +233,10 @@ def test_a_use_near_whispers_words_is_pocketsphinxs_when_the_grammar_lacks_whisp
         language, snapper, "to fix the leak and a sink", "To fix my leak under the sink.", gate.context
     )
     assert heard.agreed is True and heard.text == "to fix the leak and a sink"
+    # An object only pocketsphinx named stands when Whisper's sounds are near its sentence.
+    gate, _ = _use_gate(profiles, language, "get me the kitchen knife")
+    heard = _combine(language, snapper, "to slice that cheese", "to slice the team.", gate.context)
+    assert heard.agreed is True and heard.text == "to slice that cheese"
 
 
 @pytest.mark.parametrize(
@@ -242,7 +246,6 @@ def test_a_use_near_whispers_words_is_pocketsphinxs_when_the_grammar_lacks_whisp
         ("hello to a me", "Forshamein"),
         ("to up beat my eat my eat", "To fix my mic."),
         ("pick up the ice bag to us", "To cut out the picture."),  # an object only one heard
-        ("to slice that cheese", "to slice the team."),  # the cheese only one heard
     ],
 )
 def test_a_use_heard_two_ways_is_not_heard(

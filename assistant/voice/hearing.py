@@ -46,7 +46,7 @@ from dialogue.confirm import CONFIRM_BELOW
 from .agreement import named_objects
 from .hearing_note import BOTH_NOTE
 from .recogniser import Recognition
-from .snap import SNAP_RATIO, Snapper, phone_distance
+from .snap import Snapper, phone_distance
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from dialogue.nlu import Answers, Language
@@ -55,6 +55,10 @@ if TYPE_CHECKING:  # pragma: no cover - typing only
     from .recogniser import Recogniser
     from .whisper import WhisperRecogniser
 
+NEAR_RATIO = 0.5
+"""Two hearings of one answer are of the same sentence when their phones are at most this far
+apart, a share of Whisper's (on the third spoken set, Whisper's words were a median 0.17 from
+what was said, and 95% of pairs of different answers 0.64 or more apart)."""
 ONE_HEARING_CONFIDENCE = 0.45
 """The confidence an answer gets when it is Whisper's words alone (pocketsphinx heard a
 sentence far from them): below the gate's ``CONFIRM_BELOW``, so any grant it leads to is
@@ -160,33 +164,39 @@ def combine(
         if snap.found and snap.clear and snap.polarity is yes_ours:
             yes_theirs = snap.polarity
             theirs = theirs or named_objects(snap.sentence, language)
-    if yes_ours != yes_theirs or ours != theirs:
-        # A yes (or a no: "no allergies" grants too) only one recogniser heard, or an object
-        # only one of them named ("to cut out pictures" heard as "pick up the ice bag"), or two
-        # different objects: not heard, and the question is asked again.
+    if yes_ours != yes_theirs:
+        # A yes (or a no: "no allergies" grants too) only one recogniser heard: not heard, and
+        # the question is asked again.
         return disagreed
-    if yes_ours is None:
-        # An answer with no yes or no in it (a use, who is here, what they are allergic to):
-        # its words are what the dialogue reads, so they must be words both heard.
-        heard = snapper.phones(whisper_text)
-        near = bool(heard) and phone_distance(heard, snapper.phones(ps.text)) <= SNAP_RATIO * len(heard)
-        said = snapper.accepts(whisper_text, context)  # Whisper's words, if a sentence of the context
-        if said and answers.yes_no(language.normalise(said)) is None:
-            # Whisper's spelling of what both heard (it misreads unseen voices less often);
-            # when pocketsphinx heard a sentence far from it, Whisper's alone, and below the
-            # gate's CONFIRM_BELOW, so that any grant it leads to is confirmed first.
-            return replace(
-                base,
-                text=said,
-                confidence=ps.confidence if near else min(ps.confidence, ONE_HEARING_CONFIDENCE),
-                words=(),
-                rival="",
-                rival_margin=None,
-                whisper_snapped=said,
-                agreed=near,
-            )
-        if not near:
-            return disagreed  # far apart, and Whisper's words are no sentence of the context
+    heard = snapper.phones(whisper_text)
+    near = bool(heard) and phone_distance(heard, snapper.phones(ps.text)) <= NEAR_RATIO * len(heard)
+    if ours != theirs and not (ours and not theirs and near):
+        # Two different objects, or an object only one of them heard ("to cut out pictures"
+        # heard as "pick up the ice bag"; pocketsphinx's object stands when Whisper's sounds
+        # are near its sentence: "The pocket noise." for "the pocket knife"): not heard.
+        return disagreed
+    if yes_ours is not None:
+        return replace(base, agreed=True)
+    # An answer with no yes or no in it (a use, who is here, what they are allergic to): its
+    # words are what the dialogue reads, so they must be words both heard.
+    said = snapper.accepts(whisper_text, context) if ours == theirs else ""
+    if said and answers.yes_no(language.normalise(said)) is None:
+        # Whisper's words are a sentence of the context: Whisper's spelling of what both
+        # heard (it misreads unseen voices less often); when pocketsphinx heard a sentence
+        # far from it, Whisper's alone, and below the gate's CONFIRM_BELOW, so that any grant
+        # it leads to is confirmed first.
+        return replace(
+            base,
+            text=said,
+            confidence=ps.confidence if near else min(ps.confidence, ONE_HEARING_CONFIDENCE),
+            words=(),
+            rival="",
+            rival_margin=None,
+            whisper_snapped=said,
+            agreed=near,
+        )
+    if not near:
+        return disagreed  # far apart, and Whisper's words are no sentence of the context
     return replace(base, agreed=True)
 
 
