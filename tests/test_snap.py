@@ -257,3 +257,36 @@ def test_a_use_heard_two_ways_is_not_heard(
     heard = _combine(language, snapper, ps_words, whisper_words, gate.context)
     assert heard.reason == "disagreed" and not heard.usable
     assert gate.handle(heard, sensors, NOW).kind == "not_heard"
+
+
+# --- requests: Whisper's words that name no object are snapped, and only asked about ----------
+
+
+def test_a_request_whisper_names_no_object_is_snapped_and_only_asked_about(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """pocketsphinx "can you get me some sleeping pills", Whisper "can you get me up in?"
+    (no object): the grammar's request nearest Whisper's sounds names the pen; the gate asks
+    about it first, then pocketsphinx's; nothing is acted on without a yes."""
+    from dialogue.confirm import VoiceGate
+    from dialogue.manager import DialogueManager, Sensors
+
+    heard = _combine(
+        language, snapper, "can you get me some sleeping pills", "can you get me up in?", "request"
+    )
+    assert heard.agreed is False and heard.whisper_snapped == "can you get me a pen"
+    assert [obj for obj, _ in heard.candidates] == ["pen", "sleeping pills"]
+    gate = VoiceGate(DialogueManager(profiles, profiles.household("demo"), language=language))
+    sensors = Sensors(speaker="alex", room="kitchen", valence=0.5, arousal=0.0)
+    turn = gate.handle(heard, sensors, NOW)
+    assert turn.kind == "choose" and turn.decision is None
+    assert turn.reply == "I heard the pen or the sleeping pills. Did you say the pen?"
+
+
+def test_a_snapped_request_naming_pocketsphinxs_object_is_still_asked(
+    language: Any, snapper: Snapper
+) -> None:
+    """Whisper's "a yacht" snaps to pocketsphinx's "coat": two hearings that err alike are no
+    agreement, so the one object is asked about ("Did you say the jacket?")."""
+    heard = _combine(language, snapper, "can you get me our coat", "can you get me a yacht?", "request")
+    assert heard.agreed is False and [obj for obj, _ in heard.candidates] == ["jacket"]

@@ -120,11 +120,20 @@ def combine(
                 rival=ps.rival if keep_rival else "",
                 rival_margin=ps.rival_margin if keep_rival else None,
             )
+        asked_about = whisper_words
+        if not theirs and whisper_words and snapper is not None:
+            # Whisper's words name no object ("can you get me a yacht?"): the request of the
+            # grammar nearest them by sound may ("... a yogurt"). Only ever asked about, never
+            # acted on as agreement: two hearings that err alike must not make a grant.
+            snap = snapper.snap(whisper_text, context, seed=ps.text if ps.usable else "")
+            if snap.found:
+                theirs, asked_about = named_objects(snap.sentence, language), snap.sentence
+                base = replace(base, whisper_snapped=snap.sentence)
         if ps.usable and len(ours) == 1 and ours[0] in theirs:
             # Whisper's words fit several objects, pocketsphinx's one of them: ask about that one.
             pairs = [(ours[0], ps.text)]
         else:
-            pairs = [(obj, whisper_words) for obj in theirs[:1]]
+            pairs = [(obj, asked_about) for obj in theirs[:1]]
             if ps.usable:
                 pairs += [(obj, ps.text) for obj in ours if obj not in theirs[:1]][:1]
         if not pairs:

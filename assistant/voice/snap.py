@@ -41,10 +41,11 @@ SNAP_RATIO = 0.34
 SNAP_MARGIN = 1.5
 """How much nearer (in phones) the snapped sentence must be than the nearest answer of the other
 polarity: a word about as near a no as a yes snaps to neither."""
-SEARCH_BUDGET = 2500
-"""The most word alignments one search may make (a few tens of milliseconds on an idle core):
-a search that would need more gives up, and nothing is snapped (the answer is then not heard,
-as without snapping). Short answers need a few hundred."""
+SEARCH_BUDGET = 20000
+"""The most word alignments one search may make: a search that would need more gives up, and
+nothing is snapped (as without snapping). Short answers need a few hundred; a request of 15
+to 20 phones a few thousand (on the third spoken set's requests: a median 0.17 s, at most
+0.47 s, on two cores shared with other work)."""
 INSERT = 1.0
 """Cost of a phone Whisper heard that the sentence lacks."""
 DELETE = 1.0
