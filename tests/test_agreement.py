@@ -262,3 +262,17 @@ def test_whisper_is_off_unless_asked_for(language, monkeypatch):
     monkeypatch.delenv("ARBOR_WHISPER", raising=False)
     hearing = Hearing(_FakeRecogniser("yes"), language)  # type: ignore[arg-type]
     assert not hearing.both and "ARBOR_WHISPER=1" in hearing.note
+
+
+def test_the_same_several_objects_agree(language: Any) -> None:
+    """Both hear "i need a knife" (three knives): agreed; the dialogue then asks which one."""
+    a = agree("knife", "I need a knife.", language)
+    assert a.agreed and a.object is None and len(a.pocketsphinx) == 3
+
+
+def test_a_request_both_hear_as_several_objects_reaches_the_dialogue(profiles: Any, language: Any) -> None:
+    heard = _combine(language, _ps("i need a knife"), "I need a knife.")
+    assert heard.agreed is True and heard.candidates == ()
+    turn = _gate(profiles, language).handle(heard, _sensors(), NOW)
+    assert turn.kind not in ("choose", "not_heard") and turn.decision is not None
+    assert turn.decision.asks == "object"  # "Which knife ...?"

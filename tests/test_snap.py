@@ -290,3 +290,16 @@ def test_a_snapped_request_naming_pocketsphinxs_object_is_still_asked(
     agreement, so the one object is asked about ("Did you say the jacket?")."""
     heard = _combine(language, snapper, "can you get me our coat", "can you get me a yacht?", "request")
     assert heard.agreed is False and [obj for obj, _ in heard.candidates] == ["jacket"]
+
+
+def test_to_what_is_it_for_the_words_decide_not_a_yes_or_no(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """ "I can't sleep" holds a no word, "I am a headache" a yes phrase: to "what do you need it
+    for?" neither is a yes or no, so the two hearings are compared by their words."""
+    gate, _ = _use_gate(profiles, language, "fetch the sleeping pills")
+    heard = _combine(language, snapper, "we cut sleep", "I can't sleep.", gate.context)
+    assert heard.usable and heard.text == "i can't sleep" and heard.agreed is True
+    gate, _ = _use_gate(profiles, language, "could you get me the paracetamol")
+    heard = _combine(language, snapper, "i have off headache", "I am a headache.", gate.context)
+    assert heard.usable and heard.agreed is True

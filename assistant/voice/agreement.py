@@ -31,13 +31,14 @@ class Agreement:
 
     @property
     def agreed(self) -> bool:
-        """Both name the same single object, or both name none: safe to act on."""
-        return self.pocketsphinx == self.whisper and len(self.whisper) <= 1
+        """Both name the same object, the same objects (words that fit several: "a knife",
+        which the dialogue then asks about: "Which one?"), or none: safe to act on."""
+        return self.pocketsphinx == self.whisper
 
     @property
     def object(self) -> str | None:
         """The object both name, when they agree on one."""
-        return self.whisper[0] if self.agreed and self.whisper else None
+        return self.whisper[0] if self.agreed and len(self.whisper) == 1 else None
 
     @property
     def candidates(self) -> tuple[str, ...]:

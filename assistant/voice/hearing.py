@@ -110,9 +110,10 @@ def combine(
     ours = named_objects(ps.text, language) if ps.usable else ()
     theirs = named_objects(whisper_words, language)
     if context == REQUEST_CONTEXT:
-        if ps.usable and ours == theirs and len(theirs) <= 1:
-            # Two recognisers name one object (or none): act on it; pocketsphinx's rival
-            # sentence is outweighed by a second, independent hearing.
+        if ps.usable and ours == theirs:
+            # Two recognisers name one object, the same several ("i need a knife": the
+            # dialogue asks which one) or none: act on it; pocketsphinx's rival sentence is
+            # outweighed by a second, independent hearing.
             keep_rival = not theirs
             return replace(
                 base,
@@ -173,9 +174,10 @@ def combine(
         if snap.found and snap.clear and snap.polarity is yes_ours:
             yes_theirs = snap.polarity
             theirs = theirs or named_objects(snap.sentence, language)
-    if yes_ours != yes_theirs:
+    if yes_ours != yes_theirs and not context.startswith("intended_use"):
         # A yes (or a no: "no allergies" grants too) only one recogniser heard: not heard, and
-        # the question is asked again.
+        # the question is asked again. (To "what do you need it for?" a yes or a no is no
+        # answer, and "I can't sleep" or "I am a ..." hold one: there the words decide.)
         return disagreed
     heard = snapper.phones(whisper_text)
     near = bool(heard) and phone_distance(heard, snapper.phones(ps.text)) <= NEAR_RATIO * len(heard)
@@ -184,12 +186,12 @@ def combine(
         # heard as "pick up the ice bag"; pocketsphinx's object stands when Whisper's sounds
         # are near its sentence: "The pocket noise." for "the pocket knife"): not heard.
         return disagreed
-    if yes_ours is not None:
+    if yes_ours is not None and yes_ours == yes_theirs and not context.startswith("intended_use"):
         return replace(base, agreed=True)
-    # An answer with no yes or no in it (a use, who is here, what they are allergic to): its
-    # words are what the dialogue reads, so they must be words both heard.
+    # An answer with no yes or no in it (who is here, what they are allergic to), or one to
+    # "what is it for?": its words are what the dialogue reads, so they must be words both heard.
     said = snapper.accepts(whisper_text, context) if ours == theirs else ""
-    if said and answers.yes_no(language.normalise(said)) is None:
+    if said and answers.yes_no(language.normalise(said)) == yes_theirs:
         # Whisper's words are a sentence of the context: Whisper's spelling of what both
         # heard (it misreads unseen voices less often); when pocketsphinx heard a sentence
         # far from it, Whisper's alone, and below the gate's CONFIRM_BELOW, so that any grant
