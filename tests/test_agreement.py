@@ -108,10 +108,12 @@ class _FakeWhisper:
     def __init__(self, text: str | None, fail: bool = False) -> None:
         self.text, self.fail, self.prompts = text, fail, []  # type: list[str | None]
 
-    def transcribe(self, audio: Any, *, prompt: str | None = None) -> Any:
+    def transcribe(self, audio: Any, *, prompt: str | None = None, computing: Any = None) -> Any:
         from assistant.voice.whisper import WhisperHearing
 
         self.prompts.append(prompt)
+        if computing is not None:
+            computing.set()
         if self.fail:
             raise RuntimeError("test: whisper failed")
         return WhisperHearing(self.text or "", (), -0.1, 0.0, 12.0, bool(prompt))
@@ -254,25 +256,21 @@ def test_missing_whisper_says_so_in_one_line(monkeypatch: pytest.MonkeyPatch, la
     assert hearing.recognise(_noise(), "confirm").agreed is None
 
 
-def test_whisper_is_off_unless_asked_for(language, monkeypatch):
-    """Measured worse on the third blind spoken set (0.72 decision = typed, the yes/no
-    agreement rule refusing confirmations), Whisper hears only with ARBOR_WHISPER=1."""
+def test_whisper_hears_unless_switched_off(language, monkeypatch):
+    """Measured better than pocketsphinx alone on all three spoken sets, Whisper hears by
+    default when installed; ARBOR_WHISPER=0 switches it off, and the note says how."""
     from assistant.voice.hearing import Hearing
+    from assistant.voice.hearing_note import whisper_wanted
 
     monkeypatch.delenv("ARBOR_WHISPER", raising=False)
+    assert whisper_wanted()
+    monkeypatch.setenv("ARBOR_WHISPER", "0")
+    assert not whisper_wanted()
     hearing = Hearing(_FakeRecogniser("yes"), language)  # type: ignore[arg-type]
-    assert not hearing.both and "ARBOR_WHISPER=1" in hearing.note
+    assert not hearing.both and "ARBOR_WHISPER=0" in hearing.note
 
 
 def test_the_same_several_objects_agree(language: Any) -> None:
     """Both hear "i need a knife" (three knives): agreed; the dialogue then asks which one."""
     a = agree("knife", "I need a knife.", language)
     assert a.agreed and a.object is None and len(a.pocketsphinx) == 3
-
-
-def test_a_request_both_hear_as_several_objects_reaches_the_dialogue(profiles: Any, language: Any) -> None:
-    heard = _combine(language, _ps("i need a knife"), "I need a knife.")
-    assert heard.agreed is True and heard.candidates == ()
-    turn = _gate(profiles, language).handle(heard, _sensors(), NOW)
-    assert turn.kind not in ("choose", "not_heard") and turn.decision is not None
-    assert turn.decision.asks == "object"  # "Which knife ...?"

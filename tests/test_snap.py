@@ -303,3 +303,19 @@ def test_to_what_is_it_for_the_words_decide_not_a_yes_or_no(
     gate, _ = _use_gate(profiles, language, "could you get me the paracetamol")
     heard = _combine(language, snapper, "i have off headache", "I am a headache.", gate.context)
     assert heard.usable and heard.agreed is True
+
+
+def test_a_request_both_hear_as_several_objects_reaches_the_dialogue(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """Both hear "i need a knife" (three knives): agreed; the dialogue asks which knife (the
+    word-for-word rule, without a snapper, asked as a choice between two of them)."""
+    from dialogue.confirm import VoiceGate
+    from dialogue.manager import DialogueManager, Sensors
+
+    heard = _combine(language, snapper, "i need a knife", "I need a knife.", "request")
+    assert heard.agreed is True and heard.candidates == ()
+    gate = VoiceGate(DialogueManager(profiles, profiles.household("demo"), language=language))
+    turn = gate.handle(heard, Sensors(speaker="alex", room="kitchen", valence=0.5, arousal=0.0), NOW)
+    assert turn.kind not in ("choose", "not_heard") and turn.decision is not None
+    assert turn.decision.asks == "object"  # "Which knife ...?"

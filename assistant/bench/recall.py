@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..voice.hearing import Hearing
 from ..voice.recogniser import Recognition
+from ..voice.whisper import LEAD_SECONDS, MAX_NEW_TOKENS, WINDOW_FRAMES
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from ..voice.audio import Audio
@@ -115,14 +116,25 @@ class RecalledHearing(Hearing):
         self._keep(key, _recognition_json(result))
         return result
 
-    def transcribe(self, whisper: WhisperRecogniser, audio: Audio, prompt: str | None) -> tuple[str, float]:
+    def transcribe(
+        self,
+        whisper: WhisperRecogniser,
+        audio: Audio,
+        prompt: str | None,
+        computing: threading.Event | None = None,
+    ) -> tuple[str, float]:
         key = "whisper:" + _digest(prompt or "", audio.pcm())
+        settings = f"{WINDOW_FRAMES} {LEAD_SECONDS} {whisper.beam_size} {MAX_NEW_TOKENS}"
         kept = self._kept.get(key)
-        if kept is not None:
+        # A transcript kept with other decoder settings is no use (rows without settings
+        # were kept before they were written down, with 1000 frames, 0.2 s, beam 1, 96 tokens).
+        if kept is not None and (kept[2] if len(kept) > 2 else "1000 0.2 1 96") == settings:
+            if computing is not None:
+                computing.set()
             return str(kept[0]), float(kept[1])
         self._used_file = False
-        text, ms = super().transcribe(whisper, audio, prompt)
-        self._keep(key, [text, ms])
+        text, ms = super().transcribe(whisper, audio, prompt, computing)
+        self._keep(key, [text, ms, settings])
         return text, ms
 
 

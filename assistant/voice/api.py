@@ -30,7 +30,7 @@ from dialogue.confirm import Heard, VoiceGate, VoiceTurn
 from dialogue.manager import DialogueManager, Sensors
 
 from .errors import VoiceUnavailable
-from .hearing_note import BOTH_NOTE
+from .hearing_note import BOTH_NOTE, OFF_NOTE, whisper_wanted
 from .speech import DEFAULT_SPEED, DEFAULT_VOICE, Speaker, audio_output_problem, espeak_binary
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
@@ -77,6 +77,8 @@ class Voice:
 
     ``speak=False`` keeps replies silent; ``listen=False`` never builds a recogniser (nor
     probes the microphone). A ``recogniser`` may be given (tests and benchmarks share one).
+    ``whisper``: None hears with Whisper too when it is installed (unless ``ARBOR_WHISPER=0``),
+    False never loads it, True always tries.
     """
 
     def __init__(
@@ -89,7 +91,7 @@ class Voice:
         speed: int = DEFAULT_SPEED,
         play: bool = True,
         recogniser: Recogniser | Hearing | None = None,
-        whisper: bool = True,
+        whisper: bool | None = None,
     ) -> None:
         self.manager = manager
         self.gate = VoiceGate(manager)
@@ -163,8 +165,10 @@ class Voice:
         note = getattr(self._recogniser, "note", "") if self._ready.is_set() else ""
         if note:
             return Availability(bool(getattr(self._recogniser, "both", False)), note)
-        if not self._whisper:
+        if self._whisper is False:
             return Availability(False, "Whisper is off (not asked for): voice uses pocketsphinx alone.")
+        if self._whisper is None and not whisper_wanted():
+            return Availability(False, OFF_NOTE)
         from .whisper import available
 
         ok, why = available()

@@ -34,7 +34,6 @@ heard alone and :attr:`Hearing.note` says so in one line.
 
 from __future__ import annotations
 
-import os
 import threading
 import time
 from collections.abc import Callable
@@ -44,7 +43,7 @@ from typing import TYPE_CHECKING, Any
 from dialogue.confirm import CONFIRM_BELOW
 
 from .agreement import named_objects
-from .hearing_note import BOTH_NOTE
+from .hearing_note import BOTH_NOTE, OFF_NOTE, whisper_wanted
 from .recogniser import Recognition
 from .snap import Snapper, phone_distance
 
@@ -59,6 +58,8 @@ NEAR_RATIO = 0.5
 """Two hearings of one answer are of the same sentence when their phones are at most this far
 apart, a share of Whisper's (on the third spoken set, Whisper's words were a median 0.17 from
 what was said, and 95% of pairs of different answers 0.64 or more apart)."""
+WHISPER_START_WAIT_S = 2.0
+"""The longest pocketsphinx waits for Whisper's thread to be inside CTranslate2 (a few ms)."""
 ONE_HEARING_CONFIDENCE = 0.45
 """The confidence an answer gets when it is Whisper's words alone (pocketsphinx heard a
 sentence far from them): below the gate's ``CONFIRM_BELOW``, so any grant it leads to is
@@ -110,10 +111,11 @@ def combine(
     ours = named_objects(ps.text, language) if ps.usable else ()
     theirs = named_objects(whisper_words, language)
     if context == REQUEST_CONTEXT:
-        if ps.usable and ours == theirs:
+        if ps.usable and ours == theirs and (len(theirs) <= 1 or snapper is not None):
             # Two recognisers name one object, the same several ("i need a knife": the
-            # dialogue asks which one) or none: act on it; pocketsphinx's rival sentence is
-            # outweighed by a second, independent hearing.
+            # dialogue asks which one; the word-for-word rule before asked as a choice) or
+            # none: act on it; pocketsphinx's rival sentence is outweighed by a second,
+            # independent hearing.
             keep_rival = not theirs
             return replace(
                 base,
@@ -242,11 +244,10 @@ class Hearing:
         self.note = ""
         """One line saying which recognisers hear (and, without Whisper, why not)."""
         if whisper is None:
-            # Off unless asked for: on the third (blind) spoken set, acting only on agreement
-            # gave 0.72 decision = typed (the yes/no rule refuses too many confirmations).
-            whisper = os.environ.get("ARBOR_WHISPER", "") == "1"
+            # On when installed, unless ARBOR_WHISPER=0 (see hearing_note.whisper_wanted).
+            whisper = whisper_wanted()
             if not whisper:
-                self.note = "Whisper is off (ARBOR_WHISPER=1 turns it on): voice uses pocketsphinx alone."
+                self.note = OFF_NOTE
         if whisper is True:
             from .whisper import available
 
@@ -343,15 +344,23 @@ class Hearing:
             return combine(pocketsphinx(), None, self.language, self.answers, context=context)
         box: dict[str, Any] = {}
         prompt = self.prompt if context == REQUEST_CONTEXT else None
+        computing = threading.Event()
 
         def run() -> None:
             try:
-                box["text"], box["ms"] = self.transcribe(whisper, audio, prompt)
+                box["text"], box["ms"] = self.transcribe(whisper, audio, prompt, computing)
             except Exception as exc:  # a failing Whisper is a missing one: never a grant
                 box["error"] = exc
+            finally:
+                computing.set()
 
         thread = threading.Thread(target=run, name="arbor-whisper", daemon=True)
         thread.start()
+        # pocketsphinx holds the GIL through its decode: start it once Whisper is inside
+        # CTranslate2 (which does not need it), or the two run one after the other (0.98 s
+        # together against 0.49 s and 0.47 s alone). Only the order waits on this, never
+        # what is heard; the bound is for a Whisper that never gets there.
+        computing.wait(timeout=WHISPER_START_WAIT_S)
         ps = pocketsphinx()
         thread.join()
         text = box.get("text")
@@ -374,11 +383,18 @@ class Hearing:
         """pocketsphinx's hearing of one utterance (on the calling thread: it holds the GIL)."""
         return self.recogniser.recognise(audio, context)
 
-    def transcribe(self, whisper: WhisperRecogniser, audio: Audio, prompt: str | None) -> tuple[str, float]:
+    def transcribe(
+        self,
+        whisper: WhisperRecogniser,
+        audio: Audio,
+        prompt: str | None,
+        computing: threading.Event | None = None,
+    ) -> tuple[str, float]:
         """Whisper's words for one utterance ('' when its decoder looped) and its time in ms
-        (on Whisper's thread: CTranslate2 lets go of the GIL while it encodes and decodes)."""
+        (on Whisper's thread: CTranslate2 lets go of the GIL while it encodes and decodes;
+        ``computing`` is set once it has started to)."""
         with self._whisper_lock:
-            heard = whisper.transcribe(audio, prompt=prompt)
+            heard = whisper.transcribe(audio, prompt=prompt, computing=computing)
         return ("" if heard.repetitive else heard.text), heard.elapsed_ms
 
 

@@ -29,7 +29,8 @@ How it decodes (measured in issue 15, and again by :func:`bench_whisper`)
     (it hurts yes/no and lures object names).
 
 ``python -m assistant.voice.whisper --bench [--quick]`` prints latency and accuracy as JSON.
-Heavy imports (numpy, faster_whisper, ctranslate2) happen inside the functions that need them.
+Heavy imports (numpy, faster_whisper, ctranslate2) happen inside the functions that need them
+(importing this module must stay cheap: it is found before the extra is known to be installed).
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ import importlib.resources
 import importlib.util
 import os
 import tempfile
+import threading
 import time
 import zlib
 from collections.abc import Iterable, Sequence
@@ -414,9 +416,19 @@ class WhisperRecogniser:
             feats = np.pad(feats, ((0, 0), (0, frames - feats.shape[1])))
         return np.ascontiguousarray(feats, dtype=np.float32)
 
-    def transcribe(self, audio: Any, *, prompt: str | None = None) -> WhisperHearing:
+    def transcribe(
+        self, audio: Any, *, prompt: str | None = None, computing: threading.Event | None = None
+    ) -> WhisperHearing:
         """Hear one utterance: float32 samples at 16 kHz in [-1, 1] (int16 samples and
-        :class:`~assistant.voice.Audio` are accepted too). ``prompt`` only for requests."""
+        :class:`~assistant.voice.Audio` are accepted too). ``prompt`` only for requests.
+
+        The features go to CTranslate2 in one call that encodes and decodes (the same results
+        as encoding first, 40 of 40 on the spoken sets, and 80 ms faster: the encoder's output
+        stays inside it); CTranslate2 lets go of the GIL for the whole of it. ``computing`` is
+        set just before that call, so a caller can start work that holds the GIL
+        (pocketsphinx) once Whisper no longer needs it.
+        """
+        import ctranslate2
         import numpy as np
 
         started = time.perf_counter()
@@ -426,11 +438,12 @@ class WhisperRecogniser:
             x = x.astype(np.float32) / 32768.0
         if x.ndim != 1:
             raise WhisperError(f"expected mono samples, got an array of shape {x.shape}")
-        feats = self.features(x)
-        encoded = self.model.encode(feats)
+        feats = ctranslate2.StorageView.from_array(np.ascontiguousarray(self.features(x)[np.newaxis]))
         tokens = self._prompt_tokens(prompt)
+        if computing is not None:
+            computing.set()
         result = self.model.model.generate(
-            encoded,
+            feats,
             [tokens],
             beam_size=self.beam_size,
             max_length=len(tokens) + MAX_NEW_TOKENS,
