@@ -9,9 +9,14 @@
 - :func:`bench_voice` times the live path from the end of a 3-second utterance to the first
   audio of the spoken reply (``arbor bench`` calls it).
 
-``python -m assistant.bench.voice [--accuracy [--heldout | --set 3]] [--quick] [--no-whisper]``
+``python -m assistant.bench.voice [--accuracy [--set 1|2|3]] [--quick] [--no-whisper]``
 prints either as JSON. With Whisper installed the spoken sets are heard by both recognisers
-(:class:`~assistant.voice.hearing.Hearing`: acted on only when they agree).
+(:class:`~assistant.voice.hearing.Hearing`: acted on only when they agree; ``--no-snap``:
+Whisper's answers compared word for word, as before they were snapped to the grammar).
+``--recall FILE`` keeps what the recognisers heard and hears it from there again
+(:mod:`assistant.bench.recall`), so another rule, or pocketsphinx alone, is measured on the same
+hearings in minutes. All three sets have been tuned on (the third since its untuned run: see
+:data:`SET3_PATH`); none is a blind measure any more.
 """
 
 from __future__ import annotations
@@ -20,17 +25,17 @@ import statistics
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from datetime import datetime
 from pathlib import Path
 from typing import Any
+
+from .latency import CALM, NOW, bench_voice
+from .stats import percentile
 
 VOICES = ("en-us", "en-us+f2", "en-us+klatt")
 """espeak-ng voices of the measured suite: the default male voice, a female variant and the
 Klatt synthesiser (US English: the acoustic model is US English)."""
 SPEEDS = (150, 185)
 """Words per minute: slower and faster than espeak-ng's 175."""
-NOW = datetime(2026, 3, 1, 18, 10)
-CALM = {"valence": 0.5, "arousal": 0.0}
 
 
 @dataclass(frozen=True)
@@ -112,7 +117,10 @@ suite does not have (``--heldout``). Alex asks, calm, in the living room."""
 
 SET3_PATH = Path(__file__).resolve().parents[2] / "tests" / "data" / "spoken_heldout_3.yaml"
 """The third spoken set (issue 15), written blind by someone who never read the recogniser:
-304 scripts, 12 espeak-ng voices each with its own rate. Never tuned on."""
+304 scripts, 12 espeak-ng voices each with its own rate. Measured untuned once (decision =
+typed 0.72 with both recognisers, 2026-12-15); its figures have been known since, and the
+snapping of Whisper's answers (:mod:`assistant.voice.snap`) was built knowing them, so it
+counts as tuned on now: it no longer says how voices never heard are heard."""
 
 
 def load_set3(path: Path = SET3_PATH) -> tuple[tuple[tuple[str, int], ...], tuple[Script, ...]]:
@@ -187,6 +195,12 @@ class Utterance:
     recognisers, agreement, gate, dialogue and policy (espeak-ng's first audio not included)."""
     agreed: bool | None = None
     """Whether the two recognisers agreed (None: pocketsphinx heard alone)."""
+    pocketsphinx_heard: str | None = None
+    """pocketsphinx's own words (``heard`` is '' when the gate was not to act on them)."""
+    whisper_heard: str | None = None
+    """Whisper's words (None: Whisper did not hear)."""
+    snapped: str = ""
+    """The grammar sentence Whisper's answer was snapped to, when it was."""
 
     @property
     def agrees(self) -> bool:
@@ -253,7 +267,7 @@ def _totals(us: Sequence[Utterance], brief: bool = False) -> dict[str, Any]:
             out[f"reply_ms_{label}"] = {
                 "n": len(times),
                 "median": round(statistics.median(times), 1),
-                "p99": round(_p99(times), 1),
+                "p99": round(percentile(times, 0.99), 1),
             }
     if not brief:
         out["objects_named"] = len(named)
@@ -335,6 +349,8 @@ def measure_recognition(
     plan: Sequence[tuple[str, int, Sequence[Script]]] | None = None,
     whisper: bool = True,
     sink: Callable[[Utterance], None] | None = None,
+    snap: bool = True,
+    recall: str | Path | None = None,
 ) -> Report:
     """Speak every script turn in every voice and speed, and compare decisions with typing.
 
@@ -346,8 +362,10 @@ def measure_recognition(
     ``plan`` replaces voices x speeds x scripts with (voice, speed, scripts) groups (the third
     set: each voice its own rate and scripts). Without ``recogniser`` the hearing is built as
     the voice builds it (:class:`~assistant.voice.hearing.Hearing`: with Whisper when it is
-    installed and ``whisper``). ``sink`` is given every utterance as soon as it is measured
-    (``--jsonl``: a long run that is stopped keeps what it measured).
+    installed and ``whisper``; ``snap``: Whisper's answers snapped to the grammar). ``sink`` is
+    given every utterance as soon as it is measured (``--jsonl``: a long run that is stopped
+    keeps what it measured). ``recall`` keeps what the recognisers heard in a file and hears
+    it from there again (:class:`~assistant.bench.recall.RecalledHearing`).
     """
     from dialogue.answers import Answers
     from dialogue.confirm import VoiceGate
@@ -358,13 +376,19 @@ def measure_recognition(
     from ..voice.audio import wav_bytes_to_audio
     from ..voice.hearing import Hearing
     from ..voice.speech import synthesise
+    from .recall import RecalledHearing
 
     home = profiles.household(household)
     language = Language.load(profiles.catalogue)
     answers = Answers(language)
     for name, obj in profiles.catalogue.objects.items():
         _RISK[name] = object_risk(obj)
-    rec = recogniser or Hearing.for_language(language, home, whisper=whisper)
+    if recogniser is not None:
+        rec = recogniser
+    elif recall is not None:
+        rec = RecalledHearing.for_language(language, home, whisper=whisper, snap=snap, recall=recall)
+    else:
+        rec = Hearing.for_language(language, home, whisper=whisper, snap=snap)
     report = Report()
     norm = language.normalise
     reply_ms: dict[int, float] = {}  # id(turn) -> end of speech to the gate's reply
@@ -424,6 +448,9 @@ def measure_recognition(
                 d.object if d is not None and heard_turn.granted else None,
                 reply_ms.get(id(heard_turn)),
                 getattr(heard_as, "agreed", None),
+                getattr(heard_as, "pocketsphinx_text", None),
+                getattr(heard_as, "whisper_text", None),
+                getattr(heard_as, "whisper_snapped", ""),
             )
         )
         if sink is not None:
@@ -433,7 +460,8 @@ def measure_recognition(
         audio = wav_bytes_to_audio(synthesise(text, voice=voice, speed=speed))
         start = time.perf_counter()  # the whole utterance is in: the speaker has stopped
         turn = gate.handle(rec.recognise(audio, gate.context), sensors, NOW)
-        reply_ms[id(turn)] = (time.perf_counter() - start) * 1000
+        if not getattr(rec, "recalled", False):  # heard from a --recall file: no time to tell
+            reply_ms[id(turn)] = (time.perf_counter() - start) * 1000
         return turn
 
     groups = plan if plan is not None else [(v, s, scripts) for v in voices for s in speeds]
@@ -492,114 +520,6 @@ def measure_recognition(
     return report
 
 
-# --- latency ---------------------------------------------------------------------------------
-
-BENCH_SENTENCE = "could you bring me a glass of water please"
-BENCH_VOICE = "en-us+f2"
-
-
-def _three_seconds(audio: Any) -> Any:
-    """The utterance padded with silence (or cut) to exactly 3 seconds."""
-    import numpy as np
-
-    from ..voice.audio import SAMPLE_RATE
-
-    n = 3 * SAMPLE_RATE
-    x = audio.samples[:n]
-    pad = n - len(x)
-    x = np.concatenate([np.zeros(pad // 2, np.int16), x, np.zeros(pad - pad // 2, np.int16)])
-    return type(audio)(x.astype(np.int16), SAMPLE_RATE, 1, "bench")
-
-
-def _p99(values: Sequence[float]) -> float:
-    """The 99th percentile, interpolated between the two nearest values."""
-    if len(values) < 2:
-        return float(values[0]) if values else float("nan")
-    return statistics.quantiles(values, n=100, method="inclusive")[98]
-
-
-def bench_voice(profiles: Any, *, quick: bool = False, iterations: int | None = None) -> dict[str, Any]:
-    """Time from the end of a 3-second utterance to the start of the spoken reply.
-
-    The utterance ("could you bring me a glass of water please", espeak-ng's en-us+f2 voice,
-    padded with silence to 3 s) is
-    fed to the recogniser as a microphone would, in 100 ms pieces; the clock starts when the
-    last piece is in (the end of the utterance) and stops when espeak-ng has produced the
-    first audio of the reply: finishing recognition, the confidence pass, the gate, the
-    dialogue and policy decision, and the speaker's time to first audio. ``batch`` times the
-    same with the whole WAV decoded only after it ended (``arbor listen``'s path).
-    Figures are milliseconds; ``target_median_ms`` is 300.
-    """
-    from dialogue.confirm import VoiceGate
-    from dialogue.manager import DialogueManager, Sensors
-    from dialogue.nlu import Language
-
-    from ..voice.audio import SAMPLE_RATE, wav_bytes_to_audio
-    from ..voice.recogniser import Recogniser
-    from ..voice.speech import Speaker, espeak_binary, synthesise
-
-    if espeak_binary() is None:
-        return {"skipped": "espeak-ng is not installed"}
-    n = iterations or (5 if quick else 30)
-    home = profiles.household("demo")
-    language = Language.load(profiles.catalogue)
-    start = time.perf_counter()
-    rec = Recogniser.for_language(language, home)
-    rec.prepare(["request"])
-    start_ms = (time.perf_counter() - start) * 1000
-    audio = _three_seconds(wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE)))
-    pcm = audio.pcm()
-    piece = SAMPLE_RATE // 10 * 2
-    sensors = Sensors(speaker="alex", room="kitchen", **CALM)
-    speaker = Speaker(play=False)
-    for _ in range(3):  # warm up: the recogniser adapts to the channel
-        rec.recognise(audio, "request")
-
-    def reply_latency(streaming: bool) -> tuple[float, float, str]:
-        gate = VoiceGate(DialogueManager(profiles, home, language=language))
-        feed_ms = 0.0
-        if streaming:
-            stream = rec.stream(gate.context)
-            t_feed = time.perf_counter()
-            for i in range(0, len(pcm), piece):
-                stream.feed(pcm[i : i + piece])
-            feed_ms = (time.perf_counter() - t_feed) * 1000
-            end = time.perf_counter()  # the last piece is in: the utterance has ended
-            recognition = stream.finish(audio)
-        else:
-            end = time.perf_counter()
-            recognition = rec.recognise(audio, gate.context)
-        turn = gate.handle(recognition, sensors, NOW)
-        spoken = speaker.say(turn.reply)
-        while spoken.first_audio_at is None and spoken.error is None and spoken.done_at is None:
-            time.sleep(0.0005)
-        first = spoken.first_audio_at or time.perf_counter()
-        speaker.wait(timeout=30)
-        return (first - end) * 1000, feed_ms, turn.heard
-
-    live, batch, feeds, heard = [], [], [], set()
-    for _ in range(n):
-        ms, feed_ms, words = reply_latency(streaming=True)
-        live.append(ms)
-        feeds.append(feed_ms)
-        heard.add(words)
-        batch.append(reply_latency(streaming=False)[0])
-    speaker.close()
-    return {
-        "utterance_s": 3.0,
-        "iterations": n,
-        "median_ms": round(statistics.median(live), 1),
-        "p99_ms": round(_p99(live), 1),
-        "target_median_ms": 300,
-        "meets_target": statistics.median(live) <= 300,
-        "batch_median_ms": round(statistics.median(batch), 1),
-        "batch_p99_ms": round(_p99(batch), 1),
-        "realtime_factor": round(statistics.median(feeds) / 3000, 3),
-        "recogniser_start_ms": round(start_ms, 1),
-        "heard": sorted(heard),
-    }
-
-
 def main(argv: list[str] | None = None) -> int:
     """``python -m assistant.bench.voice [--accuracy] [--quick]``: print the figures as JSON."""
     import argparse
@@ -624,6 +544,17 @@ def main(argv: list[str] | None = None) -> int:
         "(tests/data/spoken_heldout_3.yaml; two of every three scripts, each in one voice, rotating)",
     )
     parser.add_argument("--no-whisper", action="store_true", help="hear with pocketsphinx alone")
+    parser.add_argument(
+        "--no-snap",
+        action="store_true",
+        help="compare Whisper's answers with pocketsphinx's word for word (the rule before snapping)",
+    )
+    parser.add_argument(
+        "--recall",
+        metavar="FILE",
+        help="keep what the recognisers hear in FILE (JSON lines) and hear it from there when the "
+        "same utterance comes again (other rules or pocketsphinx alone over the same audio)",
+    )
     parser.add_argument(
         "--part",
         help="I/N: every N-th script of the plan from the I-th (parallel runs; each script heard fresh)",
@@ -685,10 +616,12 @@ def main(argv: list[str] | None = None) -> int:
             whisper=not args.no_whisper,
             progress=lambda m: print(m, file=sys.stderr),
             sink=sink,
+            snap=not args.no_snap,
+            recall=args.recall,
         )
         print(json.dumps(report.to_dict(), indent=2))
     else:
-        print(json.dumps(bench_voice(profiles, quick=args.quick), indent=2))
+        print(json.dumps(bench_voice(profiles, quick=args.quick, whisper=not args.no_whisper), indent=2))
     return 0
 
 

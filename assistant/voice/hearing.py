@@ -15,7 +15,17 @@ combined by :func:`combine` (plain data, no audio: tested with fixed words):
 - an **answer** (every other context: yes/no, uses, allergies, which one; Whisper without a
   prompt) is passed on only when both hear the same yes or no (or neither) and name the same
   objects; a yes or no only one of them heard, or two different objects, is not heard at all
-  (reason ``disagreed``: the gate says so and asks its question again).
+  (reason ``disagreed``: the gate says so and asks its question again). When Whisper's words
+  hold no yes or no but pocketsphinx heard one, they are snapped to the context's grammar
+  (:mod:`assistant.voice.snap`: the nearest sentence by sound, "U.S." to "yes"); the snapped
+  sentence counts as Whisper's answer when it is near, no answer of the other polarity is
+  nearly as near, and it is pocketsphinx's yes or no: a yes both heard, never one only one did.
+  An answer with no yes or no in it (a use: "to break down boxes") is read by the dialogue word
+  for word, so its words must be ones both heard: pocketsphinx's sentence when it is near
+  Whisper's words by sound (Whisper's own words instead when the grammar has them as they are:
+  it misreads unseen voices less often); when the two are far apart but Whisper's words are a
+  sentence of the context, Whisper's, below the gate's ``CONFIRM_BELOW`` (any grant is
+  confirmed first: "Did you say the box cutter, 'to break down boxes'?"); otherwise not heard.
 
 Dangerous and mind-altering grants are still confirmed by the gate, whatever was agreed.
 Without Whisper (the ``whisper`` extra not installed, or the model refused), pocketsphinx is
@@ -24,17 +34,18 @@ heard alone and :attr:`Hearing.note` says so in one line.
 
 from __future__ import annotations
 
-import os
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any
 
 from dialogue.confirm import CONFIRM_BELOW
 
 from .agreement import named_objects
-from .hearing_note import BOTH_NOTE
+from .hearing_note import BOTH_NOTE, OFF_NOTE, whisper_wanted
 from .recogniser import Recognition
+from .snap import Snapper, phone_distance
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from dialogue.answers import Answers
@@ -44,6 +55,16 @@ if TYPE_CHECKING:  # pragma: no cover - typing only
     from .recogniser import Recogniser
     from .whisper import WhisperRecogniser
 
+NEAR_RATIO = 0.5
+"""Two hearings of one answer are of the same sentence when their phones are at most this far
+apart, a share of Whisper's (on the third spoken set, Whisper's words were a median 0.17 from
+what was said, and 95% of pairs of different answers 0.64 or more apart)."""
+WHISPER_START_WAIT_S = 2.0
+"""The longest pocketsphinx waits for Whisper's thread to be inside CTranslate2 (a few ms)."""
+ONE_HEARING_CONFIDENCE = 0.45
+"""The confidence an answer gets when it is Whisper's words alone (pocketsphinx heard a
+sentence far from them): below the gate's ``CONFIRM_BELOW``, so any grant it leads to is
+confirmed ("Did you say the box cutter, 'to break down boxes'?"), and above ``REJECT_BELOW``."""
 REQUEST_CONTEXT = "request"
 """The one context Whisper is prompted with the catalogue (issue 15: the prompt lures object
 names into answers and hurts yes/no)."""
@@ -61,6 +82,11 @@ class HeardTwice(Recognition):
     """pocketsphinx's own words (``text`` is '' when the gate is not to act on them)."""
     whisper_ms: float = 0.0
     """Whisper's own time on this utterance (on its thread, overlapping pocketsphinx)."""
+    whisper_snapped: str = ""
+    """Whisper's answer as a sentence of the context's grammar, when one was looked for: for a
+    yes or no pocketsphinx heard that Whisper's words lack, the sentence nearest them by sound;
+    for an answer with no yes or no in it, Whisper's own words when the grammar has them ('' when
+    there was none)."""
 
 
 def combine(
@@ -71,8 +97,13 @@ def combine(
     *,
     context: str,
     whisper_ms: float = 0.0,
+    snapper: Snapper | None = None,
 ) -> HeardTwice:
-    """What the gate gets from pocketsphinx's result and Whisper's words (None: no Whisper)."""
+    """What the gate gets from pocketsphinx's result and Whisper's words (None: no Whisper).
+
+    ``snapper`` (the hearing's, over pocketsphinx's grammar) snaps an answer's words that hold
+    no yes or no to the nearest sentence of the context (see :mod:`assistant.voice.snap`);
+    without it, answers are compared word for word."""
     base = HeardTwice(**{f: getattr(ps, f) for f in ps.__dataclass_fields__}, pocketsphinx_text=ps.text)
     if whisper_text is None:
         return base
@@ -81,9 +112,11 @@ def combine(
     ours = named_objects(ps.text, language) if ps.usable else ()
     theirs = named_objects(whisper_words, language)
     if context == REQUEST_CONTEXT:
-        if ps.usable and ours == theirs and len(theirs) <= 1:
-            # Two recognisers name one object (or none): act on it; pocketsphinx's rival
-            # sentence is outweighed by a second, independent hearing.
+        if ps.usable and ours == theirs and (len(theirs) <= 1 or snapper is not None):
+            # Two recognisers name one object, the same several ("i need a knife": the
+            # dialogue asks which one; the word-for-word rule before asked as a choice) or
+            # none: act on it; pocketsphinx's rival sentence is outweighed by a second,
+            # independent hearing.
             keep_rival = not theirs
             return replace(
                 base,
@@ -91,11 +124,20 @@ def combine(
                 rival=ps.rival if keep_rival else "",
                 rival_margin=ps.rival_margin if keep_rival else None,
             )
+        asked_about = whisper_words
+        if not theirs and whisper_words and snapper is not None:
+            # Whisper's words name no object ("can you get me a yacht?"): the request of the
+            # grammar nearest them by sound may ("... a yogurt"). Only ever asked about, never
+            # acted on as agreement: two hearings that err alike must not make a grant.
+            snap = snapper.snap(whisper_text, context, seed=ps.text if ps.usable else "")
+            if snap.found:
+                theirs, asked_about = named_objects(snap.sentence, language), snap.sentence
+                base = replace(base, whisper_snapped=snap.sentence)
         if ps.usable and len(ours) == 1 and ours[0] in theirs:
             # Whisper's words fit several objects, pocketsphinx's one of them: ask about that one.
             pairs = [(ours[0], ps.text)]
         else:
-            pairs = [(obj, whisper_words) for obj in theirs[:1]]
+            pairs = [(obj, asked_about) for obj in theirs[:1]]
             if ps.usable:
                 pairs += [(obj, ps.text) for obj in ours if obj not in theirs[:1]][:1]
         if not pairs:
@@ -118,10 +160,57 @@ def combine(
         return replace(base, agreed=False)
     yes_ours = answers.yes_no(language.normalise(ps.text))
     yes_theirs = answers.yes_no(whisper_words) if whisper_words else None
-    if yes_ours != yes_theirs or (ours and theirs and ours != theirs):
-        # A yes (or a no: "no allergies" grants too) only one recogniser heard, or two
-        # different objects: not heard, and the question is asked again.
-        return replace(base, text="", confidence=0.0, reason="disagreed", agreed=False)
+    disagreed = replace(base, text="", confidence=0.0, reason="disagreed", agreed=False)
+    if snapper is None:
+        # Word for word (the rule before snapping; recognisers without a grammar): a yes or a
+        # no only one recogniser heard, or two different objects, is not heard.
+        if yes_ours != yes_theirs or (ours and theirs and ours != theirs):
+            return disagreed
+        return replace(base, agreed=True)
+    if yes_theirs is None and yes_ours is not None and whisper_words:
+        # Whisper's words hold no yes or no ("U.S." for a lone "yes"): the sentence of this
+        # context nearest them by sound may. It counts only when it is near, no answer of the
+        # other polarity is nearly as near, and it is pocketsphinx's polarity: both heard it.
+        snap = snapper.snap(whisper_text, context, seed=ps.text)
+        base = replace(base, whisper_snapped=snap.sentence)
+        disagreed = replace(disagreed, whisper_snapped=snap.sentence)
+        if snap.found and snap.clear and snap.polarity is yes_ours:
+            yes_theirs = snap.polarity
+            theirs = theirs or named_objects(snap.sentence, language)
+    if yes_ours != yes_theirs and not context.startswith("intended_use"):
+        # A yes (or a no: "no allergies" grants too) only one recogniser heard: not heard, and
+        # the question is asked again. (To "what do you need it for?" a yes or a no is no
+        # answer, and "I can't sleep" or "I am a ..." hold one: there the words decide.)
+        return disagreed
+    heard = snapper.phones(whisper_text)
+    near = bool(heard) and phone_distance(heard, snapper.phones(ps.text)) <= NEAR_RATIO * len(heard)
+    if ours != theirs and not (ours and not theirs and near):
+        # Two different objects, or an object only one of them heard ("to cut out pictures"
+        # heard as "pick up the ice bag"; pocketsphinx's object stands when Whisper's sounds
+        # are near its sentence: "The pocket noise." for "the pocket knife"): not heard.
+        return disagreed
+    if yes_ours is not None and yes_ours == yes_theirs and not context.startswith("intended_use"):
+        return replace(base, agreed=True)
+    # An answer with no yes or no in it (who is here, what they are allergic to), or one to
+    # "what is it for?": its words are what the dialogue reads, so they must be words both heard.
+    said = snapper.accepts(whisper_text, context) if ours == theirs else ""
+    if said and answers.yes_no(language.normalise(said)) == yes_theirs:
+        # Whisper's words are a sentence of the context: Whisper's spelling of what both
+        # heard (it misreads unseen voices less often); when pocketsphinx heard a sentence
+        # far from it, Whisper's alone, and below the gate's CONFIRM_BELOW, so that any grant
+        # it leads to is confirmed first.
+        return replace(
+            base,
+            text=said,
+            confidence=ps.confidence if near else min(ps.confidence, ONE_HEARING_CONFIDENCE),
+            words=(),
+            rival="",
+            rival_margin=None,
+            whisper_snapped=said,
+            agreed=near,
+        )
+    if not near:
+        return disagreed  # far apart, and Whisper's words are no sentence of the context
     return replace(base, agreed=True)
 
 
@@ -140,9 +229,13 @@ class Hearing:
         *,
         whisper: WhisperRecogniser | bool | None = None,
         catalogue_names: list[str] | None = None,
+        snap: bool = True,
     ) -> None:
         from dialogue.answers import Answers
 
+        self.snap = snap
+        """Whether Whisper's answers are snapped to the grammar (False: compared word for
+        word, the rule before snapping; the spoken bench's ``--no-snap``)."""
         self.recogniser = recogniser
         self.language = language
         self.answers = Answers(language)
@@ -152,11 +245,10 @@ class Hearing:
         self.note = ""
         """One line saying which recognisers hear (and, without Whisper, why not)."""
         if whisper is None:
-            # Off unless asked for: on the third (blind) spoken set, acting only on agreement
-            # gave 0.72 decision = typed (the yes/no rule refuses too many confirmations).
-            whisper = os.environ.get("ARBOR_WHISPER", "") == "1"
+            # On when installed, unless ARBOR_WHISPER=0 (see hearing_note.whisper_wanted).
+            whisper = whisper_wanted()
             if not whisper:
-                self.note = "Whisper is off (ARBOR_WHISPER=1 turns it on): voice uses pocketsphinx alone."
+                self.note = OFF_NOTE
         if whisper is True:
             from .whisper import available
 
@@ -175,6 +267,8 @@ class Hearing:
 
         self.prompt = request_prompt(names)
         self._whisper_lock = threading.Lock()
+        self._snapper: Snapper | None = None
+        self._snapper_lock = threading.Lock()
 
     @classmethod
     def for_language(cls, language: Language, household: Any = None, **kwargs: Any) -> Hearing:
@@ -187,8 +281,24 @@ class Hearing:
         try:
             self._whisper, note = load_whisper()
             self.note = note
+            if self._whisper is not None:
+                self.snapper  # noqa: B018 - built now, beside the start-up, not on the first answer
         finally:
             self._loaded.set()
+
+    @property
+    def snapper(self) -> Snapper | None:
+        """Whisper's answers snapped to pocketsphinx's grammar (None for a recogniser without
+        a grammar and dictionary, such as the tests' fixed-word ones)."""
+        with self._snapper_lock:
+            if self._snapper is None:
+                grammar = getattr(self.recogniser, "grammar", None)
+                pronounce = getattr(self.recogniser, "pronunciations", None)
+                if grammar is None or pronounce is None:
+                    return None
+                self._snapper = Snapper(grammar, pronounce, self.answers)
+                self._snapper.prepare()
+            return self._snapper
 
     @property
     def whisper(self) -> WhisperRecogniser | None:
@@ -214,34 +324,45 @@ class Hearing:
         """Forget the voice heard so far (a new speaker)."""
         self.recogniser.reset_adaptation()
 
-    def stream(self, context: str = "any") -> Any:
-        """pocketsphinx's live stream (Whisper hears whole utterances only)."""
-        return self.recogniser.stream(context)
+    def stream(self, context: str = "any") -> HearingStream:
+        """One utterance fed in pieces as it is spoken: pocketsphinx decodes each piece as it
+        comes; Whisper, which hears whole utterances only, starts when it ends (``finish``)."""
+        return HearingStream(self, context)
 
     def recognise(self, audio: Audio, context: str = "any") -> HeardTwice:
         """Hear one utterance with both recognisers at once, and combine (see module doc)."""
+        return self.hear(audio, context, lambda: self.pocketsphinx(audio, context))
+
+    def hear(self, audio: Audio, context: str, pocketsphinx: Callable[[], Recognition]) -> HeardTwice:
+        """Whisper on its own thread over ``audio`` while ``pocketsphinx()`` hears it on this
+        one (pocketsphinx holds the GIL; CTranslate2 lets go of it while it encodes and
+        decodes, so the two overlap), then the two combined."""
         from .audio import is_silent
 
         start = time.perf_counter()
         whisper = None if is_silent(audio) else self.whisper  # silence never waits for Whisper
         if whisper is None:
-            ps = self.recogniser.recognise(audio, context)
-            return combine(ps, None, self.language, self.answers, context=context)
+            return combine(pocketsphinx(), None, self.language, self.answers, context=context)
         box: dict[str, Any] = {}
         prompt = self.prompt if context == REQUEST_CONTEXT else None
+        computing = threading.Event()
 
         def run() -> None:
             try:
-                with self._whisper_lock:
-                    heard = whisper.transcribe(audio, prompt=prompt)
-                box["text"] = "" if heard.repetitive else heard.text
-                box["ms"] = heard.elapsed_ms
+                box["text"], box["ms"] = self.transcribe(whisper, audio, prompt, computing)
             except Exception as exc:  # a failing Whisper is a missing one: never a grant
                 box["error"] = exc
+            finally:
+                computing.set()
 
         thread = threading.Thread(target=run, name="arbor-whisper", daemon=True)
         thread.start()
-        ps = self.recogniser.recognise(audio, context)
+        # pocketsphinx holds the GIL through its decode: start it once Whisper is inside
+        # CTranslate2 (which does not need it), or the two run one after the other (0.98 s
+        # together against 0.49 s and 0.47 s alone). Only the order waits on this, never
+        # what is heard; the bound is for a Whisper that never gets there.
+        computing.wait(timeout=WHISPER_START_WAIT_S)
+        ps = pocketsphinx()
         thread.join()
         text = box.get("text")
         if "error" in box:
@@ -249,9 +370,65 @@ class Hearing:
             # so a request or answer it cannot check is not acted on.
             text = ""
         result = combine(
-            ps, text, self.language, self.answers, context=context, whisper_ms=box.get("ms", 0.0)
+            ps,
+            text,
+            self.language,
+            self.answers,
+            context=context,
+            whisper_ms=box.get("ms", 0.0),
+            snapper=self.snapper if self.snap else None,
         )
         return replace(result, decode_ms=(time.perf_counter() - start) * 1000)
+
+    def pocketsphinx(self, audio: Audio, context: str) -> Recognition:
+        """pocketsphinx's hearing of one utterance (on the calling thread: it holds the GIL)."""
+        return self.recogniser.recognise(audio, context)
+
+    def transcribe(
+        self,
+        whisper: WhisperRecogniser,
+        audio: Audio,
+        prompt: str | None,
+        computing: threading.Event | None = None,
+    ) -> tuple[str, float]:
+        """Whisper's words for one utterance ('' when its decoder looped) and its time in ms
+        (on Whisper's thread: CTranslate2 lets go of the GIL while it encodes and decodes;
+        ``computing`` is set once it has started to)."""
+        with self._whisper_lock:
+            heard = whisper.transcribe(audio, prompt=prompt, computing=computing)
+        return ("" if heard.repetitive else heard.text), heard.elapsed_ms
+
+
+class HearingStream:
+    """One utterance being heard as its audio arrives (see :meth:`Hearing.stream`)."""
+
+    def __init__(self, hearing: Hearing, context: str) -> None:
+        self.hearing = hearing
+        self.context = context
+        self._pocketsphinx = hearing.recogniser.stream(context)
+        self._pcm: list[bytes] = []
+
+    def feed(self, pcm: bytes, *, dither: bool = True) -> None:
+        """Add 16 kHz mono 16-bit PCM: pocketsphinx decodes it now, Whisper keeps it."""
+        self._pcm.append(pcm)
+        self._pocketsphinx.feed(pcm, dither=dither)
+
+    def finish(self, audio: Audio | None = None) -> HeardTwice:
+        """The utterance has ended: Whisper hears it (``audio``, or what was fed) while
+        pocketsphinx finishes, and the two are combined."""
+        if audio is None:
+            import numpy as np
+
+            from .audio import Audio
+
+            pcm = b"".join(self._pcm)
+            audio = Audio(np.frombuffer(pcm[: len(pcm) // 2 * 2], dtype="<i2").astype(np.int16))
+        whole = audio
+        return self.hearing.hear(whole, self.context, lambda: self._pocketsphinx.finish(whole))
+
+    def cancel(self) -> None:
+        """Abandon the utterance."""
+        self._pocketsphinx.cancel()
 
 
 def load_whisper() -> tuple[WhisperRecogniser | None, str]:
@@ -267,4 +444,4 @@ def load_whisper() -> tuple[WhisperRecogniser | None, str]:
         return None, f"Whisper is off: {exc}. Voice uses pocketsphinx alone."
 
 
-__all__ = ["REQUEST_CONTEXT", "HeardTwice", "Hearing", "combine", "load_whisper"]
+__all__ = ["REQUEST_CONTEXT", "HeardTwice", "Hearing", "HearingStream", "combine", "load_whisper"]
