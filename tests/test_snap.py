@@ -38,7 +38,7 @@ def recogniser(profiles: Any, language: Any) -> Any:
 
 @pytest.fixture(scope="module")
 def snapper(recogniser: Any, language: Any) -> Snapper:
-    from dialogue.nlu import Answers
+    from dialogue.answers import Answers
 
     return Snapper(recogniser.grammar, recogniser.pronunciations, Answers(language))
 
@@ -93,7 +93,7 @@ def _combine(
     language: Any, snapper: Snapper, ps_text: str, whisper_text: str, context: str = "confirm"
 ) -> Any:
     from assistant.voice.hearing import combine
-    from dialogue.nlu import Answers
+    from dialogue.answers import Answers
 
     return combine(
         _ps(ps_text, context), whisper_text, language, Answers(language), context=context, snapper=snapper
@@ -138,7 +138,7 @@ def test_a_snapped_yes_confirms_a_held_grant(profiles: Any, language: Any, snapp
 
 def test_without_a_snapper_answers_are_compared_word_for_word(language: Any) -> None:
     from assistant.voice.hearing import combine
-    from dialogue.nlu import Answers
+    from dialogue.answers import Answers
 
     heard = combine(_ps("yes", "confirm"), "U.S.", language, Answers(language), context="confirm")
     assert heard.agreed is False and heard.reason == "disagreed"

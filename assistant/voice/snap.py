@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING
 from .grammar import Alt, Node, Opt, Ref, Rep, Seq, VoiceGrammar, Word, prune, words_of
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
-    from dialogue.nlu import Answers
+    from dialogue.answers import Answers
 
 SNAP_RATIO = 0.34
 """The farthest a snapped sentence may be from Whisper's words: this share of their phones
