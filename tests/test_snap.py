@@ -225,14 +225,16 @@ def test_a_use_both_heard_alike_is_acted_on_in_whispers_words(
     assert heard.agreed is True and heard.text == "to cut some rope" and heard.confidence == 0.9
 
 
-def test_a_use_near_whispers_words_is_pocketsphinxs_when_the_grammar_lacks_whispers(
+def test_a_use_near_whispers_words_is_snapped_when_the_grammar_lacks_whispers(
     profiles: Any, language: Any, snapper: Snapper
 ) -> None:
     gate, _ = _use_gate(profiles, language, "get me the wrench")
     heard = _combine(
         language, snapper, "to fix the leak and a sink", "To fix my leak under the sink.", gate.context
     )
-    assert heard.agreed is True and heard.text == "to fix the leak and a sink"
+    # ("to fix the leak and a sink" and Whisper's words are near; the sentence of the context
+    # nearest Whisper's is "to fix my leak and the sink".)
+    assert heard.agreed is True and heard.text == "to fix my leak and the sink"
     # An object only pocketsphinx named stands when Whisper's sounds are near its sentence.
     gate, _ = _use_gate(profiles, language, "get me the kitchen knife")
     heard = _combine(language, snapper, "to slice that cheese", "to slice the team.", gate.context)

@@ -194,8 +194,16 @@ def combine(
     # An answer with no yes or no in it (who is here, what they are allergic to), or one to
     # "what is it for?": its words are what the dialogue reads, so they must be words both heard.
     said = snapper.accepts(whisper_text, context) if ours == theirs else ""
+    if not said and ours == theirs and near:
+        # Not a sentence of the context as they are ("To cut paper for my own work."), but
+        # near pocketsphinx's: the sentence nearest Whisper's words by sound (no farther
+        # from them than pocketsphinx's). Far from pocketsphinx's, no snap: one hearing of
+        # garbage ("Forshamein") would snap to a sentence nobody said ("for the man").
+        snap = snapper.snap(whisper_text, context, seed=ps.text)
+        if snap.found and named_objects(snap.sentence, language) == theirs:
+            said = snap.sentence
     if said and answers.yes_no(language.normalise(said)) == yes_theirs:
-        # Whisper's words are a sentence of the context: Whisper's spelling of what both
+        # Whisper's words as a sentence of the context: Whisper's spelling of what both
         # heard (it misreads unseen voices less often); when pocketsphinx heard a sentence
         # far from it, Whisper's alone, and below the gate's CONFIRM_BELOW, so that any grant
         # it leads to is confirmed first.
