@@ -17,6 +17,7 @@ gate then asks which object), so that the p99 when they disagree is reported too
 
 from __future__ import annotations
 
+import os
 import statistics
 import time
 from datetime import datetime
@@ -159,9 +160,12 @@ def bench_voice(
         "realtime_factor": round(statistics.median(feeds) / 3000, 3),
         "recogniser_start_ms": round(start_ms, 1),
         "heard": sorted(heard),
+        "load_average": [round(x, 2) for x in os.getloadavg()] if hasattr(os, "getloadavg") else None,
     }
     if whisper is not False:
         out["whisper"] = _bench_both(rec, language, timer, n)
+        if hasattr(os, "getloadavg"):  # other work on the machine moves these figures most
+            out["whisper"]["load_average"] = [round(x, 2) for x in os.getloadavg()]
     timer.close()
     return out
 
