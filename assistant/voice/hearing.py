@@ -7,29 +7,34 @@ transcribes the same utterance on a second thread at the same time, and the two 
 combined by :func:`combine` (plain data, no audio: tested with fixed words):
 
 - a **request** (context ``request``, Whisper prompted with the catalogue's objects) is passed
-  on as pocketsphinx heard it only when both name the same object, or both none. Otherwise the
-  gate gets every object either named as :attr:`~dialogue.confirm.Heard.candidates`, Whisper's
-  first (it misreads unseen voices less often), and asks "I heard the X or the Y. Did you say
-  the X?"; a no moves to the other. When pocketsphinx heard nothing usable but Whisper named
-  one object, the gate asks about that one ("Did you say the X?").
+  on as pocketsphinx heard it only when both name the same object (or the same several: the
+  dialogue asks which one), or both none. Otherwise the gate gets every object either named as
+  :attr:`~dialogue.confirm.Heard.candidates`, Whisper's first (it misreads unseen voices less
+  often), and asks "I heard the X or the Y. Did you say the X?"; a no moves to the other. When
+  pocketsphinx heard nothing usable but Whisper named one object, the gate asks about that one
+  ("Did you say the X?"). Whisper's words that name no object are snapped to the grammar's
+  nearest request by sound, and its object asked about first (never agreement).
 - an **answer** (every other context: yes/no, uses, allergies, which one; Whisper without a
   prompt) is passed on only when both hear the same yes or no (or neither) and name the same
-  objects; a yes or no only one of them heard, or two different objects, is not heard at all
-  (reason ``disagreed``: the gate says so and asks its question again). When Whisper's words
+  objects; a yes or no only one of them heard, an object only one of them named, or two
+  different objects, is not heard at all (reason ``disagreed``: the gate says so and asks its
+  question again). When Whisper's words
   hold no yes or no but pocketsphinx heard one, they are snapped to the context's grammar
   (:mod:`assistant.voice.snap`: the nearest sentence by sound, "U.S." to "yes"); the snapped
   sentence counts as Whisper's answer when it is near, no answer of the other polarity is
   nearly as near, and it is pocketsphinx's yes or no: a yes both heard, never one only one did.
   An answer with no yes or no in it (a use: "to break down boxes") is read by the dialogue word
   for word, so its words must be ones both heard: pocketsphinx's sentence when it is near
-  Whisper's words by sound (Whisper's own words instead when the grammar has them as they are:
-  it misreads unseen voices less often); when the two are far apart but Whisper's words are a
-  sentence of the context, Whisper's, below the gate's ``CONFIRM_BELOW`` (any grant is
-  confirmed first: "Did you say the box cutter, 'to break down boxes'?"); otherwise not heard.
+  Whisper's words by sound (:data:`NEAR_RATIO`), in Whisper's spelling when the grammar has it
+  as it is, or else the sentence nearest it (Whisper misreads unseen voices less often); when
+  the two are far apart but Whisper's words are a sentence of the context, Whisper's, below
+  the gate's ``CONFIRM_BELOW`` (any grant is confirmed first: "Did you say the box cutter, 'to
+  break down boxes'?"); otherwise not heard. To "what do you need it for?" a yes or no is no
+  answer (and "I can't sleep" holds one), so there the words alone decide.
 
 Dangerous and mind-altering grants are still confirmed by the gate, whatever was agreed.
-Without Whisper (the ``whisper`` extra not installed, or the model refused), pocketsphinx is
-heard alone and :attr:`Hearing.note` says so in one line.
+Without Whisper (the ``whisper`` extra not installed, the model refused, or ``ARBOR_WHISPER=0``),
+pocketsphinx is heard alone and :attr:`Hearing.note` says so in one line.
 """
 
 from __future__ import annotations
