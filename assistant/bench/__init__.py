@@ -484,25 +484,17 @@ def report_table(report: dict[str, Any]) -> Table:
     elif v:
         table.add_row("voice", "skipped", str(v.get("skipped", "")), "", "")
     w = (v or {}).get("whisper") or {}
-    agreeing, disagreeing = w.get("agreeing", {}), w.get("disagreeing", {})
-    if agreeing.get("stream", {}).get("n"):
-        s, b = agreeing["stream"], agreeing.get("batch", {})
-        table.add_row(
-            "voice with Whisper, agreeing",
-            f"median {s['median_ms']} ms, p99 {s['p99_ms']} ms",
-            f"batch median {b.get('median_ms')} ms, p99 {b.get('p99_ms')} ms",
-            "≤ 300 ms",
-            mark(s["median_ms"] <= 300),
-        )
-    if disagreeing.get("stream", {}).get("n"):
-        s, b = disagreeing["stream"], disagreeing.get("batch", {})
-        table.add_row(
-            "voice with Whisper, disagreeing",
-            f"median {s['median_ms']} ms, p99 {s['p99_ms']} ms",
-            f"batch median {b.get('median_ms')} ms, p99 {b.get('p99_ms')} ms",
-            "",
-            "",
-        )
+    for kind, target in (("agreeing", 300), ("disagreeing", None)):
+        s = w.get(kind, {}).get("stream", {})
+        if s.get("n"):
+            b = w[kind].get("batch", {})
+            table.add_row(
+                f"voice with Whisper, {kind}",
+                f"median {s['median_ms']} ms, p99 {s['p99_ms']} ms",
+                f"batch median {b.get('median_ms')} ms, p99 {b.get('p99_ms')} ms",
+                f"≤ {target} ms" if target else "",
+                mark(s["median_ms"] <= target) if target else "",
+            )
     elif w.get("skipped"):
         table.add_row("voice with Whisper", "skipped", str(w["skipped"]), "", "")
     return table
