@@ -495,6 +495,6 @@ def report_table(report: dict[str, Any]) -> Table:
                 f"≤ {target} ms" if target else "",
                 mark(s["median_ms"] <= target) if target else "",
             )
-    elif w.get("skipped"):
+    if w.get("skipped") and not w.get("disagreeing", {}).get("stream", {}).get("n"):
         table.add_row("voice with Whisper", "skipped", str(w["skipped"]), "", "")
     return table
