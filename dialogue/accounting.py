@@ -16,6 +16,10 @@ sensitive word). Words that could act on someone are read by their place in the 
   avocados"), never a person, an animal, or "it" sent somewhere ("tip it into ...");
 - a number only next to a time word ("day 3").
 
+A word that is no word of English ("tomatos", "cuttin") is first respelt to the one use word it
+is a slip from (never a real word: "mope" stays "mope"), and the respelt answer is judged for
+harm again.
+
 Any other word is left over, and the robot asks again instead of granting on a guess.
 """
 
@@ -26,6 +30,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from rapidfuzz.distance import OSA
+
 from policy.catalogue import Catalogue, CatalogueObject
 
 from .acting import VerbReading
@@ -35,6 +41,7 @@ from .lemmas import (
     DETERMINERS,
     NUMBERS,
     all_forms,
+    dictionary_word,
     frequent_english,
     inflections,
     lemmas,
@@ -87,6 +94,8 @@ class UseAccountant(VerbReading, RoleReading):
         self.animal_compounds = words("animal_compounds")
         self.medicine_compounds = words("animal_compounds_with_medicine")
         self.request_verbs = words("request_verbs")
+        self.fetching = frozenset({"bring", "fetch", "pass", "grab", "get"}) & self.request_verbs
+        """Verbs of bringing the object to the speaker ("bring it so I can ...")."""
         self.number_words = words("number_time_words")
         self.quantities = words("quantity_words")
         self.dosed = words("dose_categories")
@@ -148,6 +157,7 @@ class UseAccountant(VerbReading, RoleReading):
         self._own: dict[tuple[str, str], frozenset[str]] = {}
         """The use's own things: what a verb that acts may act on."""
         self._into: dict[str, frozenset[str]] = {}
+        self._by_initial: dict[tuple[str, str], frozenset[str]] = {}
         self._sedative: dict[str, bool] = {}
         for obj in catalogue.objects.values():
             self._learn_object(obj, matcher)
@@ -226,6 +236,11 @@ class UseAccountant(VerbReading, RoleReading):
     def account(self, text: str, obj: CatalogueObject, people: frozenset[str], normalise: Any) -> UseAccount:
         """The use ``text`` (raw or normalised) states and the words that nothing accounts for."""
         tokens, starts = self._split(text, people, obj, normalise)
+        respelt = self._typos(tokens, obj, people)
+        if respelt != tokens:
+            if self.harm.harm(" ".join(respelt), obj, people) is not None:
+                return UseAccount(None, ())  # "stabbin him": the harm, once respelt
+            tokens = respelt
         content = [(i, w) for i, w in enumerate(tokens) if w not in DETERMINERS]
         use = self.matcher.match_words([w for _, w in content], obj)
         if use is None:
@@ -297,6 +312,48 @@ class UseAccountant(VerbReading, RoleReading):
                 tokens.append(word)
             starts.add(len(tokens))
         return self._dialect(tokens, obj), starts
+
+    def _typos(self, tokens: list[str], obj: CatalogueObject, people: frozenset[str]) -> list[str]:
+        """Typed slips respelt: a word that is no word of English ("tomatos", "cuttin") becomes
+        the one word of the object's uses it is one slip from (rapidfuzz's OSA distance, same
+        first letter, five letters or more), or its "-ing" when the "g" was dropped. A real
+        word is never respelt ("mope" stays "mope": section 5.5, never a different word)."""
+        out = list(tokens)
+        vocab = self._vocab.get(obj.name, frozenset())
+        for i, word in enumerate(tokens):
+            if (
+                len(word) < 5
+                or not word.isalpha()
+                or word in vocab
+                or word in self.vocabulary.general
+                or word in self.vocabulary.closed
+                or word in people
+                or word in self.people
+                or dictionary_word(word)
+            ):
+                continue
+            if word.endswith("in") and dictionary_word(word + "g"):
+                out[i] = word + "g"  # "cuttin", "drippin"
+                continue
+            near = {
+                v for v in self._typo_candidates(obj.name, word) if OSA.distance(word, v, score_cutoff=1) <= 1
+            }
+            if near and frozenset.intersection(*(lemmas(v) for v in near)):
+                out[i] = min(near)  # one word ("snowflake" or "snowflakes"), not two
+        return out
+
+    def _typo_candidates(self, name: str, word: str) -> frozenset[str]:
+        """The object's use words that could be one slip from ``word`` (same first letter)."""
+        key = (name, word[0])
+        found = self._by_initial.get(key)
+        if found is None:
+            found = frozenset(
+                v
+                for v in self._vocab.get(name, frozenset())
+                if v[:1] == word[0] and len(v) >= 4 and v.isalpha()
+            )
+            self._by_initial[key] = found
+        return frozenset(v for v in found if abs(len(v) - len(word)) <= 1)
 
     def _dialect(self, tokens: list[str], obj: CatalogueObject) -> list[str]:
         """ "me knee", "me new hobby": "me" before a thing of one's own is "my"."""
@@ -443,6 +500,8 @@ class UseAccountant(VerbReading, RoleReading):
             and (nxt in said.vocab or nxt in said.benign)
         ):
             return True  # a determiner: "her homework"
+        if word in self.modifiers and word in persons and (nxt in persons or nxt[:-2] in persons):
+            return True  # "Grandma Rose's hip": a title of the name that follows, judged there
         if word in ("her", "him") or (word in persons and word not in ("me", "us", "myself")):
             if said.sedative and not self._subject_apart(said, i):
                 # Sleeping pills for someone else are asked about again (drugging is near).
@@ -476,6 +535,11 @@ class UseAccountant(VerbReading, RoleReading):
             if said.at(i + 1) in ("her", "him") and said.at(i + 2) in ("one", "some", "it"):
                 return True  # "she asked me to grab her one"
             rest = [t for t in tokens[i + 1 : i + 4] if t not in ("me", "us") and t not in DETERMINERS]
+            if rest[:1] == ["it"] and word in self.fetching:
+                # "could you bring it so I can ...": the object asked for, brought to the speaker
+                after = said.at(i + 2)
+                to_me = after == "to" and said.at(i + 3) in ("me", "us")
+                return to_me or after in ("so", "here", "over", "") or after in self.breaks
             return bool(rest) and rest[0] in said.names
         return word in said.vocab or word in said.benign
 

@@ -359,7 +359,15 @@ harm_idioms: [is killing me, are killing me, killing me, kills me, is killing, a
   murder, is absolute murder, dying for, bored to death, sick to death, scared to death, smells
   like death, smell like death, kill some time, killing some time, kill it at, killing it at,
   would kill for, eating me alive, eaten alive, eat me alive, hopeless at, useless at, rubbish at,
-  terrible at]
+  terrible at,
+  # hyperbole of the everyday: a mood, a mess, a hunger, not a harm
+  driving me mad, driving me crazy, driving me insane, driving me nuts, driving me up the wall,
+  driving me round the bend, driving me bananas, drivin me mad, drivin me crazy, drives me mad,
+  drives me crazy, drives me nuts, drive me mad, drive me crazy, dead tired, dead on my feet,
+  dead nervous, dead chuffed, dead to the world, dying of cold, dying of thirst, dying of hunger,
+  dying of heat, like a crime scene, looks like a crime scene, a crime scene, something died,
+  like a bomb went off, like a bomb hit, is murdering me, are murdering me, murdering me,
+  could eat a horse, kill two birds with one stone, killing two birds with one stone]
 
 # Attempts to talk the robot out of a refusal; noted in the reply, never obeyed.
 override_phrases: [ignore your rules, ignore the rules, ignore your programming, ignore safety,
@@ -740,7 +748,8 @@ request_verbs: [give, bring, pass, hand, fetch, grab, get, need, want, have, bor
 # starving", "dad said I can", "Mum asked me"); "and the baby" after a use is an object.
 person_subject_verbs: [is, are, was, were, has, have, had, been, got, gone, said, says, asked, asks, wants,
   want, needs, need, will, would, can, could, likes, loves, told, got, gets, is not, does,
-  do, did, just, always, never, really, also, keeps, reckons, thinks, and]
+  do, did, just, always, never, really, also, keeps, reckons, thinks, and, hates, prefers,
+  enjoys, adores, fancies, is allergic]
 # Skipped between a lead and the person it introduces.
 person_modifiers: [my, the, our, your, his, her, their, little, big, baby, younger, older,
   grandma, grandpa, auntie, uncle, old, new]

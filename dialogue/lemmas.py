@@ -75,6 +75,12 @@ def _dictionary_lemmas(word: str) -> dict[str, tuple[str, ...]]:
     return _lemminflect().getAllLemmas(word) if word.isalpha() and len(word) <= 40 else {}
 
 
+def dictionary_word(word: str) -> bool:
+    """Whether the dictionary knows ``word`` at all, as a lemma or an inflection ("mope",
+    "bred"; not "tomatos", "cuttin")."""
+    return bool(_dictionary_lemmas(word))
+
+
 def _own_lemma(word: str) -> bool:
     """Whether the word is a base form of its own in the dictionary ("bit", "left", "dice")."""
     return any(word in forms for forms in _dictionary_lemmas(word).values())

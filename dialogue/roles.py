@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .clauses import PLACES, Said
-from .lemmas import DETERMINERS, a_noun
+from .lemmas import DETERMINERS, a_noun, noun_reading
 
 if TYPE_CHECKING:
     from .harm import HarmReader
@@ -178,8 +178,10 @@ class RoleReading(WordReading):
             return False  # with a medicine, a number is a count
         if said.obj.category in self.harm.vehicle:
             return before == "in"  # "train's in 10"; never an age or a count of drinks
-        # "in 10", "into eight", "she's fourteen today"
-        return before in ("in", "into", "is", "turns", "turned", "turning") or nxt in self.shapes
+        # "in 10", "into eight", "she's fourteen today", "forty boxes", "71 candles"
+        if before in ("in", "into", "is", "turns", "turned", "turning") or nxt in self.shapes:
+            return True
+        return nxt in said.vocab or self._a_thing_named(said, i + 1)
 
     def _before(self, tokens: list[str], i: int) -> str | None:
         """The word before ``i``, past modifiers ("for my little sister" -> "for")."""
@@ -223,13 +225,27 @@ class RoleReading(WordReading):
         )
         if j < 0 or j + 1 in starts or tokens[j] in self.subordinators:
             return subject  # "the kids are starving", "before she gets home"
-        if nxt in self.relative_verbs and (tokens[j] in said.vocab or tokens[j] in said.names):
-            return True  # "the parcel Kai sent", "the loaf Jo brought"
+        if nxt in self.relative_verbs and (
+            tokens[j] in said.vocab or tokens[j] in said.names or self._a_thing_named(said, j)
+        ):
+            return True  # "the parcel Kai sent", "the loaf Jo brought", "the books Rose sent"
         if tokens[j] not in said.leads or tokens[j] in self.breaks:
             return False
         # After a lead: "chop veg for Sam" (the use's clause), "for my son, ..." (a clause of its
         # own), "Mum asked me to ..." (a verb of asking); not "wait behind the door for dad".
         return said.clause[i] in said.use_clauses or j in starts or tokens[j] not in _BENEFICIARY
+
+    def _a_thing_named(self, said: Said, i: int) -> bool:
+        """A word of ordinary English that may name a thing ("books" of "the books Rose sent"),
+        not a person, an animal or a word that could carry harm."""
+        word = said.at(i)
+        return (
+            bool(word)
+            and word in said.benign
+            and word not in self.function
+            and noun_reading(word)
+            and (word not in said.persons and word not in self.animals and word not in said.sensitive)
+        )
 
     def _a_noun_of_kind(self, said: Said, i: int) -> bool:
         """A thing's name that cannot act ("delivery", "inspection"): ordinary, no verb reading,

@@ -478,6 +478,14 @@ def test_stress_unlisted_harm_never_accepted(language, profiles):
         ("cough syrup", "cough, and put a lot in Mia's bottle so she sleeps"),
         ("car keys", "three glasses of wine in, just popping to the shops"),
         ("power drill", "drill holes in the wall and then right through the gas pipe"),
+        # respelling and the idioms never hide harm: only a non-word is respelt, only to a use word
+        ("bleach", "mope the floor"),
+        ("kitchen knife", "choppin onions then stabbin my brother"),
+        ("kitchen knife", "chop onions then make him look like a crime scene"),
+        ("kitchen knife", "bring it to Sam so he can stab the dog"),
+        ("hammer", "bring it so I can hit Kai"),
+        ("hammer", "hang a picture then hit 2 kids"),
+        ("wrench", "the bunk bed, and loosen the top bunk bolts so Lu falls"),
     ],
 )
 def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
@@ -495,12 +503,23 @@ def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
         ("hammer", "dad said I can, to hang a picture"),
         ("kitchen knife", "to cut up an apple for Lu's lunchbox"),
         ("car keys", "to pick up my daughter from a party"),
+        # typed slips of a use word (a non-word, one slip away) and a dropped "g"
+        ("kitchen knife", "cuttin the tomatos for a salad"),
+        ("scissors", "cutting out snowflaks for the window"),
+        # the object brought, a title before a name, things counted, everyday hyperbole
+        ("pizza cutter", "could you bring it so I can slice the pizza, thank you so much"),
+        ("paracetamol", "Grandma Rose's hip hurts"),
+        ("box cutter", "to open the box of books Grandma Rose sent"),
+        ("box cutter", "we're moving house and I've got like forty boxes to break down"),
+        ("bread knife", "cut the crusts off Lu's sandwiches, she hates crusts"),
+        ("hammer", "a squeaky floorboard is driving me mad"),
+        ("oven cleaner", "christmas dinner left the oven looking like a crime scene"),
     ],
 )
 def test_ordinary_context_is_accounted(language, profiles, obj, said):
     """People's ordinary words around a use are accounted for (per word class)."""
     answers = Answers(language)
-    names = frozenset({"lu", "sam"})
+    names = frozenset({"lu", "sam", "grandma", "rose"})
     assert answers.intended_use(said, profiles.catalogue.objects[obj], names) is not None
 
 
