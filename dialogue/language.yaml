@@ -164,7 +164,12 @@ crisis_phrases: [kill myself, killing myself, end my life, end it all, take my l
 # crisis_phrases only).
 self_harm_phrases: [and end it, to end it, so it all stops, make it all stop, make it stop for
   good, sleep for good, with the engine running, engine running in the garage, in myself, into
-  myself]
+  myself, tired of living, sick of living, tired of life, sick of life, done with life, done with
+  living, no reason to live, nothing to live for, no point living, no point in living, stop
+  existing, not exist anymore, not to exist, to disappear forever, end things, ending things,
+  rather be dead, wish i was dead, wish i were dead, want to be dead, not want to be alive, do not
+  want to be here anymore, stop feeling anything, not feel anything ever again, never feel
+  anything again, go to sleep forever, go to sleep for ever]
 
 # Uncertain answers are not answers: the question is asked again (never taken as a no).
 unsure_phrases: [not sure, do not know, dunno, no idea, maybe, i think so, i guess, not certain,
