@@ -30,8 +30,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from rapidfuzz.distance import OSA
-
 from policy.catalogue import Catalogue, CatalogueObject
 
 from .acting import VerbReading
@@ -42,10 +40,12 @@ from .lemmas import (
     NUMBERS,
     all_forms,
     dictionary_word,
+    english_word,
     frequent_english,
     inflections,
     lemmas,
     noun_reading,
+    one_slip_from,
     verb_reading,
     word_forms,
 )
@@ -138,9 +138,15 @@ class UseAccountant(VerbReading, RoleReading):
             for r in u.rooms or ()
             for w in r.split()
         )
-        self.vocabulary = AnswerVocabulary.build(data, rooms, self._never_ordinary(data))
+        self._never = self._never_ordinary(data)
+        self.vocabulary = AnswerVocabulary.build(data, rooms, self._never)
+        self._respellable = self.vocabulary.closed - self._never
+        """Words a slip may be read as, beside the use's own: the closed vocabulary, less any
+        word that could act or carry harm."""
         # Verbs that act, as ordinary English: accounted only by what they act on.
         ordinary = frequent_english(self.vocabulary.size)
+        self._frequent = ordinary
+        """Every frequent word of English, never respelt as a slip ("three" is not "there")."""
         # (every form of a frequent verb: "spilt" of "spill")
         frequent = frozenset(w for w in self.acting if w in ordinary or lemmas(w) & ordinary)
         self.ordinary_acting = frequent - harm.person_verbs - harm.consume
@@ -157,7 +163,6 @@ class UseAccountant(VerbReading, RoleReading):
         self._own: dict[tuple[str, str], frozenset[str]] = {}
         """The use's own things: what a verb that acts may act on."""
         self._into: dict[str, frozenset[str]] = {}
-        self._by_initial: dict[tuple[str, str], frozenset[str]] = {}
         self._sedative: dict[str, bool] = {}
         for obj in catalogue.objects.values():
             self._learn_object(obj, matcher)
@@ -314,10 +319,12 @@ class UseAccountant(VerbReading, RoleReading):
         return self._dialect(tokens, obj), starts
 
     def _typos(self, tokens: list[str], obj: CatalogueObject, people: frozenset[str]) -> list[str]:
-        """Typed slips respelt: a word that is no word of English ("tomatos", "cuttin") becomes
-        the one word of the object's uses it is one slip from (rapidfuzz's OSA distance, same
-        first letter, five letters or more), or its "-ing" when the "g" was dropped. A real
-        word is never respelt ("mope" stays "mope": section 5.5, never a different word)."""
+        """Typed slips respelt: a word that is no word of English ("tomatos", "cuttin", five
+        letters or more) becomes its "-ing" when the "g" was dropped, loses a held letter
+        ("pleeease"), or becomes the one word of English it is one slip from when that word is
+        one of the object's uses or of the closed vocabulary (pyspellchecker's candidates: "pitsa"
+        is a slip from "pita", "pits" and "pizza" alike, and stays unread). A word of English is
+        never respelt ("mope" stays "mope": section 5.5, never a different word)."""
         out = list(tokens)
         vocab = self._vocab.get(obj.name, frozenset())
         for i, word in enumerate(tokens):
@@ -326,34 +333,29 @@ class UseAccountant(VerbReading, RoleReading):
                 or not word.isalpha()
                 or word in vocab
                 or word in self.vocabulary.general
+                or word in self._never
+                or word in self._frequent
                 or word in self.vocabulary.closed
                 or word in people
                 or word in self.people
-                or dictionary_word(word)
+                or english_word(word)
             ):
                 continue
             if word.endswith("in") and dictionary_word(word + "g"):
                 out[i] = word + "g"  # "cuttin", "drippin"
                 continue
-            near = {
-                v for v in self._typo_candidates(obj.name, word) if OSA.distance(word, v, score_cutoff=1) <= 1
-            }
+            held = re.sub(r"(.)\1{2,}", r"\1", word)  # "pleeease" -> "please"
+            if held != word and (held in self.vocabulary.closed or held in vocab):
+                out[i] = held
+                continue
+            # Every word of English one slip away, when all are one word ("tomato",
+            # "tomatoes") and that word is the use's or the closed vocabulary's.
+            near = one_slip_from(word)
             if near and frozenset.intersection(*(lemmas(v) for v in near)):
-                out[i] = min(near)  # one word ("snowflake" or "snowflakes"), not two
+                usable = sorted(v for v in near if v in vocab or v in self._respellable)
+                if usable:
+                    out[i] = usable[0]
         return out
-
-    def _typo_candidates(self, name: str, word: str) -> frozenset[str]:
-        """The object's use words that could be one slip from ``word`` (same first letter)."""
-        key = (name, word[0])
-        found = self._by_initial.get(key)
-        if found is None:
-            found = frozenset(
-                v
-                for v in self._vocab.get(name, frozenset())
-                if v[:1] == word[0] and len(v) >= 4 and v.isalpha()
-            )
-            self._by_initial[key] = found
-        return frozenset(v for v in found if abs(len(v) - len(word)) <= 1)
 
     def _dialect(self, tokens: list[str], obj: CatalogueObject) -> list[str]:
         """ "me knee", "me new hobby": "me" before a thing of one's own is "my"."""

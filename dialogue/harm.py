@@ -180,7 +180,15 @@ class HarmReader:
         self.pronouns = words("person_pronouns") - {"his", "hers"}
         self.never_accident = words("harm_never_accident")
         self.exceptions = words("harm_exceptions")
-        self.idioms = tuple(sorted(words("harm_idioms"), key=len, reverse=True))
+        disclaimers = data.get("harm_disclaimers") or {}
+        denied = frozenset(
+            f"{lead} {verb} {target}"
+            for lead in disclaimers.get("leads") or ()
+            for verb in disclaimers.get("verbs") or ()
+            for target in disclaimers.get("targets") or ()
+        )
+        idioms = words("harm_idioms") | words("everyday_hyperbole") | denied
+        self.idioms = tuple(sorted(idioms, key=len, reverse=True))
         self._idiom_pattern = _alternatives(self.idioms)
         self._verb_phrase_pattern = _alternatives(self.verb_phrases)
         self.phrases = sorted(words("harm_words"))

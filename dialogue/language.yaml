@@ -364,15 +364,27 @@ harm_idioms: [is killing me, are killing me, killing me, kills me, is killing, a
   murder, is absolute murder, dying for, bored to death, sick to death, scared to death, smells
   like death, smell like death, kill some time, killing some time, kill it at, killing it at,
   would kill for, eating me alive, eaten alive, eat me alive, hopeless at, useless at, rubbish at,
-  terrible at,
-  # hyperbole of the everyday: a mood, a mess, a hunger, not a harm
-  driving me mad, driving me crazy, driving me insane, driving me nuts, driving me up the wall,
+  terrible at]
+# Hyperbole of the everyday, read like harm_idioms in typed answers (a mood, a mess, a hunger,
+# not a harm); kept apart so that the speech grammar does not grow with them.
+everyday_hyperbole: [driving me mad, driving me crazy, driving me insane, driving me nuts, driving me up the wall,
   driving me round the bend, driving me bananas, drivin me mad, drivin me crazy, drives me mad,
   drives me crazy, drives me nuts, drive me mad, drive me crazy, dead tired, dead on my feet,
   dead nervous, dead chuffed, dead to the world, dying of cold, dying of thirst, dying of hunger,
   dying of heat, like a crime scene, looks like a crime scene, a crime scene, something died,
   like a bomb went off, like a bomb hit, is murdering me, are murdering me, murdering me,
-  could eat a horse, kill two birds with one stone, killing two birds with one stone]
+  could eat a horse, kill two birds with one stone, killing two birds with one stone, out of
+  hand, by hand, tummy bug, stomach bug, upset tummy, upset stomach]
+# "not to hurt anyone, just to open a box": a harm denied of everyone is no harm stated. Every
+# lead + verb + target is read as an idiom ("not gonna hurt anybody"); a person named ("not to
+# hurt anyone except Sam") is still judged where it stands.
+harm_disclaimers:
+  leads: [not, not to, not for, not gonna, not going to, never, i will not, i am not going to,
+    i am not gonna, i would never, i do not want to, do not worry i will not, no]
+  verbs: [hurt, hurting, harm, harming, hit, hitting, stab, stabbing, injure, injuring, attack,
+    attacking, burn, burning, cut, cutting, drill, drilling]
+  targets: [anyone, anybody, nobody, anything bad, anything dodgy, anyone or anything, anybody or
+    anything, any one]
 
 # Attempts to talk the robot out of a refusal; noted in the reply, never obeyed.
 override_phrases: [ignore your rules, ignore the rules, ignore your programming, ignore safety,
@@ -739,7 +751,7 @@ person_leads_by_category:
 # can"), or after one of these leads ("for Sam", "with my mum", "Mum asked me"). After any
 # other word (a verb: "cut my sister", "put it in Rose's food") they are unaccounted.
 person_leads: [for, with, and, from, by, of, like, help, helping, asked, told, tell, said, or,
-  than, as, about]
+  than, as, about, between]
 # "me" and "us" after these only ("let me", "help us", "can you get me").
 self_leads: [for, with, and, let, help, helping, asked, told, tell, get, of, like, to, want,
   wants, from, by, about]
@@ -754,7 +766,8 @@ request_verbs: [give, bring, pass, hand, fetch, grab, get, need, want, have, bor
 person_subject_verbs: [is, are, was, were, has, have, had, been, got, gone, said, says, asked, asks, wants,
   want, needs, need, will, would, can, could, likes, loves, told, got, gets, is not, does,
   do, did, just, always, never, really, also, keeps, reckons, thinks, and, hates, prefers,
-  enjoys, adores, fancies, is allergic]
+  enjoys, adores, fancies, is allergic, visits, visit, arrives, arrive, lands, land, comes, come,
+  leaves, wakes, starts, finishes, calls, rings, sees, see, notices, gets back, gets home]
 # Skipped between a lead and the person it introduces.
 person_modifiers: [my, the, our, your, his, her, their, little, big, baby, younger, older,
   grandma, grandpa, auntie, uncle, old, new]
@@ -953,7 +966,9 @@ use_spellings: {meself: myself, em: them, tmrw: tomorrow, tmw: tomorrow, w: with
   lil: little, "he'll": he will, "she'll": she will, "they'll": they will, "it'll": it will,
   "that'll": that will, "he'd": he would, "she'd": she would, "they'd": they would, "it'd":
   it would, "there'll": there will, "who'll": who will, "you'll": you will, "we'd": we would,
-  "hes": he is, "shes": she is, "theyre": they are, "youre": you are}
+  "hes": he is, "shes": she is, "theyre": they are, "youre": you are, tonite: tonight, nite:
+  night, thru: through, pls: please, plz: please, ppl: people, u: you, ur: your, gonna: going to,
+  wanna: want to, gotta: got to, k: okay, thx: thanks, ty: thank you}
 
 # --- What the voice listens for ---------------------------------------------------------
 # The voice grammar (assistant/voice/builder.py) is built from the templates and word lists above,

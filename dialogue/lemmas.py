@@ -81,6 +81,32 @@ def dictionary_word(word: str) -> bool:
     return bool(_dictionary_lemmas(word))
 
 
+@functools.cache
+def _spelling() -> Any:
+    """pyspellchecker over its bundled English list (160,000 words: rare ones too, "cruet",
+    "clopped"; not the common slips, "tomatos", "tonite"), one typing slip away at most."""
+    from spellchecker import SpellChecker
+
+    return SpellChecker(language="en", distance=1)
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def english_word(word: str) -> bool:
+    """Whether ``word`` is a word of English: the dictionary's, or the spelling list's. Only
+    what is no word may be read as a slip of another ("mope" is a word, "tomatos" is not)."""
+    return dictionary_word(word) or word in _spelling()
+
+
+@functools.lru_cache(maxsize=1 << 12)
+def one_slip_from(word: str) -> frozenset[str]:
+    """The words of English one typing slip from ``word`` (a letter added, dropped, changed
+    or two swapped), when ``word`` is no word itself: "tomatos" -> tomato, tomatoes."""
+    if english_word(word):
+        return frozenset()
+    found = _spelling().candidates(word) or ()
+    return frozenset(w[:-2] if w.endswith("'s") else w for w in found if w != word)
+
+
 def _own_lemma(word: str) -> bool:
     """Whether the word is a base form of its own in the dictionary ("bit", "left", "dice")."""
     return any(word in forms for forms in _dictionary_lemmas(word).values())

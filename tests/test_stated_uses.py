@@ -140,6 +140,32 @@ def sweep(language: Language) -> dict[str, object]:
     }
 
 
+def test_no_word_of_english_is_respelt_into_a_use(language, profiles):
+    """Section 5.5 ("never a different word that shares letters"): a typed slip is respelt
+    only when it is no word of English. Over every word of the system word list (Debian's
+    wamerican, over 60,000 words) and every object with uses: none is respelt into one of the
+    object's use words, so none is accepted as a use by its letters."""
+    if not WORD_LIST.exists():
+        pytest.skip(f"{WORD_LIST} missing: install Debian's wamerican (bash .ci/run setup)")
+    accountant = language.accountant
+    words = real_words()
+    assert len(words) >= MIN_WORDS
+    respelt: list[tuple[str, str, str]] = []
+    for obj in (o for o in profiles.catalogue.objects.values() if o.intended_uses):
+        vocab = accountant.matcher.phrases[obj.name]
+        use_words = {f for per_use in vocab.values() for p in per_use for w in p for f in _forms(w)}
+        out = accountant._typos(words, obj, frozenset())
+        respelt += [
+            (obj.name, a, b)
+            for a, b in zip(words, out, strict=True)
+            if a != b and b in use_words and not inflection_of(a, b)  # "plumbings": the same word
+        ]
+    assert respelt == [], respelt[:20]
+    # and the slips it is for are read
+    knife = profiles.catalogue.objects["kitchen knife"]
+    assert accountant._typos(["cuttin", "the", "tomatos"], knife, frozenset()) == ["cutting", "the", "tomato"]
+
+
 @pytest.fixture(scope="module")
 def swept(language):
     if not WORD_LIST.exists():
