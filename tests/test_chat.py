@@ -34,7 +34,8 @@ from textual.widgets import Input, RadioButton, Select, Tree
 from assistant.chat import COMMANDS, ChatApp, ChatLine, DecisionPanel, HelpScreen, ZoneGrid
 from assistant.chat import app as chat_app
 from assistant.cli import main
-from assistant.record.store import DB_NAME, Store, StoreError
+from assistant.record.errors import StoreError
+from assistant.record.store import DB_NAME, Store
 from assistant.scenarios.replay import Replayer
 from assistant.scenarios.transcript import load_transcript
 from assistant.voice.api import Availability, Voice, VoiceUnavailable

@@ -13,8 +13,9 @@ from datetime import datetime, timedelta
 
 import pytest
 
+from assistant.record.errors import StoreError
 from assistant.record.headfile import HEAD_SIZE
-from assistant.record.store import HEAD_NAME, Store, StoreError
+from assistant.record.store import HEAD_NAME, Store
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 

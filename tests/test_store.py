@@ -14,8 +14,9 @@ from pathlib import Path
 
 import pytest
 
+from assistant.record.errors import StoreError
 from assistant.record.export import session_transcript
-from assistant.record.store import Store, StoreError
+from assistant.record.store import Store
 from assistant.scenarios.replay import Replayer
 from assistant.scenarios.transcript import dump_transcript, reload
 from dialogue.manager import DialogueManager, Sensors

@@ -32,9 +32,9 @@ from policy.explain import GLOSSARY, GLOSSARY_SECTIONS, reviewer_explanation, wh
 from policy.memory import parse_duration
 
 from ..errors import InputError
+from ..record.errors import StoreError
 from ..record.export import session_transcript
 from ..record.files import write_output
-from ..record.store import StoreError
 from ..scenarios.transcript import dump_transcript
 from ..sensors import parse_adult, parse_feeling, parse_room, parse_speaker
 from .widgets import ADULT_VALUES

@@ -25,10 +25,11 @@ from policy.config import load_profiles
 
 from ..errors import EXIT_FAILED, EXIT_INVALID, EXIT_OK
 from ..record.bag import STORAGES, build_bag
+from ..record.errors import StoreError
 from ..record.export import session_transcript
 from ..record.files import write_output
 from ..record.report import render_html, render_markdown
-from ..record.store import SessionRecord, Store, StoreError, read_session
+from ..record.store import SessionRecord, Store, read_session
 from ..scenarios.transcript import dump_transcript
 from .parser import add_command, console, json_option, print_error
 

@@ -81,7 +81,8 @@ def cmd_serve(args: argparse.Namespace) -> int:
 
     from policy.config import load_profiles
 
-    from ..record.store import Store, StoreError
+    from ..record.errors import StoreError
+    from ..record.store import Store
     from ..serve.node import Node, NodeConfig
 
     robot = args.robot.strip("/")

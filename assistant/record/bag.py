@@ -55,6 +55,8 @@ from dialogue.understanding import Understanding, mention_words, set_aside_words
 from policy.decision import POLICY_TITLES
 from policy.explain import account_line, change_line, reviewer_explanation
 
+from .errors import StoreError
+
 if TYPE_CHECKING:
     from policy.decision import Decision
     from policy.emotion import EmotionGrid
@@ -82,12 +84,6 @@ BAG_VERSION = 8
 
 NODE_NAMESPACE = uuid.UUID("6f1d3a52-7c0e-5b8e-9a41-3e0c2b7d9f10")
 """uuid5 namespace of the tree's behaviour ids (see :func:`node_uuid`)."""
-
-
-def _store_error(message: str) -> Exception:
-    from .store import StoreError
-
-    return StoreError(message)
 
 
 TEMP_SUFFIX = ".bagtmp"
@@ -142,7 +138,7 @@ def _rename_noreplace(src: Path, dst: Path) -> None:
 
 
 def _bag_exists(path: Path) -> Exception:
-    return _store_error(f"{path} already exists; choose another directory (a bag is never overwritten)")
+    return StoreError(f"{path} already exists; choose another directory (a bag is never overwritten)")
 
 
 # --------------------------------------------------------------------------------------------
@@ -333,7 +329,7 @@ def bag_messages(
         try:
             when = bt.stamp(turn.clock)
         except ValueError as exc:
-            raise _store_error(f"turn {turn.seq} of session {record.id} cannot be bagged: {exc}") from exc
+            raise StoreError(f"turn {turn.seq} of session {record.id} cannot be bagged: {exc}") from exc
         ns = bt.nanoseconds(turn.clock)
         common = {"stamp": when, "session": record.id, "turn": turn.seq}
         reading = utterance_fields(turn.understanding)
@@ -355,7 +351,7 @@ def bag_messages(
             signature = tree_signature(nodes)
             tree = bt.behaviour_tree_msg(nodes, stamp=when, changed=signature != previous_tree, count=ticks)
         except ValueError as exc:
-            raise _store_error(
+            raise StoreError(
                 f"turn {turn.seq} of session {record.id}: its decision trace is not a tree ({exc})"
             ) from exc
         previous_tree = signature
@@ -457,7 +453,7 @@ def build_bag(
         raise _bag_exists(target)
     parent = target.parent
     if not parent.is_dir():
-        raise _store_error(f"the folder {parent} does not exist; create it first")
+        raise StoreError(f"the folder {parent} does not exist; create it first")
 
     from rosbags.rosbag2 import StoragePlugin, Writer
 
@@ -495,12 +491,10 @@ def build_bag(
     except BaseException as exc:
         if tmp is not None:
             shutil.rmtree(tmp, ignore_errors=True)
-        from .store import StoreError
-
         if isinstance(exc, StoreError) or not isinstance(exc, Exception):
             raise
         if isinstance(exc, OSError | sqlite3.Error) or type(exc).__module__.startswith("rosbags"):
-            raise _store_error(_write_failed(target, exc)) from exc
+            raise StoreError(_write_failed(target, exc)) from exc
         raise
     finally:
         if tmp is not None:
@@ -540,9 +534,9 @@ def bag_after_session(
     try:
         bags.mkdir(parents=True, exist_ok=True, mode=0o700)
     except OSError as exc:
-        raise _store_error(f"cannot create the bag folder {bags}: {exc.strerror or exc}") from exc
+        raise StoreError(f"cannot create the bag folder {bags}: {exc.strerror or exc}") from exc
     if not bags.is_dir():
-        raise _store_error(f"{bags} is not a directory")
+        raise StoreError(f"{bags} is not a directory")
     for n in itertools.count(1):
         target = bags / (record.id if n == 1 else f"{record.id}-{n}")
         if target.exists() or target.is_symlink():

@@ -6,7 +6,7 @@ import os
 import tempfile
 from pathlib import Path
 
-from .store import StoreError
+from .errors import StoreError
 
 
 def write_output(path: str | Path, text: str, *, force: bool = False) -> Path:

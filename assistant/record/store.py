@@ -54,6 +54,7 @@ from policy.household import Household
 from policy.memory import CooldownState, Timer
 
 from .checkpoint import BACKSTOP_PAGES, Checkpointer
+from .errors import INSPECT, RecordMissing, RecordUnreadable, StoreError, db_message, decode_json
 from .headfile import HeadFile
 
 if TYPE_CHECKING:
@@ -73,23 +74,10 @@ ADMIN_LOCK = timedelta(minutes=15)
 """How long the lock holds (wall clock)."""
 HEAD_PATTERN = re.compile(r"record[._ -]?head[\s:=\"'`]{0,40}(?:<code>)?(\d+):([0-9a-f]{64})", re.IGNORECASE)
 """How a published head reads in a bag's metadata, an export and a report: ``record_head 12:<sha256>``."""
-INSPECT = "inspect it with `arbor audit verify`"
 SYNC_MODES = ("normal", "full")
 """``ARBOR_SYNC``: ``full`` (the default: the record is durable, as the architecture asks)
 survives an OS crash or a power cut too, flushing to the disk with every commit; ``normal``
 survives the process being killed at any moment, and is faster (see :meth:`Store.__init__`)."""
-
-
-class StoreError(Exception):
-    """The session record cannot be used as asked; the message says why (CLI exit 2)."""
-
-
-class RecordMissing(StoreError):
-    """A read-only command found no record where it looked (nothing was created)."""
-
-
-class RecordUnreadable(StoreError):
-    """A row of the record does not decode (invalid JSON, a trace missing fields)."""
 
 
 def default_data_dir() -> Path:
@@ -371,15 +359,6 @@ def _difference(derived: CooldownState | None, cached: CooldownState | None) -> 
     return "; ".join(parts) or "the stored copy named another last object"
 
 
-def _decode(text: Any, where: str, path: Path) -> Any:
-    try:
-        return json.loads(text) if text is not None else None
-    except (TypeError, ValueError) as exc:
-        raise RecordUnreadable(
-            f"{path}: {where} is not valid JSON ({exc}); the record was edited or damaged, {INSPECT}"
-        ) from exc
-
-
 def _state(data: Any, where: str, path: Path) -> CooldownState:
     try:
         state = CooldownState.from_dict(data)
@@ -521,7 +500,7 @@ class Store:
             if "turns" in tables and create:
                 self._add_later_columns(db)
         except sqlite3.DatabaseError as exc:
-            raise StoreError(_db_message(self.path, exc)) from exc
+            raise StoreError(db_message(self.path, exc)) from exc
         return db
 
     def _create_schema(self, db: sqlite_utils.Database) -> None:
@@ -751,7 +730,7 @@ class Store:
                 if self._checkpointer is not None:
                     self._checkpointer.committed()
         except sqlite3.DatabaseError as exc:
-            raise StoreError(_db_message(self.path, exc)) from exc
+            raise StoreError(db_message(self.path, exc)) from exc
         except OSError as exc:
             raise StoreError(
                 f"could not write the head file {self.head_path}: {exc.strerror or exc}; nothing was recorded"
@@ -983,7 +962,7 @@ class Store:
             "select at, body from events where kind = 'admin' and household = ? order by chain_seq",
             [household],
         ).fetchall():
-            data = _decode(body, "an admin row", self.path)
+            data = decode_json(body, "an admin row", self.path)
             if not isinstance(data, dict) or data.get("speaker") != speaker:
                 continue
             outcome = data.get("outcome")
@@ -1007,7 +986,7 @@ class Store:
         ).fetchall()
         return {
             r: _state(
-                _decode(s, f"the memory row of {r!r}", self.path), f"the memory row of {r!r}", self.path
+                decode_json(s, f"the memory row of {r!r}", self.path), f"the memory row of {r!r}", self.path
             )
             for r, s in rows
         }
@@ -1029,7 +1008,7 @@ class Store:
         memories: dict[str, CooldownState] = {}
         for _, kind, row_id, text in rows:
             where = f"{kind} {row_id}"
-            data = _decode(text, where, self.path)
+            data = decode_json(text, where, self.path)
             states = data.get("states") if kind == "memory" and isinstance(data, dict) else data
             if not isinstance(states, dict):
                 raise RecordUnreadable(f"{self.path}: {where} holds no cool-down states; {INSPECT}")
@@ -1160,11 +1139,11 @@ class Store:
         ).fetchall():
             where = f"turn {row[0]}"
             try:
-                trace = _decode(row[9], f"the trace of decision {row[11]}", self.path)
+                trace = decode_json(row[9], f"the trace of decision {row[11]}", self.path)
                 decision = Decision.from_dict(trace) if trace else None
-                sensors = _sensors_from(_decode(row[5], f"the sensors of {where}", self.path))
+                sensors = _sensors_from(decode_json(row[5], f"the sensors of {where}", self.path))
                 clock = datetime.fromisoformat(row[2])
-                reading = _decode(row[12], f"the understanding of {where}", self.path)
+                reading = decode_json(row[12], f"the understanding of {where}", self.path)
                 understanding = Understanding.from_dict(reading) if reading is not None else None
             except RecordUnreadable:
                 raise
@@ -1190,7 +1169,7 @@ class Store:
                     understanding=understanding,
                 )
             )
-        at_start = _decode(
+        at_start = decode_json(
             s["memory_at_start"] or "{}", f"the memory at the start of session {sid}", self.path
         )
         try:
@@ -1232,8 +1211,8 @@ class Store:
                 out[int(row[1])] = HelpAlert(
                     speaker=row[2],
                     reason=AlertReason(row[3]),
-                    contacts=tuple(_decode(row[4], f"the contacts of {where}", self.path)),
-                    contact_names=tuple(_decode(row[5], f"the contact names of {where}", self.path)),
+                    contacts=tuple(decode_json(row[4], f"the contacts of {where}", self.path)),
+                    contact_names=tuple(decode_json(row[5], f"the contact names of {where}", self.path)),
                     words=row[6] or "",
                     help_line=row[7] or "",
                 )
@@ -1531,16 +1510,3 @@ def _select_list(conn: sqlite3.Connection, table: str, columns: tuple[str, ...])
 
 def _table_names(conn: sqlite3.Connection) -> set[str]:
     return {r[0] for r in conn.execute("select name from sqlite_master where type = 'table'")}
-
-
-def _db_message(path: Path, exc: sqlite3.DatabaseError) -> str:
-    text = str(exc)
-    if "full" in text:
-        return f"the disk holding {path} is full; nothing was written, and what was recorded before is intact"
-    if "readonly" in text or "read-only" in text:
-        return f"{path} is read-only; nothing was written"
-    if "locked" in text:
-        return f"{path} is locked by another Arbor process; try again"
-    if "not a database" in text or "malformed" in text:
-        return f"{path} is damaged or not an Arbor database ({text})"
-    return f"{path}: {text}"

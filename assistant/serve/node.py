@@ -46,7 +46,8 @@ from policy.household import UNKNOWN, Household
 from ..errors import InputError
 from ..record import bagtypes as bt
 from ..record.bag import decision_fields, tree_nodes, tree_signature, utterance_fields
-from ..record.store import Store, StoreError
+from ..record.errors import StoreError
+from ..record.store import Store
 from ..sensors import parse_room
 from ..whatif import what_if
 from . import wire
