@@ -24,7 +24,8 @@ import pytest
 from assistant.chat.app import open_checked_record
 from assistant.cli import main
 from assistant.record.bag import bag_after_session
-from assistant.record.store import CHAINED, DB_NAME, GENESIS, HEAD_NAME, Store, _digest, chain_hash
+from assistant.record.chain import CHAINED, GENESIS, chain_hash, row_digest
+from assistant.record.store import DB_NAME, HEAD_NAME, Store
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 
@@ -133,7 +134,7 @@ def rechain(data: Path) -> None:
         for seq, kind, ref in conn.execute("select seq, kind, ref from chain order by seq").fetchall():
             table, columns = CHAINED[kind]
             row = conn.execute(f"select {', '.join(columns)} from {table} where id = ?", [ref]).fetchone()
-            digest = _digest(dict(zip(columns, row, strict=True)))
+            digest = row_digest(dict(zip(columns, row, strict=True)))
             digest_row = chain_hash(prev, {"seq": seq, "kind": kind, "ref": ref, "digest": digest})
             conn.execute(
                 "update chain set digest = ?, prev_hash = ?, hash = ? where seq = ?",

@@ -32,11 +32,9 @@ from __future__ import annotations
 
 import contextlib
 import fcntl
-import hashlib
 import itertools
 import json
 import os
-import re
 import sqlite3
 import uuid
 from dataclasses import asdict, dataclass, field
@@ -53,6 +51,17 @@ from policy.explain import reviewer_explanation
 from policy.household import Household
 from policy.memory import CooldownState, Timer
 
+from .chain import (
+    CHAINED,
+    GENESIS,
+    JSON_COLUMNS,
+    LATER_COLUMNS,
+    canonical,
+    chain_hash,
+    published_heads,
+    read_head,
+    row_digest,
+)
 from .checkpoint import BACKSTOP_PAGES, Checkpointer
 from .errors import INSPECT, RecordMissing, RecordUnreadable, StoreError, db_message, decode_json
 from .headfile import HeadFile
@@ -67,13 +76,10 @@ HEAD_NAME = "arbor.head"
 """The sidecar file that holds the chain head outside the database (next to ``arbor.db``)."""
 LOCK_NAME = "arbor.lock"
 """Held by a writer from its transaction's start until its head file is written."""
-GENESIS = "0" * 64
 ADMIN_TRIES = 5
 """Wrong PINs in a row after which a member's admin actions are locked."""
 ADMIN_LOCK = timedelta(minutes=15)
 """How long the lock holds (wall clock)."""
-HEAD_PATTERN = re.compile(r"record[._ -]?head[\s:=\"'`]{0,40}(?:<code>)?(\d+):([0-9a-f]{64})", re.IGNORECASE)
-"""How a published head reads in a bag's metadata, an export and a report: ``record_head 12:<sha256>``."""
 SYNC_MODES = ("normal", "full")
 """``ARBOR_SYNC``: ``full`` (the default: the record is durable, as the architecture asks)
 survives an OS crash or a power cut too, flushing to the disk with every commit; ``normal``
@@ -88,113 +94,6 @@ def default_data_dir() -> Path:
     from platformdirs import user_data_dir
 
     return Path(user_data_dir("arbor", appauthor=False))
-
-
-def _canonical(data: Any) -> str:
-    return json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
-
-
-def chain_hash(prev_hash: str, content: dict[str, Any]) -> str:
-    """sha256 over the previous hash and the row's canonical content."""
-    return hashlib.sha256((prev_hash + _canonical(content)).encode()).hexdigest()
-
-
-LATER_COLUMNS = frozenset({"understanding"})
-"""Chained columns added after records were first written with their table (a turn's
-understanding): a NULL one is left out of the row's digest, so a row written before the
-column existed still checks out; a value put in or taken out later changes the digest."""
-
-
-def _digest(content: dict[str, Any]) -> str:
-    """sha256 over a row's columns, sorted by name, each value typed and length-prefixed (as
-    unambiguous as canonical JSON, without escaping long traces: the audit reads every row)."""
-    h = hashlib.sha256()
-    for key in sorted(content):
-        value = content[key]
-        if value is None and key in LATER_COLUMNS:
-            continue
-        if value is None:
-            encoded = b"n"
-        elif isinstance(value, bool | int | float):
-            encoded = b"v" + repr(value).encode()
-        else:
-            encoded = b"s" + str(value).encode("utf-8", "surrogatepass")
-        name = key.encode()
-        h.update(b"%d:%s%d:%s" % (len(name), name, len(encoded), encoded))
-    return h.hexdigest()
-
-
-CHAINED: dict[str, tuple[str, tuple[str, ...]]] = {
-    "session": (
-        "sessions",
-        ("id", "household", "household_ref", "app", "started_at", "clock_start", "memory_at_start"),
-    ),
-    "turn": (
-        "turns",
-        (
-            "id",
-            "session_id",
-            "seq",
-            "clock",
-            "speaker",
-            "text",
-            "sensors",
-            "reply",
-            "kind",
-            "object",
-            "memory_changed",
-            "created_at",
-            "understanding",
-        ),
-    ),
-    "decision": (
-        "decisions",
-        (
-            "id",
-            "session_id",
-            "turn_id",
-            "verdict",
-            "object",
-            "requester",
-            "grp",
-            "zone",
-            "policy",
-            "asks",
-            "allowed_groups",
-            "reply",
-            "explanation",
-            "trace",
-        ),
-    ),
-    "event": ("events", ("id", "kind", "at", "household", "session_id", "body")),
-    "alert": (
-        "alerts",
-        (
-            "id",
-            "session_id",
-            "turn_id",
-            "clock",
-            "speaker",
-            "reason",
-            "contacts",
-            "contact_names",
-            "words",
-            "help_line",
-        ),
-    ),
-}
-"""Every chained kind of row: its table and the columns its chain entry covers (all but the
-chain position itself, a decision's copy of its hash and a session's end, itself an event)."""
-
-
-JSON_COLUMNS = {
-    "session": ("household_ref", "memory_at_start"),
-    "turn": ("sensors", "memory_changed", "understanding"),
-    "decision": ("allowed_groups", "trace"),
-    "event": ("body",),
-    "alert": ("contacts", "contact_names"),
-}
-"""The chained columns that hold JSON (a row whose JSON no longer decodes is reported as such)."""
 
 
 @dataclass(frozen=True)
@@ -370,18 +269,6 @@ def _state(data: Any, where: str, path: Path) -> CooldownState:
         raise RecordUnreadable(
             f"{path}: {where} is not a cool-down memory ({exc}); the record was edited or damaged, {INSPECT}"
         ) from exc
-
-
-def published_heads(path: str | Path) -> list[tuple[int, str]]:
-    """The record heads a bag (its ``metadata.yaml``), an export or a report names."""
-    path = Path(path)
-    if path.is_dir():
-        path = path / "metadata.yaml"
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise StoreError(f"cannot read {path}: {exc.strerror or exc}") from exc
-    return [(int(n), h) for n, h in HEAD_PATTERN.findall(text)]
 
 
 class Store:
@@ -651,12 +538,7 @@ class Store:
 
     def head(self) -> tuple[int, str]:
         """The chain's length and head hash as the database holds them."""
-        meta = dict(
-            self.conn.execute(
-                "select key, value from arbor_meta where key in ('chain_head', 'chain_length')"
-            ).fetchall()
-        )
-        return int(meta.get("chain_length", 0)), meta.get("chain_head", GENESIS)
+        return read_head(self.conn)
 
     def head_token(self) -> str:
         """The head as published in bags, exports and reports: ``L:hash``."""
@@ -674,7 +556,7 @@ class Store:
             "seq": seq,
             "kind": kind,
             "ref": ref,
-            "digest": _digest({c: content.get(c) for c in columns}),
+            "digest": row_digest({c: content.get(c) for c in columns}),
         }
         digest = chain_hash(head, entry)
         self.conn.execute(
@@ -808,7 +690,7 @@ class Store:
             "at": datetime.now().isoformat(timespec="milliseconds"),
             "household": household,
             "session_id": session_id,
-            "body": _canonical(body),
+            "body": canonical(body),
         }
         return self._insert("event", row)
 
@@ -870,9 +752,9 @@ class Store:
                     "reply": turn.reply,
                     "kind": turn.kind,
                     "object": turn.object,
-                    "memory_changed": _canonical(changed) if changed else None,
+                    "memory_changed": canonical(changed) if changed else None,
                     "created_at": datetime.now().isoformat(timespec="milliseconds"),
-                    "understanding": _canonical(u.to_dict()) if (u := turn.understanding) else None,
+                    "understanding": canonical(u.to_dict()) if (u := turn.understanding) else None,
                 },
             )
             d = turn.decision if turn.kind in ("request", "answer") else None
@@ -900,7 +782,7 @@ class Store:
             "allowed_groups": json.dumps(list(d.allowed_groups)),
             "reply": reply,
             "explanation": reviewer_explanation(d),
-            "trace": _canonical(d.to_dict()),
+            "trace": canonical(d.to_dict()),
         }
         row = self._insert("decision", content)
         self.conn.execute("update decisions set hash = ? where id = ?", [row["hash"], row["id"]])
@@ -1275,7 +1157,7 @@ class Store:
                 problem(where, f"was deleted from the {table} table")
                 continue
             content = dict(zip(columns, found[:-1], strict=True))
-            if _digest(content) != digest:
+            if row_digest(content) != digest:
                 problem(where, "was changed after it was recorded")
                 for column in JSON_COLUMNS.get(kind, ()):
                     try:
