@@ -33,7 +33,8 @@ from assistant.record import bag as bagmod
 from assistant.record import bagtypes as bt
 from assistant.record.bag import bag_after_session, build_bag, node_uuid
 from assistant.record.errors import StoreError
-from assistant.record.store import DB_NAME, SessionRecord, Store
+from assistant.record.schema import DB_NAME
+from assistant.record.store import SessionRecord, Store
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 from policy.decision import POLICY_TITLES, would

@@ -35,7 +35,8 @@ from assistant.chat import COMMANDS, ChatApp, ChatLine, DecisionPanel, HelpScree
 from assistant.chat import app as chat_app
 from assistant.cli import main
 from assistant.record.errors import StoreError
-from assistant.record.store import DB_NAME, Store
+from assistant.record.schema import DB_NAME
+from assistant.record.store import Store
 from assistant.scenarios.replay import Replayer
 from assistant.scenarios.transcript import load_transcript
 from assistant.voice.api import Availability, Voice, VoiceUnavailable

@@ -14,7 +14,8 @@ from pathlib import Path
 import pytest
 
 from assistant.cli import main
-from assistant.record.store import DB_NAME, HEAD_NAME, Store
+from assistant.record.schema import DB_NAME, HEAD_NAME
+from assistant.record.store import Store
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 

@@ -15,7 +15,8 @@ import pytest
 
 from assistant.record.errors import StoreError
 from assistant.record.headfile import HEAD_SIZE
-from assistant.record.store import HEAD_NAME, Store
+from assistant.record.schema import HEAD_NAME
+from assistant.record.store import Store
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 

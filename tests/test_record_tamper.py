@@ -25,7 +25,8 @@ from assistant.chat.app import open_checked_record
 from assistant.cli import main
 from assistant.record.bag import bag_after_session
 from assistant.record.chain import CHAINED, GENESIS, chain_hash, row_digest
-from assistant.record.store import DB_NAME, HEAD_NAME, Store
+from assistant.record.schema import DB_NAME, HEAD_NAME
+from assistant.record.store import Store
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 

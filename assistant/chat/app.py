@@ -46,7 +46,8 @@ from policy.memory import CooldownState, format_duration, parse_duration
 from ..errors import EXIT_FAILED, EXIT_INVALID
 from ..record.bag import bag_after_session, clean_stale_temps
 from ..record.errors import StoreError
-from ..record.store import DB_NAME, Store, default_data_dir, move_aside, salvage
+from ..record.schema import DB_NAME
+from ..record.store import Store, default_data_dir, move_aside, salvage
 from ..voice.api import Voice, VoiceUnavailable
 from .banner import AlertBanner
 from .commands import HelpScreen, SlashCommands, palette_commands

@@ -31,7 +31,6 @@ Example::
 from __future__ import annotations
 
 import contextlib
-import fcntl
 import itertools
 import json
 import os
@@ -55,7 +54,6 @@ from .chain import (
     CHAINED,
     GENESIS,
     JSON_COLUMNS,
-    LATER_COLUMNS,
     canonical,
     chain_hash,
     published_heads,
@@ -65,17 +63,23 @@ from .chain import (
 from .checkpoint import BACKSTOP_PAGES, Checkpointer
 from .errors import INSPECT, RecordMissing, RecordUnreadable, StoreError, db_message, decode_json
 from .headfile import HeadFile
+from .lock import WriteLock, reading_head
+from .schema import (
+    APP_ID,
+    DB_NAME,
+    HEAD_NAME,
+    add_later_columns,
+    check_record,
+    column_names,
+    create_alerts,
+    create_schema,
+    select_list,
+    table_names,
+)
 
 if TYPE_CHECKING:
     import sqlite_utils
 
-SCHEMA_VERSION = 2
-APP_ID = "arbor-session-record"
-DB_NAME = "arbor.db"
-HEAD_NAME = "arbor.head"
-"""The sidecar file that holds the chain head outside the database (next to ``arbor.db``)."""
-LOCK_NAME = "arbor.lock"
-"""Held by a writer from its transaction's start until its head file is written."""
 ADMIN_TRIES = 5
 """Wrong PINs in a row after which a member's admin actions are locked."""
 ADMIN_LOCK = timedelta(minutes=15)
@@ -295,7 +299,7 @@ class Store:
         self.last_decision: dict[str, Any] | None = None
         """The decision row the last :meth:`record_turn` stored, with its chain ``hash`` (None:
         the turn had no decision), so a caller need not read it back or compute it again."""
-        self._lock_fd: int | None = None
+        self._lock = WriteLock(self.path)
         self._checkpointer: Checkpointer | None = None
         self.conn = self._connect(create)
         """The connection every read goes through (standard ``sqlite3``)."""
@@ -346,7 +350,7 @@ class Store:
         try:
             # Statements are prepared once and kept (the write path runs a dozen a turn).
             db = self.conn = sqlite3.connect(str(self.path), timeout=10, cached_statements=256)
-            tables = _table_names(db)
+            tables = table_names(db)
         except sqlite3.DatabaseError as exc:
             raise StoreError(f"{self.path} is not an Arbor database (damaged or not SQLite: {exc})") from exc
         if existed and tables and "arbor_meta" not in tables:
@@ -354,167 +358,25 @@ class Store:
         if not tables and not create:
             raise RecordMissing(f"{self.path} is empty: it is not an Arbor session record")
         if "arbor_meta" in tables:
-            try:
-                meta = dict(db.execute("select key, value from arbor_meta").fetchall())
-                check = db.execute("PRAGMA quick_check").fetchone()
-            except sqlite3.DatabaseError as exc:
-                raise StoreError(f"{self.path} is damaged ({exc}); Arbor leaves it as it is") from exc
-            if meta.get("app") != APP_ID:
-                raise StoreError(f"{self.path} is not an Arbor session record")
-            if not check or check[0] != "ok":
-                raise StoreError(
-                    f"{self.path} is damaged (quick_check: {check and check[0]}); Arbor leaves it as it is"
-                )
-            if meta.get("schema_version") != str(SCHEMA_VERSION):
-                raise StoreError(
-                    f"{self.path} is a record of schema {meta.get('schema_version')}, written before "
-                    f"the whole record was chained; this Arbor reads schema {SCHEMA_VERSION} only. "
-                    "Start afresh with `arbor chat --new-record` (the old record is moved aside, not deleted)"
-                )
+            check_record(db, self.path)
         try:
             db.execute("PRAGMA journal_mode=WAL")
             db.execute(f"PRAGMA synchronous={self.sync.upper()}")
             db.execute("PRAGMA foreign_keys=ON")
             if "arbor_meta" not in tables:
-                with self._locked():  # two processes starting on a new record make it once
-                    if "arbor_meta" not in _table_names(db):
-                        self._create_schema(self.db)
+                with self._lock.held():  # two processes starting on a new record make it once
+                    if "arbor_meta" not in table_names(db):
+                        create_schema(self.db)
             elif "alerts" not in tables and create:
-                with self._locked():  # a schema-2 record made before alerts were kept: add the table
-                    if "alerts" not in _table_names(db):
+                with self._lock.held():  # a schema-2 record made before alerts were kept: add the table
+                    if "alerts" not in table_names(db):
                         with self.db.atomic():
-                            self._create_alerts(self.db)
+                            create_alerts(self.db)
             if "turns" in tables and create:
-                self._add_later_columns(db)
+                add_later_columns(db, self._lock)
         except sqlite3.DatabaseError as exc:
             raise StoreError(db_message(self.path, exc)) from exc
         return db
-
-    def _create_schema(self, db: sqlite_utils.Database) -> None:
-        with db.atomic():
-            db["arbor_meta"].create({"key": str, "value": str}, pk="key")
-            db["arbor_meta"].insert_all(
-                [
-                    {"key": "app", "value": APP_ID},
-                    {"key": "schema_version", "value": str(SCHEMA_VERSION)},
-                    {"key": "chain_head", "value": GENESIS},
-                    {"key": "chain_length", "value": "0"},
-                ]
-            )
-            db["chain"].create(
-                {"seq": int, "kind": str, "ref": str, "digest": str, "prev_hash": str, "hash": str},
-                pk="seq",
-                not_null={"kind", "ref", "digest", "prev_hash", "hash"},
-            )
-            db["sessions"].create(
-                {
-                    "id": str,
-                    "household": str,
-                    "household_ref": str,
-                    "app": str,
-                    "started_at": str,
-                    "ended_at": str,
-                    "clock_start": str,
-                    "memory_at_start": str,
-                    "chain_seq": int,
-                },
-                pk="id",
-            )
-            db["turns"].create(
-                {
-                    "id": int,
-                    "session_id": str,
-                    "seq": int,
-                    "clock": str,
-                    "speaker": str,
-                    "text": str,
-                    "sensors": str,
-                    "reply": str,
-                    "kind": str,
-                    "object": str,
-                    "memory_changed": str,
-                    "created_at": str,
-                    "chain_seq": int,
-                    "understanding": str,
-                },
-                pk="id",
-                foreign_keys=[("session_id", "sessions", "id")],
-                not_null={"session_id", "seq", "clock", "text", "reply", "kind"},
-            )
-            db["turns"].create_index(["session_id", "seq"], unique=True)
-            db["decisions"].create(
-                {
-                    "id": int,
-                    "chain_seq": int,
-                    "session_id": str,
-                    "turn_id": int,
-                    "verdict": str,
-                    "object": str,
-                    "requester": str,
-                    "grp": str,
-                    "zone": str,
-                    "policy": str,
-                    "asks": str,
-                    "allowed_groups": str,
-                    "reply": str,
-                    "explanation": str,
-                    "trace": str,
-                    "hash": str,
-                },
-                pk="id",
-                foreign_keys=[("session_id", "sessions", "id"), ("turn_id", "turns", "id")],
-            )
-            db["events"].create(
-                {
-                    "id": int,
-                    "kind": str,
-                    "at": str,
-                    "household": str,
-                    "session_id": str,
-                    "body": str,
-                    "chain_seq": int,
-                },
-                pk="id",
-            )
-            db["events"].create_index(["kind", "household"])
-            db["memory"].create(
-                {"household": str, "requester": str, "state": str, "updated_at": str},
-                pk=("household", "requester"),
-            )
-            self._create_alerts(db)
-
-    def _add_later_columns(self, db: sqlite3.Connection) -> None:
-        """A schema-2 record made before turns kept their understanding: add the column (its
-        old rows stay NULL, and their digests leave it out: :data:`LATER_COLUMNS`)."""
-        if "understanding" in _column_names(db, "turns"):
-            return
-        with self._locked():
-            if "understanding" not in _column_names(db, "turns"):
-                with db:
-                    db.execute("alter table turns add column understanding text")
-
-    @staticmethod
-    def _create_alerts(db: sqlite_utils.Database) -> None:
-        """The help alerts (section 8): one chained row per alert, beside the turn that raised it."""
-        db["alerts"].create(
-            {
-                "id": int,
-                "session_id": str,
-                "turn_id": int,
-                "clock": str,
-                "speaker": str,
-                "reason": str,
-                "contacts": str,
-                "contact_names": str,
-                "words": str,
-                "help_line": str,
-                "chain_seq": int,
-            },
-            pk="id",
-            foreign_keys=[("session_id", "sessions", "id"), ("turn_id", "turns", "id")],
-            not_null={"session_id", "turn_id", "clock", "reason"},
-        )
-        db["alerts"].create_index(["session_id"])
 
     def checkpoint_in_background(self) -> None:
         """Checkpoint the WAL from a thread from now on, not in the commit that fills it
@@ -530,9 +392,7 @@ class Store:
             self._checkpointer = None
         self.conn.close()
         self._head_file.close()
-        if self._lock_fd is not None:
-            os.close(self._lock_fd)
-            self._lock_fd = None
+        self._lock.close()
 
     # --- the chain ---------------------------------------------------------------------
 
@@ -586,7 +446,7 @@ class Store:
         written), so the chain never forks and the head file never goes back."""
         conn = self.conn
         try:
-            with self._locked():
+            with self._lock.held():
                 conn.execute("BEGIN IMMEDIATE")
                 try:
                     before = self._head = self.head()
@@ -618,32 +478,6 @@ class Store:
                 f"could not write the head file {self.head_path}: {exc.strerror or exc}; nothing was recorded"
             ) from exc
         return result
-
-    @contextlib.contextmanager
-    def _locked(self):
-        """Hold ``arbor.lock`` (beside the database) for one write and its head file."""
-        if self._lock_fd is None:
-            self._lock_fd = os.open(self.path.with_name(LOCK_NAME), os.O_CREAT | os.O_RDWR, 0o600)
-        fcntl.flock(self._lock_fd, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(self._lock_fd, fcntl.LOCK_UN)
-
-    @contextlib.contextmanager
-    def _reading_head(self):
-        """Hold ``arbor.lock`` shared while the head file is read, so no write is under way
-        (it is rewritten in place); without a lock file (nothing wrote here) nothing is made."""
-        try:
-            fd = os.open(self.path.with_name(LOCK_NAME), os.O_RDONLY)
-        except OSError:
-            yield
-            return
-        try:
-            fcntl.flock(fd, fcntl.LOCK_SH)
-            yield
-        finally:
-            os.close(fd)
 
     def _insert(self, kind: str, row: dict[str, Any]) -> dict[str, Any]:
         """Insert a chained row (its values as stored: text, numbers, None) and chain it."""
@@ -1008,7 +842,7 @@ class Store:
         found = self.conn.execute("select * from sessions where id = ?", [sid])
         s = dict(zip([c[0] for c in found.description], found.fetchone(), strict=True))
         alerts = self._alerts_of(sid)
-        understood = "t.understanding" if "understanding" in _column_names(self.conn, "turns") else "null"
+        understood = "t.understanding" if "understanding" in column_names(self.conn, "turns") else "null"
         turns = []
         for row in self.conn.execute(
             f"""
@@ -1076,7 +910,7 @@ class Store:
         )
 
     def _tables(self) -> set[str]:
-        return _table_names(self.conn)
+        return table_names(self.conn)
 
     def _alerts_of(self, session_id: str) -> dict[int, HelpAlert]:
         """The session's help alerts by the id of the turn that raised each."""
@@ -1128,7 +962,7 @@ class Store:
                 str(r[0]): r
                 for r in (
                     self.conn.execute(
-                        f"select {_select_list(self.conn, table, columns)}, chain_seq from {table}"
+                        f"select {select_list(self.conn, table, columns)}, chain_seq from {table}"
                     ).fetchall()
                     if table in present
                     else ()  # a record made before alerts were kept has no alerts table
@@ -1219,7 +1053,7 @@ class Store:
                 )
             return
         try:
-            with self._reading_head():
+            with reading_head(self.path):
                 data = json.loads(self.head_path.read_text(encoding="utf-8"))
             heads = [(int(data["length"]), str(data["head"]))]
             if data.get("pending_from"):
@@ -1378,17 +1212,3 @@ def read_session(data_dir: str | Path | None, ref: str) -> SessionRecord:
         raise StoreError(f"session '{ref}' in {db} cannot be read: {exc!r}") from exc
     finally:
         store.close()
-
-
-def _column_names(conn: sqlite3.Connection, table: str) -> set[str]:
-    return {row[1] for row in conn.execute(f"pragma table_info({table})").fetchall()}
-
-
-def _select_list(conn: sqlite3.Connection, table: str, columns: tuple[str, ...]) -> str:
-    """The columns to select, NULL for a later column a record made before it does not have."""
-    present = _column_names(conn, table)
-    return ", ".join(c if c in present or c not in LATER_COLUMNS else f"null as {c}" for c in columns)
-
-
-def _table_names(conn: sqlite3.Connection) -> set[str]:
-    return {r[0] for r in conn.execute("select name from sqlite_master where type = 'table'")}
