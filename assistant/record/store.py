@@ -48,7 +48,7 @@ from dialogue.understanding import Understanding
 from policy.decision import Decision
 from policy.explain import reviewer_explanation
 from policy.household import Household
-from policy.memory import CooldownState, Timer
+from policy.memory import CooldownState
 
 from .chain import (
     CHAINED,
@@ -64,6 +64,15 @@ from .checkpoint import BACKSTOP_PAGES, Checkpointer
 from .errors import INSPECT, RecordMissing, RecordUnreadable, StoreError, db_message, decode_json
 from .headfile import HeadFile
 from .lock import WriteLock, reading_head
+from .memory import (
+    MemoryCheck,
+    compare_memories,
+    decode_state,
+    derive_memories,
+    difference,
+    read_cached_memories,
+    stricter,
+)
 from .schema import (
     APP_ID,
     DB_NAME,
@@ -204,75 +213,12 @@ class AuditReport:
         }
 
 
-@dataclass(frozen=True)
-class MemoryCheck:
-    """The cool-down memory as a chat starts: derived from the chain, checked against the cache."""
-
-    memories: dict[str, CooldownState]
-    notes: tuple[str, ...] = ()
-    """Plain-words notes, one per requester whose stored copy disagreed (the stricter holds)."""
-
-
 def _sensors_dict(s: Sensors) -> dict[str, Any]:
     return asdict(s)
 
 
 def _sensors_from(data: dict[str, Any]) -> Sensors:
     return Sensors(**{k: data.get(k) for k in Sensors.__dataclass_fields__ if k in data})
-
-
-def _cover(a: Timer | None, b: Timer | None) -> Timer | None:
-    if a is None or b is None:
-        return a or b
-    obj = a.object if a.until >= b.until else b.object
-    return Timer(min(a.started, b.started), max(a.until, b.until), obj)
-
-
-def stricter(a: CooldownState | None, b: CooldownState | None) -> CooldownState:
-    """A memory at least as strict as both: each timer covers both copies' spans."""
-    if a is None or b is None:
-        return a or b or CooldownState()
-    return CooldownState(
-        a.last_object or b.last_object, _cover(a.danger, b.danger), _cover(a.mind_altering, b.mind_altering)
-    )
-
-
-TIMER_WORDS = {"danger": "dangerous-object", "mind_altering": "mind-altering"}
-
-
-def _difference(derived: CooldownState | None, cached: CooldownState | None) -> str:
-    """What differs, in plain words (the stored copy against the record)."""
-    if cached is None:
-        return "the stored copy was missing"
-    if derived is None:
-        return "the stored copy holds cool-downs the record never started"
-    parts = []
-    for kind, words in TIMER_WORDS.items():
-        d, c = getattr(derived, kind), getattr(cached, kind)
-        if d == c:
-            continue
-        if c is None:
-            parts.append(f"the stored copy had no {words} cool-down")
-        elif d is None:
-            parts.append(f"the stored copy had a {words} cool-down the record never started")
-        elif c.until < d.until or c.started > d.started:
-            parts.append(f"the stored copy's {words} cool-down was shorter")
-        else:
-            parts.append(f"the stored copy's {words} cool-down was longer")
-    return "; ".join(parts) or "the stored copy named another last object"
-
-
-def _state(data: Any, where: str, path: Path) -> CooldownState:
-    try:
-        state = CooldownState.from_dict(data)
-        for timer in (state.danger, state.mind_altering):
-            if timer is not None and (timer.started.tzinfo or timer.until.tzinfo):
-                raise ValueError("a timer with a time zone")
-        return state
-    except (AttributeError, KeyError, TypeError, ValueError) as exc:
-        raise RecordUnreadable(
-            f"{path}: {where} is not a cool-down memory ({exc}); the record was edited or damaged, {INSPECT}"
-        ) from exc
 
 
 class Store:
@@ -697,58 +643,11 @@ class Store:
 
     def cached_memories(self, household: str) -> dict[str, CooldownState]:
         """The memory table's copy for the household (a cache of :meth:`derived_memories`)."""
-        rows = self.conn.execute(
-            "select requester, state from memory where household = ?", [household]
-        ).fetchall()
-        return {
-            r: _state(
-                decode_json(s, f"the memory row of {r!r}", self.path), f"the memory row of {r!r}", self.path
-            )
-            for r, s in rows
-        }
+        return read_cached_memories(self.conn, self.path, household)
 
     def derived_memories(self, household: str) -> dict[str, CooldownState]:
         """The household's cool-down memory as the chained turns and memory rows make it."""
-        rows = self.conn.execute(
-            """
-            select t.chain_seq, 'turn', t.id, t.memory_changed from turns t
-              join sessions s on s.id = t.session_id
-              where s.household = ? and t.memory_changed is not null
-            union all
-            select e.chain_seq, 'memory', e.id, e.body from events e
-              where e.kind = 'memory' and e.household = ?
-            order by 1
-            """,
-            [household, household],
-        ).fetchall()
-        memories: dict[str, CooldownState] = {}
-        for _, kind, row_id, text in rows:
-            where = f"{kind} {row_id}"
-            data = decode_json(text, where, self.path)
-            states = data.get("states") if kind == "memory" and isinstance(data, dict) else data
-            if not isinstance(states, dict):
-                raise RecordUnreadable(f"{self.path}: {where} holds no cool-down states; {INSPECT}")
-            for requester, state in states.items():
-                memories[requester] = _state(state, where, self.path)
-        return memories
-
-    def _compare(
-        self, household: str
-    ) -> tuple[dict[str, CooldownState], dict[str, CooldownState], list[str]]:
-        derived, cached = self.derived_memories(household), self.cached_memories(household)
-        merged: dict[str, CooldownState] = {}
-        differing: list[str] = []
-        for requester in sorted(set(derived) | set(cached)):
-            d, c = derived.get(requester), cached.get(requester)
-            try:
-                merged[requester] = d if d == c else stricter(d, c)
-            except TypeError as exc:
-                raise RecordUnreadable(
-                    f"{self.path}: the memory row of {requester!r}: {exc}; {INSPECT}"
-                ) from exc
-            if d != c:
-                differing.append(requester)
-        return derived, cached, differing
+        return derive_memories(self.conn, self.path, household)
 
     def check_memory(self, household: Household | str) -> MemoryCheck:
         """The memory a chat starts from: derived from the chain and checked against the cache.
@@ -756,7 +655,7 @@ class Store:
         Where the two disagree the stricter holds, a chained memory row records it (so the
         record derives the stricter memory from then on), and the notes say so in plain words."""
         name = household if isinstance(household, str) else household.name
-        derived, cached, differing = self._compare(name)
+        derived, cached, differing = compare_memories(self.conn, self.path, name)
         if not differing:
             return MemoryCheck(derived)
         merged = dict(derived)
@@ -767,7 +666,7 @@ class Store:
             merged[requester] = changed[requester] = stricter(d, c)
             notes.append(
                 f"The stored cool-down memory of {requester} did not match the record "
-                f"({_difference(d, c)}); the stricter of the two holds, and this is noted in the record."
+                f"({difference(d, c)}); the stricter of the two holds, and this is noted in the record."
             )
         self.record_memory(
             name,
@@ -889,7 +788,7 @@ class Store:
             s["memory_at_start"] or "{}", f"the memory at the start of session {sid}", self.path
         )
         try:
-            memory = {k: _state(v, f"session {sid}", self.path) for k, v in dict(at_start).items()}
+            memory = {k: decode_state(v, f"session {sid}", self.path) for k, v in dict(at_start).items()}
             household_ref = json.loads(s["household_ref"])
             clock_start = datetime.fromisoformat(s["clock_start"])
         except RecordUnreadable:
@@ -1086,7 +985,7 @@ class Store:
         }
         for name in sorted(n for n in names if n is not None):
             try:
-                derived, cached, differing = self._compare(name)
+                derived, cached, differing = compare_memories(self.conn, self.path, name)
             except StoreError as exc:
                 problem(f"memory of {name}", str(exc), "unreadable")
                 continue
@@ -1094,7 +993,7 @@ class Store:
                 problem(
                     f"memory of {name}",
                     f"the stored cool-down memory of {requester} differs from the record "
-                    f"({_difference(derived.get(requester), cached.get(requester))}); "
+                    f"({difference(derived.get(requester), cached.get(requester))}); "
                     "the next chat start holds the stricter and records it",
                     "cache",
                 )
