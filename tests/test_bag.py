@@ -34,7 +34,8 @@ from assistant.record import bagtypes as bt
 from assistant.record.bag import bag_after_session, build_bag, node_uuid
 from assistant.record.errors import StoreError
 from assistant.record.schema import DB_NAME
-from assistant.record.store import SessionRecord, Store
+from assistant.record.sessions import SessionRecord
+from assistant.record.store import Store
 from dialogue.manager import DialogueManager, Sensors
 from policy.config import load_profiles
 from policy.decision import POLICY_TITLES, would

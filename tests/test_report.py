@@ -33,7 +33,8 @@ from assistant.record.report import (
 )
 from assistant.record.report.markdown import md as escape_md
 from assistant.record.report.reading import UNKNOWN_WORDS
-from assistant.record.store import SessionRecord, Store
+from assistant.record.sessions import SessionRecord
+from assistant.record.store import Store
 from dialogue.manager import DialogueManager, Sensors
 from dialogue.understanding import MATCH_KINDS
 from policy.config import Profiles, load_profiles

@@ -29,7 +29,8 @@ from ..record.errors import StoreError
 from ..record.export import session_transcript
 from ..record.files import write_output
 from ..record.report import render_html, render_markdown
-from ..record.store import SessionRecord, Store, read_session
+from ..record.sessions import SessionRecord
+from ..record.store import Store, read_session
 from ..scenarios.transcript import dump_transcript
 from .parser import add_command, console, json_option, print_error
 

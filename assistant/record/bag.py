@@ -61,7 +61,8 @@ if TYPE_CHECKING:
     from policy.decision import Decision
     from policy.emotion import EmotionGrid
 
-    from .store import SessionRecord, Store, TurnRecord
+    from .sessions import SessionRecord, TurnRecord
+    from .store import Store
 
 __all__ = [
     "BAG_VERSION",

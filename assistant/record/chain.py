@@ -143,6 +143,12 @@ def read_head(conn: sqlite3.Connection) -> tuple[int, str]:
     return int(meta.get("chain_length", 0)), meta.get("chain_head", GENESIS)
 
 
+def format_head(head: tuple[int, str]) -> str:
+    """A head as published in bags, exports and reports: ``L:hash``."""
+    length, digest = head
+    return f"{length}:{digest}"
+
+
 def published_heads(path: str | Path) -> list[tuple[int, str]]:
     """The record heads a bag (its ``metadata.yaml``), an export or a report names."""
     path = Path(path)

@@ -17,7 +17,7 @@ from policy.config import Profiles
 from policy.household import Household
 
 from ..scenarios.transcript import Expect, ScriptStep, SenseTurn, Transcript, UserTurn, WaitTurn
-from .store import SessionRecord
+from .sessions import SessionRecord
 
 
 def session_household(record: SessionRecord, profiles: Profiles) -> Household:

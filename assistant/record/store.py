@@ -36,15 +36,14 @@ import json
 import os
 import sqlite3
 import uuid
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from datetime import datetime, timedelta
 from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from dialogue.help import AlertReason, HelpAlert
+from dialogue.help import HelpAlert
 from dialogue.turn import Sensors, Turn
-from dialogue.understanding import Understanding
 from policy.decision import Decision
 from policy.explain import reviewer_explanation
 from policy.household import Household
@@ -56,6 +55,7 @@ from .chain import (
     JSON_COLUMNS,
     canonical,
     chain_hash,
+    format_head,
     published_heads,
     read_head,
     row_digest,
@@ -67,7 +67,6 @@ from .lock import WriteLock, reading_head
 from .memory import (
     MemoryCheck,
     compare_memories,
-    decode_state,
     derive_memories,
     difference,
     read_cached_memories,
@@ -79,11 +78,18 @@ from .schema import (
     HEAD_NAME,
     add_later_columns,
     check_record,
-    column_names,
     create_alerts,
     create_schema,
     select_list,
     table_names,
+)
+from .sessions import (
+    SessionRecord,
+    SessionSummary,
+    latest_clock,
+    list_sessions,
+    load_session,
+    resolve_session,
 )
 
 if TYPE_CHECKING:
@@ -107,72 +113,6 @@ def default_data_dir() -> Path:
     from platformdirs import user_data_dir
 
     return Path(user_data_dir("arbor", appauthor=False))
-
-
-@dataclass(frozen=True)
-class SessionSummary:
-    """One row of ``arbor sessions``."""
-
-    id: str
-    household: str
-    started_at: str
-    clock_start: str
-    turns: int
-    grants: int
-    denials: int
-    asks: int
-    ended_at: str | None
-    app: str
-    alerts: int = 0
-    """Help alerts raised in the session (section 8: counted in ``arbor sessions``)."""
-
-
-@dataclass(frozen=True)
-class TurnRecord:
-    """A stored user turn with its decision (if any)."""
-
-    id: int
-    seq: int
-    clock: datetime
-    speaker: str
-    text: str
-    sensors: Sensors
-    reply: str
-    kind: str
-    object: str | None
-    decision: Decision | None
-    chain_hash: str | None
-    alert: HelpAlert | None = None
-    """The help alert this turn raised (a chained row of its own), if any."""
-    understanding: Understanding | None = None
-    """How the words were read (None for a turn recorded before readings were kept, or one
-    no words were read for)."""
-
-
-@dataclass(frozen=True)
-class SessionRecord:
-    """A whole stored session, with the record's chain head when it was read (``L:hash``)."""
-
-    id: str
-    household: str
-    household_ref: Any
-    app: str
-    started_at: str
-    ended_at: str | None
-    clock_start: datetime
-    memory_at_start: dict[str, CooldownState]
-    turns: tuple[TurnRecord, ...] = field(default_factory=tuple)
-    record_head: str = ""
-
-    @property
-    def alert_turns(self) -> tuple[TurnRecord, ...]:
-        """The turns that raised a help alert, in order (the report lists them first)."""
-        return tuple(t for t in self.turns if t.alert is not None)
-
-    @property
-    def alerts(self) -> tuple[HelpAlert, ...]:
-        """The session's help alerts, in order."""
-        return tuple(t.alert for t in self.alert_turns if t.alert is not None)
 
 
 @dataclass(frozen=True)
@@ -215,10 +155,6 @@ class AuditReport:
 
 def _sensors_dict(s: Sensors) -> dict[str, Any]:
     return asdict(s)
-
-
-def _sensors_from(data: dict[str, Any]) -> Sensors:
-    return Sensors(**{k: data.get(k) for k in Sensors.__dataclass_fields__ if k in data})
 
 
 class Store:
@@ -348,8 +284,7 @@ class Store:
 
     def head_token(self) -> str:
         """The head as published in bags, exports and reports: ``L:hash``."""
-        length, digest = self.head()
-        return f"{length}:{digest}"
+        return format_head(self.head())
 
     def _chain(self, kind: str, content: dict[str, Any]) -> str:
         """Append the chain entry of a row just written (inside the write's transaction, which
@@ -682,160 +617,22 @@ class Store:
 
     def clock_floor(self, household: Household | str) -> datetime | None:
         """The latest simulated clock the record holds for the household (a chat never starts before it)."""
-        name = household if isinstance(household, str) else household.name
-        row = self.conn.execute(
-            """
-            select max(c) from (
-              select t.clock as c from turns t join sessions s on s.id = t.session_id where s.household = ?
-              union all select clock_start from sessions where household = ?)
-            """,
-            [name, name],
-        ).fetchone()
-        if not row or row[0] is None:
-            return None
-        try:
-            return datetime.fromisoformat(row[0])
-        except ValueError as exc:
-            raise RecordUnreadable(f"{self.path}: a clock {row[0]!r} is not a time; {INSPECT}") from exc
+        return latest_clock(self.conn, self.path, household if isinstance(household, str) else household.name)
 
     def sessions(self) -> list[SessionSummary]:
         """Every session, oldest first, with counts."""
-        alerts = (
-            "(select count(*) from alerts a where a.session_id = s.id)" if "alerts" in self._tables() else "0"
-        )
-        rows = self.conn.execute(
-            f"""
-            select s.id, s.household, s.started_at, s.clock_start, s.ended_at, s.app,
-              (select count(*) from turns t where t.session_id = s.id),
-              (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'grant'),
-              (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'deny'),
-              (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'ask'),
-              {alerts}
-            from sessions s order by s.rowid
-            """
-        ).fetchall()
-        return [
-            SessionSummary(r[0], r[1], r[2], r[3], r[6], r[7], r[8], r[9], r[4], r[5], r[10]) for r in rows
-        ]
+        return list_sessions(self.conn)
 
     def resolve(self, ref: str) -> str:
         """A session id from an id, a unique id prefix, or 'last'."""
-        if ref == "last":
-            row = self.conn.execute("select id from sessions order by rowid desc limit 1").fetchone()
-            if row is None:
-                raise StoreError("there are no sessions yet")
-            return row[0]
-        escaped = ref.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_")
-        rows = self.conn.execute(
-            "select id from sessions where id like ? || '%' escape '\\'", [escaped]
-        ).fetchall()
-        if len(rows) == 1:
-            return rows[0][0]
-        if not rows:
-            raise StoreError(f"no session '{ref}' (see `arbor sessions`)")
-        raise StoreError(f"'{ref}' matches {len(rows)} sessions; give more of the id")
+        return resolve_session(self.conn, ref)
 
     def session(self, ref: str) -> SessionRecord:
         """A whole session with its turns and decisions; an undecodable row is RecordUnreadable."""
-        sid = self.resolve(ref)
-        found = self.conn.execute("select * from sessions where id = ?", [sid])
-        s = dict(zip([c[0] for c in found.description], found.fetchone(), strict=True))
-        alerts = self._alerts_of(sid)
-        understood = "t.understanding" if "understanding" in column_names(self.conn, "turns") else "null"
-        turns = []
-        for row in self.conn.execute(
-            f"""
-            select t.id, t.seq, t.clock, t.speaker, t.text, t.sensors, t.reply, t.kind, t.object,
-                   d.trace, d.hash, d.id, {understood}
-            from turns t left join decisions d on d.turn_id = t.id
-            where t.session_id = ? order by t.seq
-            """,
-            [sid],
-        ).fetchall():
-            where = f"turn {row[0]}"
-            try:
-                trace = decode_json(row[9], f"the trace of decision {row[11]}", self.path)
-                decision = Decision.from_dict(trace) if trace else None
-                sensors = _sensors_from(decode_json(row[5], f"the sensors of {where}", self.path))
-                clock = datetime.fromisoformat(row[2])
-                reading = decode_json(row[12], f"the understanding of {where}", self.path)
-                understanding = Understanding.from_dict(reading) if reading is not None else None
-            except RecordUnreadable:
-                raise
-            except (AttributeError, KeyError, TypeError, ValueError) as exc:
-                raise RecordUnreadable(
-                    f"{self.path}: {where} or its decision cannot be read ({type(exc).__name__}: {exc}); "
-                    f"the record was edited or damaged, {INSPECT}"
-                ) from exc
-            turns.append(
-                TurnRecord(
-                    id=row[0],
-                    seq=row[1],
-                    clock=clock,
-                    speaker=row[3],
-                    text=row[4],
-                    sensors=sensors,
-                    reply=row[6],
-                    kind=row[7],
-                    object=row[8],
-                    decision=decision,
-                    chain_hash=row[10],
-                    alert=alerts.get(row[0]),
-                    understanding=understanding,
-                )
-            )
-        at_start = decode_json(
-            s["memory_at_start"] or "{}", f"the memory at the start of session {sid}", self.path
-        )
-        try:
-            memory = {k: decode_state(v, f"session {sid}", self.path) for k, v in dict(at_start).items()}
-            household_ref = json.loads(s["household_ref"])
-            clock_start = datetime.fromisoformat(s["clock_start"])
-        except RecordUnreadable:
-            raise
-        except (TypeError, ValueError) as exc:
-            raise RecordUnreadable(f"{self.path}: session {sid} cannot be read ({exc}); {INSPECT}") from exc
-        return SessionRecord(
-            id=sid,
-            household=s["household"],
-            household_ref=household_ref,
-            app=s["app"],
-            started_at=s["started_at"],
-            ended_at=s["ended_at"],
-            clock_start=clock_start,
-            memory_at_start=memory,
-            turns=tuple(turns),
-            record_head=self.head_token(),
-        )
+        return load_session(self.conn, self.path, ref)
 
     def _tables(self) -> set[str]:
         return table_names(self.conn)
-
-    def _alerts_of(self, session_id: str) -> dict[int, HelpAlert]:
-        """The session's help alerts by the id of the turn that raised each."""
-        if "alerts" not in self._tables():
-            return {}
-        out: dict[int, HelpAlert] = {}
-        for row in self.conn.execute(
-            "select id, turn_id, speaker, reason, contacts, contact_names, words, help_line "
-            "from alerts where session_id = ? order by chain_seq",
-            [session_id],
-        ).fetchall():
-            where = f"alert {row[0]}"
-            try:
-                out[int(row[1])] = HelpAlert(
-                    speaker=row[2],
-                    reason=AlertReason(row[3]),
-                    contacts=tuple(decode_json(row[4], f"the contacts of {where}", self.path)),
-                    contact_names=tuple(decode_json(row[5], f"the contact names of {where}", self.path)),
-                    words=row[6] or "",
-                    help_line=row[7] or "",
-                )
-            except RecordUnreadable:
-                raise
-            except (TypeError, ValueError) as exc:
-                raise RecordUnreadable(f"{self.path}: {where} cannot be read ({exc}); {INSPECT}") from exc
-        return out
 
     # --- audit -------------------------------------------------------------------------
 

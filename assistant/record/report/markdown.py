@@ -10,7 +10,7 @@ from policy.config import Profiles
 from policy.decision import POLICY_TITLES, Outcome
 from policy.explain import GLOSSARY, GLOSSARY_SECTIONS, fact_lines, glossary_id, tree_path_text, tree_text
 
-from ..store import SessionRecord
+from ..sessions import SessionRecord
 from .glossary import READING_TITLE, link_terms, md_link
 from .reading import (
     SAID,

@@ -25,7 +25,7 @@ from policy.explain import (
 )
 from policy.household import Household
 
-from ..store import SessionRecord, TurnRecord
+from ..sessions import SessionRecord, TurnRecord
 from .figures import STATUS_COLOURS, tree_svg, zone_grid_svg
 from .glossary import READING_TITLE, html_link, link_terms
 from .reading import (

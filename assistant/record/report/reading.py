@@ -28,7 +28,7 @@ from policy.household import Household
 from policy.schema import ProfileError
 
 from ..export import session_household as recorded_household
-from ..store import SessionRecord, TurnRecord
+from ..sessions import SessionRecord, TurnRecord
 
 UNKNOWN_WORDS = "someone the robot did not recognise"
 
