@@ -36,7 +36,7 @@ import json
 import os
 import sqlite3
 import uuid
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from datetime import datetime, timedelta
 from functools import cached_property
 from pathlib import Path
@@ -49,21 +49,19 @@ from policy.explain import reviewer_explanation
 from policy.household import Household
 from policy.memory import CooldownState
 
+from .audit import AuditReport, verify_file, verify_record
 from .chain import (
     CHAINED,
-    GENESIS,
-    JSON_COLUMNS,
     canonical,
     chain_hash,
     format_head,
-    published_heads,
     read_head,
     row_digest,
 )
 from .checkpoint import BACKSTOP_PAGES, Checkpointer
 from .errors import INSPECT, RecordMissing, RecordUnreadable, StoreError, db_message, decode_json
 from .headfile import HeadFile
-from .lock import WriteLock, reading_head
+from .lock import WriteLock
 from .memory import (
     MemoryCheck,
     compare_memories,
@@ -80,7 +78,6 @@ from .schema import (
     check_record,
     create_alerts,
     create_schema,
-    select_list,
     table_names,
 )
 from .sessions import (
@@ -113,44 +110,6 @@ def default_data_dir() -> Path:
     from platformdirs import user_data_dir
 
     return Path(user_data_dir("arbor", appauthor=False))
-
-
-@dataclass(frozen=True)
-class AuditProblem:
-    """One problem the check found: where (``turn 12``, ``head file``, ...) and what.
-
-    ``kind``: ``tampered`` (the chain or a chained row), ``unreadable`` (a row that does not
-    decode: also tampered), or ``cache`` (the memory table disagrees with the memory the chain
-    derives: the next chat start holds the stricter of the two and records it)."""
-
-    where: str
-    problem: str
-    kind: str = "tampered"
-
-
-@dataclass(frozen=True)
-class AuditReport:
-    """The result of ``verify()``: chain rows checked, decisions among them, the head, problems."""
-
-    checked: int
-    problems: tuple[AuditProblem, ...]
-    decisions: int = 0
-    head: str = ""
-
-    @property
-    def ok(self) -> bool:
-        """No problem found."""
-        return not self.problems
-
-    def to_dict(self) -> dict[str, Any]:
-        """What ``arbor audit verify --json`` prints."""
-        return {
-            "ok": self.ok,
-            "rows": self.checked,
-            "decisions": self.decisions,
-            "head": self.head,
-            "problems": [asdict(p) for p in self.problems],
-        }
 
 
 def _sensors_dict(s: Sensors) -> dict[str, Any]:
@@ -636,182 +595,14 @@ class Store:
 
     # --- audit -------------------------------------------------------------------------
 
-    def _chain_hashes(self) -> dict[int, str]:
-        return dict(self.conn.execute("select seq, hash from chain").fetchall())
-
     def verify(self) -> AuditReport:
         """Check the whole record: the chain, every chained row, the head file, the heads the
         record published in its bags, and the memory cache against the memory the chain derives."""
-        problems: list[AuditProblem] = []
-
-        def problem(where: str, text: str, kind: str = "tampered") -> None:
-            problems.append(AuditProblem(where, text, kind))
-
-        prev, expected, decisions = GENESIS, 1, 0
-        hashes: dict[int, str] = {}
-        rows = self.conn.execute(
-            "select seq, kind, ref, digest, prev_hash, hash from chain order by seq"
-        ).fetchall()
-        present = self._tables()
-        tables = {  # every chained row, by its id as the chain names it (one query per table)
-            kind: {
-                str(r[0]): r
-                for r in (
-                    self.conn.execute(
-                        f"select {select_list(self.conn, table, columns)}, chain_seq from {table}"
-                    ).fetchall()
-                    if table in present
-                    else ()  # a record made before alerts were kept has no alerts table
-                )
-            }
-            for kind, (table, columns) in CHAINED.items()
-        }
-        for seq, kind, ref, digest, prev_hash, digest_row in rows:
-            where = f"{kind} {ref}"
-            if seq != expected:
-                problem(where, f"chain position {seq} where {expected} was due (rows were removed)")
-            if prev_hash != prev:
-                problem(where, "does not follow the row before it (a row was removed or re-ordered)")
-            entry = {"seq": seq, "kind": kind, "ref": ref, "digest": digest}
-            if chain_hash(prev_hash, entry) != digest_row:
-                problem(where, "its chain entry was changed after it was recorded")
-            prev, expected = digest_row, seq + 1
-            hashes[seq] = digest_row
-            if kind not in CHAINED:
-                problem(where, f"the chain names an unknown kind of row {kind!r}")
-                continue
-            decisions += kind == "decision"
-            table, columns = CHAINED[kind]
-            found = tables[kind].get(ref)
-            if found is None:
-                problem(where, f"was deleted from the {table} table")
-                continue
-            content = dict(zip(columns, found[:-1], strict=True))
-            if row_digest(content) != digest:
-                problem(where, "was changed after it was recorded")
-                for column in JSON_COLUMNS.get(kind, ()):
-                    try:
-                        json.loads(content[column]) if content[column] is not None else None
-                    except (TypeError, ValueError):
-                        problem(where, f"its {column} is not valid JSON", "unreadable")
-            if found[-1] != seq:
-                problem(where, f"its chain position reads {found[-1]}, the chain has it at {seq}")
-        length = expected - 1
-        named = {(kind, ref) for _, kind, ref, *_ in rows}
-        for kind, (table, _) in CHAINED.items():
-            loose = sum(1 for ref in tables[kind] if (kind, ref) not in named)
-            if loose:
-                problem(table, f"{loose} rows are not in the chain (added or moved outside Arbor)")
-        self._verify_meta(length, prev, problem)
-        self._verify_ends(problem)
-        self._verify_head_file(length, prev, hashes, problem)
-        for bag in sorted((self.path.parent / "bags").glob("*/metadata.yaml")):
-            for n, digest in published_heads(bag):
-                if hashes.get(n) != digest:
-                    problem(
-                        f"bag {bag.parent.name}",
-                        f"the record no longer reaches the head this bag published (row {n}): "
-                        "rows were removed or changed since",
-                    )
-        self._verify_memory(problem)
-        return AuditReport(length, tuple(problems), decisions, f"{length}:{prev}")
-
-    def _verify_meta(self, length: int, head: str, problem) -> None:
-        meta_length, meta_head = self.head()
-        if meta_head != head or meta_length != length:
-            problem(
-                "arbor_meta",
-                f"the head the database keeps ({meta_length} rows) is not the chain's end ({length} rows)",
-            )
-
-    def _verify_ends(self, problem) -> None:
-        ends = dict(
-            self.conn.execute(
-                "select session_id, body from events where kind = 'session_end' order by chain_seq"
-            ).fetchall()
-        )
-        for sid, ended_at in self.conn.execute("select id, ended_at from sessions").fetchall():
-            recorded = ends.get(sid)
-            try:
-                want = json.loads(recorded)["ended_at"] if recorded else None
-            except (TypeError, ValueError, KeyError):
-                want = "?"
-            if ended_at != want:
-                problem(f"session {sid}", "its end time was changed after it was recorded")
-
-    def _verify_head_file(self, length: int, head: str, hashes: dict[int, str], problem) -> None:
-        name = f"head file {self.head_path.name}"
-        if not self.head_path.exists():
-            if length:
-                problem(
-                    name,
-                    "is missing (it is written with every commit): deleted, or the record was copied without it",
-                )
-            return
-        try:
-            with reading_head(self.path):
-                data = json.loads(self.head_path.read_text(encoding="utf-8"))
-            heads = [(int(data["length"]), str(data["head"]))]
-            if data.get("pending_from"):
-                heads.append((int(data["pending_from"]["length"]), str(data["pending_from"]["head"])))
-        except (OSError, ValueError, KeyError, TypeError) as exc:
-            problem(name, f"cannot be read ({exc}); it was edited or damaged")
-            return
-        if (length, head) in heads:
-            return
-        n, digest = heads[0]
-        if n > length:
-            problem(
-                name,
-                f"the record no longer reaches the head it published: it ends after row {length}, "
-                f"the head file names row {n} (the record was cut short)",
-            )
-        elif hashes.get(n) == digest:
-            problem(
-                name,
-                f"is older than the record: it names row {n}, the record has {length} rows "
-                "(the head file was rolled back or replaced)",
-            )
-        else:
-            problem(name, f"names a head the record does not reach (row {n}): rows were changed or replaced")
-
-    def _verify_memory(self, problem) -> None:
-        names = {
-            r[0]
-            for r in self.conn.execute("select household from sessions union select household from memory")
-        }
-        for name in sorted(n for n in names if n is not None):
-            try:
-                derived, cached, differing = compare_memories(self.conn, self.path, name)
-            except StoreError as exc:
-                problem(f"memory of {name}", str(exc), "unreadable")
-                continue
-            for requester in differing:
-                problem(
-                    f"memory of {name}",
-                    f"the stored cool-down memory of {requester} differs from the record "
-                    f"({difference(derived.get(requester), cached.get(requester))}); "
-                    "the next chat start holds the stricter and records it",
-                    "cache",
-                )
+        return verify_record(self.conn, self.path, self.head_path)
 
     def verify_against(self, path: str | Path) -> AuditReport:
         """Check a bag, an export or a report against the record: does the record reach its head?"""
-        heads = published_heads(path)
-        if not heads:
-            raise StoreError(f"{path} names no record head (not an Arbor bag, export or report?)")
-        hashes = self._chain_hashes()
-        length, head = self.head()
-        problems = tuple(
-            AuditProblem(
-                str(path),
-                f"the record no longer reaches the head this file published (row {n}): "
-                + ("it was cut short" if n > length else "rows were changed or replaced"),
-            )
-            for n, digest in heads
-            if hashes.get(n) != digest
-        )
-        return AuditReport(length, problems, 0, f"{length}:{head}")
+        return verify_file(self.conn, path)
 
 
 def move_aside(data_dir: str | Path) -> Path | None:
