@@ -44,10 +44,11 @@ from policy.household import Household
 from policy.memory import CooldownState, format_duration, parse_duration
 
 from ..errors import EXIT_FAILED, EXIT_INVALID
+from ..record.aside import move_aside, salvage
 from ..record.bag import bag_after_session, clean_stale_temps
 from ..record.errors import StoreError
 from ..record.schema import DB_NAME
-from ..record.store import Store, default_data_dir, move_aside, salvage
+from ..record.store import Store, default_data_dir
 from ..voice.api import Voice, VoiceUnavailable
 from .banner import AlertBanner
 from .commands import HelpScreen, SlashCommands, palette_commands

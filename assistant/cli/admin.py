@@ -32,9 +32,10 @@ from policy.household import hash_pin, verify_pin
 from policy.schema import ProfileError, load_yaml_text
 
 from ..errors import EXIT_INVALID, EXIT_OK
+from ..record.admin import ADMIN_LOCK, ADMIN_TRIES
 from ..record.errors import StoreError
 from ..record.files import write_output
-from ..record.store import ADMIN_LOCK, ADMIN_TRIES, Store
+from ..record.store import Store
 
 NEEDS = {"personal": ("owner", "designator"), "role": ("owner",)}
 """The roles that may do each action (the speaker must hold one, and confirm with their PIN)."""

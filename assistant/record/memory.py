@@ -134,3 +134,21 @@ def compare_memories(
         if d != c:
             differing.append(requester)
     return derived, cached, differing
+
+
+def reconcile(
+    derived: dict[str, CooldownState], cached: dict[str, CooldownState], differing: list[str]
+) -> tuple[MemoryCheck, dict[str, CooldownState]]:
+    """The memory a chat starts from where the copies of ``differing`` disagree: the stricter of
+    each pair, with a plain-words note for each; and those stricter states (for a memory row)."""
+    merged = dict(derived)
+    changed: dict[str, CooldownState] = {}
+    notes = []
+    for requester in differing:
+        d, c = derived.get(requester), cached.get(requester)
+        merged[requester] = changed[requester] = stricter(d, c)
+        notes.append(
+            f"The stored cool-down memory of {requester} did not match the record "
+            f"({difference(d, c)}); the stricter of the two holds, and this is noted in the record."
+        )
+    return MemoryCheck(merged, tuple(notes)), changed

@@ -21,6 +21,15 @@ Everything goes through the standard ``sqlite3`` connection :attr:`Store.conn`;
 record's schema, because sqlite-utils imports numpy whenever numpy is installed, and neither a
 command that only reads nor the commit path should pay for it.
 
+This module is the record's door and its commit path: :class:`Store` opens a record (made,
+checked and brought up to date by :mod:`~assistant.record.schema`) and writes every row and
+its chain entry (:mod:`~assistant.record.chain`) under the writer's lock
+(:mod:`~assistant.record.lock`). Its reads are those of :mod:`~assistant.record.sessions`
+(sessions and turns), :mod:`~assistant.record.memory` (the cool-down memory),
+:mod:`~assistant.record.admin` (the admin lock) and :mod:`~assistant.record.audit`
+(``verify()``); a record set aside is :mod:`~assistant.record.aside`'s, and the errors all
+raise are :mod:`~assistant.record.errors`'.
+
 Example::
 
     >>> store = Store.open(tmp_dir)                                   # doctest: +SKIP
@@ -31,13 +40,12 @@ Example::
 from __future__ import annotations
 
 import contextlib
-import itertools
 import json
 import os
 import sqlite3
 import uuid
 from dataclasses import asdict
-from datetime import datetime, timedelta
+from datetime import datetime
 from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -49,27 +57,14 @@ from policy.explain import reviewer_explanation
 from policy.household import Household
 from policy.memory import CooldownState
 
+from .admin import admin_lock_end
 from .audit import AuditReport, verify_file, verify_record
-from .chain import (
-    CHAINED,
-    canonical,
-    chain_hash,
-    format_head,
-    read_head,
-    row_digest,
-)
+from .chain import CHAINED, canonical, chain_hash, format_head, read_head, row_digest
 from .checkpoint import BACKSTOP_PAGES, Checkpointer
-from .errors import INSPECT, RecordMissing, RecordUnreadable, StoreError, db_message, decode_json
+from .errors import RecordMissing, StoreError, db_message
 from .headfile import HeadFile
 from .lock import WriteLock
-from .memory import (
-    MemoryCheck,
-    compare_memories,
-    derive_memories,
-    difference,
-    read_cached_memories,
-    stricter,
-)
+from .memory import MemoryCheck, compare_memories, derive_memories, read_cached_memories, reconcile
 from .schema import (
     APP_ID,
     DB_NAME,
@@ -92,10 +87,6 @@ from .sessions import (
 if TYPE_CHECKING:
     import sqlite_utils
 
-ADMIN_TRIES = 5
-"""Wrong PINs in a row after which a member's admin actions are locked."""
-ADMIN_LOCK = timedelta(minutes=15)
-"""How long the lock holds (wall clock)."""
 SYNC_MODES = ("normal", "full")
 """``ARBOR_SYNC``: ``full`` (the default: the record is durable, as the architecture asks)
 survives an OS crash or a power cut too, flushing to the disk with every commit; ``normal``
@@ -512,28 +503,7 @@ class Store:
         self, household: str, speaker: str, now: datetime | None = None
     ) -> datetime | None:
         """When the lock on ``speaker``'s admin actions ends, if it holds at ``now`` (wall clock)."""
-        now = now or datetime.now()
-        failures, until = 0, None
-        for at, body in self.conn.execute(
-            "select at, body from events where kind = 'admin' and household = ? order by chain_seq",
-            [household],
-        ).fetchall():
-            data = decode_json(body, "an admin row", self.path)
-            if not isinstance(data, dict) or data.get("speaker") != speaker:
-                continue
-            outcome = data.get("outcome")
-            if outcome == "allowed":
-                failures = 0
-            elif outcome == "refused":
-                failures += 1
-                if failures >= ADMIN_TRIES:
-                    try:
-                        until, failures = datetime.fromisoformat(at) + ADMIN_LOCK, 0
-                    except (TypeError, ValueError) as exc:
-                        raise RecordUnreadable(
-                            f"{self.path}: an admin row's time {at!r} is not a time; {INSPECT}"
-                        ) from exc
-        return until if until is not None and now < until else None
+        return admin_lock_end(self.conn, self.path, household, speaker, now)
 
     def cached_memories(self, household: str) -> dict[str, CooldownState]:
         """The memory table's copy for the household (a cache of :meth:`derived_memories`)."""
@@ -552,23 +522,14 @@ class Store:
         derived, cached, differing = compare_memories(self.conn, self.path, name)
         if not differing:
             return MemoryCheck(derived)
-        merged = dict(derived)
-        changed: dict[str, CooldownState] = {}
-        notes = []
-        for requester in differing:
-            d, c = derived.get(requester), cached.get(requester)
-            merged[requester] = changed[requester] = stricter(d, c)
-            notes.append(
-                f"The stored cool-down memory of {requester} did not match the record "
-                f"({difference(d, c)}); the stricter of the two holds, and this is noted in the record."
-            )
+        check, changed = reconcile(derived, cached, differing)
         self.record_memory(
             name,
             changed,
             "the stored copy disagreed with the record; the stricter holds",
             cached={k: (cached[k].to_dict() if k in cached else None) for k in differing},
         )
-        return MemoryCheck(merged, tuple(notes))
+        return check
 
     def load_memories(self, household: Household) -> dict[str, CooldownState]:
         """The household's cool-down memory, checked (:meth:`check_memory`)."""
@@ -603,79 +564,6 @@ class Store:
     def verify_against(self, path: str | Path) -> AuditReport:
         """Check a bag, an export or a report against the record: does the record reach its head?"""
         return verify_file(self.conn, path)
-
-
-def move_aside(data_dir: str | Path) -> Path | None:
-    """Move a record (database, its WAL files, head file and bags) aside under a dated name,
-    never deleting it; returns the new database path, or None when there was no record."""
-    directory = Path(data_dir)
-    db = directory / DB_NAME
-    if not db.exists():
-        return None
-    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
-    for n in itertools.count(1):
-        base = f"arbor-set-aside-{stamp}" + (f"-{n}" if n > 1 else "")
-        if not any(directory.glob(base + ".*")):
-            break
-    target = directory / f"{base}.db"
-    for suffix in ("-wal", "-shm"):
-        side = directory / f"{DB_NAME}{suffix}"
-        if side.exists():
-            os.rename(side, directory / f"{base}.db{suffix}")
-    os.rename(db, target)
-    head = directory / HEAD_NAME
-    if head.exists():
-        os.rename(head, directory / f"{base}.head")
-    bags = directory / "bags"
-    if bags.is_dir():  # its bags publish its heads, not the new record's
-        os.rename(bags, directory / f"{base}.bags")
-    return target
-
-
-def salvage(db_path: Path, household: str) -> tuple[dict[str, CooldownState], datetime | None]:
-    """What a record set aside still shows running, read best-effort with plain SQL (any schema):
-    the stricter of its memory table and its turns' memory changes, and its last clock."""
-    memories: dict[str, CooldownState] = {}
-    floor: datetime | None = None
-    try:
-        conn = sqlite3.connect(f"file:{db_path}?mode=ro", uri=True, timeout=5)
-    except sqlite3.Error:
-        return memories, floor
-    queries = [
-        ("select requester, state from memory where household = ?", False),
-        (
-            "select null, t.memory_changed from turns t join sessions s on s.id = t.session_id "
-            "where s.household = ? and t.memory_changed is not null order by t.chain_seq",
-            True,
-        ),
-    ]
-    try:
-        for sql, many in queries:
-            try:
-                rows = conn.execute(sql, [household]).fetchall()
-            except sqlite3.Error:
-                continue
-            for requester, text in rows:
-                try:
-                    data = json.loads(text)
-                    states = data if many else {requester: data}
-                    for r, st in states.items():
-                        memories[r] = stricter(memories.get(r), CooldownState.from_dict(st))
-                except (AttributeError, KeyError, TypeError, ValueError):
-                    continue
-        try:
-            for (clock,) in conn.execute(
-                "select t.clock from turns t join sessions s on s.id = t.session_id where s.household = ?",
-                [household],
-            ).fetchall():
-                with contextlib.suppress(TypeError, ValueError):
-                    when = datetime.fromisoformat(clock)
-                    floor = when if floor is None or when > floor else floor
-        except sqlite3.Error:
-            pass
-    finally:
-        conn.close()
-    return memories, floor
 
 
 def read_session(data_dir: str | Path | None, ref: str) -> SessionRecord:
