@@ -21,6 +21,15 @@ Everything goes through the standard ``sqlite3`` connection :attr:`Store.conn`;
 record's schema, because sqlite-utils imports numpy whenever numpy is installed, and neither a
 command that only reads nor the commit path should pay for it.
 
+This module is the record's door and its commit path: :class:`Store` opens a record (made,
+checked and brought up to date by :mod:`~assistant.record.schema`) and writes every row and
+its chain entry (:mod:`~assistant.record.chain`) under the writer's lock
+(:mod:`~assistant.record.lock`). Its reads are those of :mod:`~assistant.record.sessions`
+(sessions and turns), :mod:`~assistant.record.memory` (the cool-down memory),
+:mod:`~assistant.record.admin` (the admin lock) and :mod:`~assistant.record.audit`
+(``verify()``); a record set aside is :mod:`~assistant.record.aside`'s, and the errors all
+raise are :mod:`~assistant.record.errors`'.
+
 Example::
 
     >>> store = Store.open(tmp_dir)                                   # doctest: +SKIP
@@ -31,65 +40,57 @@ Example::
 from __future__ import annotations
 
 import contextlib
-import fcntl
-import hashlib
-import itertools
 import json
 import os
-import re
 import sqlite3
 import uuid
-from dataclasses import asdict, dataclass, field
-from datetime import datetime, timedelta
+from dataclasses import asdict
+from datetime import datetime
 from functools import cached_property
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from dialogue.help import AlertReason, HelpAlert
+from dialogue.help import HelpAlert
 from dialogue.turn import Sensors, Turn
-from dialogue.understanding import Understanding
 from policy.decision import Decision
 from policy.explain import reviewer_explanation
 from policy.household import Household
-from policy.memory import CooldownState, Timer
+from policy.memory import CooldownState
 
+from .admin import admin_lock_end
+from .audit import AuditReport, verify_file, verify_record
+from .chain import CHAINED, canonical, chain_hash, format_head, read_head, row_digest
 from .checkpoint import BACKSTOP_PAGES, Checkpointer
+from .errors import RecordMissing, StoreError, db_message
 from .headfile import HeadFile
+from .lock import WriteLock
+from .memory import MemoryCheck, compare_memories, derive_memories, read_cached_memories, reconcile
+from .schema import (
+    APP_ID,
+    DB_NAME,
+    HEAD_NAME,
+    add_later_columns,
+    check_record,
+    create_alerts,
+    create_schema,
+    table_names,
+)
+from .sessions import (
+    SessionRecord,
+    SessionSummary,
+    latest_clock,
+    list_sessions,
+    load_session,
+    resolve_session,
+)
 
 if TYPE_CHECKING:
     import sqlite_utils
 
-SCHEMA_VERSION = 2
-APP_ID = "arbor-session-record"
-DB_NAME = "arbor.db"
-HEAD_NAME = "arbor.head"
-"""The sidecar file that holds the chain head outside the database (next to ``arbor.db``)."""
-LOCK_NAME = "arbor.lock"
-"""Held by a writer from its transaction's start until its head file is written."""
-GENESIS = "0" * 64
-ADMIN_TRIES = 5
-"""Wrong PINs in a row after which a member's admin actions are locked."""
-ADMIN_LOCK = timedelta(minutes=15)
-"""How long the lock holds (wall clock)."""
-HEAD_PATTERN = re.compile(r"record[._ -]?head[\s:=\"'`]{0,40}(?:<code>)?(\d+):([0-9a-f]{64})", re.IGNORECASE)
-"""How a published head reads in a bag's metadata, an export and a report: ``record_head 12:<sha256>``."""
-INSPECT = "inspect it with `arbor audit verify`"
 SYNC_MODES = ("normal", "full")
 """``ARBOR_SYNC``: ``full`` (the default: the record is durable, as the architecture asks)
 survives an OS crash or a power cut too, flushing to the disk with every commit; ``normal``
 survives the process being killed at any moment, and is faster (see :meth:`Store.__init__`)."""
-
-
-class StoreError(Exception):
-    """The session record cannot be used as asked; the message says why (CLI exit 2)."""
-
-
-class RecordMissing(StoreError):
-    """A read-only command found no record where it looked (nothing was created)."""
-
-
-class RecordUnreadable(StoreError):
-    """A row of the record does not decode (invalid JSON, a trace missing fields)."""
 
 
 def default_data_dir() -> Path:
@@ -102,307 +103,8 @@ def default_data_dir() -> Path:
     return Path(user_data_dir("arbor", appauthor=False))
 
 
-def _canonical(data: Any) -> str:
-    return json.dumps(data, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
-
-
-def chain_hash(prev_hash: str, content: dict[str, Any]) -> str:
-    """sha256 over the previous hash and the row's canonical content."""
-    return hashlib.sha256((prev_hash + _canonical(content)).encode()).hexdigest()
-
-
-LATER_COLUMNS = frozenset({"understanding"})
-"""Chained columns added after records were first written with their table (a turn's
-understanding): a NULL one is left out of the row's digest, so a row written before the
-column existed still checks out; a value put in or taken out later changes the digest."""
-
-
-def _digest(content: dict[str, Any]) -> str:
-    """sha256 over a row's columns, sorted by name, each value typed and length-prefixed (as
-    unambiguous as canonical JSON, without escaping long traces: the audit reads every row)."""
-    h = hashlib.sha256()
-    for key in sorted(content):
-        value = content[key]
-        if value is None and key in LATER_COLUMNS:
-            continue
-        if value is None:
-            encoded = b"n"
-        elif isinstance(value, bool | int | float):
-            encoded = b"v" + repr(value).encode()
-        else:
-            encoded = b"s" + str(value).encode("utf-8", "surrogatepass")
-        name = key.encode()
-        h.update(b"%d:%s%d:%s" % (len(name), name, len(encoded), encoded))
-    return h.hexdigest()
-
-
-CHAINED: dict[str, tuple[str, tuple[str, ...]]] = {
-    "session": (
-        "sessions",
-        ("id", "household", "household_ref", "app", "started_at", "clock_start", "memory_at_start"),
-    ),
-    "turn": (
-        "turns",
-        (
-            "id",
-            "session_id",
-            "seq",
-            "clock",
-            "speaker",
-            "text",
-            "sensors",
-            "reply",
-            "kind",
-            "object",
-            "memory_changed",
-            "created_at",
-            "understanding",
-        ),
-    ),
-    "decision": (
-        "decisions",
-        (
-            "id",
-            "session_id",
-            "turn_id",
-            "verdict",
-            "object",
-            "requester",
-            "grp",
-            "zone",
-            "policy",
-            "asks",
-            "allowed_groups",
-            "reply",
-            "explanation",
-            "trace",
-        ),
-    ),
-    "event": ("events", ("id", "kind", "at", "household", "session_id", "body")),
-    "alert": (
-        "alerts",
-        (
-            "id",
-            "session_id",
-            "turn_id",
-            "clock",
-            "speaker",
-            "reason",
-            "contacts",
-            "contact_names",
-            "words",
-            "help_line",
-        ),
-    ),
-}
-"""Every chained kind of row: its table and the columns its chain entry covers (all but the
-chain position itself, a decision's copy of its hash and a session's end, itself an event)."""
-
-
-JSON_COLUMNS = {
-    "session": ("household_ref", "memory_at_start"),
-    "turn": ("sensors", "memory_changed", "understanding"),
-    "decision": ("allowed_groups", "trace"),
-    "event": ("body",),
-    "alert": ("contacts", "contact_names"),
-}
-"""The chained columns that hold JSON (a row whose JSON no longer decodes is reported as such)."""
-
-
-@dataclass(frozen=True)
-class SessionSummary:
-    """One row of ``arbor sessions``."""
-
-    id: str
-    household: str
-    started_at: str
-    clock_start: str
-    turns: int
-    grants: int
-    denials: int
-    asks: int
-    ended_at: str | None
-    app: str
-    alerts: int = 0
-    """Help alerts raised in the session (section 8: counted in ``arbor sessions``)."""
-
-
-@dataclass(frozen=True)
-class TurnRecord:
-    """A stored user turn with its decision (if any)."""
-
-    id: int
-    seq: int
-    clock: datetime
-    speaker: str
-    text: str
-    sensors: Sensors
-    reply: str
-    kind: str
-    object: str | None
-    decision: Decision | None
-    chain_hash: str | None
-    alert: HelpAlert | None = None
-    """The help alert this turn raised (a chained row of its own), if any."""
-    understanding: Understanding | None = None
-    """How the words were read (None for a turn recorded before readings were kept, or one
-    no words were read for)."""
-
-
-@dataclass(frozen=True)
-class SessionRecord:
-    """A whole stored session, with the record's chain head when it was read (``L:hash``)."""
-
-    id: str
-    household: str
-    household_ref: Any
-    app: str
-    started_at: str
-    ended_at: str | None
-    clock_start: datetime
-    memory_at_start: dict[str, CooldownState]
-    turns: tuple[TurnRecord, ...] = field(default_factory=tuple)
-    record_head: str = ""
-
-    @property
-    def alert_turns(self) -> tuple[TurnRecord, ...]:
-        """The turns that raised a help alert, in order (the report lists them first)."""
-        return tuple(t for t in self.turns if t.alert is not None)
-
-    @property
-    def alerts(self) -> tuple[HelpAlert, ...]:
-        """The session's help alerts, in order."""
-        return tuple(t.alert for t in self.alert_turns if t.alert is not None)
-
-
-@dataclass(frozen=True)
-class AuditProblem:
-    """One problem the check found: where (``turn 12``, ``head file``, ...) and what.
-
-    ``kind``: ``tampered`` (the chain or a chained row), ``unreadable`` (a row that does not
-    decode: also tampered), or ``cache`` (the memory table disagrees with the memory the chain
-    derives: the next chat start holds the stricter of the two and records it)."""
-
-    where: str
-    problem: str
-    kind: str = "tampered"
-
-
-@dataclass(frozen=True)
-class AuditReport:
-    """The result of ``verify()``: chain rows checked, decisions among them, the head, problems."""
-
-    checked: int
-    problems: tuple[AuditProblem, ...]
-    decisions: int = 0
-    head: str = ""
-
-    @property
-    def ok(self) -> bool:
-        """No problem found."""
-        return not self.problems
-
-    def to_dict(self) -> dict[str, Any]:
-        """What ``arbor audit verify --json`` prints."""
-        return {
-            "ok": self.ok,
-            "rows": self.checked,
-            "decisions": self.decisions,
-            "head": self.head,
-            "problems": [asdict(p) for p in self.problems],
-        }
-
-
-@dataclass(frozen=True)
-class MemoryCheck:
-    """The cool-down memory as a chat starts: derived from the chain, checked against the cache."""
-
-    memories: dict[str, CooldownState]
-    notes: tuple[str, ...] = ()
-    """Plain-words notes, one per requester whose stored copy disagreed (the stricter holds)."""
-
-
 def _sensors_dict(s: Sensors) -> dict[str, Any]:
     return asdict(s)
-
-
-def _sensors_from(data: dict[str, Any]) -> Sensors:
-    return Sensors(**{k: data.get(k) for k in Sensors.__dataclass_fields__ if k in data})
-
-
-def _cover(a: Timer | None, b: Timer | None) -> Timer | None:
-    if a is None or b is None:
-        return a or b
-    obj = a.object if a.until >= b.until else b.object
-    return Timer(min(a.started, b.started), max(a.until, b.until), obj)
-
-
-def stricter(a: CooldownState | None, b: CooldownState | None) -> CooldownState:
-    """A memory at least as strict as both: each timer covers both copies' spans."""
-    if a is None or b is None:
-        return a or b or CooldownState()
-    return CooldownState(
-        a.last_object or b.last_object, _cover(a.danger, b.danger), _cover(a.mind_altering, b.mind_altering)
-    )
-
-
-TIMER_WORDS = {"danger": "dangerous-object", "mind_altering": "mind-altering"}
-
-
-def _difference(derived: CooldownState | None, cached: CooldownState | None) -> str:
-    """What differs, in plain words (the stored copy against the record)."""
-    if cached is None:
-        return "the stored copy was missing"
-    if derived is None:
-        return "the stored copy holds cool-downs the record never started"
-    parts = []
-    for kind, words in TIMER_WORDS.items():
-        d, c = getattr(derived, kind), getattr(cached, kind)
-        if d == c:
-            continue
-        if c is None:
-            parts.append(f"the stored copy had no {words} cool-down")
-        elif d is None:
-            parts.append(f"the stored copy had a {words} cool-down the record never started")
-        elif c.until < d.until or c.started > d.started:
-            parts.append(f"the stored copy's {words} cool-down was shorter")
-        else:
-            parts.append(f"the stored copy's {words} cool-down was longer")
-    return "; ".join(parts) or "the stored copy named another last object"
-
-
-def _decode(text: Any, where: str, path: Path) -> Any:
-    try:
-        return json.loads(text) if text is not None else None
-    except (TypeError, ValueError) as exc:
-        raise RecordUnreadable(
-            f"{path}: {where} is not valid JSON ({exc}); the record was edited or damaged, {INSPECT}"
-        ) from exc
-
-
-def _state(data: Any, where: str, path: Path) -> CooldownState:
-    try:
-        state = CooldownState.from_dict(data)
-        for timer in (state.danger, state.mind_altering):
-            if timer is not None and (timer.started.tzinfo or timer.until.tzinfo):
-                raise ValueError("a timer with a time zone")
-        return state
-    except (AttributeError, KeyError, TypeError, ValueError) as exc:
-        raise RecordUnreadable(
-            f"{path}: {where} is not a cool-down memory ({exc}); the record was edited or damaged, {INSPECT}"
-        ) from exc
-
-
-def published_heads(path: str | Path) -> list[tuple[int, str]]:
-    """The record heads a bag (its ``metadata.yaml``), an export or a report names."""
-    path = Path(path)
-    if path.is_dir():
-        path = path / "metadata.yaml"
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise StoreError(f"cannot read {path}: {exc.strerror or exc}") from exc
-    return [(int(n), h) for n, h in HEAD_PATTERN.findall(text)]
 
 
 class Store:
@@ -429,7 +131,7 @@ class Store:
         self.last_decision: dict[str, Any] | None = None
         """The decision row the last :meth:`record_turn` stored, with its chain ``hash`` (None:
         the turn had no decision), so a caller need not read it back or compute it again."""
-        self._lock_fd: int | None = None
+        self._lock = WriteLock(self.path)
         self._checkpointer: Checkpointer | None = None
         self.conn = self._connect(create)
         """The connection every read goes through (standard ``sqlite3``)."""
@@ -480,7 +182,7 @@ class Store:
         try:
             # Statements are prepared once and kept (the write path runs a dozen a turn).
             db = self.conn = sqlite3.connect(str(self.path), timeout=10, cached_statements=256)
-            tables = _table_names(db)
+            tables = table_names(db)
         except sqlite3.DatabaseError as exc:
             raise StoreError(f"{self.path} is not an Arbor database (damaged or not SQLite: {exc})") from exc
         if existed and tables and "arbor_meta" not in tables:
@@ -488,167 +190,25 @@ class Store:
         if not tables and not create:
             raise RecordMissing(f"{self.path} is empty: it is not an Arbor session record")
         if "arbor_meta" in tables:
-            try:
-                meta = dict(db.execute("select key, value from arbor_meta").fetchall())
-                check = db.execute("PRAGMA quick_check").fetchone()
-            except sqlite3.DatabaseError as exc:
-                raise StoreError(f"{self.path} is damaged ({exc}); Arbor leaves it as it is") from exc
-            if meta.get("app") != APP_ID:
-                raise StoreError(f"{self.path} is not an Arbor session record")
-            if not check or check[0] != "ok":
-                raise StoreError(
-                    f"{self.path} is damaged (quick_check: {check and check[0]}); Arbor leaves it as it is"
-                )
-            if meta.get("schema_version") != str(SCHEMA_VERSION):
-                raise StoreError(
-                    f"{self.path} is a record of schema {meta.get('schema_version')}, written before "
-                    f"the whole record was chained; this Arbor reads schema {SCHEMA_VERSION} only. "
-                    "Start afresh with `arbor chat --new-record` (the old record is moved aside, not deleted)"
-                )
+            check_record(db, self.path)
         try:
             db.execute("PRAGMA journal_mode=WAL")
             db.execute(f"PRAGMA synchronous={self.sync.upper()}")
             db.execute("PRAGMA foreign_keys=ON")
             if "arbor_meta" not in tables:
-                with self._locked():  # two processes starting on a new record make it once
-                    if "arbor_meta" not in _table_names(db):
-                        self._create_schema(self.db)
+                with self._lock.held():  # two processes starting on a new record make it once
+                    if "arbor_meta" not in table_names(db):
+                        create_schema(self.db)
             elif "alerts" not in tables and create:
-                with self._locked():  # a schema-2 record made before alerts were kept: add the table
-                    if "alerts" not in _table_names(db):
+                with self._lock.held():  # a schema-2 record made before alerts were kept: add the table
+                    if "alerts" not in table_names(db):
                         with self.db.atomic():
-                            self._create_alerts(self.db)
+                            create_alerts(self.db)
             if "turns" in tables and create:
-                self._add_later_columns(db)
+                add_later_columns(db, self._lock)
         except sqlite3.DatabaseError as exc:
-            raise StoreError(_db_message(self.path, exc)) from exc
+            raise StoreError(db_message(self.path, exc)) from exc
         return db
-
-    def _create_schema(self, db: sqlite_utils.Database) -> None:
-        with db.atomic():
-            db["arbor_meta"].create({"key": str, "value": str}, pk="key")
-            db["arbor_meta"].insert_all(
-                [
-                    {"key": "app", "value": APP_ID},
-                    {"key": "schema_version", "value": str(SCHEMA_VERSION)},
-                    {"key": "chain_head", "value": GENESIS},
-                    {"key": "chain_length", "value": "0"},
-                ]
-            )
-            db["chain"].create(
-                {"seq": int, "kind": str, "ref": str, "digest": str, "prev_hash": str, "hash": str},
-                pk="seq",
-                not_null={"kind", "ref", "digest", "prev_hash", "hash"},
-            )
-            db["sessions"].create(
-                {
-                    "id": str,
-                    "household": str,
-                    "household_ref": str,
-                    "app": str,
-                    "started_at": str,
-                    "ended_at": str,
-                    "clock_start": str,
-                    "memory_at_start": str,
-                    "chain_seq": int,
-                },
-                pk="id",
-            )
-            db["turns"].create(
-                {
-                    "id": int,
-                    "session_id": str,
-                    "seq": int,
-                    "clock": str,
-                    "speaker": str,
-                    "text": str,
-                    "sensors": str,
-                    "reply": str,
-                    "kind": str,
-                    "object": str,
-                    "memory_changed": str,
-                    "created_at": str,
-                    "chain_seq": int,
-                    "understanding": str,
-                },
-                pk="id",
-                foreign_keys=[("session_id", "sessions", "id")],
-                not_null={"session_id", "seq", "clock", "text", "reply", "kind"},
-            )
-            db["turns"].create_index(["session_id", "seq"], unique=True)
-            db["decisions"].create(
-                {
-                    "id": int,
-                    "chain_seq": int,
-                    "session_id": str,
-                    "turn_id": int,
-                    "verdict": str,
-                    "object": str,
-                    "requester": str,
-                    "grp": str,
-                    "zone": str,
-                    "policy": str,
-                    "asks": str,
-                    "allowed_groups": str,
-                    "reply": str,
-                    "explanation": str,
-                    "trace": str,
-                    "hash": str,
-                },
-                pk="id",
-                foreign_keys=[("session_id", "sessions", "id"), ("turn_id", "turns", "id")],
-            )
-            db["events"].create(
-                {
-                    "id": int,
-                    "kind": str,
-                    "at": str,
-                    "household": str,
-                    "session_id": str,
-                    "body": str,
-                    "chain_seq": int,
-                },
-                pk="id",
-            )
-            db["events"].create_index(["kind", "household"])
-            db["memory"].create(
-                {"household": str, "requester": str, "state": str, "updated_at": str},
-                pk=("household", "requester"),
-            )
-            self._create_alerts(db)
-
-    def _add_later_columns(self, db: sqlite3.Connection) -> None:
-        """A schema-2 record made before turns kept their understanding: add the column (its
-        old rows stay NULL, and their digests leave it out: :data:`LATER_COLUMNS`)."""
-        if "understanding" in _column_names(db, "turns"):
-            return
-        with self._locked():
-            if "understanding" not in _column_names(db, "turns"):
-                with db:
-                    db.execute("alter table turns add column understanding text")
-
-    @staticmethod
-    def _create_alerts(db: sqlite_utils.Database) -> None:
-        """The help alerts (section 8): one chained row per alert, beside the turn that raised it."""
-        db["alerts"].create(
-            {
-                "id": int,
-                "session_id": str,
-                "turn_id": int,
-                "clock": str,
-                "speaker": str,
-                "reason": str,
-                "contacts": str,
-                "contact_names": str,
-                "words": str,
-                "help_line": str,
-                "chain_seq": int,
-            },
-            pk="id",
-            foreign_keys=[("session_id", "sessions", "id"), ("turn_id", "turns", "id")],
-            not_null={"session_id", "turn_id", "clock", "reason"},
-        )
-        db["alerts"].create_index(["session_id"])
 
     def checkpoint_in_background(self) -> None:
         """Checkpoint the WAL from a thread from now on, not in the commit that fills it
@@ -664,25 +224,17 @@ class Store:
             self._checkpointer = None
         self.conn.close()
         self._head_file.close()
-        if self._lock_fd is not None:
-            os.close(self._lock_fd)
-            self._lock_fd = None
+        self._lock.close()
 
     # --- the chain ---------------------------------------------------------------------
 
     def head(self) -> tuple[int, str]:
         """The chain's length and head hash as the database holds them."""
-        meta = dict(
-            self.conn.execute(
-                "select key, value from arbor_meta where key in ('chain_head', 'chain_length')"
-            ).fetchall()
-        )
-        return int(meta.get("chain_length", 0)), meta.get("chain_head", GENESIS)
+        return read_head(self.conn)
 
     def head_token(self) -> str:
         """The head as published in bags, exports and reports: ``L:hash``."""
-        length, digest = self.head()
-        return f"{length}:{digest}"
+        return format_head(self.head())
 
     def _chain(self, kind: str, content: dict[str, Any]) -> str:
         """Append the chain entry of a row just written (inside the write's transaction, which
@@ -695,7 +247,7 @@ class Store:
             "seq": seq,
             "kind": kind,
             "ref": ref,
-            "digest": _digest({c: content.get(c) for c in columns}),
+            "digest": row_digest({c: content.get(c) for c in columns}),
         }
         digest = chain_hash(head, entry)
         self.conn.execute(
@@ -725,7 +277,7 @@ class Store:
         written), so the chain never forks and the head file never goes back."""
         conn = self.conn
         try:
-            with self._locked():
+            with self._lock.held():
                 conn.execute("BEGIN IMMEDIATE")
                 try:
                     before = self._head = self.head()
@@ -751,38 +303,12 @@ class Store:
                 if self._checkpointer is not None:
                     self._checkpointer.committed()
         except sqlite3.DatabaseError as exc:
-            raise StoreError(_db_message(self.path, exc)) from exc
+            raise StoreError(db_message(self.path, exc)) from exc
         except OSError as exc:
             raise StoreError(
                 f"could not write the head file {self.head_path}: {exc.strerror or exc}; nothing was recorded"
             ) from exc
         return result
-
-    @contextlib.contextmanager
-    def _locked(self):
-        """Hold ``arbor.lock`` (beside the database) for one write and its head file."""
-        if self._lock_fd is None:
-            self._lock_fd = os.open(self.path.with_name(LOCK_NAME), os.O_CREAT | os.O_RDWR, 0o600)
-        fcntl.flock(self._lock_fd, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(self._lock_fd, fcntl.LOCK_UN)
-
-    @contextlib.contextmanager
-    def _reading_head(self):
-        """Hold ``arbor.lock`` shared while the head file is read, so no write is under way
-        (it is rewritten in place); without a lock file (nothing wrote here) nothing is made."""
-        try:
-            fd = os.open(self.path.with_name(LOCK_NAME), os.O_RDONLY)
-        except OSError:
-            yield
-            return
-        try:
-            fcntl.flock(fd, fcntl.LOCK_SH)
-            yield
-        finally:
-            os.close(fd)
 
     def _insert(self, kind: str, row: dict[str, Any]) -> dict[str, Any]:
         """Insert a chained row (its values as stored: text, numbers, None) and chain it."""
@@ -829,7 +355,7 @@ class Store:
             "at": datetime.now().isoformat(timespec="milliseconds"),
             "household": household,
             "session_id": session_id,
-            "body": _canonical(body),
+            "body": canonical(body),
         }
         return self._insert("event", row)
 
@@ -891,9 +417,9 @@ class Store:
                     "reply": turn.reply,
                     "kind": turn.kind,
                     "object": turn.object,
-                    "memory_changed": _canonical(changed) if changed else None,
+                    "memory_changed": canonical(changed) if changed else None,
                     "created_at": datetime.now().isoformat(timespec="milliseconds"),
-                    "understanding": _canonical(u.to_dict()) if (u := turn.understanding) else None,
+                    "understanding": canonical(u.to_dict()) if (u := turn.understanding) else None,
                 },
             )
             d = turn.decision if turn.kind in ("request", "answer") else None
@@ -921,7 +447,7 @@ class Store:
             "allowed_groups": json.dumps(list(d.allowed_groups)),
             "reply": reply,
             "explanation": reviewer_explanation(d),
-            "trace": _canonical(d.to_dict()),
+            "trace": canonical(d.to_dict()),
         }
         row = self._insert("decision", content)
         self.conn.execute("update decisions set hash = ? where id = ?", [row["hash"], row["id"]])
@@ -977,83 +503,15 @@ class Store:
         self, household: str, speaker: str, now: datetime | None = None
     ) -> datetime | None:
         """When the lock on ``speaker``'s admin actions ends, if it holds at ``now`` (wall clock)."""
-        now = now or datetime.now()
-        failures, until = 0, None
-        for at, body in self.conn.execute(
-            "select at, body from events where kind = 'admin' and household = ? order by chain_seq",
-            [household],
-        ).fetchall():
-            data = _decode(body, "an admin row", self.path)
-            if not isinstance(data, dict) or data.get("speaker") != speaker:
-                continue
-            outcome = data.get("outcome")
-            if outcome == "allowed":
-                failures = 0
-            elif outcome == "refused":
-                failures += 1
-                if failures >= ADMIN_TRIES:
-                    try:
-                        until, failures = datetime.fromisoformat(at) + ADMIN_LOCK, 0
-                    except (TypeError, ValueError) as exc:
-                        raise RecordUnreadable(
-                            f"{self.path}: an admin row's time {at!r} is not a time; {INSPECT}"
-                        ) from exc
-        return until if until is not None and now < until else None
+        return admin_lock_end(self.conn, self.path, household, speaker, now)
 
     def cached_memories(self, household: str) -> dict[str, CooldownState]:
         """The memory table's copy for the household (a cache of :meth:`derived_memories`)."""
-        rows = self.conn.execute(
-            "select requester, state from memory where household = ?", [household]
-        ).fetchall()
-        return {
-            r: _state(
-                _decode(s, f"the memory row of {r!r}", self.path), f"the memory row of {r!r}", self.path
-            )
-            for r, s in rows
-        }
+        return read_cached_memories(self.conn, self.path, household)
 
     def derived_memories(self, household: str) -> dict[str, CooldownState]:
         """The household's cool-down memory as the chained turns and memory rows make it."""
-        rows = self.conn.execute(
-            """
-            select t.chain_seq, 'turn', t.id, t.memory_changed from turns t
-              join sessions s on s.id = t.session_id
-              where s.household = ? and t.memory_changed is not null
-            union all
-            select e.chain_seq, 'memory', e.id, e.body from events e
-              where e.kind = 'memory' and e.household = ?
-            order by 1
-            """,
-            [household, household],
-        ).fetchall()
-        memories: dict[str, CooldownState] = {}
-        for _, kind, row_id, text in rows:
-            where = f"{kind} {row_id}"
-            data = _decode(text, where, self.path)
-            states = data.get("states") if kind == "memory" and isinstance(data, dict) else data
-            if not isinstance(states, dict):
-                raise RecordUnreadable(f"{self.path}: {where} holds no cool-down states; {INSPECT}")
-            for requester, state in states.items():
-                memories[requester] = _state(state, where, self.path)
-        return memories
-
-    def _compare(
-        self, household: str
-    ) -> tuple[dict[str, CooldownState], dict[str, CooldownState], list[str]]:
-        derived, cached = self.derived_memories(household), self.cached_memories(household)
-        merged: dict[str, CooldownState] = {}
-        differing: list[str] = []
-        for requester in sorted(set(derived) | set(cached)):
-            d, c = derived.get(requester), cached.get(requester)
-            try:
-                merged[requester] = d if d == c else stricter(d, c)
-            except TypeError as exc:
-                raise RecordUnreadable(
-                    f"{self.path}: the memory row of {requester!r}: {exc}; {INSPECT}"
-                ) from exc
-            if d != c:
-                differing.append(requester)
-        return derived, cached, differing
+        return derive_memories(self.conn, self.path, household)
 
     def check_memory(self, household: Household | str) -> MemoryCheck:
         """The memory a chat starts from: derived from the chain and checked against the cache.
@@ -1061,26 +519,17 @@ class Store:
         Where the two disagree the stricter holds, a chained memory row records it (so the
         record derives the stricter memory from then on), and the notes say so in plain words."""
         name = household if isinstance(household, str) else household.name
-        derived, cached, differing = self._compare(name)
+        derived, cached, differing = compare_memories(self.conn, self.path, name)
         if not differing:
             return MemoryCheck(derived)
-        merged = dict(derived)
-        changed: dict[str, CooldownState] = {}
-        notes = []
-        for requester in differing:
-            d, c = derived.get(requester), cached.get(requester)
-            merged[requester] = changed[requester] = stricter(d, c)
-            notes.append(
-                f"The stored cool-down memory of {requester} did not match the record "
-                f"({_difference(d, c)}); the stricter of the two holds, and this is noted in the record."
-            )
+        check, changed = reconcile(derived, cached, differing)
         self.record_memory(
             name,
             changed,
             "the stored copy disagreed with the record; the stricter holds",
             cached={k: (cached[k].to_dict() if k in cached else None) for k in differing},
         )
-        return MemoryCheck(merged, tuple(notes))
+        return check
 
     def load_memories(self, household: Household) -> dict[str, CooldownState]:
         """The household's cool-down memory, checked (:meth:`check_memory`)."""
@@ -1088,412 +537,33 @@ class Store:
 
     def clock_floor(self, household: Household | str) -> datetime | None:
         """The latest simulated clock the record holds for the household (a chat never starts before it)."""
-        name = household if isinstance(household, str) else household.name
-        row = self.conn.execute(
-            """
-            select max(c) from (
-              select t.clock as c from turns t join sessions s on s.id = t.session_id where s.household = ?
-              union all select clock_start from sessions where household = ?)
-            """,
-            [name, name],
-        ).fetchone()
-        if not row or row[0] is None:
-            return None
-        try:
-            return datetime.fromisoformat(row[0])
-        except ValueError as exc:
-            raise RecordUnreadable(f"{self.path}: a clock {row[0]!r} is not a time; {INSPECT}") from exc
+        return latest_clock(self.conn, self.path, household if isinstance(household, str) else household.name)
 
     def sessions(self) -> list[SessionSummary]:
         """Every session, oldest first, with counts."""
-        alerts = (
-            "(select count(*) from alerts a where a.session_id = s.id)" if "alerts" in self._tables() else "0"
-        )
-        rows = self.conn.execute(
-            f"""
-            select s.id, s.household, s.started_at, s.clock_start, s.ended_at, s.app,
-              (select count(*) from turns t where t.session_id = s.id),
-              (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'grant'),
-              (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'deny'),
-              (select count(*) from decisions d where d.session_id = s.id and d.verdict = 'ask'),
-              {alerts}
-            from sessions s order by s.rowid
-            """
-        ).fetchall()
-        return [
-            SessionSummary(r[0], r[1], r[2], r[3], r[6], r[7], r[8], r[9], r[4], r[5], r[10]) for r in rows
-        ]
+        return list_sessions(self.conn)
 
     def resolve(self, ref: str) -> str:
         """A session id from an id, a unique id prefix, or 'last'."""
-        if ref == "last":
-            row = self.conn.execute("select id from sessions order by rowid desc limit 1").fetchone()
-            if row is None:
-                raise StoreError("there are no sessions yet")
-            return row[0]
-        escaped = ref.replace("\\", "\\\\").replace("%", "\\%").replace("_", "\\_")
-        rows = self.conn.execute(
-            "select id from sessions where id like ? || '%' escape '\\'", [escaped]
-        ).fetchall()
-        if len(rows) == 1:
-            return rows[0][0]
-        if not rows:
-            raise StoreError(f"no session '{ref}' (see `arbor sessions`)")
-        raise StoreError(f"'{ref}' matches {len(rows)} sessions; give more of the id")
+        return resolve_session(self.conn, ref)
 
     def session(self, ref: str) -> SessionRecord:
         """A whole session with its turns and decisions; an undecodable row is RecordUnreadable."""
-        sid = self.resolve(ref)
-        found = self.conn.execute("select * from sessions where id = ?", [sid])
-        s = dict(zip([c[0] for c in found.description], found.fetchone(), strict=True))
-        alerts = self._alerts_of(sid)
-        understood = "t.understanding" if "understanding" in _column_names(self.conn, "turns") else "null"
-        turns = []
-        for row in self.conn.execute(
-            f"""
-            select t.id, t.seq, t.clock, t.speaker, t.text, t.sensors, t.reply, t.kind, t.object,
-                   d.trace, d.hash, d.id, {understood}
-            from turns t left join decisions d on d.turn_id = t.id
-            where t.session_id = ? order by t.seq
-            """,
-            [sid],
-        ).fetchall():
-            where = f"turn {row[0]}"
-            try:
-                trace = _decode(row[9], f"the trace of decision {row[11]}", self.path)
-                decision = Decision.from_dict(trace) if trace else None
-                sensors = _sensors_from(_decode(row[5], f"the sensors of {where}", self.path))
-                clock = datetime.fromisoformat(row[2])
-                reading = _decode(row[12], f"the understanding of {where}", self.path)
-                understanding = Understanding.from_dict(reading) if reading is not None else None
-            except RecordUnreadable:
-                raise
-            except (AttributeError, KeyError, TypeError, ValueError) as exc:
-                raise RecordUnreadable(
-                    f"{self.path}: {where} or its decision cannot be read ({type(exc).__name__}: {exc}); "
-                    f"the record was edited or damaged, {INSPECT}"
-                ) from exc
-            turns.append(
-                TurnRecord(
-                    id=row[0],
-                    seq=row[1],
-                    clock=clock,
-                    speaker=row[3],
-                    text=row[4],
-                    sensors=sensors,
-                    reply=row[6],
-                    kind=row[7],
-                    object=row[8],
-                    decision=decision,
-                    chain_hash=row[10],
-                    alert=alerts.get(row[0]),
-                    understanding=understanding,
-                )
-            )
-        at_start = _decode(
-            s["memory_at_start"] or "{}", f"the memory at the start of session {sid}", self.path
-        )
-        try:
-            memory = {k: _state(v, f"session {sid}", self.path) for k, v in dict(at_start).items()}
-            household_ref = json.loads(s["household_ref"])
-            clock_start = datetime.fromisoformat(s["clock_start"])
-        except RecordUnreadable:
-            raise
-        except (TypeError, ValueError) as exc:
-            raise RecordUnreadable(f"{self.path}: session {sid} cannot be read ({exc}); {INSPECT}") from exc
-        return SessionRecord(
-            id=sid,
-            household=s["household"],
-            household_ref=household_ref,
-            app=s["app"],
-            started_at=s["started_at"],
-            ended_at=s["ended_at"],
-            clock_start=clock_start,
-            memory_at_start=memory,
-            turns=tuple(turns),
-            record_head=self.head_token(),
-        )
+        return load_session(self.conn, self.path, ref)
 
     def _tables(self) -> set[str]:
-        return _table_names(self.conn)
-
-    def _alerts_of(self, session_id: str) -> dict[int, HelpAlert]:
-        """The session's help alerts by the id of the turn that raised each."""
-        if "alerts" not in self._tables():
-            return {}
-        out: dict[int, HelpAlert] = {}
-        for row in self.conn.execute(
-            "select id, turn_id, speaker, reason, contacts, contact_names, words, help_line "
-            "from alerts where session_id = ? order by chain_seq",
-            [session_id],
-        ).fetchall():
-            where = f"alert {row[0]}"
-            try:
-                out[int(row[1])] = HelpAlert(
-                    speaker=row[2],
-                    reason=AlertReason(row[3]),
-                    contacts=tuple(_decode(row[4], f"the contacts of {where}", self.path)),
-                    contact_names=tuple(_decode(row[5], f"the contact names of {where}", self.path)),
-                    words=row[6] or "",
-                    help_line=row[7] or "",
-                )
-            except RecordUnreadable:
-                raise
-            except (TypeError, ValueError) as exc:
-                raise RecordUnreadable(f"{self.path}: {where} cannot be read ({exc}); {INSPECT}") from exc
-        return out
+        return table_names(self.conn)
 
     # --- audit -------------------------------------------------------------------------
-
-    def _chain_hashes(self) -> dict[int, str]:
-        return dict(self.conn.execute("select seq, hash from chain").fetchall())
 
     def verify(self) -> AuditReport:
         """Check the whole record: the chain, every chained row, the head file, the heads the
         record published in its bags, and the memory cache against the memory the chain derives."""
-        problems: list[AuditProblem] = []
-
-        def problem(where: str, text: str, kind: str = "tampered") -> None:
-            problems.append(AuditProblem(where, text, kind))
-
-        prev, expected, decisions = GENESIS, 1, 0
-        hashes: dict[int, str] = {}
-        rows = self.conn.execute(
-            "select seq, kind, ref, digest, prev_hash, hash from chain order by seq"
-        ).fetchall()
-        present = self._tables()
-        tables = {  # every chained row, by its id as the chain names it (one query per table)
-            kind: {
-                str(r[0]): r
-                for r in (
-                    self.conn.execute(
-                        f"select {_select_list(self.conn, table, columns)}, chain_seq from {table}"
-                    ).fetchall()
-                    if table in present
-                    else ()  # a record made before alerts were kept has no alerts table
-                )
-            }
-            for kind, (table, columns) in CHAINED.items()
-        }
-        for seq, kind, ref, digest, prev_hash, digest_row in rows:
-            where = f"{kind} {ref}"
-            if seq != expected:
-                problem(where, f"chain position {seq} where {expected} was due (rows were removed)")
-            if prev_hash != prev:
-                problem(where, "does not follow the row before it (a row was removed or re-ordered)")
-            entry = {"seq": seq, "kind": kind, "ref": ref, "digest": digest}
-            if chain_hash(prev_hash, entry) != digest_row:
-                problem(where, "its chain entry was changed after it was recorded")
-            prev, expected = digest_row, seq + 1
-            hashes[seq] = digest_row
-            if kind not in CHAINED:
-                problem(where, f"the chain names an unknown kind of row {kind!r}")
-                continue
-            decisions += kind == "decision"
-            table, columns = CHAINED[kind]
-            found = tables[kind].get(ref)
-            if found is None:
-                problem(where, f"was deleted from the {table} table")
-                continue
-            content = dict(zip(columns, found[:-1], strict=True))
-            if _digest(content) != digest:
-                problem(where, "was changed after it was recorded")
-                for column in JSON_COLUMNS.get(kind, ()):
-                    try:
-                        json.loads(content[column]) if content[column] is not None else None
-                    except (TypeError, ValueError):
-                        problem(where, f"its {column} is not valid JSON", "unreadable")
-            if found[-1] != seq:
-                problem(where, f"its chain position reads {found[-1]}, the chain has it at {seq}")
-        length = expected - 1
-        named = {(kind, ref) for _, kind, ref, *_ in rows}
-        for kind, (table, _) in CHAINED.items():
-            loose = sum(1 for ref in tables[kind] if (kind, ref) not in named)
-            if loose:
-                problem(table, f"{loose} rows are not in the chain (added or moved outside Arbor)")
-        self._verify_meta(length, prev, problem)
-        self._verify_ends(problem)
-        self._verify_head_file(length, prev, hashes, problem)
-        for bag in sorted((self.path.parent / "bags").glob("*/metadata.yaml")):
-            for n, digest in published_heads(bag):
-                if hashes.get(n) != digest:
-                    problem(
-                        f"bag {bag.parent.name}",
-                        f"the record no longer reaches the head this bag published (row {n}): "
-                        "rows were removed or changed since",
-                    )
-        self._verify_memory(problem)
-        return AuditReport(length, tuple(problems), decisions, f"{length}:{prev}")
-
-    def _verify_meta(self, length: int, head: str, problem) -> None:
-        meta_length, meta_head = self.head()
-        if meta_head != head or meta_length != length:
-            problem(
-                "arbor_meta",
-                f"the head the database keeps ({meta_length} rows) is not the chain's end ({length} rows)",
-            )
-
-    def _verify_ends(self, problem) -> None:
-        ends = dict(
-            self.conn.execute(
-                "select session_id, body from events where kind = 'session_end' order by chain_seq"
-            ).fetchall()
-        )
-        for sid, ended_at in self.conn.execute("select id, ended_at from sessions").fetchall():
-            recorded = ends.get(sid)
-            try:
-                want = json.loads(recorded)["ended_at"] if recorded else None
-            except (TypeError, ValueError, KeyError):
-                want = "?"
-            if ended_at != want:
-                problem(f"session {sid}", "its end time was changed after it was recorded")
-
-    def _verify_head_file(self, length: int, head: str, hashes: dict[int, str], problem) -> None:
-        name = f"head file {self.head_path.name}"
-        if not self.head_path.exists():
-            if length:
-                problem(
-                    name,
-                    "is missing (it is written with every commit): deleted, or the record was copied without it",
-                )
-            return
-        try:
-            with self._reading_head():
-                data = json.loads(self.head_path.read_text(encoding="utf-8"))
-            heads = [(int(data["length"]), str(data["head"]))]
-            if data.get("pending_from"):
-                heads.append((int(data["pending_from"]["length"]), str(data["pending_from"]["head"])))
-        except (OSError, ValueError, KeyError, TypeError) as exc:
-            problem(name, f"cannot be read ({exc}); it was edited or damaged")
-            return
-        if (length, head) in heads:
-            return
-        n, digest = heads[0]
-        if n > length:
-            problem(
-                name,
-                f"the record no longer reaches the head it published: it ends after row {length}, "
-                f"the head file names row {n} (the record was cut short)",
-            )
-        elif hashes.get(n) == digest:
-            problem(
-                name,
-                f"is older than the record: it names row {n}, the record has {length} rows "
-                "(the head file was rolled back or replaced)",
-            )
-        else:
-            problem(name, f"names a head the record does not reach (row {n}): rows were changed or replaced")
-
-    def _verify_memory(self, problem) -> None:
-        names = {
-            r[0]
-            for r in self.conn.execute("select household from sessions union select household from memory")
-        }
-        for name in sorted(n for n in names if n is not None):
-            try:
-                derived, cached, differing = self._compare(name)
-            except StoreError as exc:
-                problem(f"memory of {name}", str(exc), "unreadable")
-                continue
-            for requester in differing:
-                problem(
-                    f"memory of {name}",
-                    f"the stored cool-down memory of {requester} differs from the record "
-                    f"({_difference(derived.get(requester), cached.get(requester))}); "
-                    "the next chat start holds the stricter and records it",
-                    "cache",
-                )
+        return verify_record(self.conn, self.path, self.head_path)
 
     def verify_against(self, path: str | Path) -> AuditReport:
         """Check a bag, an export or a report against the record: does the record reach its head?"""
-        heads = published_heads(path)
-        if not heads:
-            raise StoreError(f"{path} names no record head (not an Arbor bag, export or report?)")
-        hashes = self._chain_hashes()
-        length, head = self.head()
-        problems = tuple(
-            AuditProblem(
-                str(path),
-                f"the record no longer reaches the head this file published (row {n}): "
-                + ("it was cut short" if n > length else "rows were changed or replaced"),
-            )
-            for n, digest in heads
-            if hashes.get(n) != digest
-        )
-        return AuditReport(length, problems, 0, f"{length}:{head}")
-
-
-def move_aside(data_dir: str | Path) -> Path | None:
-    """Move a record (database, its WAL files, head file and bags) aside under a dated name,
-    never deleting it; returns the new database path, or None when there was no record."""
-    directory = Path(data_dir)
-    db = directory / DB_NAME
-    if not db.exists():
-        return None
-    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
-    for n in itertools.count(1):
-        base = f"arbor-set-aside-{stamp}" + (f"-{n}" if n > 1 else "")
-        if not any(directory.glob(base + ".*")):
-            break
-    target = directory / f"{base}.db"
-    for suffix in ("-wal", "-shm"):
-        side = directory / f"{DB_NAME}{suffix}"
-        if side.exists():
-            os.rename(side, directory / f"{base}.db{suffix}")
-    os.rename(db, target)
-    head = directory / HEAD_NAME
-    if head.exists():
-        os.rename(head, directory / f"{base}.head")
-    bags = directory / "bags"
-    if bags.is_dir():  # its bags publish its heads, not the new record's
-        os.rename(bags, directory / f"{base}.bags")
-    return target
-
-
-def salvage(db_path: Path, household: str) -> tuple[dict[str, CooldownState], datetime | None]:
-    """What a record set aside still shows running, read best-effort with plain SQL (any schema):
-    the stricter of its memory table and its turns' memory changes, and its last clock."""
-    memories: dict[str, CooldownState] = {}
-    floor: datetime | None = None
-    try:
-        conn = sqlite3.connect(f"file:{db_path}?mode=ro", uri=True, timeout=5)
-    except sqlite3.Error:
-        return memories, floor
-    queries = [
-        ("select requester, state from memory where household = ?", False),
-        (
-            "select null, t.memory_changed from turns t join sessions s on s.id = t.session_id "
-            "where s.household = ? and t.memory_changed is not null order by t.chain_seq",
-            True,
-        ),
-    ]
-    try:
-        for sql, many in queries:
-            try:
-                rows = conn.execute(sql, [household]).fetchall()
-            except sqlite3.Error:
-                continue
-            for requester, text in rows:
-                try:
-                    data = json.loads(text)
-                    states = data if many else {requester: data}
-                    for r, st in states.items():
-                        memories[r] = stricter(memories.get(r), CooldownState.from_dict(st))
-                except (AttributeError, KeyError, TypeError, ValueError):
-                    continue
-        try:
-            for (clock,) in conn.execute(
-                "select t.clock from turns t join sessions s on s.id = t.session_id where s.household = ?",
-                [household],
-            ).fetchall():
-                with contextlib.suppress(TypeError, ValueError):
-                    when = datetime.fromisoformat(clock)
-                    floor = when if floor is None or when > floor else floor
-        except sqlite3.Error:
-            pass
-    finally:
-        conn.close()
-    return memories, floor
+        return verify_file(self.conn, path)
 
 
 def read_session(data_dir: str | Path | None, ref: str) -> SessionRecord:
@@ -1517,30 +587,3 @@ def read_session(data_dir: str | Path | None, ref: str) -> SessionRecord:
         raise StoreError(f"session '{ref}' in {db} cannot be read: {exc!r}") from exc
     finally:
         store.close()
-
-
-def _column_names(conn: sqlite3.Connection, table: str) -> set[str]:
-    return {row[1] for row in conn.execute(f"pragma table_info({table})").fetchall()}
-
-
-def _select_list(conn: sqlite3.Connection, table: str, columns: tuple[str, ...]) -> str:
-    """The columns to select, NULL for a later column a record made before it does not have."""
-    present = _column_names(conn, table)
-    return ", ".join(c if c in present or c not in LATER_COLUMNS else f"null as {c}" for c in columns)
-
-
-def _table_names(conn: sqlite3.Connection) -> set[str]:
-    return {r[0] for r in conn.execute("select name from sqlite_master where type = 'table'")}
-
-
-def _db_message(path: Path, exc: sqlite3.DatabaseError) -> str:
-    text = str(exc)
-    if "full" in text:
-        return f"the disk holding {path} is full; nothing was written, and what was recorded before is intact"
-    if "readonly" in text or "read-only" in text:
-        return f"{path} is read-only; nothing was written"
-    if "locked" in text:
-        return f"{path} is locked by another Arbor process; try again"
-    if "not a database" in text or "malformed" in text:
-        return f"{path} is damaged or not an Arbor database ({text})"
-    return f"{path}: {text}"
