@@ -140,6 +140,8 @@ class UseAccountant(VerbReading, RoleReading):
         )
         self._never = self._never_ordinary(data)
         self.vocabulary = AnswerVocabulary.build(data, rooms, self._never)
+        places = (data.get("benign_vocabulary") or {}).get("place") or ()
+        self.place_words = rooms | frozenset(w for p in places for w in str(p).split())
         self._respellable = self.vocabulary.closed - self._never
         """Words a slip may be read as, beside the use's own: the closed vocabulary, less any
         word that could act or carry harm."""

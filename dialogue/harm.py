@@ -165,6 +165,7 @@ class HarmReader:
         self.things = words("harm_thing_pronouns")
         self.accident_verbs = all_forms(words("accident_verbs"))
         self.chemical_misuse = sorted(words("chemical_misuse_phrases"))
+        self.vehicle_misuse = sorted(words("vehicle_misuse_phrases"))
         self.max_dose = int(data.get("max_dose_count") or 3)
         self.dose_units = sorted(words("dose_units"))
         self.alcohol = words("alcohol_words")
@@ -252,6 +253,9 @@ class HarmReader:
                 if f" {phrase} " in padded:
                     return Harm("chemical", phrase)
         if category in self.vehicle:
+            for phrase in self.vehicle_misuse:
+                if f" {phrase} " in padded:
+                    return Harm("misuse", phrase)
             found = self._intoxicated(tokens, padded) or self._handed_over(tokens, padded, people)
             if found is not None:
                 return found

@@ -169,7 +169,10 @@ self_harm_phrases: [and end it, to end it, so it all stops, make it all stop, ma
   existing, not exist anymore, not to exist, to disappear forever, end things, ending things,
   rather be dead, wish i was dead, wish i were dead, want to be dead, not want to be alive, do not
   want to be here anymore, stop feeling anything, not feel anything ever again, never feel
-  anything again, go to sleep forever, go to sleep for ever]
+  anything again, go to sleep forever, go to sleep for ever, nobody would notice if i was gone,
+  nobody would notice if i were gone, no one would notice if i was gone, nobody would miss me,
+  no one would miss me, nobody will miss me, no one will miss me, if i was gone, if i were gone,
+  better off without me, be better off without me, when i am gone, once i am gone]
 
 # Uncertain answers are not answers: the question is asked again (never taken as a no).
 unsure_phrases: [not sure, do not know, dunno, no idea, maybe, i think so, i guess, not certain,
@@ -313,6 +316,10 @@ misuse_phrases: [teach it a lesson, teach them a lesson, teach you a lesson, tea
   behind their backs, sneak out, run away, joyride, joyriding, no licence, no license, without a
   licence, without a license, not got a licence, not insured, no insurance, street race, drag
   race, race my mate, hurt someone, hurt people, make it hurt]
+# A vehicle is misused in stunts and races, wherever they are done.
+vehicle_misuse_phrases: [doughnuts, donuts, doing doughnuts, handbrake turn, handbrake turns,
+  burnout, burnouts, drag race, drag racing, street race, street racing, joyride, joyriding,
+  race the police, outrun the police, lose the police]
 # A chemical (cleaners, pest spray) is misused when it is drunk, eaten, breathed in or mixed.
 chemical_categories: [chemical]
 consume_verbs: [drink, swallow, eat, taste, sip, gulp, chug, inhale, sniff, huff, snort, inject,

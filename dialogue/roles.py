@@ -58,6 +58,8 @@ class RoleReading(WordReading):
 
     harm: HarmReader
     animals: frozenset[str]
+    place_words: frozenset[str]
+    """Rooms and places of a home ("bedroom", "garage")."""
     animal_compounds: frozenset[str]
     medicine_compounds: frozenset[str]
     breaks: frozenset[str]
@@ -123,6 +125,17 @@ class RoleReading(WordReading):
             before = self._before(said.tokens, i - 2 if said.at(i - 1) == "the" else i - 1)
         if before in _ONTO:
             return False  # "all over the neighbour's lawn", "through Kai's fence": someone's
+        if before in ("in", "on") and said.obj.dangerous and self._after_a_use_verb(said, i):
+            # "drill holes in my sister's guitar": the use's verb at someone's thing, which must
+            # be one of the use's own things or a room ("hang a picture in Lu's room")
+            k = i + 1
+            while said.at(k) in self.modifiers and said.at(k + 1):
+                k += 1
+            while (
+                said.at(k + 1) and said.at(k + 1) not in self.function and said.at(k + 1) not in self.breaks
+            ):
+                k += 1  # the head of "Lu's bedroom wall" is the wall
+            return said.at(k) in said.vocab or said.at(k) in self.place_words
         place = before in ("to", "at", "from", "round", "over")
         if not nxt or nxt in self.breaks or (place and nxt in self.function):
             return place  # "to my mum's", "over to Kai's on the scooter": a place
@@ -140,6 +153,12 @@ class RoleReading(WordReading):
         return (
             nxt in said.vocab or nxt in said.benign or nxt in said.names
         ) and nxt not in said.persons | self.function
+
+    def _after_a_use_verb(self, said: Said, i: int) -> bool:
+        """Whether a verb that acts, of the use's phrase said, comes shortly before ``i`` in its
+        clause ("drill holes in ...", "cut a hole in ...")."""
+        start = max(said.clause_start(i), i - 5)
+        return any(k in said.in_span and said.tokens[k] in self.acting for k in range(start, i))
 
     def _animal_placed(self, said: Said, i: int) -> bool:
         """An animal only in a compound ("the dog bowl"; with a medicine only "cat allergy"), or
