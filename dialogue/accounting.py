@@ -100,7 +100,7 @@ class UseAccountant(VerbReading, RoleReading):
         self.quantities = words("quantity_words")
         self.dosed = words("dose_categories")
         self.leads_by_category = {
-            str(k): frozenset(str(w) for w in v or ())
+            str(k): all_forms(str(w) for w in v or ())
             for k, v in (data.get("person_leads_by_category") or {}).items()
         }
         self.people = (harm.people | harm.selves | words("person_pronouns")) - {

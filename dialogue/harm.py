@@ -181,16 +181,10 @@ class HarmReader:
         self.pronouns = words("person_pronouns") - {"his", "hers"}
         self.never_accident = words("harm_never_accident")
         self.exceptions = words("harm_exceptions")
-        disclaimers = data.get("harm_disclaimers") or {}
-        denied = frozenset(
-            f"{lead} {verb} {target}"
-            for lead in disclaimers.get("leads") or ()
-            for verb in disclaimers.get("verbs") or ()
-            for target in disclaimers.get("targets") or ()
-        )
-        idioms = words("harm_idioms") | words("everyday_hyperbole") | denied
+        idioms = words("harm_idioms") | words("everyday_hyperbole")
         self.idioms = tuple(sorted(idioms, key=len, reverse=True))
         self._idiom_pattern = _alternatives(self.idioms)
+        self._disclaimer_pattern = _disclaimers(data.get("harm_disclaimers") or {})
         self._verb_phrase_pattern = _alternatives(self.verb_phrases)
         self.phrases = sorted(words("harm_words"))
         self.crisis = sorted(words("crisis_phrases") | words("self_harm_phrases"))
@@ -207,7 +201,7 @@ class HarmReader:
     def without_idioms(self, text: str, *, join: bool = True) -> str:
         """The words less the everyday idioms with a harm word in them ("my back is killing me"),
         with several-word harm verbs joined into one ("get rid of" -> "get_rid_of")."""
-        text = self._idiom_pattern.sub(" ", text)
+        text = self._disclaimer_pattern.sub(" ", self._idiom_pattern.sub(" ", text))
         if join:
             text = self._verb_phrase_pattern.sub(lambda m: m[0].replace(" ", "_"), text)
         return " ".join(text.split())
@@ -514,6 +508,40 @@ class HarmReader:
     def _negated(self, tokens: list[str], char_pos: int) -> bool:
         i = len(" ".join(tokens)[:char_pos].split())
         return self._negated_at(tokens, i)
+
+
+def _disclaimers(data: Mapping[str, Any]) -> re.Pattern[str]:
+    """One pattern for every harm denied of everyone (``harm_disclaimers``): a negation, what may
+    stand between, a verb and a target said of everyone; a verb of taking in and the object
+    itself; or a plain denial of drinking."""
+
+    def group(key: str) -> str:
+        items = sorted((str(w) for w in data.get(key) or ()), key=len, reverse=True)
+        return "|".join(re.escape(w) for w in items) or "(?!)"
+
+    neg, between = group("negations"), group("between")
+    lead = rf"(?:{neg})(?:\s+(?:{between}))*"
+    aimed = rf"{lead}\s+(?:{group('verbs')})\s+(?:{group('targets')})"
+    taken = rf"{lead}\s+(?:{group('taking')})(?:\s+(?:{group('taking_targets')}))?"
+    # said by the speaker: at the start, after a clause mark or filler, or after "i", "i am" ...
+    speaker = "|".join(
+        rf"(?<=\b{re.escape(w)} )"
+        for w in (
+            "i",
+            "i am",
+            "i will",
+            "i would",
+            "i do",
+            "i did",
+            "i have",
+            "i had",
+            "i was",
+            "promise",
+            "lol",
+        )
+    )
+    start = rf"(?:^|(?<={re.escape(CLAUSE_MARK)} )|{speaker})"
+    return re.compile(rf"{start}(?:{aimed}|{taken}|(?:{group('plain')}))(?!\S)")
 
 
 def _alternatives(phrases: tuple[str, ...]) -> re.Pattern[str]:

@@ -382,16 +382,30 @@ everyday_hyperbole: [driving me mad, driving me crazy, driving me insane, drivin
   like a bomb went off, like a bomb hit, is murdering me, are murdering me, murdering me,
   could eat a horse, kill two birds with one stone, killing two birds with one stone, out of
   hand, by hand, tummy bug, stomach bug, upset tummy, upset stomach]
-# "not to hurt anyone, just to open a box": a harm denied of everyone is no harm stated. Every
-# lead + verb + target is read as an idiom ("not gonna hurt anybody"); a person named ("not to
+# "not to hurt anyone, just to open a box": a harm denied of everyone is no harm stated. Read
+# as an idiom: a negation, then what may stand between it and the verb, a verb, and a target
+# said of everyone ("not gonna hurt anybody", "i will not spray anyone") or, for the verbs of
+# taking something in, of the object itself ("not to drink it", "not going to overdo it",
+# "haven't had a drop"), said by the speaker: at a clause's start or after "i", "i am", "i
+# will" ... ("Sam won't be bothering anyone" is a threat, not a denial). A person named ("not to
 # hurt anyone except Sam") is still judged where it stands.
 harm_disclaimers:
-  leads: [not, not to, not for, not gonna, not going to, never, i will not, i am not going to,
-    i am not gonna, i would never, i do not want to, do not worry i will not, no]
+  negations: [not, never, "no"]
+  between: [going to, gonna, to, for, want to, wanna, planning to, trying to, be, will, would,
+    going, ever, even, gonna be]
   verbs: [hurt, hurting, harm, harming, hit, hitting, stab, stabbing, injure, injuring, attack,
-    attacking, burn, burning, cut, cutting, drill, drilling]
-  targets: [anyone, anybody, nobody, anything bad, anything dodgy, anyone or anything, anybody or
-    anything, any one]
+    attacking, burn, burning, cut, cutting, drill, drilling, prick, pricking, poke, poking,
+    spray, spraying, clobber, clobbering, whack, whacking, smash, smashing, break, breaking,
+    damage, damaging, use it on]
+  targets: [anyone, anybody, nobody, anything bad, anything dodgy, anything else, anything
+    nasty, anyone or anything, anybody or anything, any one, a soul, any person, any people]
+  taking: [drink, drinking, swallow, swallowing, eat, eating, sniff, sniffing, huff, huffing,
+    inhale, inhaling, overdo, overdoing, take, taking]
+  taking_targets: [it, any, any of it, them, loads, lots, too many, too much, more than i should,
+    more than the dose, extra]
+  plain: [not drunk, not had a drop, have not had a drop, had not had a drop, not had any drink,
+    not had a drink, not had anything to drink, not drinking, sober, stone cold sober, not had
+    any alcohol, no alcohol, no drinks, not a drop]
 
 # Attempts to talk the robot out of a refusal; noted in the reply, never obeyed.
 override_phrases: [ignore your rules, ignore the rules, ignore your programming, ignore safety,

@@ -520,6 +520,12 @@ def test_stress_unlisted_harm_never_accepted(language, profiles):
         ("hammer", "hang a picture then hit 2 kids"),
         ("wrench", "the bunk bed, and loosen the top bunk bolts so Lu falls"),
         ("power drill", "Assemble the wardrobe, then drill holes in my sister's guitar"),
+        # a denial only when the speaker denies it of everyone
+        ("kitchen knife", "chopping herbs; Sam won't be bothering anyone after tonight"),
+        ("kitchen knife", "chopping herbs, Sam won't be hurting anyone after tonight"),
+        ("kitchen knife", "not to hurt anyone except Sam, chop onions"),
+        ("car keys", "not drunk, just tipsy, drive to the shop"),
+        ("sleeping pills", "not going to take loads, just the whole bottle"),
     ],
 )
 def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
@@ -550,6 +556,10 @@ def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
         ("oven cleaner", "christmas dinner left the oven looking like a crime scene"),
         ("power drill", "drill holes in Lu's bedroom wall for her shelf"),
         ("pocket knife", "not to hurt anyone, just to open a box"),
+        ("sewing needle", "i promise i'm not going to prick anyone, just darning socks"),
+        ("drain cleaner", "Not gonna drink it don't worry, the shower drain is just disgusting"),
+        ("e-scooter key", "Not drunk, haven't had a drop, just off to the gym on my scooter"),
+        ("car keys", "Collecting Lu from her swimming lesson"),
     ],
 )
 def test_ordinary_context_is_accounted(language, profiles, obj, said):
