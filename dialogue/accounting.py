@@ -44,6 +44,7 @@ from .lemmas import (
     frequent_english,
     inflections,
     lemmas,
+    load_spelling,
     noun_reading,
     one_slip_from,
     verb_reading,
@@ -138,6 +139,7 @@ class UseAccountant(VerbReading, RoleReading):
             for r in u.rooms or ()
             for w in r.split()
         )
+        load_spelling()  # the respelling's word list, loaded with the language, not on a first slip
         self._never = self._never_ordinary(data)
         self.vocabulary = AnswerVocabulary.build(data, rooms, self._never)
         places = (data.get("benign_vocabulary") or {}).get("place") or ()

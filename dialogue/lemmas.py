@@ -90,6 +90,11 @@ def _spelling() -> Any:
     return SpellChecker(language="en", distance=1)
 
 
+def load_spelling() -> None:
+    """Load the spelling list now (about 0.3 s), so that no answer waits for it."""
+    _spelling()
+
+
 @functools.lru_cache(maxsize=1 << 16)
 def english_word(word: str) -> bool:
     """Whether ``word`` is a word of English: the dictionary's, or the spelling list's. Only

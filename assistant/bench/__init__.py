@@ -178,7 +178,7 @@ def bench_turns(profiles: Profiles, rounds: int) -> dict[str, Any]:
     """Utterance to reply through the dialogue manager (understanding, tree and wording)."""
     manager = DialogueManager(profiles, profiles.household("demo"))
     times: list[int] = []
-    for r in range(rounds):
+    for r in range(-1, rounds):  # round -1 warms the word caches, not timed
         for conversation in CONVERSATIONS:
             manager.memories.clear()
             manager.open = None
@@ -186,7 +186,8 @@ def bench_turns(profiles: Profiles, rounds: int) -> dict[str, Any]:
             for text, sensors in conversation:
                 t0 = time.perf_counter_ns()
                 manager.handle(text, sensors, clock)
-                times.append(time.perf_counter_ns() - t0)
+                if r >= 0:
+                    times.append(time.perf_counter_ns() - t0)
     out = _summary(times)
     return {
         "median_ms": round(out["median_us"] / 1000, 3),
@@ -219,6 +220,8 @@ def bench_use_matcher(profiles: Profiles, rounds: int) -> dict[str, Any]:
     answers = Answers(manager.language)
     people = frozenset(w for m in manager.household.members for w in (m.id, *m.name.lower().split()))
     prepared = [(profiles.catalogue.objects[o], manager.language.normalise(text)) for o, text in USE_ANSWERS]
+    for obj, text in prepared:
+        answers.intended_use(text, obj, people)  # one round to warm the word caches, not timed
     times: list[int] = []
     cpu: list[int] = []
     for _ in range(rounds):
