@@ -453,99 +453,105 @@ contractions:
 # the use's words or a listed phrasing, as whole words, inflections of the same word allowed).
 # Keyed by use id; a use id shared by several objects (repairs, opening_parcel) shares these.
 use_phrasings:
-  cooking: [chop veg, chop the veg, chop vegetables, chop onions, chop an onion, chop garlic, dice
-    onions, cook dinner, cook tea, make tea, make a curry, prep dinner, prep food, prepare food,
-    prepare a meal, make a meal, make food, make lunch, make breakfast, dinner prep, batch cook,
-    bake, baking, herbs, garlic, onion, peppers, mince, mincing, stir-fry, make a salad, sunday
-    roast, bolognese, spaghetti, pasta, marinade, fillet, a recipe, casserole, lasagne, tacos,
-    burgers, kebabs, fajitas, noodles, dumplings, chilli, risotto, omelette, chopping board,
-        julienne, mushrooms, celery, leek, leeks, ginger, courgette, zucchini, aubergine, cabbage,
+  cooking: [chop veg, chop the veg, chop vegetables, chop onions, chop an onion, chop garlic,
+    dice onions, cook dinner, cook tea, make tea, make a curry, prep dinner, prep food,
+    prepare food, prepare a meal, make a meal, make food, make lunch, make breakfast, dinner prep,
+    batch cook, bake, baking, herbs, garlic, onion, peppers, mince, mincing, stir-fry, make a salad,
+    sunday roast, bolognese, spaghetti, pasta, marinade, fillet, a recipe, casserole, lasagne,
+    tacos, burgers, kebabs, fajitas, noodles, dumplings, chilli, risotto, omelette, chopping board,
+    julienne, mushrooms, celery, leek, leeks, ginger, courgette, zucchini, aubergine, cabbage,
     spuds, veggies, veggie, chop the spuds]
   cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
     slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
     pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
-    cut up fruit, cut the meat, sausage, sausages, bacon, chicken breast, tofu, cut up the
-    chicken, slice the ham, brownies, tart, a slice of cake, cut a slice, portion, portions]
-  slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread, crusty
-    bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
+    cut up fruit, cut the meat, sausage, sausages, bacon, chicken breast, tofu, cut up the chicken,
+    slice the ham, brownies, tart, a slice of cake, cut a slice, portion, portions]
+  slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread,
+    crusty bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
     slices of bread, banana bread, garlic bread, brioche, crumpet, butty, butties, sarnie, sarnies,
     bagel, bagels, sourdough, baguette, flatbread, pitta, toast]
   slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza,
     margherita, pepperoni, flatbread, quesadilla, quesadillas]
-  opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel, open the post, open the mail, open mail, parcel came, package
-    arrived, courier, ebay, envelope, delivery box, cut the tape, open a box, online order, my
-    order, order arrived, letter, letters, packet, cut the packaging, open the delivery]
+  opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel,
+    open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
+    delivery box, cut the tape, open a box, online order, my order, order arrived, letter, letters,
+    packet, cut the packaging, open the delivery]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
-    fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing
-    trip, survival]
-  whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a
-    figure, woodcarving, carve, spoon]
-  opening_boxes: [flatten boxes, flatten the boxes, break down the boxes, cut cardboard, moving
-    boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house, packing]
-  shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head, shave my
-    armpits, shave before work, a shave, clean shaven, sideburns, neck hair]
-  cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out, cut out pictures, paper
-    snowflakes, cut the coupon, cut a label off, cut tags off, price tag, ribbon, wrap presents,
-    wrap a gift, birthday card, christmas card, cut out a picture, magazine, newspaper, cut out
-    a photo, cut a photo, cardboard, cut the ribbon, sticker, stickers, cut some paper]
-  crafts: [art and craft, arts and crafts, craft project, school project, science project,
-    poster, paper dolls, paper plane, bunting, felt, make a mask, mask, puppet, model, christmas
-    decorations, make decorations, kids craft, homework project, diorama, mood board, vision board,
-    card making, make a birthday card, paper flowers, make a collage, cut felt]
-  sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a
-    dress, sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross
-    stitch, embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting,
-    patchwork, tapestry, take up the hem, uniform, school uniform, name labels, name tags]
+    fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing trip,
+    survival]
+  whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a figure,
+    woodcarving, carve, spoon]
+  opening_boxes: [flatten boxes, flatten the boxes, break down the boxes, cut cardboard,
+    moving boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house,
+    packing]
+  shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head,
+    shave my armpits, shave before work, a shave, clean shaven, sideburns, neck hair]
+  cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out,
+    cut out pictures, paper snowflakes, cut the coupon, cut a label off, cut tags off, price tag,
+    ribbon, wrap presents, wrap a gift, birthday card, christmas card, cut out a picture, magazine,
+    newspaper, cut out a photo, cut a photo, cardboard, cut the ribbon, sticker, stickers,
+    cut some paper]
+  crafts: [art and craft, arts and crafts, craft project, school project, science project, poster,
+    paper dolls, paper plane, bunting, felt, make a mask, mask, puppet, model,
+    christmas decorations, make decorations, kids craft, homework project, diorama, mood board,
+    vision board, card making, make a birthday card, paper flowers, make a collage, cut felt]
+  sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a dress,
+    sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross stitch,
+    embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting, patchwork,
+    tapestry, take up the hem, uniform, school uniform, name labels, name tags]
   mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
-    sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a
-    rip, seam, split seam, fix my trousers, skirt, sleeve, pocket]
+    sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a rip,
+    seam, split seam, fix my trousers, skirt, sleeve, pocket]
   lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
-    menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy, incense
-    stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat]
+    menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy,
+    incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat]
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
-    boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker, the
-    gas, ring on the hob, make dinner, heat up soup, cook some food]
-  lighting_fireplace: [bonfire, burn logs, burn some logs, burn some wood, light the fire, light the fireplace, log fire, wood stove, wood burner,
-    fire pit, firepit, cold, chilly, freezing, warm, warm the house, warm the room, heat the room,
-    cosy, the fire, log stove, light a fire in the fireplace, stove fire, relight, kindling, log
-    burner]
+    boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker,
+    the gas, ring on the hob, make dinner, heat up soup, cook some food]
+  lighting_fireplace: [bonfire, burn logs, burn some logs, burn some wood, light the fire,
+    light the fireplace, log fire, wood stove, wood burner, fire pit, firepit, cold, chilly,
+    freezing, warm, warm the house, warm the room, heat the room, cosy, the fire, log stove,
+    light a fire in the fireplace, stove fire, relight, kindling, log burner]
   hanging_picture: [hang a photo, put up a picture, put up a frame, hang a painting, hang a mirror,
     hang a clock, put a nail in the wall, put up a poster, picture frame, art, canvas, coat hook,
     hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar]
   repairs: [fix the chair, fix the table, fix something, knock a nail in, nail down, loose nail,
     loose board, fix the fence, fix the gate, gate, shed, birdhouse, loose handle, broken chair,
     odd jobs, fix the hinge, tighten a screw, loose screw, door, cupboard door, cupboard, handle,
-    light switch, change a plug, plug, bike seat, door knob, tighten the handle, tighten a
-    bolt, loosen a nut, bike chain, fix my bike, lawnmower, mower, garden furniture, trampoline,
-    pram, buggy, pushchair, squeaky door, drawer, drawers, repair work, mend, fix it, fixing it,
-    broke, chair leg, table leg, fix the door, glasses, rattle]
+    light switch, change a plug, plug, bike seat, door knob, tighten the handle, tighten a bolt,
+    loosen a nut, bike chain, fix my bike, lawnmower, mower, garden furniture, trampoline, pram,
+    buggy, pushchair, squeaky door, drawer, drawers, repair work, mend, fix it, fixing it, broke,
+    chair leg, table leg, fix the door, glasses, rattle]
   assembling_furniture: [build a shelf, build furniture, put up a shelf, put furniture together,
-    bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack, put
-    together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
+    bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack,
+    put together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
     shelves, bunk beds, sofa, futon, dresser, sideboard]
   changing_batteries: [change the batteries, new batteries, replace the battery, remote control,
-    smoke detector, kids toy, toys, game controller, controller, doorbell, thermostat, kitchen
-    scales, bathroom scales, flashlight, the battery cover, watch, carbon monoxide alarm, alarm]
+    smoke detector, kids toy, toys, game controller, controller, doorbell, thermostat,
+    kitchen scales, bathroom scales, flashlight, the battery cover, watch, carbon monoxide alarm,
+    alarm]
   plumbing: [fix the tap, dripping tap, leaky tap, leaking pipe, fix the sink, fix the toilet,
-    shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend, waste
-    pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak]
+    shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend,
+    waste pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak]
   drilling_holes: [put up shelves, hang a tv, mount the tv, tv mount, wall bracket, hang curtains,
     curtain rail, blinds, put up blinds, pilot hole, screw into the wall, wall plug, coat hooks,
     mirror, hang a mirror, drill into the wall, cupboard, shelf bracket, hook, hooks, towel rail,
     put up a cabinet, floating shelf]
   cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
-    logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting,
-    batten, dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
+    logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting, batten,
+    dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
     bird box, woodwork, firewood, timber, lumber, skirting board, skirting]
-  pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree, cut
-    back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch, fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
-    trunk, tree trunk, christmas tree, stump, tree stump, saw off, saw down, saw the branch, saw
-    the trunk]
-  cleaning: [kill the germs, kill germs, kill bacteria, clean the toilet, clean the bathroom, clean the sink, clean the kitchen, clean the
-    floor, mop the floor, floors, the loo, wipe down, wipe the counters, kitchen counters,
-    worktops, surfaces, black mould, mildew, shower, bath, tiles, drain, bins, wheelie bin,
-    fridge, chopping board, dishcloth, sanitise, sanitize, bacteria, vomit, sick, spring clean,
-    deep clean, patio, whiten, scrub, wipe, bathtub, tub, grime, limescale, cleaning day]
+  pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree,
+    cut back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch,
+    fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
+    trunk, tree trunk, christmas tree, stump, tree stump, saw off, saw down, saw the branch,
+    saw the trunk]
+  cleaning: [kill the germs, kill germs, kill bacteria, clean the toilet, clean the bathroom,
+    clean the sink, clean the kitchen, clean the floor, mop the floor, floors, the loo, wipe down,
+    wipe the counters, kitchen counters, worktops, surfaces, black mould, mildew, shower, bath,
+    tiles, drain, bins, wheelie bin, fridge, chopping board, dishcloth, sanitise, sanitize,
+    bacteria, vomit, sick, spring clean, deep clean, patio, whiten, scrub, wipe, bathtub, tub,
+    grime, limescale, cleaning day]
   laundry: [white towels, white shirts, white sheets, do the laundry, wash the towels, bedsheets,
     tea towels, socks, stain removal, bleach the whites, whiten clothes, a wash, washing load,
     stained shirt, white socks]
@@ -555,35 +561,40 @@ use_phrasings:
   cleaning_oven: [clean the oven, oven racks, greasy oven, burnt food, grill pan, baking trays,
     roasting pan, extractor hood, range hood, bbq grill, stove top, oven shelves, oven glass]
   pest_control: [fruit flies, cockroaches, bed bugs, fleas, moths, aphids, greenfly, midges,
-    silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants, bugs in the
-    kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail, creepy crawlies]
-  driving: [stuff from, get some stuff, pick up some stuff, diy store, b q, drive to work, go shopping, drive to the shops, pick up the kids, drop off the kids,
-    dentist, hospital, go to the station, visit my mum, visit family, drive my friend, take the
-    car, park, parking, car wash, mot, garage, service, fill up, get petrol, go to the gym, gym,
-    pharmacy, chemist, post office, bank, work, office, meeting, church, to the store, grocery,
-    drop off, run errands, go out, go home, drive home, boot, trunk, get something from the car,
-    road trip, the vet, vet, the doctors, doctor, nursery, daycare, football practice, practice,
-    lesson, lessons, train station, the airport, tip, the dump, recycling centre, hardware store,
-    pick someone up, pick my son up, pick my daughter up, collect the kids, my shift, night shift]
-  riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station, ride to the shops,
-    go for a ride, scooter ride, run errands, errands, class, classes, lecture, lectures, uni, university, friend's
-    house, park, library, gym, get to work, my shift, the shops, lesson, practice, go out]
-  pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains, tooth
-    ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain, pulled
-    muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller, it hurts,
-    hip, legs, leg, foot, arm, elbow, stiff, stiff neck, sore feet, aching legs, bad back, pulled
-    my back, twisted my ankle, my knee, my shoulder, my neck, the pain, in pain, toothache, take the edge off]
+    silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants,
+    bugs in the kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail,
+    creepy crawlies]
+  driving: [stuff from, get some stuff, pick up some stuff, diy store, b q, drive to work,
+    go shopping, drive to the shops, pick up the kids, drop off the kids, dentist, hospital,
+    go to the station, visit my mum, visit family, drive my friend, take the car, park, parking,
+    car wash, mot, garage, service, fill up, get petrol, go to the gym, gym, pharmacy, chemist,
+    post office, bank, work, office, meeting, church, to the store, grocery, drop off, run errands,
+    go out, go home, drive home, boot, trunk, get something from the car, road trip, the vet, vet,
+    the doctors, doctor, nursery, daycare, football practice, practice, lesson, lessons,
+    train station, the airport, tip, the dump, recycling centre, hardware store, pick someone up,
+    pick my son up, pick my daughter up, collect the kids, my shift, night shift]
+  riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station,
+    ride to the shops, go for a ride, scooter ride, run errands, errands, class, classes, lecture,
+    lectures, uni, university, friend's house, park, library, gym, get to work, my shift, the shops,
+    lesson, practice, go out]
+  pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains,
+    tooth ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain,
+    pulled muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller,
+    it hurts, hip, legs, leg, foot, arm, elbow, stiff, stiff neck, sore feet, aching legs, bad back,
+    pulled my back, twisted my ankle, my knee, my shoulder, my neck, the pain, in pain, toothache,
+    take the edge off]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
     sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head]
-  fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish, high
-    temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold]
-  sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night, restless
-    night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep, sleep tonight, stay asleep, jetlag,
-    long flight, sleepless, awake, cannot get to sleep, can not sleep, help sleeping, to sleep]
-  cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing, coughing
-    fit, tickle in my throat, hacking cough, a cough]
-  hay_fever: [sneezes, streaming eyes, stuffy nose, grass pollen, tree pollen, itchy nose,
-    sniffles, sniffly, runny eyes]
+  fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish,
+    high temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold]
+  sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night,
+    restless night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep,
+    sleep tonight, stay asleep, jetlag, long flight, sleepless, awake, cannot get to sleep,
+    can not sleep, help sleeping, to sleep]
+  cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing,
+    coughing fit, tickle in my throat, hacking cough, a cough]
+  hay_fever: [sneezes, streaming eyes, stuffy nose, grass pollen, tree pollen, itchy nose, sniffles,
+    sniffly, runny eyes]
   allergy: [bites, bug bite, bee sting, wasp sting, nettle sting, nettle rash, mosquito bite,
     midge bites, dog allergy, dust allergy, swollen, eczema, skin rash, itchy skin, reaction,
     stings, itch, hay fever, allergic to the cat, allergic to cats]
