@@ -460,18 +460,30 @@ use_phrasings:
     sunday roast, bolognese, spaghetti, pasta, marinade, fillet, a recipe, casserole, lasagne,
     tacos, burgers, kebabs, fajitas, noodles, dumplings, chilli, risotto, omelette, chopping board,
     julienne, mushrooms, celery, leek, leeks, ginger, courgette, zucchini, aubergine, cabbage,
-    spuds, veggies, veggie, chop the spuds]
+    spuds, veggies, veggie, chop the spuds, parsley, coriander, cilantro, basil, chives, scallions,
+    shallots, capsicum, eggplant, butternut squash, jalapenos, paneer, dal, dhal, biryani, broth,
+    goulash, paella, ratatouille, meatballs, get the tea on, make a sauce, salsa, home ec, marinate,
+    thanksgiving, mise en place, sous chef]
   cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
     slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
     pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
     cut up fruit, cut the meat, sausage, sausages, bacon, chicken breast, tofu, cut up the chicken,
-    slice the ham, brownies, tart, a slice of cake, cut a slice, portion, portions]
+    slice the ham, brownies, tart, a slice of cake, cut a slice, portion, portions, deseed,
+    charcuterie, salami, chorizo, cold cuts, ribeye, ribeyes, sirloin, drumsticks, nuggets,
+    sausage roll, pasty, pasties, scotch egg, spring rolls, victoria sponge, cheesecake, gateau,
+    traybake, flapjack, fudge, pastry, burrito, wraps, carrot sticks, cucumber sticks,
+    veggie sticks, crudites, papaya, pomegranate, coconut, hard boiled eggs]
   slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread,
     crusty bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
     slices of bread, banana bread, garlic bread, brioche, crumpet, butty, butties, sarnie, sarnies,
-    bagel, bagels, sourdough, baguette, flatbread, pitta, toast]
+    bagel, bagels, sourdough, baguette, flatbread, pitta, toast, toaster, wholemeal, granary,
+    focaccia, challah, naan, pita, english muffin, muffins, teacake, teacakes, panettone, stollen,
+    croissant, baps, bap, barm cake, stottie, cut the crusts off, croutons, breadcrumbs, bruschetta,
+    crostini, packed lunch, victoria sponge]
   slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza,
-    margherita, pepperoni, flatbread, quesadilla, quesadillas]
+    margherita, pepperoni, flatbread, quesadilla, quesadillas, deep dish, thin crust, stuffed crust,
+    hawaiian, meat feast, four cheese, tortilla, tortillas, wraps, crepes, pancakes, pastry,
+    puff pastry, cut the dough, dough, pasta dough, brownies, traybake, pizzeria]
   opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel,
     open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
     delivery box, cut the tape, open a box, online order, my order, order arrived, letter, letters,
