@@ -487,17 +487,29 @@ use_phrasings:
   opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel,
     open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
     delivery box, cut the tape, open a box, online order, my order, order arrived, letter, letters,
-    packet, cut the packaging, open the delivery]
+    packet, cut the packaging, open the delivery, unboxing, unboxed, unwrap, unwrapping, dpd,
+    hermes, evri, ups, fedex, usps, dhl, online shopping, jiffy bag, bubble wrap, bubble mailer,
+    mailer, shrink wrap, plastic wrap, sellotape, sealed box, hard plastic, subscription box,
+    hamper]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
     fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing trip,
-    survival]
+    survival, glamping, caravan, caravanning, campervan, motorhome, duke of edinburgh, dofe, d of e,
+    girl guides, jamboree, expedition, backpacking, trek, trekking, hillwalking, bushwalk,
+    bushwalking, the bush, outback, tramping, nature walk, the countryside, bait, groundsheet,
+    marshmallows, toasting marshmallows, glastonbury, sailing, canoeing, kayaking, geocaching,
+    orienteering]
   whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a figure,
-    woodcarving, carve, spoon]
+    woodcarving, carve, spoon, figurine, whistle, toy boat, toggle, toasting fork, basswood, balsa,
+    driftwood]
   opening_boxes: [flatten boxes, flatten the boxes, break down the boxes, cut cardboard,
     moving boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house,
-    packing]
+    packing, blue bin, removals, shelf stacking, stacking shelves, stockroom, pallet wrap,
+    shrink wrap, unboxing, unboxed]
   shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head,
-    shave my armpits, shave before work, a shave, clean shaven, sideburns, neck hair]
+    shave my armpits, shave before work, a shave, clean shaven, sideburns, neck hair, fuzz,
+    peach fuzz, scruff, five o'clock shadow, goatee, tache, bristly, aftershave, look smart,
+    look presentable, look tidy, look respectable, smarten up, sort out my beard,
+    sort out my stubble, underarms, bikini line]
   cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out,
     cut out pictures, paper snowflakes, cut the coupon, cut a label off, cut tags off, price tag,
     ribbon, wrap presents, wrap a gift, birthday card, christmas card, cut out a picture, magazine,
