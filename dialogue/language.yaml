@@ -514,18 +514,41 @@ use_phrasings:
     cut out pictures, paper snowflakes, cut the coupon, cut a label off, cut tags off, price tag,
     ribbon, wrap presents, wrap a gift, birthday card, christmas card, cut out a picture, magazine,
     newspaper, cut out a photo, cut a photo, cardboard, cut the ribbon, sticker, stickers,
-    cut some paper]
+    cut some paper, snip, snip the paper, snip out, cut around, cut round, cut along the line,
+    cut along the lines, dotted line, trim the edges, cut to size, a4, a4 paper, cardstock,
+    crepe paper, worksheet, worksheets, flashcards, template, templates, stencil, stencils,
+    snowflakes, receipts, vouchers, voucher, clippings, invitations, invites, party invites,
+    bookmarks, bookmark, cover my books, cover my school books, sticky back plastic, laminate,
+    laminating]
   crafts: [art and craft, arts and crafts, craft project, school project, science project, poster,
     paper dolls, paper plane, bunting, felt, make a mask, mask, puppet, model,
     christmas decorations, make decorations, kids craft, homework project, diorama, mood board,
-    vision board, card making, make a birthday card, paper flowers, make a collage, cut felt]
+    vision board, card making, make a birthday card, paper flowers, make a collage, cut felt,
+    scrapbooking, journaling, junk journal, decoupage, papier mache, kirigami, papercraft,
+    cardmaking, quilling, design and technology, textiles, playgroup, play group, sensory play,
+    party hats, pinata, lanterns, garland, pompoms, pom poms, tassels, fabric scraps, yarn, wool,
+    easter bonnet, halloween costume, advent calendar, snowflakes, stencil, stencils, template,
+    templates, glue stick, pva, lolly sticks, popsicle sticks, craft sticks, egg box, egg boxes,
+    toilet roll tubes, cereal box, weaving, mosaic, noticeboard, science fair]
   sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a dress,
     sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross stitch,
     embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting, patchwork,
-    tapestry, take up the hem, uniform, school uniform, name labels, name tags]
+    tapestry, take up the hem, uniform, school uniform, name labels, name tags, needlepoint, crewel,
+    sashiko, applique, crochet, weave in, pillow cover, tote bag, make a bag, make clothes,
+    dressmaking, doll clothes, dolls clothes, bunting, felt toys, textiles, textiles homework,
+    beads, beading, sequins, name tape, name tapes, popper, poppers, press studs, zip, zipper,
+    velcro, elastic, waistband, drawstring, tack, tacking, baste, basting, backstitch, french knots,
+    material, cotton, linen, silk, denim, fleece, lace, ribbon, alterations, take in a dress,
+    take in my trousers, take up the curtains, shorten]
   mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
     sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a rip,
-    seam, split seam, fix my trousers, skirt, sleeve, pocket]
+    seam, split seam, fix my trousers, skirt, sleeve, pocket, holey socks, jumper, sweater,
+    cardigan, hoodie, tshirt, blouse, pants, shorts, leggings, tights, dungarees, overalls,
+    school jumper, pe kit, football kit, blazer, lining, bag strap, strap came off, duvet cover,
+    blanket, cushion, teddy bear, soft toy, cuddly toy, plushie, stuffed toy, come undone,
+    came undone, unravelling, unraveling, unravelled, fraying, frayed, threadbare, worn through,
+    wore through, snag, snagged, ladder in my tights, the zip, zip came out, knee patch,
+    knee patches, ripped at the knee, hole in the knee, restitch, resew]
   lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
     menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy,
     incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat]
