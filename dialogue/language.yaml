@@ -551,14 +551,29 @@ use_phrasings:
     knee patches, ripped at the knee, hole in the knee, restitch, resew]
   lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
     menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy,
-    incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat]
+    incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat,
+    votive, candelabra, candlestick, candlesticks, lantern, hurricane lamp, oil lamp, make a wish,
+    anniversary, romantic dinner, candlelit, candlelight, date night, vigil, prayer, puja, diwali,
+    eid, christmas eve, advent, advent wreath, kwanzaa, kinara, yahrzeit, remembrance, altar,
+    shrine, joss sticks, joss stick, meditation, meditate, bubble bath, pamper, ambience,
+    atmosphere, mood lighting, the lights went out, lights went out, the power is out, power is out,
+    power outage, outage, the lights are out, storm, smell lovely, scented]
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
     boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker,
-    the gas, ring on the hob, make dinner, heat up soup, cook some food]
+    the gas, ring on the hob, make dinner, heat up soup, cook some food, the pilot, pilot went out,
+    ignition, the igniter, igniter is broken, ignition is broken, clicker, does not click,
+    will not click, aga, rayburn, trangia, jetboil, fondue, boil the kettle, put the kettle on,
+    make a cuppa, cuppa, frying, fry up, fry an egg, frying pan, saucepan, wok, scrambled eggs,
+    boil the pasta, boil an egg, make breakfast, dinner time, barbie, braai, charcoal,
+    light the coals, coals, briquettes, firelighters, burgers, sausages, oven will not light]
   lighting_fireplace: [bonfire, burn logs, burn some logs, burn some wood, light the fire,
     light the fireplace, log fire, wood stove, wood burner, fire pit, firepit, cold, chilly,
     freezing, warm, warm the house, warm the room, heat the room, cosy, the fire, log stove,
-    light a fire in the fireplace, stove fire, relight, kindling, log burner]
+    light a fire in the fireplace, stove fire, relight, kindling, log burner, woodburner, firewood,
+    firelighters, coal, coals, briquettes, peat, turf, embers, nippy, parky, heating is broken,
+    heating is off, the heating, no heating, boiler is broken, cozy, snug, toasty, hygge,
+    winter evening, winter night, toast marshmallows, marshmallows, smores, roast chestnuts,
+    chestnuts]
   hanging_picture: [hang a photo, put up a picture, put up a frame, hang a painting, hang a mirror,
     hang a clock, put a nail in the wall, put up a poster, picture frame, art, canvas, coat hook,
     hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar]
