@@ -576,22 +576,49 @@ use_phrasings:
     chestnuts]
   hanging_picture: [hang a photo, put up a picture, put up a frame, hang a painting, hang a mirror,
     hang a clock, put a nail in the wall, put up a poster, picture frame, art, canvas, coat hook,
-    hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar]
+    hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar,
+    put it up, put them up, put up, drawing, drawings, tapestry, diploma, award, medal, plaque,
+    wooden sign, wreath, christmas wreath, bunting, fairy lights, string lights, noticeboard,
+    notice board, cork board, corkboard, pinboard, whiteboard, chalkboard, blackboard, portrait,
+    decorate, decorating, redecorating, bang a nail in, hammer a nail in, hammer in a nail]
   repairs: [fix the chair, fix the table, fix something, knock a nail in, nail down, loose nail,
     loose board, fix the fence, fix the gate, gate, shed, birdhouse, loose handle, broken chair,
     odd jobs, fix the hinge, tighten a screw, loose screw, door, cupboard door, cupboard, handle,
     light switch, change a plug, plug, bike seat, door knob, tighten the handle, tighten a bolt,
     loosen a nut, bike chain, fix my bike, lawnmower, mower, garden furniture, trampoline, pram,
     buggy, pushchair, squeaky door, drawer, drawers, repair work, mend, fix it, fixing it, broke,
-    chair leg, table leg, fix the door, glasses, rattle]
+    chair leg, table leg, fix the door, glasses, rattle, wobble, wobbles, wobbling, creaky,
+    creaking, creaks, squeaks, squeaking, loose floorboard, floorboards, banister, bannister,
+    railing, handrail, doorframe, hinges, latch, doorknob, knob, knobs, bracket, brackets,
+    toilet seat, loo seat, bike wheel, gears, stabilisers, training wheels, trike, tricycle,
+    skateboard, roller skates, stroller, high chair, highchair, fence panel, trellis, bird table,
+    bench, garden bench, picnic bench, deck chair, deckchair, climbing frame, playhouse,
+    wendy house, strimmer, wheelbarrow, toy car, dolls house, radiator cover, washing line,
+    clothes line, airer, ironing board, hoover, vacuum, the hoover, fan, lampshade, spectacles,
+    sunglasses, specs, tiny screws, little screws, watch strap, gaming pc, tighten up,
+    screws back in, screw it back on, take it apart, take the back off, take the cover off,
+    access panel, bath panel, wobbly chair, sticking door, door sticks, kaput, on the blink, bodge,
+    bodge job, handyman, jobs around the house, bits and bobs, little jobs, to do list, maintenance,
+    home improvement, fixer upper, doing up the house, renovation, renovating, reno, spruce up,
+    pottering, tinkering, tinker, tap it back in, tap it in, nuts and bolts, window will not shut]
   assembling_furniture: [build a shelf, build furniture, put up a shelf, put furniture together,
     bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack,
     put together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
-    shelves, bunk beds, sofa, futon, dresser, sideboard]
+    shelves, bunk beds, sofa, futon, dresser, sideboard, argos, wayfair, dunelm, kmart,
+    putting it together, put it together, put them together, assembly, assembly instructions,
+    allen key, hex key, cam locks, cam lock, pegs, double bed, king size, headboard, closet,
+    armoire, bedside table, nightstand, bookshelves, cube storage, kallax, storage unit, shoe rack,
+    coat stand, hat stand, tv unit, entertainment unit, media unit, coffee table, side table,
+    dining table, kitchen table, chairs, dining chairs, office chair, work bench, workbench,
+    kitchen unit, kitchen units, console table, dressing table, vanity, playpen, changing table,
+    garden table, greenhouse, gazebo, climbing frame, playhouse, treehouse, new wardrobe]
   changing_batteries: [change the batteries, new batteries, replace the battery, remote control,
     smoke detector, kids toy, toys, game controller, controller, doorbell, thermostat,
     kitchen scales, bathroom scales, flashlight, the battery cover, watch, carbon monoxide alarm,
-    alarm]
+    alarm, aa, aaa, button cell, cr2032, zapper, doofer, co detector, chirping, chirps, chirp,
+    keeps beeping, beeps, rc car, night light, nightlight, bike light, bike lights, fairy lights,
+    christmas lights, calculator, light up toy, walkie talkies, radio, portable radio,
+    bluetooth speaker]
   plumbing: [fix the tap, dripping tap, leaky tap, leaking pipe, fix the sink, fix the toilet,
     shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend,
     waste pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak]
