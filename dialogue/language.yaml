@@ -621,20 +621,41 @@ use_phrasings:
     bluetooth speaker]
   plumbing: [fix the tap, dripping tap, leaky tap, leaking pipe, fix the sink, fix the toilet,
     shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend,
-    waste pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak]
+    waste pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak, flush,
+    flushing, flush button, ballcock, flapper, syphon, siphon, drippy, water everywhere, puddle,
+    water on the floor, damp patch, compression fitting, fittings, jubilee clip, hosepipe,
+    sprinkler, basin, wash basin, washbasin, vanity unit, sink trap, p trap, trv, central heating,
+    water heater, hot water, no hot water, water pressure, low water pressure, o ring, water meter,
+    water bill, wasting water, spigot, keeps flushing, rubber seal]
   drilling_holes: [put up shelves, hang a tv, mount the tv, tv mount, wall bracket, hang curtains,
     curtain rail, blinds, put up blinds, pilot hole, screw into the wall, wall plug, coat hooks,
     mirror, hang a mirror, drill into the wall, cupboard, shelf bracket, hook, hooks, towel rail,
-    put up a cabinet, floating shelf]
+    put up a cabinet, floating shelf, put the tv up, put up the tv, put up curtains,
+    put the curtains up, bird box, bird boxes, nest box, bird feeder, birdhouse, put up a bird box,
+    put a bird box up, pegboard, peg board, tool board, tool rack, garage storage, coat rack,
+    hat rack, toilet roll holder, loo roll holder, soap dish, shower caddy, curtain track,
+    stair gate, safety gate, handrail, banister, washing line, rotary line, trellis, rawlplugs,
+    raw plugs, countersink, brick, plasterboard, drywall, masonry, concrete, drill bit, drill bits,
+    masonry bit, video doorbell, ring doorbell, door stop, doorstop, name plate, nameplate]
   cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
     logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting, batten,
     dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
-    bird box, woodwork, firewood, timber, lumber, skirting board, skirting]
+    bird box, woodwork, firewood, timber, lumber, skirting board, skirting, cut to length,
+    cut to size, trim the skirting, trim the skirting board, trim the plank, trim the board,
+    laminate flooring, laminate, floorboards, flooring, stakes, planter, planters, make a planter,
+    build a planter, compost bin, compost bay, bird table, bug hotel, woodworking, carpentry,
+    joinery, design technology, shop class, workbench, sawhorse, trestle, mop handle, pvc,
+    threaded rod, offcuts, offcut, ply, chipboard, osb, hardboard, halve the logs, kindling]
   pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree,
     cut back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch,
     fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
     trunk, tree trunk, christmas tree, stump, tree stump, saw off, saw down, saw the branch,
-    saw the trunk]
+    saw the trunk, lop, lop off, lop it off, lopping, lop the branch, lop off a branch, overhanging,
+    overhanging branches, overhanging branch, hanging over, bough, boughs, sapling, saplings,
+    suckers, deadwood, blown down, hedgerow, privet, laurel, leylandii, conifer, conifers, holly,
+    hawthorn, buddleia, wisteria, yard work, yardwork, backyard, allotment, orchard, pollarding,
+    coppice, coppicing, roots, bamboo, palm fronds, fronds, blocking the path, blocking the window,
+    over the path]
   cleaning: [kill the germs, kill germs, kill bacteria, clean the toilet, clean the bathroom,
     clean the sink, clean the kitchen, clean the floor, mop the floor, floors, the loo, wipe down,
     wipe the counters, kitchen counters, worktops, surfaces, black mould, mildew, shower, bath,
