@@ -661,19 +661,35 @@ use_phrasings:
     wipe the counters, kitchen counters, worktops, surfaces, black mould, mildew, shower, bath,
     tiles, drain, bins, wheelie bin, fridge, chopping board, dishcloth, sanitise, sanitize,
     bacteria, vomit, sick, spring clean, deep clean, patio, whiten, scrub, wipe, bathtub, tub,
-    grime, limescale, cleaning day]
+    grime, limescale, cleaning day, under the rim, lav, lavatory, wc, dunny, potty, changing mat,
+    en suite, ensuite, sealant, silicone, damp patch, condensation, window frames, window sills,
+    windowsill, sills, countertop, benchtop, cutting board, dish cloth, sponges, sponge, cloths,
+    caddy, compost caddy, lino, linoleum, paving, paving slabs, green algae, algae, moss,
+    green gunk, path, garden path, driveway, freezer, microwave, housework, house work, splashback]
   laundry: [white towels, white shirts, white sheets, do the laundry, wash the towels, bedsheets,
     tea towels, socks, stain removal, bleach the whites, whiten clothes, a wash, washing load,
-    stained shirt, white socks]
+    stained shirt, white socks, collars, cuffs, flannels, bedding, bed linen, duvet cover,
+    pillowcases, pillow cases, nappies, cloth nappies, reusable nappies, bibs, muslins,
+    muslin cloths, deodorant marks, football kit, rugby kit, pe kit, gym kit, work uniform, washday]
   unblocking_drain: [blocked sink, clogged drain, unblock the sink, the shower drain, bath drain,
     kitchen sink, bathroom sink, hair in the drain, hair clog, toilet will not flush, overflowing,
-    standing water, smells, smelly drain, blocked toilet, blockage, clogged sink, backed up]
+    standing water, smells, smelly drain, blocked toilet, blockage, clogged sink, backed up,
+    water sits, water just sits, basin, wash basin, washbasin, tub drain, shower tray, plunger,
+    the plunger, plunging, tried plunging, sludge, grease, fatberg, soap scum, gully, glugging,
+    water will not go down, water is not going down, water not going down]
   cleaning_oven: [clean the oven, oven racks, greasy oven, burnt food, grill pan, baking trays,
-    roasting pan, extractor hood, range hood, bbq grill, stove top, oven shelves, oven glass]
+    roasting pan, extractor hood, range hood, bbq grill, stove top, oven shelves, oven glass,
+    baking sheet, cookie sheet, sheet pan, broiler, broiler pan, bbq grates, grates, stovetop,
+    extractor fan, cooker hood, range cooker, burnt pan, burnt pans, scorched pan, blackened,
+    charred, black gunk, burnt bits, spills, spillage, spillages, boiled over, bubbled over,
+    dripped, drips, splatter, splatters, splashes, fat splatter, grease splatter, brown stains]
   pest_control: [fruit flies, cockroaches, bed bugs, fleas, moths, aphids, greenfly, midges,
     silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants,
     bugs in the kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail,
-    creepy crawlies]
+    creepy crawlies, bluebottle, bluebottles, houseflies, horsefly, horseflies, blowflies, mossies,
+    mozzie, mossie, skeeters, anthill, termites, weevils, flour weevils, earwigs, centipedes,
+    millipedes, whitefly, blackfly, mealybugs, thrips, caterpillars, roaches, bedbugs, swarm,
+    swarming, yellow jackets, yellowjackets, under the eaves, eaves, maggots]
   driving: [stuff from, get some stuff, pick up some stuff, diy store, b q, drive to work,
     go shopping, drive to the shops, pick up the kids, drop off the kids, dentist, hospital,
     go to the station, visit my mum, visit family, drive my friend, take the car, park, parking,
