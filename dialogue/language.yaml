@@ -698,11 +698,26 @@ use_phrasings:
     go out, go home, drive home, boot, trunk, get something from the car, road trip, the vet, vet,
     the doctors, doctor, nursery, daycare, football practice, practice, lesson, lessons,
     train station, the airport, tip, the dump, recycling centre, hardware store, pick someone up,
-    pick my son up, pick my daughter up, collect the kids, my shift, night shift]
+    pick my son up, pick my daughter up, collect the kids, my shift, night shift, tesco, sainsburys,
+    asda, aldi, lidl, morrisons, costco, walmart, woolies, woolworths, coles, the mall,
+    garden centre, homebase, bunnings, prescription, a and e, the surgery, clinic, physio,
+    opticians, optician, hairdresser, hairdressers, barbers, job interview, childminder,
+    dance class, ballet, cubs, brownies, tuition, college, uni, university, sixth form, ferry,
+    ferry terminal, day out, weekend away, mosque, synagogue, gurdwara, wedding, christening,
+    restaurant, cinema, the movies, the theatre, concert, gig, the match, football match, the beach,
+    seaside, the coast, repark, defrost the car, scrape the ice, de ice, deice, windscreen,
+    windshield, valet, mechanic, oil change, check the oil, ev charger, garden waste,
+    drop off donations, return a parcel, rush hour, before the traffic, get going, nip out, pop out,
+    low on fuel, fuel light, petrol light, fill the tank, top up the tank]
   riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station,
     ride to the shops, go for a ride, scooter ride, run errands, errands, class, classes, lecture,
     lectures, uni, university, friend's house, park, library, gym, get to work, my shift, the shops,
-    lesson, practice, go out]
+    lesson, practice, go out, seminar, lab, exam, exams, my exam, revision session, study group,
+    halls, student union, part time job, my job, the high street, high street, into town,
+    town centre, city centre, downtown, the cafe, the bakery, the chemist, the pharmacy,
+    post office, bus stop, tram stop, catch the train, catch a train, catch the bus, miss the bus,
+    missed the bus, bus is late, no buses, bus strike, train strike, late for work,
+    quicker than walking, quicker than the bus, zip over, zip into town, whizz, nip out]
   pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains,
     tooth ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain,
     pulled muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller,
