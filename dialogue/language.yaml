@@ -723,22 +723,50 @@ use_phrasings:
     pulled muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller,
     it hurts, hip, legs, leg, foot, arm, elbow, stiff, stiff neck, sore feet, aching legs, bad back,
     pulled my back, twisted my ankle, my knee, my shoulder, my neck, the pain, in pain, toothache,
-    take the edge off]
+    take the edge off, arthritic, rheumatism, rheumatic, osteoarthritis, fibromyalgia, fibro,
+    tendonitis, carpal tunnel, rsi, lumbago, shin splints, plantar fasciitis, bunion, bunions,
+    abscess, lost a filling, time of the month, stomach cramps, tummy ache, stomach ache, bellyache,
+    belly ache, tonsillitis, strep throat, swollen glands, glands, back spasm, spasm, spasms,
+    muscle spasm, crick in my neck, cricked my neck, whiplash, doms, stubbed my toe, stubbed toe,
+    fell over, had a fall, took a tumble, fell off my bike, sunburn, sunburnt, after my operation,
+    achey, twinge, twinges, niggle, niggling, gammy leg, my hands, analgesic, arthritis in my hands,
+    teething, herniated disc, bulging disc]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
-    sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head]
+    sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head, hungover,
+    eyestrain, muzzy head, headachey]
   fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish,
-    high temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold]
+    high temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold, clammy,
+    the lurgy, lurgy, tonsillitis, chickenpox, chicken pox, measles, strep, under the weather,
+    coming down with something, feel rotten, vaccine, vaccination, booster, immunisation, flushed]
   sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night,
     restless night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep,
     sleep tonight, stay asleep, jetlag, long flight, sleepless, awake, cannot get to sleep,
-    can not sleep, help sleeping, to sleep]
+    can not sleep, help sleeping, to sleep, can not switch off, brain will not switch off,
+    mind will not switch off, mind is racing, racing thoughts, racing mind, overthinking,
+    thoughts racing, can not settle, can not get comfy, can not get comfortable, waking up early,
+    early waking, staring at the ceiling, shift work, jetlagged, time difference, time zone,
+    long haul flight, overnight flight, insomniac, shattered, settle down, wind down, unwind,
+    drift off, doze off, early start, early flight, up early, need to be up early, big day tomorrow,
+    exam tomorrow, dozing, doze]
   cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing,
-    coughing fit, tickle in my throat, hacking cough, a cough]
+    coughing fit, tickle in my throat, hacking cough, a cough, hacking away, hacking my lungs up,
+    barky cough, croupy, tickly, hoarse, hoarse voice, lost my voice, losing my voice, croaky,
+    croaky voice, raspy, husky voice, like sandpaper, wheezy, wheezing, wheeze, rattly chest,
+    catarrh, bunged up, blocked up, stuffed up, congested, post nasal drip, nasal drip, winter bug,
+    pneumonia, laryngitis, pharyngitis, tonsillitis, swollen tonsils, tonsils, coughy]
   hay_fever: [sneezes, streaming eyes, stuffy nose, grass pollen, tree pollen, itchy nose, sniffles,
-    sniffly, runny eyes]
+    sniffly, runny eyes, allergic rhinitis, rhinitis, ragweed, grass cutting, cut grass,
+    freshly cut grass, the grass got cut, mown grass, blossom, blossoms, the trees are out,
+    scratchy eyes, red eyes, puffy eyes, eyes are streaming, eyes are watering, watering eyes,
+    nose is running, nose is streaming, nose will not stop running, snotty, snot, snotty nose,
+    bunged up nose, congested nose, stuffed up nose, post nasal drip, flowers are out]
   allergy: [bites, bug bite, bee sting, wasp sting, nettle sting, nettle rash, mosquito bite,
     midge bites, dog allergy, dust allergy, swollen, eczema, skin rash, itchy skin, reaction,
-    stings, itch, hay fever, allergic to the cat, allergic to cats]
+    stings, itch, hay fever, allergic to the cat, allergic to cats, dander, allergic to dogs,
+    allergic to the dog, allergic to pets, mozzie bite, mozzie bites, mossie bite, mossie bites,
+    horsefly bite, nettles, welts, welt, red bumps, blotchy, blotches, prickly heat, urticaria,
+    dermatitis, contact dermatitis, reacted to, washing powder, new soap, new cream, latex, nickel,
+    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow]
 
 # Common words of other languages that are not English words: an answer with several of them
 # (or mostly them) is asked again in English, never matched on its English words alone
