@@ -497,7 +497,7 @@ use_phrasings:
     girl guides, jamboree, expedition, backpacking, trek, trekking, hillwalking, bushwalk,
     bushwalking, the bush, outback, tramping, nature walk, the countryside, bait, groundsheet,
     marshmallows, toasting marshmallows, glastonbury, sailing, canoeing, kayaking, geocaching,
-    orienteering]
+    orienteering, firewood, kindling, feather sticks]
   whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a figure,
     woodcarving, carve, spoon, figurine, whistle, toy boat, toggle, toasting fork, basswood, balsa,
     driftwood]
@@ -573,14 +573,15 @@ use_phrasings:
     firelighters, coal, coals, briquettes, peat, turf, embers, nippy, parky, heating is broken,
     heating is off, the heating, no heating, boiler is broken, cozy, snug, toasty, hygge,
     winter evening, winter night, toast marshmallows, marshmallows, smores, roast chestnuts,
-    chestnuts]
+    chestnuts, a flame for the fire, flame for the kindling, a flame for the logs]
   hanging_picture: [hang a photo, put up a picture, put up a frame, hang a painting, hang a mirror,
     hang a clock, put a nail in the wall, put up a poster, picture frame, art, canvas, coat hook,
     hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar,
     put it up, put them up, put up, drawing, drawings, tapestry, diploma, award, medal, plaque,
     wooden sign, wreath, christmas wreath, bunting, fairy lights, string lights, noticeboard,
     notice board, cork board, corkboard, pinboard, whiteboard, chalkboard, blackboard, portrait,
-    decorate, decorating, redecorating, bang a nail in, hammer a nail in, hammer in a nail]
+    decorate, decorating, redecorating, bang a nail in, hammer a nail in, hammer in a nail,
+    go up on the wall, goes up on the wall]
   repairs: [fix the chair, fix the table, fix something, knock a nail in, nail down, loose nail,
     loose board, fix the fence, fix the gate, gate, shed, birdhouse, loose handle, broken chair,
     odd jobs, fix the hinge, tighten a screw, loose screw, door, cupboard door, cupboard, handle,
@@ -626,7 +627,9 @@ use_phrasings:
     water on the floor, damp patch, compression fitting, fittings, jubilee clip, hosepipe,
     sprinkler, basin, wash basin, washbasin, vanity unit, sink trap, p trap, trv, central heating,
     water heater, hot water, no hot water, water pressure, low water pressure, o ring, water meter,
-    water bill, wasting water, spigot, keeps flushing, rubber seal]
+    water bill, wasting water, spigot, keeps flushing, rubber seal, toilet keeps running,
+    cistern keeps running, tap keeps running, toilet is running, toilet running, running toilet,
+    toilet will not stop running, tap will not stop running, cistern will not stop running]
   drilling_holes: [put up shelves, hang a tv, mount the tv, tv mount, wall bracket, hang curtains,
     curtain rail, blinds, put up blinds, pilot hole, screw into the wall, wall plug, coat hooks,
     mirror, hang a mirror, drill into the wall, cupboard, shelf bracket, hook, hooks, towel rail,
@@ -665,7 +668,9 @@ use_phrasings:
     en suite, ensuite, sealant, silicone, damp patch, condensation, window frames, window sills,
     windowsill, sills, countertop, benchtop, cutting board, dish cloth, sponges, sponge, cloths,
     caddy, compost caddy, lino, linoleum, paving, paving slabs, green algae, algae, moss,
-    green gunk, path, garden path, driveway, freezer, microwave, housework, house work, splashback]
+    green gunk, path, garden path, driveway, freezer, microwave, housework, house work, splashback,
+    freshen up the bathroom, freshen up the kitchen, freshen up the toilet, freshen up the loo,
+    freshen up the tiles]
   laundry: [white towels, white shirts, white sheets, do the laundry, wash the towels, bedsheets,
     tea towels, socks, stain removal, bleach the whites, whiten clothes, a wash, washing load,
     stained shirt, white socks, collars, cuffs, flannels, bedding, bed linen, duvet cover,
