@@ -452,6 +452,15 @@ contractions:
 # Stated uses, widened beyond the catalogue's `says` with what people really say (section 5.5:
 # the use's words or a listed phrasing, as whole words, inflections of the same word allowed).
 # Keyed by use id; a use id shared by several objects (repairs, opening_parcel) shares these.
+# Every word of a phrase becomes the object's own word: it then accounts for itself anywhere in
+# an answer, the sensitive words' check included, and a noun is one of the use's things that its
+# verbs may act on. So no phrase here names a person, an animal, a weapon, a drink or a number,
+# or has a sensitive word ("fire" only for the fire objects); a chemical's phrases name no food
+# and nothing a person can be ("grubby", "freshen up" alone, "stomach bug"); a phrase said of its
+# subject names the thing ("toilet keeps running", "water will not go down", never "keeps
+# running", "will not go down": "the baby will not go down"); and a thing that could be someone
+# else's target or belongings stays out of the blades' and saws' uses ("straps", "curtains",
+# "park" of "national park": "the car park").
 use_phrasings:
   cooking: [chop veg, chop the veg, chop vegetables, chop onions, chop an onion, chop garlic,
     dice onions, cook dinner, cook tea, make tea, make a curry, prep dinner, prep food,
