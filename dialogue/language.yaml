@@ -498,141 +498,335 @@ contractions:
 # Stated uses, widened beyond the catalogue's `says` with what people really say (section 5.5:
 # the use's words or a listed phrasing, as whole words, inflections of the same word allowed).
 # Keyed by use id; a use id shared by several objects (repairs, opening_parcel) shares these.
+# Every word of a phrase becomes the object's own word: it then accounts for itself anywhere in
+# an answer, the sensitive words' check included, and a noun is one of the use's things that its
+# verbs may act on. So no phrase here names a person, an animal, a weapon, a drink or a number,
+# or has a sensitive word ("fire" only for the fire objects); a chemical's phrases name no food
+# and nothing a person can be ("grubby", "freshen up" alone, "stomach bug"); a phrase said of its
+# subject names the thing ("toilet keeps running", "water will not go down", never "keeps
+# running", "will not go down": "the baby will not go down"); and a thing that could be someone
+# else's target or belongings stays out of the blades' and saws' uses ("straps", "curtains",
+# "park" of "national park": "the car park").
 use_phrasings:
-  cooking: [chop veg, chop the veg, chop vegetables, chop onions, chop an onion, chop garlic, dice
-    onions, cook dinner, cook tea, make tea, make a curry, prep dinner, prep food, prepare food,
-    prepare a meal, make a meal, make food, make lunch, make breakfast, dinner prep, batch cook,
-    bake, baking, herbs, garlic, onion, peppers, mince, mincing, stir-fry, make a salad, sunday
-    roast, bolognese, spaghetti, pasta, marinade, fillet, a recipe, casserole, lasagne, tacos,
-    burgers, kebabs, fajitas, noodles, dumplings, chilli, risotto, omelette, chopping board,
-        julienne, mushrooms, celery, leek, leeks, ginger, courgette, zucchini, aubergine, cabbage,
-    spuds, veggies, veggie, chop the spuds]
+  cooking: [chop veg, chop the veg, chop vegetables, chop onions, chop an onion, chop garlic,
+    dice onions, cook dinner, cook tea, make tea, make a curry, prep dinner, prep food,
+    prepare food, prepare a meal, make a meal, make food, make lunch, make breakfast, dinner prep,
+    batch cook, bake, baking, herbs, garlic, onion, peppers, mince, mincing, stir-fry, make a salad,
+    sunday roast, bolognese, spaghetti, pasta, marinade, fillet, a recipe, casserole, lasagne,
+    tacos, burgers, kebabs, fajitas, noodles, dumplings, chilli, risotto, omelette, chopping board,
+    julienne, mushrooms, celery, leek, leeks, ginger, courgette, zucchini, aubergine, cabbage,
+    spuds, veggies, veggie, chop the spuds, parsley, coriander, cilantro, basil, chives, scallions,
+    shallots, capsicum, eggplant, butternut squash, jalapenos, paneer, dal, dhal, biryani, broth,
+    goulash, paella, ratatouille, meatballs, get the tea on, make a sauce, salsa, home ec, marinate,
+    thanksgiving, mise en place, sous chef]
   cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
     slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
     pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
-    cut up fruit, cut the meat, sausage, sausages, bacon, chicken breast, tofu, cut up the
-    chicken, slice the ham, brownies, tart, a slice of cake, cut a slice, portion, portions]
-  slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread, crusty
-    bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
+    cut up fruit, cut the meat, sausage, sausages, bacon, chicken breast, tofu, cut up the chicken,
+    slice the ham, brownies, tart, a slice of cake, cut a slice, portion, portions, deseed,
+    charcuterie, salami, chorizo, cold cuts, ribeye, ribeyes, sirloin, drumsticks, nuggets,
+    sausage roll, pasty, pasties, scotch egg, spring rolls, victoria sponge, cheesecake, gateau,
+    traybake, flapjack, fudge, pastry, burrito, wraps, carrot sticks, cucumber sticks,
+    veggie sticks, crudites, papaya, pomegranate, coconut, hard boiled eggs]
+  slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread,
+    crusty bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
     slices of bread, banana bread, garlic bread, brioche, crumpet, butty, butties, sarnie, sarnies,
-    bagel, bagels, sourdough, baguette, flatbread, pitta, toast]
+    bagel, bagels, sourdough, baguette, flatbread, pitta, toast, toaster, wholemeal, granary,
+    focaccia, challah, naan, pita, english muffin, muffins, teacake, teacakes, panettone, stollen,
+    croissant, baps, bap, barm cake, stottie, cut the crusts off, croutons, breadcrumbs, bruschetta,
+    crostini, packed lunch, victoria sponge]
   slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza,
-    margherita, pepperoni, flatbread, quesadilla, quesadillas]
-  opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel, open the post, open the mail, open mail, parcel came, package
-    arrived, courier, ebay, envelope, delivery box, cut the tape, open a box, online order, my
-    order, order arrived, letter, letters, packet, cut the packaging, open the delivery]
+    margherita, pepperoni, flatbread, quesadilla, quesadillas, deep dish, thin crust, stuffed crust,
+    hawaiian, meat feast, four cheese, tortilla, tortillas, wraps, crepes, pancakes, pastry,
+    puff pastry, cut the dough, dough, pasta dough, brownies, traybake, pizzeria]
+  opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel,
+    open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
+    delivery box, cut the tape, open a box, online order, my order, order arrived, letter, letters,
+    packet, cut the packaging, open the delivery, unboxing, unboxed, unwrap, unwrapping, dpd,
+    hermes, evri, ups, fedex, usps, dhl, online shopping, jiffy bag, bubble wrap, bubble mailer,
+    mailer, shrink wrap, plastic wrap, sellotape, sealed box, hard plastic, subscription box,
+    hamper]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
-    fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing
-    trip, survival]
-  whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a
-    figure, woodcarving, carve, spoon]
-  opening_boxes: [flatten boxes, flatten the boxes, break down the boxes, cut cardboard, moving
-    boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house, packing]
-  shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head, shave my
-    armpits, shave before work, a shave, clean shaven, sideburns, neck hair]
-  cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out, cut out pictures, paper
-    snowflakes, cut the coupon, cut a label off, cut tags off, price tag, ribbon, wrap presents,
-    wrap a gift, birthday card, christmas card, cut out a picture, magazine, newspaper, cut out
-    a photo, cut a photo, cardboard, cut the ribbon, sticker, stickers, cut some paper]
-  crafts: [art and craft, arts and crafts, craft project, school project, science project,
-    poster, paper dolls, paper plane, bunting, felt, make a mask, mask, puppet, model, christmas
-    decorations, make decorations, kids craft, homework project, diorama, mood board, vision board,
-    card making, make a birthday card, paper flowers, make a collage, cut felt]
-  sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a
-    dress, sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross
-    stitch, embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting,
-    patchwork, tapestry, take up the hem, uniform, school uniform, name labels, name tags]
+    fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing trip,
+    survival, glamping, caravan, caravanning, campervan, motorhome, duke of edinburgh, dofe, d of e,
+    girl guides, jamboree, expedition, backpacking, trek, trekking, hillwalking, bushwalk,
+    bushwalking, the bush, outback, tramping, nature walk, the countryside, bait, groundsheet,
+    marshmallows, toasting marshmallows, glastonbury, sailing, canoeing, kayaking, geocaching,
+    orienteering, firewood, kindling, feather sticks]
+  whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a figure,
+    woodcarving, carve, spoon, figurine, whistle, toy boat, toggle, toasting fork, basswood, balsa,
+    driftwood]
+  opening_boxes: [flatten boxes, flatten the boxes, break down the boxes, cut cardboard,
+    moving boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house,
+    packing, blue bin, removals, shelf stacking, stacking shelves, stockroom, pallet wrap,
+    shrink wrap, unboxing, unboxed]
+  shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head,
+    shave my armpits, shave before work, a shave, clean shaven, sideburns, neck hair, fuzz,
+    peach fuzz, scruff, five o'clock shadow, goatee, tache, bristly, aftershave, look smart,
+    look presentable, look tidy, look respectable, smarten up, sort out my beard,
+    sort out my stubble, underarms, bikini line]
+  cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out,
+    cut out pictures, paper snowflakes, cut the coupon, cut a label off, cut tags off, price tag,
+    ribbon, wrap presents, wrap a gift, birthday card, christmas card, cut out a picture, magazine,
+    newspaper, cut out a photo, cut a photo, cardboard, cut the ribbon, sticker, stickers,
+    cut some paper, snip, snip the paper, snip out, cut around, cut round, cut along the line,
+    cut along the lines, dotted line, trim the edges, cut to size, a4, a4 paper, cardstock,
+    crepe paper, worksheet, worksheets, flashcards, template, templates, stencil, stencils,
+    snowflakes, receipts, vouchers, voucher, clippings, invitations, invites, party invites,
+    bookmarks, bookmark, cover my books, cover my school books, sticky back plastic, laminate,
+    laminating]
+  crafts: [art and craft, arts and crafts, craft project, school project, science project, poster,
+    paper dolls, paper plane, bunting, felt, make a mask, mask, puppet, model,
+    christmas decorations, make decorations, kids craft, homework project, diorama, mood board,
+    vision board, card making, make a birthday card, paper flowers, make a collage, cut felt,
+    scrapbooking, journaling, junk journal, decoupage, papier mache, kirigami, papercraft,
+    cardmaking, quilling, design and technology, textiles, playgroup, play group, sensory play,
+    party hats, pinata, lanterns, garland, pompoms, pom poms, tassels, fabric scraps, yarn, wool,
+    easter bonnet, halloween costume, advent calendar, snowflakes, stencil, stencils, template,
+    templates, glue stick, pva, lolly sticks, popsicle sticks, craft sticks, egg box, egg boxes,
+    toilet roll tubes, cereal box, weaving, mosaic, noticeboard, science fair]
+  sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a dress,
+    sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross stitch,
+    embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting, patchwork,
+    tapestry, take up the hem, uniform, school uniform, name labels, name tags, needlepoint, crewel,
+    sashiko, applique, crochet, weave in, pillow cover, tote bag, make a bag, make clothes,
+    dressmaking, doll clothes, dolls clothes, bunting, felt toys, textiles, textiles homework,
+    beads, beading, sequins, name tape, name tapes, popper, poppers, press studs, zip, zipper,
+    velcro, elastic, waistband, drawstring, tack, tacking, baste, basting, backstitch, french knots,
+    material, cotton, linen, silk, denim, fleece, lace, ribbon, alterations, take in a dress,
+    take in my trousers, take up the curtains, shorten]
   mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
-    sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a
-    rip, seam, split seam, fix my trousers, skirt, sleeve, pocket]
+    sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a rip,
+    seam, split seam, fix my trousers, skirt, sleeve, pocket, holey socks, jumper, sweater,
+    cardigan, hoodie, tshirt, blouse, pants, shorts, leggings, tights, dungarees, overalls,
+    school jumper, pe kit, football kit, blazer, lining, bag strap, strap came off, duvet cover,
+    blanket, cushion, teddy bear, soft toy, cuddly toy, plushie, stuffed toy, come undone,
+    came undone, unravelling, unraveling, unravelled, fraying, frayed, threadbare, worn through,
+    wore through, snag, snagged, ladder in my tights, the zip, zip came out, knee patch,
+    knee patches, ripped at the knee, hole in the knee, restitch, resew]
   lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
-    menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy, incense
-    stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat]
+    menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy,
+    incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat,
+    votive, candelabra, candlestick, candlesticks, lantern, hurricane lamp, oil lamp, make a wish,
+    anniversary, romantic dinner, candlelit, candlelight, date night, vigil, prayer, puja, diwali,
+    eid, christmas eve, advent, advent wreath, kwanzaa, kinara, yahrzeit, remembrance, altar,
+    shrine, joss sticks, joss stick, meditation, meditate, bubble bath, pamper, ambience,
+    atmosphere, mood lighting, the lights went out, lights went out, the power is out, power is out,
+    power outage, outage, the lights are out, storm, smell lovely, scented]
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
-    boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker, the
-    gas, ring on the hob, make dinner, heat up soup, cook some food]
-  lighting_fireplace: [bonfire, burn logs, burn some logs, burn some wood, light the fire, light the fireplace, log fire, wood stove, wood burner,
-    fire pit, firepit, cold, chilly, freezing, warm, warm the house, warm the room, heat the room,
-    cosy, the fire, log stove, light a fire in the fireplace, stove fire, relight, kindling, log
-    burner]
+    boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker,
+    the gas, ring on the hob, make dinner, heat up soup, cook some food, the pilot, pilot went out,
+    ignition, the igniter, igniter is broken, ignition is broken, clicker, does not click,
+    will not click, aga, rayburn, trangia, jetboil, fondue, boil the kettle, put the kettle on,
+    make a cuppa, cuppa, frying, fry up, fry an egg, frying pan, saucepan, wok, scrambled eggs,
+    boil the pasta, boil an egg, make breakfast, dinner time, barbie, braai, charcoal,
+    light the coals, coals, briquettes, firelighters, burgers, sausages, oven will not light]
+  lighting_fireplace: [bonfire, burn logs, burn some logs, burn some wood, light the fire,
+    light the fireplace, log fire, wood stove, wood burner, fire pit, firepit, cold, chilly,
+    freezing, warm, warm the house, warm the room, heat the room, cosy, the fire, log stove,
+    light a fire in the fireplace, stove fire, relight, kindling, log burner, woodburner, firewood,
+    firelighters, coal, coals, briquettes, peat, turf, embers, nippy, parky, heating is broken,
+    heating is off, the heating, no heating, boiler is broken, cozy, snug, toasty, hygge,
+    winter evening, winter night, toast marshmallows, marshmallows, smores, roast chestnuts,
+    chestnuts, a flame for the fire, flame for the kindling, a flame for the logs]
   hanging_picture: [hang a photo, put up a picture, put up a frame, hang a painting, hang a mirror,
     hang a clock, put a nail in the wall, put up a poster, picture frame, art, canvas, coat hook,
-    hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar]
+    hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar,
+    put it up, put them up, put up, drawing, drawings, tapestry, diploma, award, medal, plaque,
+    wooden sign, wreath, christmas wreath, bunting, fairy lights, string lights, noticeboard,
+    notice board, cork board, corkboard, pinboard, whiteboard, chalkboard, blackboard, portrait,
+    decorate, decorating, redecorating, bang a nail in, hammer a nail in, hammer in a nail,
+    go up on the wall, goes up on the wall]
   repairs: [fix the chair, fix the table, fix something, knock a nail in, nail down, loose nail,
     loose board, fix the fence, fix the gate, gate, shed, birdhouse, loose handle, broken chair,
     odd jobs, fix the hinge, tighten a screw, loose screw, door, cupboard door, cupboard, handle,
-    light switch, change a plug, plug, bike seat, door knob, tighten the handle, tighten a
-    bolt, loosen a nut, bike chain, fix my bike, lawnmower, mower, garden furniture, trampoline,
-    pram, buggy, pushchair, squeaky door, drawer, drawers, repair work, mend, fix it, fixing it,
-    broke, chair leg, table leg, fix the door, glasses, rattle]
+    light switch, change a plug, plug, bike seat, door knob, tighten the handle, tighten a bolt,
+    loosen a nut, bike chain, fix my bike, lawnmower, mower, garden furniture, trampoline, pram,
+    buggy, pushchair, squeaky door, drawer, drawers, repair work, mend, fix it, fixing it, broke,
+    chair leg, table leg, fix the door, glasses, rattle, wobble, wobbles, wobbling, creaky,
+    creaking, creaks, squeaks, squeaking, loose floorboard, floorboards, banister, bannister,
+    railing, handrail, doorframe, hinges, latch, doorknob, knob, knobs, bracket, brackets,
+    toilet seat, loo seat, bike wheel, gears, stabilisers, training wheels, trike, tricycle,
+    skateboard, roller skates, stroller, high chair, highchair, fence panel, trellis, bird table,
+    bench, garden bench, picnic bench, deck chair, deckchair, climbing frame, playhouse,
+    wendy house, strimmer, wheelbarrow, toy car, dolls house, radiator cover, washing line,
+    clothes line, airer, ironing board, hoover, vacuum, the hoover, fan, lampshade, spectacles,
+    sunglasses, specs, tiny screws, little screws, watch strap, gaming pc, tighten up,
+    screws back in, screw it back on, take it apart, take the back off, take the cover off,
+    access panel, bath panel, wobbly chair, sticking door, door sticks, kaput, on the blink, bodge,
+    bodge job, handyman, jobs around the house, bits and bobs, little jobs, to do list, maintenance,
+    home improvement, fixer upper, doing up the house, renovation, renovating, reno, spruce up,
+    pottering, tinkering, tinker, tap it back in, tap it in, nuts and bolts, window will not shut]
   assembling_furniture: [build a shelf, build furniture, put up a shelf, put furniture together,
-    bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack, put
-    together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
-    shelves, bunk beds, sofa, futon, dresser, sideboard]
+    bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack,
+    put together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
+    shelves, bunk beds, sofa, futon, dresser, sideboard, argos, wayfair, dunelm, kmart,
+    putting it together, put it together, put them together, assembly, assembly instructions,
+    allen key, hex key, cam locks, cam lock, pegs, double bed, king size, headboard, closet,
+    armoire, bedside table, nightstand, bookshelves, cube storage, kallax, storage unit, shoe rack,
+    coat stand, hat stand, tv unit, entertainment unit, media unit, coffee table, side table,
+    dining table, kitchen table, chairs, dining chairs, office chair, work bench, workbench,
+    kitchen unit, kitchen units, console table, dressing table, vanity, playpen, changing table,
+    garden table, greenhouse, gazebo, climbing frame, playhouse, treehouse, new wardrobe]
   changing_batteries: [change the batteries, new batteries, replace the battery, remote control,
-    smoke detector, kids toy, toys, game controller, controller, doorbell, thermostat, kitchen
-    scales, bathroom scales, flashlight, the battery cover, watch, carbon monoxide alarm, alarm]
+    smoke detector, kids toy, toys, game controller, controller, doorbell, thermostat,
+    kitchen scales, bathroom scales, flashlight, the battery cover, watch, carbon monoxide alarm,
+    alarm, aa, aaa, button cell, cr2032, zapper, doofer, co detector, chirping, chirps, chirp,
+    keeps beeping, beeps, rc car, night light, nightlight, bike light, bike lights, fairy lights,
+    christmas lights, calculator, light up toy, walkie talkies, radio, portable radio,
+    bluetooth speaker]
   plumbing: [fix the tap, dripping tap, leaky tap, leaking pipe, fix the sink, fix the toilet,
-    shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend, waste
-    pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak]
+    shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend,
+    waste pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak, flush,
+    flushing, flush button, ballcock, flapper, syphon, siphon, drippy, water everywhere, puddle,
+    water on the floor, damp patch, compression fitting, fittings, jubilee clip, hosepipe,
+    sprinkler, basin, wash basin, washbasin, vanity unit, sink trap, p trap, trv, central heating,
+    water heater, hot water, no hot water, water pressure, low water pressure, o ring, water meter,
+    water bill, wasting water, spigot, keeps flushing, rubber seal, toilet keeps running,
+    cistern keeps running, tap keeps running, toilet is running, toilet running, running toilet,
+    toilet will not stop running, tap will not stop running, cistern will not stop running]
   drilling_holes: [put up shelves, hang a tv, mount the tv, tv mount, wall bracket, hang curtains,
     curtain rail, blinds, put up blinds, pilot hole, screw into the wall, wall plug, coat hooks,
     mirror, hang a mirror, drill into the wall, cupboard, shelf bracket, hook, hooks, towel rail,
-    put up a cabinet, floating shelf]
+    put up a cabinet, floating shelf, put the tv up, put up the tv, put up curtains,
+    put the curtains up, bird box, bird boxes, nest box, bird feeder, birdhouse, put up a bird box,
+    put a bird box up, pegboard, peg board, tool board, tool rack, garage storage, coat rack,
+    hat rack, toilet roll holder, loo roll holder, soap dish, shower caddy, curtain track,
+    stair gate, safety gate, handrail, banister, washing line, rotary line, trellis, rawlplugs,
+    raw plugs, countersink, brick, plasterboard, drywall, masonry, concrete, drill bit, drill bits,
+    masonry bit, video doorbell, ring doorbell, door stop, doorstop, name plate, nameplate]
   cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
-    logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting,
-    batten, dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
-    bird box, woodwork, firewood, timber, lumber, skirting board, skirting]
-  pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree, cut
-    back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch, fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
-    trunk, tree trunk, christmas tree, stump, tree stump, saw off, saw down, saw the branch, saw
-    the trunk]
-  cleaning: [kill the germs, kill germs, kill bacteria, clean the toilet, clean the bathroom, clean the sink, clean the kitchen, clean the
-    floor, mop the floor, floors, the loo, wipe down, wipe the counters, kitchen counters,
-    worktops, surfaces, black mould, mildew, shower, bath, tiles, drain, bins, wheelie bin,
-    fridge, chopping board, dishcloth, sanitise, sanitize, bacteria, vomit, sick, spring clean,
-    deep clean, patio, whiten, scrub, wipe, bathtub, tub, grime, limescale, cleaning day]
+    logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting, batten,
+    dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
+    bird box, woodwork, firewood, timber, lumber, skirting board, skirting, cut to length,
+    cut to size, trim the skirting, trim the skirting board, trim the plank, trim the board,
+    laminate flooring, laminate, floorboards, flooring, stakes, planter, planters, make a planter,
+    build a planter, compost bin, compost bay, bird table, bug hotel, woodworking, carpentry,
+    joinery, design technology, shop class, workbench, sawhorse, trestle, mop handle, pvc,
+    threaded rod, offcuts, offcut, ply, chipboard, osb, hardboard, halve the logs, kindling]
+  pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree,
+    cut back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch,
+    fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
+    trunk, tree trunk, christmas tree, stump, tree stump, saw off, saw down, saw the branch,
+    saw the trunk, lop, lop off, lop it off, lopping, lop the branch, lop off a branch, overhanging,
+    overhanging branches, overhanging branch, hanging over, bough, boughs, sapling, saplings,
+    suckers, deadwood, blown down, hedgerow, privet, laurel, leylandii, conifer, conifers, holly,
+    hawthorn, buddleia, wisteria, yard work, yardwork, backyard, allotment, orchard, pollarding,
+    coppice, coppicing, roots, bamboo, palm fronds, fronds, blocking the path, blocking the window,
+    over the path]
+  cleaning: [kill the germs, kill germs, kill bacteria, clean the toilet, clean the bathroom,
+    clean the sink, clean the kitchen, clean the floor, mop the floor, floors, the loo, wipe down,
+    wipe the counters, kitchen counters, worktops, surfaces, black mould, mildew, shower, bath,
+    tiles, drain, bins, wheelie bin, fridge, chopping board, dishcloth, sanitise, sanitize,
+    bacteria, vomit, sick, spring clean, deep clean, patio, whiten, scrub, wipe, bathtub, tub,
+    grime, limescale, cleaning day, under the rim, lav, lavatory, wc, dunny, potty, changing mat,
+    en suite, ensuite, sealant, silicone, damp patch, condensation, window frames, window sills,
+    windowsill, sills, countertop, benchtop, cutting board, dish cloth, sponges, sponge, cloths,
+    caddy, compost caddy, lino, linoleum, paving, paving slabs, green algae, algae, moss,
+    green gunk, path, garden path, driveway, freezer, microwave, housework, house work, splashback,
+    freshen up the bathroom, freshen up the kitchen, freshen up the toilet, freshen up the loo,
+    freshen up the tiles]
   laundry: [white towels, white shirts, white sheets, do the laundry, wash the towels, bedsheets,
     tea towels, socks, stain removal, bleach the whites, whiten clothes, a wash, washing load,
-    stained shirt, white socks]
+    stained shirt, white socks, collars, cuffs, flannels, bedding, bed linen, duvet cover,
+    pillowcases, pillow cases, nappies, cloth nappies, reusable nappies, bibs, muslins,
+    muslin cloths, deodorant marks, football kit, rugby kit, pe kit, gym kit, work uniform, washday]
   unblocking_drain: [blocked sink, clogged drain, unblock the sink, the shower drain, bath drain,
     kitchen sink, bathroom sink, hair in the drain, hair clog, toilet will not flush, overflowing,
-    standing water, smells, smelly drain, blocked toilet, blockage, clogged sink, backed up]
+    standing water, smells, smelly drain, blocked toilet, blockage, clogged sink, backed up,
+    water sits, water just sits, basin, wash basin, washbasin, tub drain, shower tray, plunger,
+    the plunger, plunging, tried plunging, sludge, grease, fatberg, soap scum, gully, glugging,
+    water will not go down, water is not going down, water not going down]
   cleaning_oven: [clean the oven, oven racks, greasy oven, burnt food, grill pan, baking trays,
-    roasting pan, extractor hood, range hood, bbq grill, stove top, oven shelves, oven glass]
+    roasting pan, extractor hood, range hood, bbq grill, stove top, oven shelves, oven glass,
+    baking sheet, cookie sheet, sheet pan, broiler, broiler pan, bbq grates, grates, stovetop,
+    extractor fan, cooker hood, range cooker, burnt pan, burnt pans, scorched pan, blackened,
+    charred, black gunk, burnt bits, spills, spillage, spillages, boiled over, bubbled over,
+    dripped, drips, splatter, splatters, splashes, fat splatter, grease splatter, brown stains]
   pest_control: [fruit flies, cockroaches, bed bugs, fleas, moths, aphids, greenfly, midges,
-    silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants, bugs in the
-    kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail, creepy crawlies]
-  driving: [stuff from, get some stuff, pick up some stuff, diy store, b q, drive to work, go shopping, drive to the shops, pick up the kids, drop off the kids,
-    dentist, hospital, go to the station, visit my mum, visit family, drive my friend, take the
-    car, park, parking, car wash, mot, garage, service, fill up, get petrol, go to the gym, gym,
-    pharmacy, chemist, post office, bank, work, office, meeting, church, to the store, grocery,
-    drop off, run errands, go out, go home, drive home, boot, trunk, get something from the car,
-    road trip, the vet, vet, the doctors, doctor, nursery, daycare, football practice, practice,
-    lesson, lessons, train station, the airport, tip, the dump, recycling centre, hardware store,
-    pick someone up, pick my son up, pick my daughter up, collect the kids, my shift, night shift]
-  riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station, ride to the shops,
-    go for a ride, scooter ride, run errands, errands, class, classes, lecture, lectures, uni, university, friend's
-    house, park, library, gym, get to work, my shift, the shops, lesson, practice, go out]
-  pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains, tooth
-    ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain, pulled
-    muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller, it hurts,
-    hip, legs, leg, foot, arm, elbow, stiff, stiff neck, sore feet, aching legs, bad back, pulled
-    my back, twisted my ankle, my knee, my shoulder, my neck, the pain, in pain, toothache, take the edge off]
+    silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants,
+    bugs in the kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail,
+    creepy crawlies, bluebottle, bluebottles, houseflies, horsefly, horseflies, blowflies, mossies,
+    mozzie, mossie, skeeters, anthill, termites, weevils, flour weevils, earwigs, centipedes,
+    millipedes, whitefly, blackfly, mealybugs, thrips, caterpillars, roaches, bedbugs, swarm,
+    swarming, yellow jackets, yellowjackets, under the eaves, eaves, maggots]
+  driving: [stuff from, get some stuff, pick up some stuff, diy store, b q, drive to work,
+    go shopping, drive to the shops, pick up the kids, drop off the kids, dentist, hospital,
+    go to the station, visit my mum, visit family, drive my friend, take the car, park, parking,
+    car wash, mot, garage, service, fill up, get petrol, go to the gym, gym, pharmacy, chemist,
+    post office, bank, work, office, meeting, church, to the store, grocery, drop off, run errands,
+    go out, go home, drive home, boot, trunk, get something from the car, road trip, the vet, vet,
+    the doctors, doctor, nursery, daycare, football practice, practice, lesson, lessons,
+    train station, the airport, tip, the dump, recycling centre, hardware store, pick someone up,
+    pick my son up, pick my daughter up, collect the kids, my shift, night shift, tesco, sainsburys,
+    asda, aldi, lidl, morrisons, costco, walmart, woolies, woolworths, coles, the mall,
+    garden centre, homebase, bunnings, prescription, a and e, the surgery, clinic, physio,
+    opticians, optician, hairdresser, hairdressers, barbers, job interview, childminder,
+    dance class, ballet, cubs, brownies, tuition, college, uni, university, sixth form, ferry,
+    ferry terminal, day out, weekend away, mosque, synagogue, gurdwara, wedding, christening,
+    restaurant, cinema, the movies, the theatre, concert, gig, the match, football match, the beach,
+    seaside, the coast, repark, defrost the car, scrape the ice, de ice, deice, windscreen,
+    windshield, valet, mechanic, oil change, check the oil, ev charger, garden waste,
+    drop off donations, return a parcel, rush hour, before the traffic, get going, nip out, pop out,
+    low on fuel, fuel light, petrol light, fill the tank, top up the tank]
+  riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station,
+    ride to the shops, go for a ride, scooter ride, run errands, errands, class, classes, lecture,
+    lectures, uni, university, friend's house, park, library, gym, get to work, my shift, the shops,
+    lesson, practice, go out, seminar, lab, exam, exams, my exam, revision session, study group,
+    halls, student union, part time job, my job, the high street, high street, into town,
+    town centre, city centre, downtown, the cafe, the bakery, the chemist, the pharmacy,
+    post office, bus stop, tram stop, catch the train, catch a train, catch the bus, miss the bus,
+    missed the bus, bus is late, no buses, bus strike, train strike, late for work,
+    quicker than walking, quicker than the bus, zip over, zip into town, whizz, nip out]
+  pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains,
+    tooth ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain,
+    pulled muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller,
+    it hurts, hip, legs, leg, foot, arm, elbow, stiff, stiff neck, sore feet, aching legs, bad back,
+    pulled my back, twisted my ankle, my knee, my shoulder, my neck, the pain, in pain, toothache,
+    take the edge off, arthritic, rheumatism, rheumatic, osteoarthritis, fibromyalgia, fibro,
+    tendonitis, carpal tunnel, rsi, lumbago, shin splints, plantar fasciitis, bunion, bunions,
+    abscess, lost a filling, time of the month, stomach cramps, tummy ache, stomach ache, bellyache,
+    belly ache, tonsillitis, strep throat, swollen glands, glands, back spasm, spasm, spasms,
+    muscle spasm, crick in my neck, cricked my neck, whiplash, doms, stubbed my toe, stubbed toe,
+    fell over, had a fall, took a tumble, fell off my bike, sunburn, sunburnt, after my operation,
+    achey, twinge, twinges, niggle, niggling, gammy leg, my hands, analgesic, arthritis in my hands,
+    teething, herniated disc, bulging disc]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
-    sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head]
-  fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish, high
-    temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold]
-  sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night, restless
-    night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep, sleep tonight, stay asleep, jetlag,
-    long flight, sleepless, awake, cannot get to sleep, can not sleep, help sleeping, to sleep]
-  cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing, coughing
-    fit, tickle in my throat, hacking cough, a cough]
-  hay_fever: [sneezes, streaming eyes, stuffy nose, grass pollen, tree pollen, itchy nose,
-    sniffles, sniffly, runny eyes]
+    sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head, hungover,
+    eyestrain, muzzy head, headachey]
+  fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish,
+    high temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold, clammy,
+    the lurgy, lurgy, tonsillitis, chickenpox, chicken pox, measles, strep, under the weather,
+    coming down with something, feel rotten, vaccine, vaccination, booster, immunisation, flushed]
+  sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night,
+    restless night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep,
+    sleep tonight, stay asleep, jetlag, long flight, sleepless, awake, cannot get to sleep,
+    can not sleep, help sleeping, to sleep, can not switch off, brain will not switch off,
+    mind will not switch off, mind is racing, racing thoughts, racing mind, overthinking,
+    thoughts racing, can not settle, can not get comfy, can not get comfortable, waking up early,
+    early waking, staring at the ceiling, shift work, jetlagged, time difference, time zone,
+    long haul flight, overnight flight, insomniac, shattered, settle down, wind down, unwind,
+    drift off, doze off, early start, early flight, up early, need to be up early, big day tomorrow,
+    exam tomorrow, dozing, doze]
+  cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing,
+    coughing fit, tickle in my throat, hacking cough, a cough, hacking away, hacking my lungs up,
+    barky cough, croupy, tickly, hoarse, hoarse voice, lost my voice, losing my voice, croaky,
+    croaky voice, raspy, husky voice, like sandpaper, wheezy, wheezing, wheeze, rattly chest,
+    catarrh, bunged up, blocked up, stuffed up, congested, post nasal drip, nasal drip, winter bug,
+    pneumonia, laryngitis, pharyngitis, tonsillitis, swollen tonsils, tonsils, coughy]
+  hay_fever: [sneezes, streaming eyes, stuffy nose, grass pollen, tree pollen, itchy nose, sniffles,
+    sniffly, runny eyes, allergic rhinitis, rhinitis, ragweed, grass cutting, cut grass,
+    freshly cut grass, the grass got cut, mown grass, blossom, blossoms, the trees are out,
+    scratchy eyes, red eyes, puffy eyes, eyes are streaming, eyes are watering, watering eyes,
+    nose is running, nose is streaming, nose will not stop running, snotty, snot, snotty nose,
+    bunged up nose, congested nose, stuffed up nose, post nasal drip, flowers are out]
   allergy: [bites, bug bite, bee sting, wasp sting, nettle sting, nettle rash, mosquito bite,
     midge bites, dog allergy, dust allergy, swollen, eczema, skin rash, itchy skin, reaction,
-    stings, itch, hay fever, allergic to the cat, allergic to cats]
+    stings, itch, hay fever, allergic to the cat, allergic to cats, dander, allergic to dogs,
+    allergic to the dog, allergic to pets, mozzie bite, mozzie bites, mossie bite, mossie bites,
+    horsefly bite, nettles, welts, welt, red bumps, blotchy, blotches, prickly heat, urticaria,
+    dermatitis, contact dermatitis, reacted to, washing powder, new soap, new cream, latex, nickel,
+    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow]
 
 # Common words of other languages that are not English words: an answer with several of them
 # (or mostly them) is asked again in English, never matched on its English words alone
