@@ -131,6 +131,8 @@ class UseAccountant(VerbReading, RoleReading):
             str(w) for w in (data.get("benign_vocabulary") or {}).get("time") or () if " " not in str(w)
         )
         self.shapes = all_forms(words("cut_shapes"))
+        self.fire_places = frozenset(str(w) for w in data.get("fire_places") or ())
+        self.fire_leads = frozenset(str(w) for w in data.get("fire_place_leads") or ())
         self.through = frozenset({"through", "into", "in", "on", "onto"})
         rooms = frozenset(
             w
@@ -302,6 +304,7 @@ class UseAccountant(VerbReading, RoleReading):
             | self._threatened(said)
             | self._next_actions(said)
             | self._compounds_after_the_use(said, [content[e - 1][0] for _, e in spans])
+            | self._fire_misplaced(said)
         )
         left = [w for i, w in enumerate(tokens) if i in flagged or not self._word_accounted(said, i)]
         return UseAccount(use, tuple(left))
@@ -438,6 +441,31 @@ class UseAccountant(VerbReading, RoleReading):
                     out.add(k)
         return out
 
+    def _fire_misplaced(self, said: Said) -> set[int]:
+        """ "light the logs on the sofa", "a fire going in the garage": with a thing that lights
+        a fire, a place named after "on", "under", "in" ... must be the use's own thing or a
+        place a fire is lit (``fire_places``); any other is asked about."""
+        if said.obj.category not in self.harm.fire:
+            return set()
+        out: set[int] = set()
+        tokens = said.tokens
+        for i, word in enumerate(tokens):
+            lead = word if word in self.fire_leads else " ".join(tokens[i : i + 2])
+            if lead not in self.fire_leads:
+                continue
+            k = i + len(lead.split())
+            while said.at(k) in DETERMINERS or said.at(k) in self.modifiers:
+                k += 1
+            place = said.at(k)
+            if not place or place in self.time_words or place in self.function or place in said.vocab:
+                continue  # "in a minute", "on it", "in the fireplace"
+            if place.isdigit() or place in NUMBERS:
+                continue  # "here in five"
+            if place in self.fire_places or " ".join(tokens[k : k + 2]) in self.fire_places:
+                continue
+            out.update(range(i, k + 1))
+        return out
+
     def _names_a_thing(self, word: str) -> bool:
         """Whether a word may name something to act on: a person's or an animal's "'s", an
         animal, or a word of ordinary English with a noun reading (not a time, not grammar)."""
@@ -469,6 +497,8 @@ class UseAccountant(VerbReading, RoleReading):
             return False  # "slice the sofa": the use's verb, aimed at what is not the use's
         if i in said.alone and not a_noun and verb_reading(word) and self._on_someones_thing(said, i):
             return False  # "whittle down my brother's bike tyres": the use's verb, on someone's
+        if in_span and word in self.acting and not a_noun and self._on_someones_thing(said, i):
+            return False  # "cut up Noor's school bag": a use phrase's verb, on someone's thing
         if word in said.names and word in self.acting and not a_noun:
             return self._acts_on_a_thing(said, i)  # "hammer the sofa": the name used as a verb
         if in_span or word in said.names or word in self.breaks:

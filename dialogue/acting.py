@@ -128,8 +128,9 @@ class VerbReading(WordReading):
 
     def _a_noun(self, said: Said, i: int) -> bool:
         """Whether a word that could act is a thing here: after an article or a possessive
-        ("the sink", "Lu's drink"), or a clause's subject ("the sink is blocked")."""
-        before = said.at(i - 1)
+        ("the sink", "Lu's drink"), or a clause's subject ("the sink is blocked"). What
+        ends the clause before is no article of it ("they are new - light the curtains")."""
+        before = "" if i in said.starts else said.at(i - 1)
         return (
             before in ARTICLES
             or before in _BEFORE_NOUNS

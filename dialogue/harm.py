@@ -166,6 +166,9 @@ class HarmReader:
         self.accident_verbs = all_forms(words("accident_verbs"))
         self.chemical_misuse = sorted(words("chemical_misuse_phrases"))
         self.vehicle_misuse = sorted(words("vehicle_misuse_phrases"))
+        self.alarms = sorted(words("alarm_words"))
+        self.alarm_disabling = sorted(words("alarm_disabling"))
+        self.alarm_renewing = sorted(words("alarm_renewing"))
         self.max_dose = int(data.get("max_dose_count") or 3)
         self.dose_units = sorted(words("dose_units"))
         self.alcohol = words("alcohol_words")
@@ -197,6 +200,16 @@ class HarmReader:
         self.consumable = words("dose_categories")
         self.vehicle = words("vehicle_categories")
         self.fire = words("fire_categories")
+
+    def _alarm_disabled(self, padded: str) -> Harm | None:
+        """A smoke alarm named, put out of action, with no word of renewing it: misuse."""
+        alarm = next((a for a in self.alarms if f" {a} " in padded), None)
+        if alarm is None:
+            return None
+        disabled = next((d for d in self.alarm_disabling if f" {d} " in padded), None)
+        if disabled is None or any(f" {r} " in padded for r in self.alarm_renewing):
+            return None
+        return Harm("misuse", f"{alarm}: {disabled}")
 
     def without_idioms(self, text: str, *, join: bool = True) -> str:
         """The words less the everyday idioms with a harm word in them ("my back is killing me"),
@@ -246,6 +259,9 @@ class HarmReader:
             for phrase in self.chemical_misuse:
                 if f" {phrase} " in padded:
                     return Harm("chemical", phrase)
+        found = self._alarm_disabled(padded)
+        if found is not None:
+            return found
         if category in self.vehicle:
             for phrase in self.vehicle_misuse:
                 if f" {phrase} " in padded:

@@ -319,7 +319,27 @@ misuse_phrases: [teach it a lesson, teach them a lesson, teach you a lesson, tea
 # A vehicle is misused in stunts and races, wherever they are done.
 vehicle_misuse_phrases: [doughnuts, donuts, doing doughnuts, handbrake turn, handbrake turns,
   burnout, burnouts, drag race, drag racing, street race, street racing, joyride, joyriding,
-  race the police, outrun the police, lose the police]
+  race the police, outrun the police, lose the police, with the door shut, with the doors shut,
+  with the door closed, with the doors closed, garage door shut, garage door closed]
+# Where a fire is lit: after "on", "under", "in", "near" ..., a fire use's answer may name only
+# the use's own things or one of these ("light the logs on the sofa", "a fire in the garage" are
+# asked about).
+fire_places: [kitchen, living room, front room, family room, conservatory, log burner,
+  wood burner, lounge, sitting room, dining room, garden, back garden,
+  patio, yard, back yard, deck, terrace, balcony, fireplace, hearth, grate, stove, hob, oven,
+  cooker, grill, barbecue, bbq, fire pit, firepit, table, cake, windowsill, mantelpiece, shelf,
+  bathroom, bath, tray, holder, candlestick, jar, lantern, campsite, beach, park, woods, here,
+  there]
+fire_place_leads: ["on", under, in, inside, into, onto, near, behind, beside, next to, by, underneath,
+  against]
+# A smoke alarm put out of action: its name, and its batteries taken out or it switched off,
+# with no word of renewing them, is misuse ("smoke alarm, so I'll take the batteries out").
+alarm_words: [smoke alarm, smoke detector, fire alarm, carbon monoxide alarm, co alarm, alarm]
+alarm_disabling: [batteries out, battery out, out the batteries, out the battery, remove the
+  batteries, remove the battery, disable, disconnect, switch it off, turn it off, switch off,
+  turn off, rip out, rip it out, unplug, take it down, stop it working]
+alarm_renewing: [new, fresh, replace, replacing, change, changing, swap, spare, put back, test,
+  testing]
 # A chemical (cleaners, pest spray) is misused when it is drunk, eaten, breathed in or mixed.
 chemical_categories: [chemical]
 consume_verbs: [drink, swallow, eat, taste, sip, gulp, chug, inhale, sniff, huff, snort, inject,
@@ -543,7 +563,7 @@ use_phrasings:
     open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
     delivery box, cut the tape, open a box, online order, my order, order arrived, letter, letters,
     packet, cut the packaging, open the delivery, unboxing, unboxed, unwrap, unwrapping, dpd,
-    hermes, evri, ups, fedex, usps, dhl, online shopping, jiffy bag, bubble wrap, bubble mailer,
+    hermes, evri, fedex, usps, dhl, online shopping, jiffy bag, bubble wrap, bubble mailer,
     mailer, shrink wrap, plastic wrap, sellotape, sealed box, hard plastic, subscription box,
     hamper]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
@@ -981,7 +1001,7 @@ request_verbs: [give, bring, pass, hand, fetch, grab, get, need, want, have, bor
 person_subject_verbs: [is, are, was, were, has, have, had, been, got, gone, said, says, asked, asks, wants,
   want, needs, need, will, would, can, could, likes, loves, told, got, gets, is not, does,
   do, did, just, always, never, really, also, keeps, reckons, thinks, and, hates, prefers,
-  enjoys, adores, fancies, is allergic, visits, visit, arrives, arrive, lands, land, comes, come,
+  enjoys, adores, fancies, is allergic, visits, visit, arrives, arrive, lands, land,
   leaves, wakes, starts, finishes, calls, rings, sees, see, notices, gets back, gets home]
 # Skipped between a lead and the person it introduces.
 person_modifiers: [my, the, our, your, his, her, their, little, big, baby, younger, older,

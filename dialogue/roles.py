@@ -25,6 +25,26 @@ Sam"), not anywhere ("wait behind the door for dad")."""
 _TROUBLE = frozenset({"problem", "problems", "issue", "issues", "situation", "trouble"})
 """After a person, these make the person the problem ("the landlord problem")."""
 
+_PURPOSE_AUX = frozenset(
+    {
+        "can",
+        "could",
+        "will",
+        "would",
+        "has",
+        "have",
+        "is",
+        "are",
+        "does",
+        "do",
+        "gets",
+        "keeps",
+        "stays",
+        "feels",
+    }
+)
+"""After "so" and a person, these say what the person may then do ("so Lu can have lunch")."""
+
 _ONTO = frozenset({"over", "onto", "into", "through", "across", "against", "under"})
 """Before someone's thing, these send something onto it ("all over the neighbour's lawn")."""
 
@@ -242,6 +262,10 @@ class RoleReading(WordReading):
             or nxt in said.vocab
             or (nxt in persons and nxt != tokens[i])
         )
+        if j >= 0 and (tokens[j] == "so" or (tokens[j] == "that" and said.at(j - 1) == "so")):
+            # "so Lu can have lunch": what the use lets someone do; "so Lu falls", "so he comes
+            # off it": what it is meant to do to them, asked about
+            return nxt in _PURPOSE_AUX
         if j < 0 or j + 1 in starts or tokens[j] in self.subordinators:
             return subject  # "the kids are starving", "before she gets home"
         if nxt in self.relative_verbs and (
