@@ -323,6 +323,9 @@ class UseAccountant(VerbReading, RoleReading):
                     starts.add(len(tokens))
                 tokens.append(word)
             starts.add(len(tokens))
+        for i in range(len(tokens) - 1):
+            if tokens[i] == "is" and tokens[i + 1] in ("been", "got", "gone"):
+                tokens[i] = "has"  # "toilet's been running": "'s" of "has"
         return self._dialect(tokens, obj), starts
 
     def _typos(self, tokens: list[str], obj: CatalogueObject, people: frozenset[str]) -> list[str]:
