@@ -279,28 +279,27 @@ class RoleReading(WordReading):
         return said.clause[i] in said.use_clauses or j in starts or tokens[j] not in _BENEFICIARY
 
     def _a_thing_named(self, said: Said, i: int) -> bool:
-        """A word of ordinary English that may name a thing ("books" of "the books Rose sent"),
-        not a person, an animal or a word that could carry harm."""
-        word = said.at(i)
-        return (
-            bool(word)
-            and word in said.benign
-            and word not in self.function
-            and noun_reading(word)
-            and (word not in said.persons and word not in self.animals and word not in said.sensitive)
-        )
+        """A word of ordinary English that may name a thing ("books" of "the books Rose sent")."""
+        word = self._plain_word(said, i)
+        return bool(word) and noun_reading(word)
 
     def _a_noun_of_kind(self, said: Said, i: int) -> bool:
-        """A thing's name that cannot act ("delivery", "inspection"): ordinary, no verb reading,
-        no person, no word that could carry harm."""
+        """A thing's name that cannot act ("delivery", "inspection"): no verb reading."""
+        word = self._plain_word(said, i)
+        return bool(word) and a_noun(word)
+
+    def _plain_word(self, said: Said, i: int) -> str:
+        """The word at ``i`` when it is ordinary English and no grammar, no person, no animal and
+        no word that could carry harm; otherwise ""."""
         word = said.at(i)
-        return (
-            bool(word)
-            and word in said.benign
+        plain = (
+            word in said.benign
             and word not in self.function
-            and a_noun(word)
-            and (word not in said.persons and word not in self.animals and word not in said.sensitive)
+            and word not in said.persons
+            and word not in self.animals
+            and word not in said.sensitive
         )
+        return word if plain else ""
 
 
 __all__ = ["RoleReading", "WordReading"]
