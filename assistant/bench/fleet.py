@@ -206,6 +206,7 @@ def run_fleet(
             router.close()
     every = sorted(x for r in drivers.values() for _, x in r.latencies)
     steady = sorted(x for r in drivers.values() for k, x in r.latencies if k > WARM_UP)
+    first = sorted(x for r in drivers.values() for k, x in r.latencies if k <= WARM_UP)
 
     def ms(values: list[float], q: float) -> float | None:
         return round(percentile(values, q) * 1000, 2) if values else None
@@ -225,6 +226,8 @@ def run_fleet(
         "latency_ms_max": ms(every, 1.0),
         "steady_latency_ms_median": ms(steady, 0.5),
         "steady_latency_ms_p99": ms(steady, 0.99),
+        "first_pass_latency_ms_median": ms(first, 0.5),
+        "first_pass_latency_ms_p99": ms(first, 0.99),
         "cpu_ms_per_turn_robots": round(robots_cpu * 1000 / replied, 2) if replied else None,
         "cpu_ms_per_turn_driver": round(driver_cpu * 1000 / replied, 2) if replied else None,
         "cpus": os.cpu_count(),

@@ -258,18 +258,28 @@ class Node:
     # --- the worker --------------------------------------------------------------------
 
     def _warm_up(self) -> None:
-        """One throwaway exchange (a request and the answer to its question), not recorded, so
-        the parts the dialogue loads on first use (the answer readers) are loaded before the
-        first person speaks, not during their turn."""
-        manager = DialogueManager(self.profiles, self.household, memories={})
-        who = Sensors(speaker=self.household.members[0].id) if self.household.members else Sensors()
+        """Throwaway exchanges, not recorded, one down each main path of the dialogue (a grant,
+        a question and its answer, a refusal with what would change it, "why?", a stranger),
+        so that what the dialogue and the tree load or compute on first use is ready before the
+        first person speaks, not during their turn (a first refusal cost ~150 ms, and twenty
+        robots starting at once made it a second)."""
+        members = sorted(self.household.members, key=lambda m: -(m.age or 0))
+        oldest = Sensors(speaker=members[0].id) if members else Sensors()
+        youngest = Sensors(speaker=members[-1].id) if members else Sensors()
         now = datetime(2026, 1, 1, 12)
         ts = wire.typestore()
-        for text in ("bring me the scissors", "to cut paper", "thank you"):
-            with contextlib.suppress(Exception):
-                turn = manager.handle(text, who, now)
-                for name, msg in self.turn_messages(0, now, turn, lambda: ""):
-                    ts.serialize_cdr(msg, wire.TOPIC_TYPES[name])  # rosbags compiles on first use
+        exchanges = (
+            (oldest, ("bring me the scissors", "to cut paper", "thank you", "a glass of water")),
+            (youngest, ("get me the kitchen knife", "no", "a beer please", "why?", "never mind")),
+            (Sensors(), ("bring me the wine", "why?")),
+        )
+        for who, texts in exchanges:
+            manager = DialogueManager(self.profiles, self.household, memories={})
+            for text in texts:
+                with contextlib.suppress(Exception):
+                    turn = manager.handle(text, who, now)
+                    for name, msg in self.turn_messages(0, now, turn, lambda: ""):
+                        ts.serialize_cdr(msg, wire.TOPIC_TYPES[name])  # rosbags compiles on first use
         self._ticks, self._previous_tree = 0, None
 
     def _open(self) -> None:
