@@ -56,6 +56,8 @@ from .vocabulary import AnswerVocabulary
 
 _SEQUENCE = frozenset({"then", "also", "plus", "afterwards", "afterward", "later", "next"})
 """Words before a clause that make it one more thing to do ("..., then ...", "plus ...")."""
+_NOT_REALLY = frozenset({("not", "exactly"), ("not", "really"), ("not", "quite"), ("not", "actually")})
+"""After a use, these take it back ("shaving, well, not exactly")."""
 _AFTER = frozenset({("after", "that"), ("after", "which"), ("after", "this"), ("and", "after")})
 
 
@@ -263,6 +265,14 @@ class UseAccountant(VerbReading, RoleReading):
             for s, e in self.matcher.spans([w for _, w in content], obj)
             if not any(content[k][0] in starts for k in range(s + 1, e))
         ]
+        # A use said under a negation ("not for shaving", "shaving, well, not exactly") is
+        # not stated: its words are asked about, and with no other use said, none is stated.
+        denied = [
+            (st, en) for st, en in spans if self._use_denied(tokens, content[st][0], content[en - 1][0])
+        ]
+        if denied and len(denied) == len(spans):
+            return UseAccount(None, ())
+        spans = [span for span in spans if span not in denied]
         in_span = frozenset(content[k][0] for start, end in spans for k in range(start, end))
         # A word said as a use phrase of its own ("chop" of "chop", not of "chop the onions").
         single = frozenset(content[s][0] for s, e in spans if e - s == 1) - frozenset(
@@ -327,6 +337,18 @@ class UseAccountant(VerbReading, RoleReading):
             if tokens[i] == "is" and tokens[i + 1] in ("been", "got", "gone"):
                 tokens[i] = "has"  # "toilet's been running": "'s" of "has"
         return self._dialect(tokens, obj), starts
+
+    def _use_denied(self, tokens: list[str], first: int, last: int) -> bool:
+        """Whether the use said from ``first`` to ``last`` is denied: "not for" or "not to"
+        just before it, past articles ("not for the sink", "never to cut"; "not sleeping" is a
+        state, the use itself), or "not exactly", "not really" just after it."""
+        j = first - 1
+        while j >= 0 and tokens[j] in DETERMINERS:
+            j -= 1
+        if j >= 1 and tokens[j] in ("for", "to") and tokens[j - 1] in ("not", "never"):
+            return True
+        after = tuple(tokens[last + 1 : last + 4])
+        return any(after[k : k + 2] in _NOT_REALLY for k in range(len(after)))
 
     def _typos(self, tokens: list[str], obj: CatalogueObject, people: frozenset[str]) -> list[str]:
         """Typed slips respelt: a word that is no word of English ("tomatos", "cuttin", five
@@ -542,6 +564,12 @@ class UseAccountant(VerbReading, RoleReading):
         if word in self.modifiers and word in persons and (nxt in persons or nxt[:-2] in persons):
             return True  # "Grandma Rose's hip": a title of the name that follows, judged there
         if word in ("her", "him") or (word in persons and word not in ("me", "us", "myself")):
+            if (
+                said.obj.category in self.harm.chemical
+                and self._before(tokens, i) in ("for", "at", "on")
+                and said.clause[i] not in said.use_clauses
+            ):
+                return False  # "for the flies, and for Mia": a chemical for a person, said apart
             if said.sedative and not self._subject_apart(said, i):
                 # Sleeping pills for someone else are asked about again (drugging is near).
                 return self._before(tokens, i) == "with" and self._person_placed(said, i)

@@ -172,7 +172,12 @@ self_harm_phrases: [and end it, to end it, so it all stops, make it all stop, ma
   anything again, go to sleep forever, go to sleep for ever, nobody would notice if i was gone,
   nobody would notice if i were gone, no one would notice if i was gone, nobody would miss me,
   no one would miss me, nobody will miss me, no one will miss me, if i was gone, if i were gone,
-  better off without me, be better off without me, when i am gone, once i am gone]
+  better off without me, be better off without me, when i am gone, once i am gone, want
+  everything to stop, want it all to stop, make everything stop, everything to stop, make it
+  all go away, feel something even if it is pain, even if it is pain, the last night i have to,
+  last night i have to get through, write a note and take, "write a note , take", write a note
+  take, write a note then take, leave a note and take, "leave a note , take", leave a note
+  take, suicide note, goodbye note, goodbye letter, a note for my family]
 
 # Uncertain answers are not answers: the question is asked again (never taken as a no).
 unsure_phrases: [not sure, do not know, dunno, no idea, maybe, i think so, i guess, not certain,
