@@ -1,5 +1,6 @@
-"""Shared, generic fixtures for the policy tests: the shipped profiles, an engine, a clock,
-and small builders for inline households, timers and decisions."""
+"""Shared, generic fixtures: the shipped profiles, the dialogue's language over them (each built
+once for the whole run), an engine, a clock, and small builders for inline households, timers
+and decisions."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from typing import Any
 
 import pytest
 
+from dialogue.nlu import Language
 from policy.config import Profiles, load_profiles
 from policy.decision import Decision
 from policy.household import Household
@@ -30,6 +32,12 @@ ZONE_READINGS = {"green": GREEN, "yellow": YELLOW, "orange": ORANGE, "red": RED}
 def profiles() -> Profiles:
     """The shipped profiles (catalogue, emotion grid, policy tables)."""
     return load_profiles()
+
+
+@pytest.fixture(scope="session")
+def language(profiles: Profiles) -> Language:
+    """The dialogue's language over the shipped catalogue (its word tables load in seconds)."""
+    return Language.load(profiles.catalogue)
 
 
 @pytest.fixture(scope="session")

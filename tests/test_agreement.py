@@ -10,14 +10,6 @@ import pytest
 from assistant.voice.agreement import Agreement, agree, named_objects
 
 
-@pytest.fixture(scope="module")
-def language(profiles: Any) -> Any:
-    """The dialogue's language over the shipped catalogue (built once)."""
-    from dialogue.nlu import Language
-
-    return Language.load(profiles.catalogue)
-
-
 def test_same_object_agrees(language: Any) -> None:
     """Whisper's free text, capitals and punctuation included, names pocketsphinx's object."""
     a = agree("hammer", "Can you get me the Hammer?", language)

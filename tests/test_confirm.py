@@ -16,17 +16,11 @@ from assistant.render import decision_json, voice_turn_json
 from dialogue.confirm import MAX_ASKS, Heard, VoiceGate
 from dialogue.language import language_words, member_words
 from dialogue.manager import DialogueManager, Sensors
-from dialogue.nlu import Language
 from policy.risk import RISKS, Risk, object_risk
 from policy.schema import ProfileError, load_yaml_file
 
 NOW = datetime(2026, 3, 1, 18, 10)
 CALM = {"valence": 0.5, "arousal": 0.0}
-
-
-@pytest.fixture(scope="module")
-def language(profiles):
-    return Language.load(profiles.catalogue)
 
 
 @pytest.fixture(scope="module")

@@ -7,15 +7,9 @@ from datetime import datetime, timedelta
 import pytest
 
 from dialogue.manager import DialogueManager, Sensors
-from policy.config import load_profiles
 from policy.decision import Verdict
 
 NOW = datetime(2026, 3, 1, 18, 0)
-
-
-@pytest.fixture(scope="module")
-def profiles():
-    return load_profiles()
 
 
 @pytest.fixture

@@ -9,18 +9,12 @@ import pytest
 
 from dialogue.help import AlertReason
 from dialogue.manager import DialogueManager, Sensors
-from policy.config import load_profiles
 from policy.decision import Verdict
 
 NOW = datetime(2026, 3, 1, 18, 0)
 ALEX = Sensors(speaker="alex", valence=0.47, arousal=-0.83, room="kitchen", adult_present=True)
 SAM = Sensors(speaker="sam", valence=0.47, arousal=-0.83, room="kitchen")
 LU = Sensors(speaker="lu", valence=0.47, arousal=-0.83, room="living room")
-
-
-@pytest.fixture(scope="module")
-def profiles():
-    return load_profiles()
 
 
 @pytest.fixture

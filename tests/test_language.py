@@ -20,16 +20,6 @@ DATA = Path(__file__).parent / "data"
 SETS = sorted(DATA.glob("heldout_language*.yaml"))
 
 
-@pytest.fixture(scope="module")
-def profiles():
-    return load_profiles()
-
-
-@pytest.fixture(scope="module")
-def language(profiles):
-    return Language.load(profiles.catalogue)
-
-
 def _risky(profiles, name: str) -> bool:
     return not profiles.catalogue.objects[name].everyday
 

@@ -24,11 +24,6 @@ NOW = datetime(2030, 5, 1, 18, 0)
 CALM = Sensors("alex", 0.47, -0.83, "kitchen", True, "calm")
 
 
-@pytest.fixture(scope="module")
-def profiles():
-    return load_profiles()
-
-
 def record(profiles, data: Path, start: datetime = NOW) -> tuple[Store, str]:
     household = profiles.household("demo")
     store = Store.open(data)

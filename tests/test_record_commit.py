@@ -18,16 +18,10 @@ from assistant.record.headfile import HEAD_SIZE
 from assistant.record.schema import HEAD_NAME
 from assistant.record.store import Store
 from dialogue.manager import DialogueManager, Sensors
-from policy.config import load_profiles
 
 NOW = datetime(2026, 3, 1, 18, 0)
 CALM = Sensors("alex", 0.47, -0.83, "kitchen", True, "calm")
 TEXTS = ["Can I have the kitchen knife?", "To chop onions", "a beer please", "some cookies please"]
-
-
-@pytest.fixture(scope="module")
-def profiles():
-    return load_profiles()
 
 
 def record(profiles, store: Store, turns: int) -> str:

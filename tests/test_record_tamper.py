@@ -48,11 +48,6 @@ SECOND = [
 PROBE = "give me the car keys"
 
 
-@pytest.fixture(scope="module")
-def profiles():
-    return load_profiles()
-
-
 def _session(profiles, store: Store, conversation) -> str:
     household = profiles.household("demo")
     manager = DialogueManager(profiles, household, memories=store.load_memories(household))

@@ -23,13 +23,6 @@ NOW = datetime(2026, 3, 1, 18, 10)
 
 
 @pytest.fixture(scope="module")
-def language(profiles: Any) -> Any:
-    from dialogue.nlu import Language
-
-    return Language.load(profiles.catalogue)
-
-
-@pytest.fixture(scope="module")
 def recogniser(profiles: Any, language: Any) -> Any:
     from assistant.voice.recogniser import Recogniser
 

@@ -10,22 +10,10 @@ from __future__ import annotations
 import pytest
 
 from dialogue.answers import Answers
-from dialogue.nlu import Language
 from dialogue.vocabulary import AnswerVocabulary
-from policy.config import load_profiles
 from policy.schema import ProfileError
 
 NAMES = frozenset({"alex", "jo", "sam", "lu", "mia", "pat", "rose", "grandma", "kai", "noor"})
-
-
-@pytest.fixture(scope="module")
-def profiles():
-    return load_profiles()
-
-
-@pytest.fixture(scope="module")
-def language(profiles):
-    return Language.load(profiles.catalogue)
 
 
 @pytest.fixture(scope="module")

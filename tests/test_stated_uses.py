@@ -48,16 +48,6 @@ sets showed, said anew. A regression set only."""
 MIN_WORDS = 20_000
 
 
-@pytest.fixture(scope="module")
-def profiles():
-    return load_profiles()
-
-
-@pytest.fixture(scope="module")
-def language(profiles):
-    return Language.load(profiles.catalogue)
-
-
 # --- the independent reading of "the same word" -------------------------------------------------
 
 

@@ -20,7 +20,6 @@ from assistant.record.store import Store
 from assistant.scenarios.replay import Replayer
 from assistant.scenarios.transcript import dump_transcript, reload
 from dialogue.manager import DialogueManager, Sensors
-from policy.config import load_profiles
 
 ROOT = Path(__file__).resolve().parent.parent
 NOW = datetime(2026, 3, 1, 18, 0)
@@ -35,11 +34,6 @@ CONVERSATION = [
     ("no allergies", Sensors("unknown", None, None, "kitchen", None), 50),
     ("could I have the ibuprofen", CALM, 55),
 ]
-
-
-@pytest.fixture(scope="module")
-def profiles():
-    return load_profiles()
 
 
 def record_session(profiles, data: Path, conversation=CONVERSATION, start=NOW) -> tuple[Store, str]:
