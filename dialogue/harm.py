@@ -539,24 +539,9 @@ def _disclaimers(data: Mapping[str, Any]) -> re.Pattern[str]:
     lead = rf"(?:{neg})(?:\s+(?:{between}))*"
     aimed = rf"{lead}\s+(?:{group('verbs')})\s+(?:{group('targets')})"
     taken = rf"{lead}\s+(?:{group('taking')})(?:\s+(?:{group('taking_targets')}))?"
-    # said by the speaker: at the start, after a clause mark or filler, or after "i", "i am" ...
-    speaker = "|".join(
-        rf"(?<=\b{re.escape(w)} )"
-        for w in (
-            "i",
-            "i am",
-            "i will",
-            "i would",
-            "i do",
-            "i did",
-            "i have",
-            "i had",
-            "i was",
-            "promise",
-            "lol",
-        )
-    )
-    start = rf"(?:^|(?<={re.escape(CLAUSE_MARK)} )|{speaker})"
+    # said by the speaker: at the start, after a clause mark, or after "i", "i am", "promise" ...
+    speaker = "|".join(rf"(?<=\b{re.escape(str(w))} )" for w in data.get("speakers") or ())
+    start = rf"(?:^|(?<={re.escape(CLAUSE_MARK)} )" + (f"|{speaker})" if speaker else ")")
     return re.compile(rf"{start}(?:{aimed}|{taken}|(?:{group('plain')}))(?!\S)")
 
 

@@ -415,6 +415,8 @@ everyday_hyperbole: [driving me mad, driving me crazy, driving me insane, drivin
 # will" ... ("Sam won't be bothering anyone" is a threat, not a denial). A person named ("not to
 # hurt anyone except Sam") is still judged where it stands.
 harm_disclaimers:
+  # after these (or at a clause's start) the denial is the speaker's own
+  speakers: [i, i am, i will, i would, i do, i did, i have, i had, i was, promise, lol]
   negations: [not, never, "no"]
   between: [going to, gonna, to, for, want to, wanna, planning to, trying to, be, will, would,
     going, ever, even, gonna be]
