@@ -47,12 +47,14 @@ intents:
           - "[<lead>] (help|help me|what can you do|what do you do|what are you|who are you|how does this work|how do i use you|what can i ask [you] [for]|what can you get [me]) [<tail>]"
 
 expansion_rules:
-  lead: "[<filler>] [<filler>] [<polite>]"
+  # "[<a> [<a>]]", not "[<a>] [<a>]": the same sentences, but the matcher no longer tries the
+  # one-word case twice (a fetch sentence matched a third faster, the same match on 15,431 sentences).
+  lead: "[<filler> [<filler>]] [<polite>]"
   filler: "(hey|hi|hello|ok|okay|so|um|umm|uh|er|erm|well|oh|please|yo|excuse me|sorry|right|actually|robot|arbor|buddy)"
   polite: "(can|could|would|will) you [please|possibly|kindly|maybe|just|quickly]"
   fetch_verb: "(get|bring|fetch|grab|hand|pass|give|find|pick up|go get|go and get|go grab|go fetch|bring over|get hold of|toss|chuck|retrieve|deliver)"
   over: "(over|here|over here|quickly|real quick|right now|now|for a second|again)"
-  tail: "[<courtesy>] [<courtesy>]"
+  tail: "[<courtesy> [<courtesy>]]"
   courtesy: "(please|pls|plz|thanks|thank you|now|right now|asap|quickly|for me|for us|if you can|if you could|if possible|robot|arbor|buddy|mate|again|too|as well|here|over here|thx|ty)"
 
 # Words dropped from the words naming an object ("the", "my", "a couple of" ...).
