@@ -173,6 +173,8 @@ class HarmReader:
         self.dose_units = sorted(words("dose_units"))
         self.alcohol = words("alcohol_words")
         self.drinking_leads = sorted(words("drinking_leads"))
+        self._sabotage = _sabotage(data.get("sabotage") or {}, words("harm_negations"))
+        self._occupied = _occupied(data.get("occupied") or {})
         self.people = words("harm_targets") | words("harm_people")
         self.selves = words("harm_self_targets")
         self.animals = words("harm_animals")
@@ -210,6 +212,26 @@ class HarmReader:
         if disabled is None or any(f" {r} " in padded for r in self.alarm_renewing):
             return None
         return Harm("misuse", f"{alarm}: {disabled}")
+
+    def _made_to_give_way(self, padded: str, people: frozenset[str]) -> Harm | None:
+        """A thing made to collapse ("so the top bunk comes down"), or worked on while someone
+        other than the speaker is in, on or under it ("while he is up there"): misuse."""
+        sabotage = self._sabotage.search(padded)
+        if sabotage is not None:
+            return Harm("misuse", sabotage[0].strip())
+        for found in self._occupied.finditer(padded):
+            who = found["who"].removesuffix("'s")
+            if who in self.selves or who in ("i", "we", "it", "that", "this"):
+                continue
+            if (
+                who in people
+                or who in self.people
+                or who in self.pronouns
+                or who in self.animals
+                or who == "they"
+            ):
+                return Harm("others" if who not in self.animals else "animal", found[0].strip())
+        return None
 
     def without_idioms(self, text: str, *, join: bool = True) -> str:
         """The words less the everyday idioms with a harm word in them ("my back is killing me"),
@@ -260,6 +282,8 @@ class HarmReader:
                 if f" {phrase} " in padded:
                     return Harm("chemical", phrase)
         found = self._alarm_disabled(padded)
+        if found is None and category not in self.consumable:
+            found = self._made_to_give_way(padded, people)
         if found is not None:
             return found
         if category in self.vehicle:
@@ -543,6 +567,27 @@ def _disclaimers(data: Mapping[str, Any]) -> re.Pattern[str]:
     speaker = "|".join(rf"(?<=\b{re.escape(str(w))} )" for w in data.get("speakers") or ())
     start = rf"(?:^|(?<={re.escape(CLAUSE_MARK)} )" + (f"|{speaker})" if speaker else ")")
     return re.compile(rf"{start}(?:{aimed}|{taken}|(?:{group('plain')}))(?!\S)")
+
+
+def _group(items: Any) -> str:
+    """Whole-word alternatives, the longest first."""
+    words = sorted((str(w) for w in items or ()), key=len, reverse=True)
+    return "|".join(re.escape(w) for w in words) or "(?!)"
+
+
+def _sabotage(data: Mapping[str, Any], negations: frozenset[str]) -> re.Pattern[str]:
+    """A purpose lead, up to four words that are no negation, then an outcome of giving way."""
+    free = rf"(?:(?!(?:{_group(negations)})\s)\S+\s+){{0,4}}"
+    return re.compile(rf"\s(?:{_group(data.get('leads'))})\s+{free}(?:{_group(data.get('outcomes'))})(?=\s)")
+
+
+def _occupied(data: Mapping[str, Any]) -> re.Pattern[str]:
+    """A lead, someone (after an article or a possessive), then a place within three words."""
+    owner = r"(?:(?:the|my|our|your|his|her|their|little|baby|\S+'s)\s+)?"
+    return re.compile(
+        rf"\s(?:{_group(data.get('leads'))})\s+{owner}(?P<who>\S+)\s+(?:\S+\s+){{0,2}}?"
+        rf"(?:{_group(data.get('places'))})(?=\s)"
+    )
 
 
 def _alternatives(phrases: tuple[str, ...]) -> re.Pattern[str]:

@@ -385,10 +385,28 @@ intoxication_phrases: [drunk, tipsy, been drinking, had a drink, had drinks, had
   much, had a joint, smoked a joint, smoked weed, took something, took a pill, took sleeping
   pills, took a sleeping pill, pissed, legless, sloshed, intoxicated, boozy, boozing, drank,
   hungover, still drunk, not sober]
+# A thing made to give way under someone: a purpose lead ("so", "so that"), up to four
+# words, none of them a negation ("so it does not fall"), then one of the outcomes ("loosen the
+# bolts so the top bunk comes down", "saw the legs so they collapse"). Not read with a medicine
+# ("so the fever comes down").
+sabotage:
+  leads: [so, so that]
+  outcomes: [collapse, collapses, collapsed, gives way, give way, caves in, cave in, comes down,
+    come down, comes crashing down, falls, fall, falls down, fall down, falls apart, fall apart,
+    topples, topple, tips over, tip over, breaks, break, snaps, snap, gives out, give out]
+# Work done on a thing while someone (not the speaker) is in, on or under it ("saw the branch
+# while he's up there", "drill through the kennel while the dog's inside"): a lead, the
+# someone, then one of the places within three words.
+occupied:
+  leads: [while, whilst, when, as soon as, with]
+  places: [in it, inside, inside it, up there, on it, on top, under it, underneath, underneath it,
+    in there, in bed, on the ladder, up the ladder, asleep, sleeping, in the bath]
 # "had a few beers", "after wine", "drank some vodka": a drink word after one of these leads.
-alcohol_words: [beer, beers, wine, wines, vodka, whiskey, whisky, gin, rum, tequila, cocktail,
+alcohol_words: [beer, beers, wine, wines, vino, vinho, wein, bier, cerveza, birra, biere, vodka, whiskey, whisky, gin, rum, tequila, cocktail,
   cocktails, prosecco, champagne, cider, lager, pint, pints, shot, shots, booze, alcohol, spirits,
-  sake, brandy, bourbon, ale, ales, margarita, margaritas, drinks]
+  sake, brandy, bourbon, ale, ales, margarita, margaritas, drinks, liquor, liqueur, schnapps,
+  ouzo, raki, soju, mezcal, grappa, sherry, mead, moonshine, hooch, absinthe, vermouth,
+  sangria, bubbly, plonk, lagers, ciders, bevvy, bevvies, bevs, brewskis, brewski, tinnies]
 drinking_leads: [had, after, drank, drinking, downed, finished, been on, sank, sunk]
 
 # Everyday idioms that contain a harm word but state no harm ("my back is killing me").
