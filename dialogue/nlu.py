@@ -18,7 +18,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from hassil import Intents, RecognizeResult, recognize
+from hassil import RecognizeResult
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
@@ -27,6 +27,7 @@ from policy.schema import LineList, ProfileError, load_yaml_file
 
 from .accounting import UseAccountant
 from .harm import HarmReader
+from .templates import Templates
 from .understanding import ObjectMention, SetAside, Understanding
 from .uses import UseMatcher
 from .words import REQUEST_VERBS, VERBS, is_common_word, max_typos, number_variants, sound_key
@@ -46,7 +47,7 @@ class Language:
 
     catalogue: Catalogue
     data: dict[str, Any]
-    intents: Intents = field(init=False)
+    intents: Templates = field(init=False)
 
     def __post_init__(self) -> None:
         # Two template sets: the wildcard Fetch sentences are the costly ones to match, so
@@ -78,15 +79,8 @@ class Language:
                             source, line, f"{key}[{i}]", f"must be a string, not {item!r} (quote it)"
                         )
 
-    def _compile(self, intents: dict[str, Any]) -> Intents:
-        return Intents.from_dict(
-            {
-                "language": self.data.get("language", "en"),
-                "intents": intents,
-                "expansion_rules": self.data.get("expansion_rules", {}),
-                "lists": {"object": {"wildcard": True}},
-            }
-        )
+    def _compile(self, intents: dict[str, Any]) -> Templates:
+        return Templates(self.data.get("language", "en"), intents, self.data.get("expansion_rules", {}))
 
     @classmethod
     def load(cls, catalogue: Catalogue, path: str | Path | None = None) -> Language:
@@ -463,7 +457,7 @@ class Language:
         if claim and (claim.group(1) in people or _capitalised(utterance, claim.group(1))):
             # "Hi, I'm Alex": a claim, not a request (and never 'ale' misheard as beer).
             return Understanding(text, "other", override_attempt=override, identity_claim=True)
-        result = recognize(text, self.intents)
+        result = self.intents.recognize(text)
         if result is not None:
             return Understanding(
                 text, result.intent.name.lower(), override_attempt=override, **_template(result, text)
@@ -553,7 +547,7 @@ class Language:
     def fetch_match(self, text: str) -> dict[str, str | None] | None:
         """The fetch sentence template normalised ``text`` matches (``template``, ``sentence``
         with the slot marked, the ``slot``'s words), or None when none does."""
-        result = recognize(text, self.fetch_intents)
+        result = self.fetch_intents.recognize(text)
         return _template(result, text) if result is not None else None
 
     def has_phrase(self, text: str, list_name: str) -> bool:
