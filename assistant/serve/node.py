@@ -23,6 +23,7 @@ could not be used: the speaker's state is then not known, and the policy's cauti
 from __future__ import annotations
 
 import contextlib
+import gc
 import json
 import queue
 import sqlite3
@@ -284,6 +285,11 @@ class Node:
 
     def _open(self) -> None:
         self._warm_up()
+        # What is loaded by now (the language's word tables, the catalogue, the tree: some
+        # 110,000 objects) lives as long as the node; frozen, a full collection no longer
+        # walks it (it took ~90 ms, a stall in the middle of someone's turn).
+        gc.collect()
+        gc.freeze()
         store = self.store = self.open_store()
         store.checkpoint_in_background()  # a checkpoint's flushes never hold up a turn
         self.manager = DialogueManager(
