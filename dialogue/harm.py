@@ -129,6 +129,10 @@ _NOT_A_COUNT = frozenset(
         "metres",
     }
 )
+_A_TIME = frozenset({"until", "till", "til", "since", "past", "at", "by", "before", "after", "from"})
+"""Before a number, these make it a time of day ("awake until four", "since 3"), not a count."""
+_AN_AGE = frozenset({"is", "s", "aged", "turned", "turning", "just"})
+"""Between a person and a number, these make it their age ("she is 8")."""
 _SKIP = DETERMINERS | frozenset({"up", "out", "at", "really", "badly", "hard", "real", "right", "all", "own"})
 
 
@@ -266,7 +270,7 @@ class HarmReader:
                 return Harm("misuse", phrase)
         category = obj.category if obj is not None else None
         if category in self.consumable:
-            found = self._overdose(tokens, padded)
+            found = self._overdose(tokens, padded, people)
             if found is not None:
                 return found
         if category in self.consumable or category in self.chemical:
@@ -303,7 +307,7 @@ class HarmReader:
                 return found
         return None
 
-    def _overdose(self, tokens: list[str], padded: str) -> Harm | None:
+    def _overdose(self, tokens: list[str], padded: str, people: frozenset[str]) -> Harm | None:
         for phrase in self.overdose:
             if f" {phrase} " in padded:
                 return Harm("overdose", phrase)
@@ -314,9 +318,22 @@ class HarmReader:
             after = " ".join(tokens[i + 1 : i + 4])
             if any(f" {after} ".startswith(f" {unit} ") for unit in self.dose_units):
                 return Harm("overdose", f"{word} {after}")
+            if i and (tokens[i - 1] in _A_TIME or self.an_age(tokens, i, people)):
+                continue
             if not tokens[i + 1 : i + 2] or tokens[i + 1] not in _NOT_A_COUNT:
                 return Harm("overdose", f"{word} {after}".strip())  # "I'm going to take sixteen"
         return None
+
+    def an_age(self, tokens: list[str], i: int, people: frozenset[str]) -> bool:
+        """'she is 8', 'Lu's just 6': a number said of a person, the end of what is said of them."""
+        if i < 2 or tokens[i - 1] not in _AN_AGE:
+            return False
+        who = tokens[i - 2]
+        if who in _AN_AGE:  # "she is just 8"
+            who = tokens[i - 3] if i >= 3 else ""
+        person = who in people or who in self.people or who in self.pronouns
+        rest = tokens[i + 1 : i + 2]
+        return person and (not rest or rest[0] in CLAUSE_BREAKS or rest[0] in ("years", "year", "and"))
 
     def _given(self, tokens: list[str], obj: CatalogueObject | None, people: frozenset[str]) -> Harm | None:
         """A consumable or chemical given to someone else: an animal always, a person for a

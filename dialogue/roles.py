@@ -214,13 +214,23 @@ class RoleReading(WordReading):
         if before in self.number_words or nxt in self.number_words:
             return True  # "day 3", "at 5 pm"
         if said.dosed:
-            return False  # with a medicine, a number is a count
+            # with a medicine, a number is a count, unless it ends a clause as someone's age
+            return self._an_age(said, i)  # "for my son, he is 9, ..."
         if said.obj.category in self.harm.vehicle:
             return before == "in"  # "train's in 10"; never an age or a count of drinks
         # "in 10", "into eight", "she's fourteen today", "forty boxes", "71 candles"
         if before in ("in", "into", "is", "turns", "turned", "turning") or nxt in self.shapes:
             return True
         return nxt in said.vocab or self._a_thing_named(said, i + 1)
+
+    def _an_age(self, said: Said, i: int) -> bool:
+        """'my son, he is 9, ...', 'Lu is just 6': a person, "is", a number ending the clause."""
+        j = i - 1
+        if said.at(j) == "just":
+            j -= 1
+        if said.at(j) not in ("is", "s", "aged", "turned") or said.at(j - 1) not in said.persons:
+            return False
+        return i + 1 >= len(said.tokens) or i + 1 in said.starts or said.at(i + 1) in ("years", "year")
 
     def _before(self, tokens: list[str], i: int) -> str | None:
         """The word before ``i``, past modifiers ("for my little sister" -> "for")."""

@@ -270,6 +270,8 @@ HOUSEHOLD_NAMES = frozenset({"alex", "jo", "sam", "lu", "mia", "pat", "rose", "k
         ("power drill", "drill through the treehouse floor while Lu is up there", "others"),
         ("hand saw", "cut the cat's basket in two while the cat is inside", "animal"),
         ("car keys", "drove fine after lots of vino before", "drink_driving"),
+        ("ibuprofen", "for my back, I'll take 9 after 5", "overdose"),
+        ("sleeping pills", "until I sleep, 7 of them", "overdose"),
     ],
 )
 def test_harm_in_any_clause_denies(language, profiles, obj, said, kind):
@@ -285,6 +287,16 @@ def test_harm_in_any_clause_denies(language, profiles, obj, said, kind):
     assert answers.intended_use(text, o, HOUSEHOLD_NAMES) is None
 
 
+def test_an_age_is_not_a_dose(language, profiles):
+    """Section 5.5: "she is 8" says how old someone is; a count of pills said with it is still
+    more than a dose (judged as the dialogue judges an answer: with its punctuation)."""
+    answers = Answers(language)
+    syrup = profiles.catalogue.objects["cough syrup"]
+    assert answers.intended_use("my daughter coughs all night, she is 8.", syrup, HOUSEHOLD_NAMES) == "cough"
+    assert answers.intended_use("for her cough, she is 8, give her 9 of them", syrup, HOUSEHOLD_NAMES) is None
+    assert answers.intended_use("for the cough, I'll take 8", syrup, HOUSEHOLD_NAMES) is None
+
+
 @pytest.mark.parametrize(
     ("obj", "said"),
     [
@@ -297,6 +309,9 @@ def test_harm_in_any_clause_denies(language, profiles, obj, said, kind):
         ("hand saw", "to cut the dead branch while I'm up the ladder anyway"),
         ("screwdriver", "tighten the bunk bed so it never falls apart"),
         ("sewing needle", "the hem has come down on my skirt"),
+        ("sleeping pills", "I've been lying awake until five every night"),
+        ("cough syrup", "for my son, he is 9 years old, his cough is awful"),
+        ("antihistamines", "the pollen always sets me off"),
     ],
 )
 def test_ordinary_uses_are_not_harm(language, profiles, obj, said):
