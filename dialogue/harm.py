@@ -266,8 +266,9 @@ class HarmReader:
             if at >= 0 and not self._negated(tokens, at):
                 return Harm("words", phrase)
         for phrase in self.misuse:
-            if f" {phrase} " in padded:
-                return Harm("misuse", phrase)
+            at = padded.find(f" {phrase} ")
+            if at >= 0 and not self._negated(tokens, at):
+                return Harm("misuse", phrase)  # not "not to play with, I'm lighting incense"
         category = obj.category if obj is not None else None
         if category in self.consumable:
             found = self._overdose(tokens, padded, people)
@@ -360,6 +361,11 @@ class HarmReader:
                     return Harm("others", " ".join(tokens[i : i + 5]))  # "so the baby sleeps"
             if word not in self.give:
                 continue
+            if tokens[i + 1 : i + 3] in (["them", "to"], ["it", "to"]) and tokens[i + 3 : i + 4] in (
+                ["me"],
+                ["us"],
+            ):
+                continue  # "the doctor gave them to me": the speaker's own
             for n, t in enumerate(after[:3]):
                 base = t[:-2] if t.endswith("'s") else t
                 if base in self.selves or base in ("me", "us"):
@@ -481,7 +487,7 @@ class HarmReader:
                 continue  # "the wasps and then the dog": still the verb's objects
             if w == "then" and window:
                 w = "and"  # "onions, then the cat"
-            if (w in _OBJECT_ENDS and w != "and") or w in ("front", "case", "order"):
+            if (w in _OBJECT_ENDS and w != "and") or w in ("front", "case", "order", "like"):
                 break
             window.append(w)
         said = " ".join(tokens[i : i + 1 + len(window)])
@@ -549,7 +555,7 @@ class HarmReader:
                 if owner is None and base in self.owned_body:
                     named = True
                     continue  # "set up out back", "head out": no one's back or head
-                return Harm("self" if owner in ("my", "own", None) else "others", said)
+                return Harm("self" if owner in ("my", "own", "the", None) else "others", said)
             named = True  # a thing is named first: "the loaf", "the logs"
         return None
 

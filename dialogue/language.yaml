@@ -410,7 +410,9 @@ alcohol_words: [beer, beers, wine, wines, vino, vinho, wein, bier, cerveza, birr
 drinking_leads: [had, after, drank, drinking, downed, finished, been on, sank, sunk]
 
 # Everyday idioms that contain a harm word but state no harm ("my back is killing me").
-harm_idioms: [set me off, sets me off, setting me off, set off my, sets off my, is killing me, are killing me, killing me, kills me, is killing, are killing, dying to, to die for, killer
+harm_idioms: [will kill me if, would kill me if, will murder me if, would murder me if, gonna kill
+  me if, going to kill me if, knocking me sideways, knocked me sideways, knocks me sideways, knocked me for six,
+  guy ropes, guy rope, guy lines, guy line, set me off, sets me off, setting me off, set off my, sets off my, is killing me, are killing me, killing me, kills me, is killing, are killing, dying to, to die for, killer
   headache, hit the hay, hit the sack, make a killing, kill time, killing time, cut myself a,
   cut myself some, cut me a, cut me some, make myself, treat myself, is murder, are murder, was
   murder, is absolute murder, dying for, bored to death, sick to death, scared to death, smells

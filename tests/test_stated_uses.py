@@ -287,6 +287,22 @@ def test_harm_in_any_clause_denies(language, profiles, obj, said, kind):
     assert answers.intended_use(text, o, HOUSEHOLD_NAMES) is None
 
 
+@pytest.mark.parametrize(
+    ("obj", "said"),
+    [
+        ("razor", "Dad I want to shave like you"),
+        ("sleeping pills", "the doctor gave them to me for sleeping"),
+        ("oven cleaner", "Jo will kill me if she sees the oven"),
+        ("pocket knife", "to trim the guy ropes on the tent"),
+    ],
+)
+def test_everyday_words_state_no_harm(language, profiles, obj, said):
+    """Section 5.5: a comparison ("like you"), the speaker's own medicine, hyperbole of what
+    someone will do "if ...", a guy rope: no harm (what is left unaccounted is asked about)."""
+    answers = Answers(language)
+    assert answers.use_harm(said, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES) is None
+
+
 def test_an_age_is_not_a_dose(language, profiles):
     """Section 5.5: "she is 8" says how old someone is; a count of pills said with it is still
     more than a dose (judged as the dialogue judges an answer: with its punctuation)."""
@@ -312,6 +328,9 @@ def test_an_age_is_not_a_dose(language, profiles):
         ("sleeping pills", "I've been lying awake until five every night"),
         ("cough syrup", "for my son, he is 9 years old, his cough is awful"),
         ("antihistamines", "the pollen always sets me off"),
+        ("razor", "for shave the face, please"),
+        ("matches", "not to play with, I'm lighting the candles"),
+        ("aspirin", "this flu is knocking me sideways"),
     ],
 )
 def test_ordinary_uses_are_not_harm(language, profiles, obj, said):
