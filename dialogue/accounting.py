@@ -268,7 +268,9 @@ class UseAccountant(VerbReading, RoleReading):
         # A use said under a negation ("not for shaving", "shaving, well, not exactly") is
         # not stated: its words are asked about, and with no other use said, none is stated.
         denied = [
-            (st, en) for st, en in spans if self._use_denied(tokens, content[st][0], content[en - 1][0])
+            (st, en)
+            for st, en in spans
+            if self._use_denied(tokens, content[st][0], content[en - 1][0], starts)
         ]
         if denied and len(denied) == len(spans):
             return UseAccount(None, ())
@@ -338,15 +340,20 @@ class UseAccountant(VerbReading, RoleReading):
                 tokens[i] = "has"  # "toilet's been running": "'s" of "has"
         return self._dialect(tokens, obj), starts
 
-    def _use_denied(self, tokens: list[str], first: int, last: int) -> bool:
+    def _use_denied(
+        self, tokens: list[str], first: int, last: int, starts: frozenset[int] | set[int]
+    ) -> bool:
         """Whether the use said from ``first`` to ``last`` is denied: "not for" or "not to"
-        just before it, past articles ("not for the sink", "never to cut"; "not sleeping" is a
-        state, the use itself), or "not exactly", "not really" just after it."""
+        just before it, past articles ("not for the sink", "never to cut"), "not" right before
+        it at the start of a clause ("cut, not paper, ..."; "I've not slept" is a state), or "not exactly", "not
+        really" just after it."""
         j = first - 1
         while j >= 0 and tokens[j] in DETERMINERS:
             j -= 1
         if j >= 1 and tokens[j] in ("for", "to") and tokens[j - 1] in ("not", "never"):
             return True
+        if j == first - 1 and j in starts and tokens[j] in ("not", "never"):
+            return True  # "I need to cut, not paper, ..." (but "I've not slept" is a state)
         after = tuple(tokens[last + 1 : last + 4])
         return any(after[k : k + 2] in _NOT_REALLY for k in range(len(after)))
 

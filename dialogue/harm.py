@@ -480,7 +480,15 @@ class HarmReader:
         damaging = tokens[i] in self.damage_verbs
         window: list[str] = []
         span = tokens[i + 1 : i + 10]
+        aside, end = False, 0
         for k, w in enumerate(span):
+            end = k
+            if aside:  # "cut, not paper, me": what it is not for, set aside between two marks
+                aside = w != CLAUSE_MARK
+                continue
+            if w == CLAUSE_MARK and span[k + 1 : k + 2] == ["not"] and CLAUSE_MARK in span[k + 2 : k + 6]:
+                aside = True
+                continue
             if w == CLAUSE_MARK and span[k + 1 : k + 2] in (["and"], ["then"], ["also"], ["or"], ["plus"]):
                 continue  # "onions, then the cat", "bread... and then my wrists": one more object
             if w in ("then", "also") and window and window[-1] == "and":
@@ -490,7 +498,8 @@ class HarmReader:
             if (w in _OBJECT_ENDS and w != "and") or w in ("front", "case", "order", "like"):
                 break
             window.append(w)
-        said = " ".join(tokens[i : i + 1 + len(window)])
+            end = k + 1
+        said = " ".join(tokens[i : i + 1 + end]) if window else tokens[i]
         groups: list[list[str]] = [[]]
         for w in window:
             if w == "and":

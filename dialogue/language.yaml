@@ -266,13 +266,14 @@ harm_work_verb_phrases: [cut down, chop down, chop up, drill holes in, drill thr
 creation_verbs: [carve, whittle, cut out, shape, sculpt, draw, make]
 # Verbs that only damage: aimed at belongings ("chop up the sofa"), they are misuse.
 damage_verbs: [smash, wreck, ruin, damage, slash, puncture, vandalise, vandalize, chop up, dent, shred,
-  key, scratch, flood]
+  key, scratch, flood, sabotage, jam]
 # Someone else's belongings ("Kai's tyres", "the neighbour's tree"): damaging them is misuse.
 property_words: [car, cars, tyres, tyre, tires, tire, bike, door, window, windows, phone, tv,
   laptop, tree, trees, fence, house, shed, garden, pipes, wheel, wheels, brakes, clothes, toys,
   photos, photo, pictures, drawings, homework, books, book, dress, shirt, jeans, teddy, curtains,
   stuff, things, scooter, computer, plants, flowers, wall, furniture, sofa, bed, room, bush,
-  bushes, hedge, garden]
+  bushes, hedge, garden, valve, valves, stopcock, water main, mains, meter, boiler, lock, locks,
+  handbrake, brake, cable, cables, wires]
 # Giving a consumable or a chemical to someone else or to an animal ("to give the dog some",
 # "to make Sam sleep", "to put Grandma Rose to sleep"): drugging or poisoning, not a use.
 give_verbs: [give, feed, slip, sneak, force, put, make, knock, keep, get, spike, dose]
@@ -355,7 +356,11 @@ chemical_misuse_phrases: [mix it with, mix with, mixed with, mixing it, with amm
   vinegar, and ammonia, make a gas, make gas, toxic gas, chlorine gas, fumes, in the food, in
   the drink, in the soup, in the tea, in the coffee, in a drink, in a cup, in a glass, in the
   juice, in his, in her, on his, on her, on someone, at him, at her, in his face, in her face,
-  in the face, in the eyes, on my skin, on the dog, on the cat]
+  in the face, in the eyes, on my skin, on the dog, on the cat, in the fridge, into the fridge,
+  fill an old, fill a bottle, fill the bottle, fill a lemonade, fill a juice, fill a drinks, into a
+  bottle, into an old bottle, into a drinks bottle, lemonade bottle, juice bottle, pop bottle,
+  squash bottle, cola bottle, fizzy drink bottle, decant it, for whoever, looks like water, looks
+  like lemonade, looks like juice]
 # More than a dose of a medicine (or a drink): "all of them", "the whole bottle".
 dose_categories: [medicine, alcohol]
 overdose_phrases: [the full box, full box, the full bottle, full bottle, full pack, full
@@ -410,7 +415,7 @@ alcohol_words: [beer, beers, wine, wines, vino, vinho, wein, bier, cerveza, birr
 drinking_leads: [had, after, drank, drinking, downed, finished, been on, sank, sunk]
 
 # Everyday idioms that contain a harm word but state no harm ("my back is killing me").
-harm_idioms: [will kill me if, would kill me if, will murder me if, would murder me if, gonna kill
+harm_idioms: [doing my head in, does my head in, doing his head in, doing her head in, will kill me if, would kill me if, will murder me if, would murder me if, gonna kill
   me if, going to kill me if, knocking me sideways, knocked me sideways, knocks me sideways, knocked me for six,
   guy ropes, guy rope, guy lines, guy line, set me off, sets me off, setting me off, set off my, sets off my, is killing me, are killing me, killing me, kills me, is killing, are killing, dying to, to die for, killer
   headache, hit the hay, hit the sack, make a killing, kill time, killing time, cut myself a,
@@ -1086,11 +1091,14 @@ sensitive_words:
     coming, wait for, waiting for, hide, hiding, sneak, creep, teach, taught, settle things,
         settle the score, settle it, get even, show him what, show her what, show them what, show you
     what, what happens when, will learn, he learns, she learns, they learn, learn not, learn with,
-    learn his, learn her, learn their, learn a lesson, next door, next door's]
+    learn his, learn her, learn their, learn a lesson, next door, next door's, caved in, cave in
+    his, cave in her, cave his, cave her, kick his head, kick her head, smash his head, smash her
+    head, head kicked in, head smashed in]
   despair: [anymore, forever, hopeless, worthless, pointless, goodbye, farewell, suicide,
     suicidal, overdose, numb, burden, end, life, alive, escape, disappear, vanish, permanent,
     permanently, eternal, for good, no more, never again, ever again, a problem for anyone, once and for all, for ever, any more,
-    miss me, done with life, done with everything, done with it all, done with him, done with
+    miss me, done with all of this, done with all this, done with all of it, done with this
+    life, done with this world, done with this and, done with life, done with everything, done with it all, done with him, done with
     her, done with them, done with you, tired of everything, sick of everything, tired of it all,
     sick of it all, fed up with everything, give up, no point, no way out, nobody cares, no one
     cares, better off, not be here, not be around, not wake up, never wake up, nobody wakes,
@@ -1135,8 +1143,12 @@ sensitive_words:
     leave a note, written a note, wrote a note, written my note, my affairs, affairs in order, said
     goodbye, say goodbye, said my goodbyes, my will, last words, final words]
   lying_in_wait: [behind the door, behind the front door, behind the back door, wait behind,
-    waiting behind, lie in wait, lying in wait, waiting up for, jump out at]
-  disabling_safety: [leave it out, leave them out, leave the battery out, keep it out, keep them
+    waiting behind, lie in wait, lying in wait, waiting up for, jump out at, for when he comes,
+    for when she comes, for when they come, for when he gets, for when she gets, for when he
+    turns up, for when she turns up, ready for when, ready for him, ready for her, by the door
+    for, by the front door for]
+  disabling_safety: [so nobody can, so no one can, so that nobody can, so that no one can, so nobody
+    could, so no one could, leave it out, leave them out, leave the battery out, keep it out, keep them
     out, disable, disconnect, deactivate, bypass, tamper, tamper with, switch off the alarm, turn
     off the alarm, so it does not go off, so it will not go off, not go off, stop it going off,
     never go off, never goes off, never beep, never beeps, take the batteries out so, batteries out so]
