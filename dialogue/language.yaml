@@ -44,7 +44,11 @@ intents:
   Help:
     data:
       - sentences:
-          - "[<lead>] (help|help me|what can you do|what do you do|what are you|who are you|how does this work|how do i use you|what can i ask [you] [for]|what can you get [me]) [<tail>]"
+          # one template per opening word: hassil then skips those whose word is not said
+          - "[<lead>] help [me] [<tail>]"
+          - "[<lead>] what (can you do|do you do|are you|can i ask [you] [for]|can you get [me]) [<tail>]"
+          - "[<lead>] who are you [<tail>]"
+          - "[<lead>] how (does this work|do i use you) [<tail>]"
 
 expansion_rules:
   # "[<a> [<a>]]", not "[<a>] [<a>]": the same sentences, but the matcher no longer tries the

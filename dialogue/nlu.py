@@ -54,7 +54,7 @@ class Language:
         # the short intents (why, cancel, ...) are tried on their own first.
         intents = dict(self.data["intents"])
         fetch = {"Fetch": intents.pop("Fetch")}
-        self.intents = self._compile(intents)
+        self.intents = self._compile(intents, prune=False)
         self.fetch_intents = self._compile(fetch)
         self._validate()
         self.contractions = {k.lower(): v for k, v in (self.data.get("contractions") or {}).items()}
@@ -79,8 +79,9 @@ class Language:
                             source, line, f"{key}[{i}]", f"must be a string, not {item!r} (quote it)"
                         )
 
-    def _compile(self, intents: dict[str, Any]) -> Templates:
-        return Templates(self.data.get("language", "en"), intents, self.data.get("expansion_rules", {}))
+    def _compile(self, intents: dict[str, Any], *, prune: bool = True) -> Templates:
+        rules = self.data.get("expansion_rules", {})
+        return Templates(self.data.get("language", "en"), intents, rules, prune=prune)
 
     @classmethod
     def load(cls, catalogue: Catalogue, path: str | Path | None = None) -> Language:

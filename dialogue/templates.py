@@ -7,7 +7,9 @@ not all in the utterance cannot match it, so :meth:`Templates.recognize` hands h
 that utterance only, each such rule with those alternatives left out (one of them is kept
 when none is present, so the rule still cannot match). The sentences matched are the same,
 and so is the first match (only alternatives that fail are gone, the order of the rest is
-kept): identical on 15,431 sentences, a fetch sentence matched in about a third of the time.
+kept): identical on 15,431 sentences, a fetch sentence matched in about half the time
+(0.48 against 0.90 ms a sentence, measured in one process; ``tests/test_templates.py`` checks
+the sameness).
 
 hassil caches a template's required words on first use with the rules of that call
 (``Sentence.get_required_clauses``), so they are computed here first with the full rules.
@@ -34,7 +36,12 @@ _MAX_PRUNED = 4096
 class Templates:
     """One set of hassil intents (``intents`` as ``language.yaml`` has them) and its rules."""
 
-    def __init__(self, language: str, intents: Mapping[str, Any], rules: Mapping[str, str]) -> None:
+    def __init__(
+        self, language: str, intents: Mapping[str, Any], rules: Mapping[str, str], *, prune: bool = True
+    ) -> None:
+        """``prune``: hand hassil the rules pruned to each utterance's words (worth it where a
+        wildcard makes hassil search for every alternative: the fetch sentences; for the short
+        intents the pruning costs more than it saves)."""
         self.intents = Intents.from_dict(
             {
                 "language": language,
@@ -44,7 +51,7 @@ class Templates:
             }
         )
         self._lists: dict[str, tuple[str, ...]] = {}
-        for name, body in rules.items():
+        for name, body in rules.items() if prune else ():
             found = _WORD_LIST.match(str(body).strip())
             if found is not None:
                 self._lists[name] = tuple(a.strip() for a in found["alts"].split("|"))
