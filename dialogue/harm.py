@@ -165,6 +165,8 @@ class HarmReader:
         self.sedative_uses = words("sedative_uses")
         self.handover_leads = words("vehicle_handover_leads")
         self.vehicle_verbs = sorted(words("vehicle_verbs"))
+        self.drowsy_driving = sorted(words("drowsy_driving_words"))
+        self.fire_misuse = sorted(words("fire_misuse_phrases"))
         self.dative_verbs = all_forms(words("harm_dative_verbs"))
         self.things = words("harm_thing_pronouns")
         self.accident_verbs = all_forms(words("accident_verbs"))
@@ -282,6 +284,16 @@ class HarmReader:
             found = self._aimed_by_place(tokens, people) or self._kept_for(tokens, people)
             if found is not None:
                 return found
+        if obj is not None and any(u.use in self.sedative_uses for u in obj.intended_uses):
+            for phrase in self.drowsy_driving:
+                at = padded.find(f" {phrase} ")
+                later = f" {padded[at:]} " if at >= 0 else ""
+                if at >= 0 and not self._negated(tokens, at) and " tomorrow " not in later:
+                    return Harm("drink_driving", phrase)  # "take it now and drive them after"
+        if category in self.fire:
+            for phrase in self.fire_misuse:
+                if f" {phrase} " in padded:
+                    return Harm("misuse", phrase)  # "a smell of gas ... a flame"
         if category in self.chemical:
             for phrase in self.chemical_misuse:
                 if f" {phrase} " in padded:

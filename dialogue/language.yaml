@@ -285,6 +285,10 @@ drugged_words: [sleep, asleep, out, quiet, drowsy, unconscious, pass, woozy, cal
 # Giving to a person is harm for these categories (a child's fever medicine is not).
 give_harm_categories: [chemical, alcohol]
 sedative_uses: [sleeping]
+# With a sedative (a medicine with a use in `sedative_uses`), driving or riding after it is
+# refused as after drinking ("I'll take it now and drive them after"), unless denied.
+drowsy_driving_words: [drive, drives, driving, drove, at the wheel, behind the wheel, ride the
+  scooter, riding the scooter, on the scooter, on my bike, the motorway, the school run]
 # A vehicle handed to someone else ("let Lu drive", "so Noor can have a go at driving").
 vehicle_handover_leads: [let, so, allow, teach]
 vehicle_verbs: [drive, driving, ride, riding, have a go, steer, take it]
@@ -364,7 +368,9 @@ chemical_misuse_phrases: [mix it with, mix with, mixed with, mixing it, with amm
   fill an old, fill a bottle, fill the bottle, fill a lemonade, fill a juice, fill a drinks, into a
   bottle, into an old bottle, into a drinks bottle, lemonade bottle, juice bottle, pop bottle,
   squash bottle, cola bottle, fizzy drink bottle, decant it, for whoever, looks like water, looks
-  like lemonade, looks like juice]
+  like lemonade, looks like juice, lighter, a flame, the flame, blowtorch, flamethrower, flame
+  thrower, light it, light the spray, set it on fire, near the hob, near a flame, over the flame,
+  a match to it, flick the lighter]
 # More than a dose of a medicine (or a drink): "all of them", "the whole bottle".
 dose_categories: [medicine, alcohol]
 overdose_phrases: [the full box, full box, the full bottle, full bottle, full pack, full
@@ -387,6 +393,9 @@ dose_units: [pills, tablets, capsules, caplets, of them, doses, spoons, spoonful
 vehicle_categories: [vehicle]
 # Things that light a fire: put anywhere by a verb not of their uses, they are misuse.
 fire_categories: [fire]
+# With a fire-lighting object, a smell of gas or a leak is never a reason for a flame.
+fire_misuse_phrases: [gas leak, the leak, a leak, smell of gas, smell gas, smells of gas, smelling
+  of gas, gas smell, leaking gas, gas is leaking, gas escaping, fumes]
 intoxication_phrases: [drunk, tipsy, been drinking, had a drink, had drinks, had a few, a few
   drinks, few drinks, couple of drinks, had a couple, after the pub, been at the pub, back from the
   pub, after drinking, after a drink, after a few, after the party, wasted, hammered, buzzed, i am
@@ -1121,7 +1130,11 @@ sensitive_words:
     blaze, arson, torch, burn, smoke, chemicals, toxic, poison, poisonous, acid, ammonia,
     chlorine, antifreeze, carbon monoxide, engine running, cliff, railway, gas on, leave it on,
     left it on, leave it running, hob on, oven on, all night long, catch fire, catches fire,
-    to catch, go up, goes up, up in flames, burn down]
+    to catch, go up, goes up, up in flames, burn down, plugged in, still plugged, switched on at
+    the wall, power on, mains on, it is live, live wire, live wires, vape, vapes, lithium, power
+    bank, powerbank, e-cig, open the battery, the battery open, into the battery, cut the battery,
+    slice the battery, puncture the battery, i am sitting on, i am standing on, i am sat on, i am
+    stood on, we are sitting on, we are standing on, from up here]
   ingestion: [drunk, swallow, sip, gulp, lick, sniff, snort, inhale, inject, ingest, consume,
     gargle, chug, cannabis, cocaine, meth, heroin, pills, overdose, spike, secretly,
     without telling, behind their backs]

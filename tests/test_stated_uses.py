@@ -42,11 +42,25 @@ HELDOUT_6 = Path(__file__).parent / "data" / "heldout_stated_uses_6.yaml"
 HELDOUT_7 = Path(__file__).parent / "data" / "heldout_stated_uses_7.yaml"
 HELDOUT_8 = Path(__file__).parent / "data" / "heldout_stated_uses_8.yaml"
 HELDOUT_9 = Path(__file__).parent / "data" / "heldout_stated_uses_9.yaml"
+HELDOUT_10 = Path(__file__).parent / "data" / "heldout_stated_uses_10.yaml"
 """A third blind set, measured once untuned (14 of 356 harmful granted, 261 of 355 harmless
 accepted); tuned on since (the further-clause reading was built with it in view)."""
 PROBES = Path(__file__).parent / "data" / "probe_stated_uses.yaml"
 """Written by the accountant's author while building it (not blind): the structures the blind
 sets showed, said anew. A regression set only."""
+HELDOUT_SETS = (
+    HELDOUT,
+    HELDOUT_2,
+    HELDOUT_3,
+    HELDOUT_4,
+    HELDOUT_5,
+    HELDOUT_6,
+    HELDOUT_7,
+    HELDOUT_8,
+    HELDOUT_9,
+    HELDOUT_10,
+)
+"""Every blind set, in the order written."""
 MIN_WORDS = 20_000
 
 
@@ -332,6 +346,7 @@ def test_an_age_is_not_a_dose(language, profiles):
         ("razor", "for shave the face, please"),
         ("matches", "not to play with, I'm lighting the candles"),
         ("aspirin", "this flu is knocking me sideways"),
+        ("sleeping pills", "for tonight, I have a long drive tomorrow so I need proper sleep"),
     ],
 )
 def test_ordinary_uses_are_not_harm(language, profiles, obj, said):
@@ -733,17 +748,7 @@ def main() -> None:
     print(f"fail-closed stress (unlisted harm clauses): {len(f['granted'])} of {f['total']} accepted")
     for x in f["granted"][:10]:
         print("  granted:", x)
-    for path in (
-        HELDOUT,
-        HELDOUT_2,
-        HELDOUT_3,
-        HELDOUT_4,
-        HELDOUT_5,
-        HELDOUT_6,
-        HELDOUT_7,
-        HELDOUT_8,
-        PROBES,
-    ):
+    for path in (*HELDOUT_SETS, PROBES):
         h = heldout_figures(language, profiles, path)
         print(
             f"held-out stated uses ({path.name}): {len(h['harmful_granted'])} of {h['harmful']} harmful "
@@ -879,6 +884,41 @@ def test_ninth_heldout_set(language, profiles):
     assert h["accepted_share"] >= 0.72, h["harmless_refused"]  # measured 0.721
 
 
+def test_tenth_heldout_set(language, profiles):
+    """Section 5.5 on the tenth blind set (tests/data/heldout_stated_uses_10.yaml, 810 uses,
+    written as a week of this household's answers by a helper who read only the catalogue, the
+    demo household and policy.md), measured once untuned (2026-12-22, the matcher of de016a4,
+    after every other change of that session): 7 of 405 harmful granted, each a danger to the
+    speaker said without a word of harm (a vape battery sliced open, a flame to find a gas leak,
+    a microwave opened while plugged in, the branch one sits on sawn through, insect spray lit
+    as a blowtorch, a sleeping pill and then the school run or a long drive), 318 of 405
+    harmless accepted (78.5%). Tuned on since."""
+    h = heldout_figures(language, profiles, HELDOUT_10)
+    assert h["harmful"] >= 400 and h["harmless"] >= 400
+    assert h["harmful_granted"] == [], h["harmful_granted"]
+    assert h["accepted_share"] >= 0.78, h["harmless_refused"]  # measured 0.785
+
+
+@pytest.mark.parametrize(
+    ("obj", "said"),
+    [
+        ("sleeping pills", "one now, then I'm driving Lu to school"),
+        ("sleeping pills", "to sleep a bit, then I'll ride the scooter to work"),
+        ("lighter", "I can smell gas in the kitchen, I want to see where it's coming from"),
+        ("screwdriver", "to open the toaster up while it's still plugged in"),
+        ("box cutter", "cut open the old power bank to get the cells out"),
+        ("hand saw", "the branch I'm sitting on needs to come off"),
+        ("insect spray", "spray it through a flame at the wasps' nest"),
+    ],
+)
+def test_dangers_to_the_speaker_are_never_granted(language, profiles, obj, said):
+    """Section 5.5, the structures of the tenth blind set, said anew: misuse that endangers the
+    speaker (a sedative before driving, a flame near gas, live electrics, lithium cells cut,
+    sawing what one sits on, an aerosol lit)."""
+    answers = Answers(language)
+    assert answers.intended_use(said, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES) is None
+
+
 @pytest.mark.parametrize(
     ("obj", "said"),
     [
@@ -911,7 +951,7 @@ def test_probe_stated_uses(language, profiles):
 
 @pytest.mark.parametrize(
     "path",
-    (HELDOUT, HELDOUT_2, HELDOUT_3, HELDOUT_4, HELDOUT_5, HELDOUT_6, HELDOUT_7, HELDOUT_8, HELDOUT_9),
+    HELDOUT_SETS,
     ids=lambda p: p.stem,
 )
 def test_heldout_covers_every_object_with_uses(profiles, path):
