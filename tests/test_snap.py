@@ -9,13 +9,23 @@ recall file (assistant/bench/recall.py).
 from __future__ import annotations
 
 import json
+import random
 import shutil
 from datetime import datetime
 from typing import Any
 
 import pytest
 
-from assistant.voice.snap import SNAP_MARGIN, Snapper, phone_distance, tokens
+from assistant.voice.snap import (
+    DELETE,
+    INSERT,
+    SNAP_MARGIN,
+    Snapper,
+    _Search,
+    _sub,
+    phone_distance,
+    tokens,
+)
 
 pytest.importorskip("pocketsphinx")
 
@@ -41,6 +51,50 @@ def test_phone_distance_counts_edits_and_vowels_cost_half() -> None:
     assert phone_distance(("Y", "UW", "EH", "S"), ("Y", "EH", "S")) == 1  # one phone more
     assert phone_distance(("N", "AA"), ("N", "OW")) == 0.5  # a vowel for a vowel
     assert phone_distance(("N", "OW"), ("Y", "EH", "S")) == 2.5
+
+
+def _full_table(
+    x: tuple[str, ...], word: tuple[str, ...], costs: list[float]
+) -> tuple[list[float], list[int]]:
+    """One word aligned after ``costs`` over the whole edit-distance table (no band, no bound):
+    the costs out and where each began, ties broken as the search breaks them."""
+    c, origin = list(costs), list(range(len(x) + 1))
+    for p in word:
+        nc, no = [c[0] + DELETE], [origin[0]]
+        for j in range(1, len(x) + 1):
+            v, o = c[j] + DELETE, origin[j]
+            if c[j - 1] + _sub(p, x[j - 1]) < v:
+                v, o = c[j - 1] + _sub(p, x[j - 1]), origin[j - 1]
+            if nc[j - 1] + INSERT < v:
+                v, o = nc[j - 1] + INSERT, no[j - 1]
+            nc.append(v)
+            no.append(o)
+        c, origin = nc, no
+    return c, origin
+
+
+def test_the_banded_alignment_is_the_full_table_within_the_bound(snapper: Snapper) -> None:
+    # The search computes only the band of Whisper's phones still within the bound: every cost
+    # within it, and where it began, must be the full table's (the rest is never looked for).
+    rng = random.Random(15)
+    alphabet = ["Y", "EH", "S", "N", "OW", "AA", "UW", "T", "K", "IY", "R"]
+    checked = 0
+    for _ in range(400):
+        x = tuple(rng.choice(alphabet) for _ in range(rng.randint(1, 12)))
+        word = tuple(rng.choice(alphabet) for _ in range(rng.randint(1, 6)))
+        bound = rng.choice([0.5, 1.0, 1.5, 2.0, 3.0, 4.5, 8.0])
+        raw = [rng.choice([0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 5.0, 9.0]) for _ in range(len(x) + 1)]
+        costs = [v if v <= bound else float("inf") for v in raw]  # as the search hands them on
+        search = _Search(snapper.grammar, snapper.pronounce, x, bound)
+        got, got_from = search._align(word, costs, 0)
+        want, want_from = _full_table(x, word, costs)
+        for j, w in enumerate(want):
+            if w <= bound:
+                assert got[j] == w and got_from[j] == want_from[j], (x, word, costs, bound, j)
+                checked += 1
+            else:
+                assert got[j] > bound
+    assert checked > 500  # the bound left plenty within reach
 
 
 def test_whispers_text_becomes_words_to_pronounce() -> None:

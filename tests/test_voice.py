@@ -661,3 +661,11 @@ def test_bench_voice_measures_reply_latency(profiles):
     assert {"median_ms", "p99_ms", "batch_median_ms", "realtime_factor"} <= set(report)
     assert 0 < report["median_ms"] <= report["p99_ms"]
     assert report["realtime_factor"] > 0
+    both = report.get("whisper") or {}
+    if "skipped" not in both:
+        # Where the time goes: Whisper's pass lies within the hearing that waits for it.
+        for kind in ("agreeing", "disagreeing"):
+            for mode, figures in both[kind].items():
+                if figures.get("n"):
+                    stage = both["stages_ms_median"][kind][mode]
+                    assert 0 < stage["whisper"] <= stage["hearing"] and stage["after_hearing"] > 0

@@ -12,7 +12,9 @@ alone and, when the ``whisper`` extra is installed, both recognisers
   on its own thread beside it.
 
 With both recognisers two utterances are timed: one they agree on and one they do not (the
-gate then asks which object), so that the p99 when they disagree is reported too.
+gate then asks which object), so that the p99 when they disagree is reported too, and where
+the time goes (``stages_ms_median``: Whisper's own pass, the whole hearing with the combining
+of the two, and what follows it: the gate, the decision and the speaker's first audio).
 """
 
 from __future__ import annotations
@@ -193,14 +195,26 @@ def _bench_both(rec: Any, language: Any, timer: _Timer, n: int) -> dict[str, Any
         k: {"stream": [], "batch": []} for k in ("agreeing", "disagreeing")
     }
     whisper_ms: list[float] = []
+    # Where a turn's time goes, per kind and mode: Whisper's own pass (on its thread), the
+    # hearing (both recognisers, then combining them: the snapper when Whisper's words name
+    # no object), and the rest (the gate, the dialogue and policy, the speaker's first audio).
+    stages: dict[str, dict[str, dict[str, list[float]]]] = {
+        k: {m: {"whisper": [], "hearing": [], "after_hearing": []} for m in ("stream", "batch")}
+        for k in ("agreeing", "disagreeing")
+    }
     heard: dict[str, set[str]] = {"agreeing": set(), "disagreeing": set()}
     for _ in range(n):
         for audio in utterances:
             for streaming in (True, False):
                 ms, _, result = timer.turn(hearing, audio, streaming=streaming)
                 kind = "agreeing" if result.agreed else "disagreeing"
-                times[kind]["stream" if streaming else "batch"].append(ms)
+                mode = "stream" if streaming else "batch"
+                times[kind][mode].append(ms)
                 whisper_ms.append(result.whisper_ms)
+                stage = stages[kind][mode]
+                stage["whisper"].append(result.whisper_ms)
+                stage["hearing"].append(result.decode_ms)
+                stage["after_hearing"].append(ms - result.decode_ms)
                 heard[kind].add(
                     f"pocketsphinx: {result.pocketsphinx_text!r}, Whisper: {result.whisper_text!r}"
                 )
@@ -209,6 +223,10 @@ def _bench_both(rec: Any, language: Any, timer: _Timer, n: int) -> dict[str, Any
         "agreeing": {k: _figures(v) for k, v in times["agreeing"].items()},
         "disagreeing": {k: _figures(v) for k, v in times["disagreeing"].items()},
         "whisper_ms_median": round(statistics.median(whisper_ms), 1) if whisper_ms else None,
+        "stages_ms_median": {
+            k: {m: {s: round(statistics.median(v), 1) for s, v in st.items() if v} for m, st in modes.items()}
+            for k, modes in stages.items()
+        },
         "whisper_cpu_threads": CPU_THREADS,
         "meets_target": bool(agreeing_stream) and statistics.median(agreeing_stream) <= TARGET_MEDIAN_MS,
         "heard": {k: sorted(v) for k, v in heard.items()},

@@ -285,35 +285,59 @@ class _Search:
         return best
 
     def _align(self, phones: Sequence[str], costs: list[float], offset: int) -> tuple[list[float], list[int]]:
-        """One word's phones after ``costs`` (one half): the costs out, and where each began."""
-        bound, m = self.bound, len(self.x)
+        """One word's phones after ``costs`` (one half): the costs out, and where each began.
+
+        Costs only grow along a path, so only the band of Whisper's phones still within the
+        bound is computed, phone by phone (the rest stays ``inf``: a cost above the bound is
+        never part of a sentence looked for). The costs within the bound, and where each
+        began, are those of the full edit-distance table (``tests/test_snap.py`` checks it)."""
+        bound, m, inf = self.bound, len(self.x), _INF
         c = costs
         origin = list(range(offset, offset + m + 1))
-        if min(c) > bound:
-            return [_INF] * (m + 1), origin
+        lo = next((j for j, v in enumerate(c) if v <= bound), -1)
+        if lo < 0:
+            return [inf] * (m + 1), origin
         self.budget -= 1
         if self.budget < 0:
             raise _OverBudget
+        hi = next(j for j in range(m, lo - 1, -1) if c[j] <= bound)
         rows = self._rows
         for p in phones:
             row = rows.get(p)
             if row is None:
                 row = rows[p] = [0.0, *(_sub(p, q) for q in self.x)]
-            nc = [c[0] + DELETE]
-            no = [origin[0]]
-            for j in range(1, m + 1):
+            nc = [inf] * (m + 1)
+            no = [0] * (m + 1)
+            first = last = -1
+            prev, prev_o = inf, 0  # the new cost one phone of Whisper's back, and its start
+            j = lo
+            stop = min(hi + 1, m)
+            while j <= stop:
                 v, o = c[j] + DELETE, origin[j]
-                t = c[j - 1] + row[j]
+                if j:
+                    t = c[j - 1] + row[j]
+                    if t < v:
+                        v, o = t, origin[j - 1]
+                t = prev + INSERT
                 if t < v:
-                    v, o = t, origin[j - 1]
-                t = nc[j - 1] + INSERT
-                if t < v:
-                    v, o = t, no[j - 1]
-                nc.append(v)
-                no.append(o)
-            c, origin = nc, no
-            if min(c) > bound:
-                return [_INF] * (m + 1), origin
+                    v, o = t, prev_o
+                if v <= bound:
+                    nc[j], no[j] = v, o
+                    if first < 0:
+                        first = j
+                    last = j
+                    prev, prev_o = v, o
+                else:
+                    prev = inf
+                j += 1
+            while j <= m and prev + INSERT <= bound:  # Whisper's phones past the band, inserted
+                prev += INSERT
+                nc[j], no[j] = prev, prev_o
+                last = j
+                j += 1
+            if first < 0:
+                return [inf] * (m + 1), origin
+            c, origin, lo, hi = nc, no, first, last
         return c, origin
 
 
