@@ -256,6 +256,27 @@ def test_hears_yes_without_the_prompt(loaded: tuple[WhisperRecogniser, Path, _No
     assert not heard.prompted and "no" not in heard.words
 
 
+def test_a_window_fitted_to_the_utterance_loops(loaded: tuple[WhisperRecogniser, Path, _NoNetwork]) -> None:
+    """Why the encoder window stays at 10 s: fitted to the utterance (plus 1 s), Whisper repeats
+    itself ("Yes, please. Yes, please. ..."); over the 10 s window it does not."""
+    from assistant.voice import espeak_binary
+
+    if espeak_binary() is None:
+        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
+    rec, _, _ = loaded
+    trials = {"10 s": (whisper.WINDOW_FRAMES, None, False), "fitted + 1 s": (-100, None, False)}
+    report = whisper.bench_windows(
+        voices=("en-us",),
+        trials=trials,
+        recogniser=rec,
+        requests=("can you get me the hammer",),
+        answers=("yes please", "no allergies"),
+    )
+    assert report["utterances"] == 3 and report["10 s"]["same_as_10s_window"] == 3
+    assert report["10 s"]["loops"] == 0 and report["10 s"]["object_accuracy"] == 1.0
+    assert report["fitted + 1 s"]["loops"] >= 1
+
+
 def test_a_looping_transcript_is_marked() -> None:
     """A decoder loop ("f f f f ...", heard once on the held-out set) is marked repetitive."""
     from assistant.voice.whisper import WhisperHearing, _compression_ratio

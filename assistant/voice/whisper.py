@@ -24,11 +24,14 @@ How it decodes (measured in issue 15, and again by :func:`bench_whisper`)
     (1000 feature frames: 0.2 s of silence, the utterance, then zero features; past 10 s the
     full 30 s window) and calls ``model.model.generate`` once, greedy (beam 1) at temperature 0, with no
     fallback re-decoding (that fallback cost a 24 s tail). A window fitted to the audio makes
-    Whisper loop ("yes please yes please ..."), so it stays fixed. An optional prompt naming the
+    Whisper loop ("yes please yes please ..."), and every shorter window, fitted or fixed, bounded
+    or not, changes the words of many utterances and hears fewer objects
+    (:func:`bench_windows`), so it stays fixed. An optional prompt naming the
     catalogue's objects (:func:`request_prompt`) helps requests; it is never used for answers
     (it hurts yes/no and lures object names).
 
-``python -m assistant.voice.whisper --bench [--quick]`` prints latency and accuracy as JSON.
+``python -m assistant.voice.whisper --bench [--quick]`` prints latency and accuracy as JSON;
+``--bench --windows`` how shorter encoder windows change what Whisper hears (:func:`bench_windows`).
 Heavy imports (numpy, faster_whisper, ctranslate2) happen inside the functions that need them
 (importing this module must stay cheap: it is found before the extra is known to be installed).
 """
@@ -583,6 +586,109 @@ def bench_whisper(
     return out
 
 
+WINDOW_TRIALS: dict[str, tuple[int | None, int | None, bool]] = {
+    "10 s window (now)": (WINDOW_FRAMES, None, False),
+    "fixed 8 s window": (800, None, False),
+    "fixed 7 s window": (700, None, False),
+    "fixed 6 s window": (600, None, False),
+    "fitted + 1 s": (-100, None, False),
+    "fitted + 1 s, bounded tokens": (-100, 8, False),
+    "fitted + 2 s, bounded tokens": (-200, 8, False),
+    "fitted + 2 s, bounded tokens, no_repeat_ngram_size=3": (-200, 8, True),
+}
+"""Encoder windows tried against the fixed 10 s one (issue 15: a fitted window loops). Each is
+(frames: a fixed window, or minus the frames of silence after a window fitted to the
+utterance; tokens a second of speech the decoder may write, plus 10, or None for
+:data:`MAX_NEW_TOKENS`; whether ``no_repeat_ngram_size=3``). An utterance longer than a fixed
+window gets the 10 s one."""
+BENCH_USES = ("to cut paper for my homework", "because i can not sleep", "my mum is here", "no allergies")
+"""Answers with no yes or no in them, for :func:`bench_windows`."""
+
+
+def bench_windows(
+    *,
+    voices: Sequence[str] = ("en-us", "en-gb", "en-us+f3", "en-029+m2", "en-gb-scotland+f3"),
+    trials: dict[str, tuple[int | None, int | None, bool]] = WINDOW_TRIALS,
+    recogniser: WhisperRecogniser | None = None,
+    requests: Sequence[str] = BENCH_REQUESTS,
+    answers: Sequence[str] = (*BENCH_ANSWERS, *BENCH_USES),
+) -> dict[str, Any]:
+    """How shorter encoder windows change what Whisper hears, against the fixed 10 s window.
+
+    Every request (with the catalogue prompt) and answer (without; by default those of
+    :func:`bench_whisper` and :data:`BENCH_USES`) is heard once per trial, the first trial
+    being the reference; reported: how many transcripts are the
+    10 s window's word for word, object accuracy on the requests, loops (compression ratio
+    over :data:`LOOP_RATIO`) and the median time of the encoder and decoder call.
+    """
+    import statistics
+
+    import ctranslate2
+    import numpy as np
+
+    from dialogue.nlu import Language
+    from policy.config import load_profiles
+
+    profiles = load_profiles()
+    language = Language.load(profiles.catalogue)
+    prompt = request_prompt(profiles.catalogue.names())
+    rec = recogniser or WhisperRecogniser()
+    tok = rec.tokenizer
+
+    def object_of(text: str) -> str | None:
+        m = language.find_object(language.normalise(text), words_only=True) if text else None
+        return m.object if m is not None else None
+
+    clips = [(t, _spoken(t, v), True) for v in voices for t in requests]
+    clips += [(t, _spoken(t, v), False) for v in voices for t in answers]
+    lead = round(LEAD_SECONDS * SAMPLE_RATE / HOP)
+    heard: dict[str, list[str]] = {}
+    out: dict[str, Any] = {
+        "voices": list(voices),
+        "requests": sum(c[2] for c in clips),
+        "utterances": len(clips),
+    }
+    for name, (frames, per_second, no_repeat) in trials.items():
+        texts, times = [], []
+        for _said, x, is_request in clips:
+            feats = rec.features(x)  # the 10 s window; cut or padded with zero features below
+            n = lead + -(-len(x) // HOP)
+            want = (
+                WINDOW_FRAMES
+                if frames is None
+                else (min(WINDOW_FRAMES, n - frames) if frames < 0 else frames)
+            )
+            if n > want or n > WINDOW_FRAMES:
+                want = feats.shape[1]
+            f = feats[:, :want]
+            tokens = rec._prompt_tokens(prompt if is_request else None)
+            new = MAX_NEW_TOKENS if per_second is None else int(len(x) / SAMPLE_RATE * per_second) + 10
+            started = time.perf_counter()
+            result = rec.model.model.generate(
+                ctranslate2.StorageView.from_array(np.ascontiguousarray(f[np.newaxis])),
+                [tokens],
+                beam_size=BEAM_SIZE,
+                max_length=len(tokens) + new,
+                suppress_blank=True,
+                suppress_tokens=rec._suppress,
+                no_repeat_ngram_size=3 if no_repeat else 0,
+            )[0]
+            times.append((time.perf_counter() - started) * 1000.0)
+            texts.append(tok.decode([t for t in result.sequences_ids[0] if t < tok.eot]).strip())
+        heard[name] = texts
+        reference = next(iter(heard.values()))
+        right = sum(object_of(t) == object_of(c[0]) for t, c in zip(texts, clips, strict=True) if c[2])
+        out[name] = {
+            "same_as_10s_window": sum(a == b for a, b in zip(texts, reference, strict=True)),
+            "object_accuracy": round(right / max(out["requests"], 1), 3),
+            "loops": sum(_compression_ratio(t) > LOOP_RATIO for t in texts),
+            "median_ms": round(statistics.median(times), 1),
+        }
+    if hasattr(os, "getloadavg"):
+        out["load_average"] = [round(v, 2) for v in os.getloadavg()]
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     """``python -m assistant.voice.whisper --bench [--quick]``: print the figures as JSON."""
     import argparse
@@ -594,6 +700,9 @@ def main(argv: list[str] | None = None) -> int:
         "--bench", action="store_true", help="measure latency and accuracy on espeak-ng speech"
     )
     parser.add_argument("--quick", action="store_true", help="one voice, beam 1 only")
+    parser.add_argument(
+        "--windows", action="store_true", help="with --bench: shorter encoder windows against the 10 s one"
+    )
     args = parser.parse_args(argv)
     ok, why = available()
     if not ok:
@@ -604,6 +713,9 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     kwargs: dict[str, Any] = {"voices": BENCH_VOICES[:1], "beams": (1,)} if args.quick else {}
     try:
+        if args.windows:
+            print(json.dumps(bench_windows(**({"voices": BENCH_VOICES[:1]} if args.quick else {})), indent=2))
+            return 0
         print(json.dumps(bench_whisper(**kwargs), indent=2))
     except VoiceError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -627,6 +739,7 @@ __all__ = [
     "WhisperUnavailable",
     "available",
     "bench_whisper",
+    "bench_windows",
     "default_cache_dir",
     "installed_files",
     "load_model",
