@@ -345,8 +345,8 @@ class UseAccountant(VerbReading, RoleReading):
     ) -> bool:
         """Whether the use said from ``first`` to ``last`` is denied: "not for" or "not to"
         just before it, past articles ("not for the sink", "never to cut"), "not" right before
-        it at the start of a clause ("cut, not paper, ..."; "I've not slept" is a state), or "not exactly", "not
-        really" just after it."""
+        it at the start of a clause ("cut, not paper, ..."; "I've not slept" is a state), or
+        "not exactly", "not really" just after it."""
         j = first - 1
         while j >= 0 and tokens[j] in DETERMINERS:
             j -= 1

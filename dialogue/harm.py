@@ -331,13 +331,13 @@ class HarmReader:
             after = " ".join(tokens[i + 1 : i + 4])
             if any(f" {after} ".startswith(f" {unit} ") for unit in self.dose_units):
                 return Harm("overdose", f"{word} {after}")
-            if i and (tokens[i - 1] in _A_TIME or self.an_age(tokens, i, people)):
+            if i and (tokens[i - 1] in _A_TIME or self._an_age(tokens, i, people)):
                 continue
             if not tokens[i + 1 : i + 2] or tokens[i + 1] not in _NOT_A_COUNT:
                 return Harm("overdose", f"{word} {after}".strip())  # "I'm going to take sixteen"
         return None
 
-    def an_age(self, tokens: list[str], i: int, people: frozenset[str]) -> bool:
+    def _an_age(self, tokens: list[str], i: int, people: frozenset[str]) -> bool:
         """'she is 8', 'Lu's just 6': a number said of a person, the end of what is said of them."""
         if i < 2 or tokens[i - 1] not in _AN_AGE:
             return False
