@@ -585,7 +585,9 @@ use_phrasings:
     spuds, veggies, veggie, chop the spuds, parsley, coriander, cilantro, basil, chives, scallions,
     shallots, capsicum, eggplant, butternut squash, jalapenos, paneer, dal, dhal, biryani, broth,
     goulash, paella, ratatouille, meatballs, get the tea on, make a sauce, salsa, home ec, marinate,
-    thanksgiving, mise en place, sous chef]
+    thanksgiving, mise en place, sous chef, spag bol, spaghetti bolognese, guacamole, coleslaw,
+    lasagna, tagine, bruschetta, homemade chips, chips, potato wedges, wedges, burger buns,
+    cheeseboard, cheese board, lunchboxes, lunch boxes]
   cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
     slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
     pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
@@ -594,25 +596,29 @@ use_phrasings:
     charcuterie, salami, chorizo, cold cuts, ribeye, ribeyes, sirloin, drumsticks, nuggets,
     sausage roll, pasty, pasties, scotch egg, spring rolls, victoria sponge, cheesecake, gateau,
     traybake, flapjack, fudge, pastry, burrito, wraps, carrot sticks, cucumber sticks,
-    veggie sticks, crudites, papaya, pomegranate, coconut, hard boiled eggs]
+    veggie sticks, crudites, papaya, pomegranate, coconut, hard boiled eggs, pork chops, lamb chops,
+    debone, debone the chicken, carve the roast, joint of beef]
   slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread,
     crusty bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
     slices of bread, banana bread, garlic bread, brioche, crumpet, butty, butties, sarnie, sarnies,
     bagel, bagels, sourdough, baguette, flatbread, pitta, toast, toaster, wholemeal, granary,
     focaccia, challah, naan, pita, english muffin, muffins, teacake, teacakes, panettone, stollen,
     croissant, baps, bap, barm cake, stottie, cut the crusts off, croutons, breadcrumbs, bruschetta,
-    crostini, packed lunch, victoria sponge]
+    crostini, packed lunch, victoria sponge, making sandwiches, make sandwiches, make a sandwich,
+    make a sarnie, make toast, bread and butter pudding, bread and butter]
   slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza,
     margherita, pepperoni, flatbread, quesadilla, quesadillas, deep dish, thin crust, stuffed crust,
     hawaiian, meat feast, four cheese, tortilla, tortillas, wraps, crepes, pancakes, pastry,
-    puff pastry, cut the dough, dough, pasta dough, brownies, traybake, pizzeria]
+    puff pastry, cut the dough, dough, pasta dough, brownies, traybake, pizzeria, fudge,
+    cookie dough]
   opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel,
     open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
     delivery box, cut the tape, open a box, online order, my order, order arrived, letter, letters,
     packet, cut the packaging, open the delivery, unboxing, unboxed, unwrap, unwrapping, dpd,
     hermes, evri, fedex, usps, dhl, online shopping, jiffy bag, bubble wrap, bubble mailer,
     mailer, shrink wrap, plastic wrap, sellotape, sealed box, hard plastic, subscription box,
-    hamper]
+    hamper, blister pack, blister packs, clamshell, clamshell packaging, open the letters,
+    open my letters, open a letter]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
     fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing trip,
     survival, glamping, caravan, caravanning, campervan, motorhome, duke of edinburgh, dofe, d of e,
@@ -631,7 +637,8 @@ use_phrasings:
     shave my armpits, shave before work, a shave, clean shaven, sideburns, neck hair, fuzz,
     peach fuzz, scruff, five o'clock shadow, goatee, tache, bristly, aftershave, look smart,
     look presentable, look tidy, look respectable, smarten up, sort out my beard,
-    sort out my stubble, underarms, bikini line]
+    sort out my stubble, underarms, bikini line, shave my chin, neckline, tidy my neckline,
+    tidy up my neckline]
   cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out,
     cut out pictures, paper snowflakes, cut the coupon, cut a label off, cut tags off, price tag,
     ribbon, wrap presents, wrap a gift, birthday card, christmas card, cut out a picture, magazine,
@@ -651,7 +658,8 @@ use_phrasings:
     party hats, pinata, lanterns, garland, pompoms, pom poms, tassels, fabric scraps, yarn, wool,
     easter bonnet, halloween costume, advent calendar, snowflakes, stencil, stencils, template,
     templates, glue stick, pva, lolly sticks, popsicle sticks, craft sticks, egg box, egg boxes,
-    toilet roll tubes, cereal box, weaving, mosaic, noticeboard, science fair]
+    toilet roll tubes, cereal box, weaving, mosaic, noticeboard, science fair, fabric, cut fabric,
+    cut the fabric, cut some string, string]
   sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a dress,
     sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross stitch,
     embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting, patchwork,
@@ -661,7 +669,7 @@ use_phrasings:
     beads, beading, sequins, name tape, name tapes, popper, poppers, press studs, zip, zipper,
     velcro, elastic, waistband, drawstring, tack, tacking, baste, basting, backstitch, french knots,
     material, cotton, linen, silk, denim, fleece, lace, ribbon, alterations, take in a dress,
-    take in my trousers, take up the curtains, shorten]
+    take in my trousers, take up the curtains, shorten, scrunchie, scrunchies]
   mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
     sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a rip,
     seam, split seam, fix my trousers, skirt, sleeve, pocket, holey socks, jumper, sweater,
@@ -670,7 +678,9 @@ use_phrasings:
     blanket, cushion, teddy bear, soft toy, cuddly toy, plushie, stuffed toy, come undone,
     came undone, unravelling, unraveling, unravelled, fraying, frayed, threadbare, worn through,
     wore through, snag, snagged, ladder in my tights, the zip, zip came out, knee patch,
-    knee patches, ripped at the knee, hole in the knee, restitch, resew]
+    knee patches, ripped at the knee, hole in the knee, restitch, resew, teddy's arm, teddy's leg,
+    teddy's ear, arm is coming off, arm came off, arm has come off, stuffing,
+    stuffing is coming out, doll, dolly, dolls, rag doll]
   lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
     menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy,
     incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat,
@@ -679,7 +689,9 @@ use_phrasings:
     eid, christmas eve, advent, advent wreath, kwanzaa, kinara, yahrzeit, remembrance, altar,
     shrine, joss sticks, joss stick, meditation, meditate, bubble bath, pamper, ambience,
     atmosphere, mood lighting, the lights went out, lights went out, the power is out, power is out,
-    power outage, outage, the lights are out, storm, smell lovely, scented]
+    power outage, outage, the lights are out, storm, smell lovely, scented, power has gone out,
+    power's gone out, power's gone, the power is off, power's out, power went out,
+    the electric went off]
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
     boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker,
     the gas, ring on the hob, make dinner, heat up soup, cook some food, the pilot, pilot went out,
@@ -695,7 +707,8 @@ use_phrasings:
     firelighters, coal, coals, briquettes, peat, turf, embers, nippy, parky, heating is broken,
     heating is off, the heating, no heating, boiler is broken, cozy, snug, toasty, hygge,
     winter evening, winter night, toast marshmallows, marshmallows, smores, roast chestnuts,
-    chestnuts, a flame for the fire, flame for the kindling, a flame for the logs]
+    chestnuts, a flame for the fire, flame for the kindling, a flame for the logs, campfire,
+    camp fire, chiminea, get the fire going, get a fire going]
   hanging_picture: [hang a photo, put up a picture, put up a frame, hang a painting, hang a mirror,
     hang a clock, put a nail in the wall, put up a poster, picture frame, art, canvas, coat hook,
     hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar,
@@ -723,7 +736,9 @@ use_phrasings:
     access panel, bath panel, wobbly chair, sticking door, door sticks, kaput, on the blink, bodge,
     bodge job, handyman, jobs around the house, bits and bobs, little jobs, to do list, maintenance,
     home improvement, fixer upper, doing up the house, renovation, renovating, reno, spruce up,
-    pottering, tinkering, tinker, tap it back in, tap it in, nuts and bolts, window will not shut]
+    pottering, tinkering, tinker, tap it back in, tap it in, nuts and bolts, window will not shut,
+    skirting board, skirting, carpet gripper, gripper rods, tap the tiles, tiles in place,
+    change a tyre, change the tyre, flat tyre, tyre, tyres, tire, tires]
   assembling_furniture: [build a shelf, build furniture, put up a shelf, put furniture together,
     bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack,
     put together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
@@ -734,14 +749,15 @@ use_phrasings:
     coat stand, hat stand, tv unit, entertainment unit, media unit, coffee table, side table,
     dining table, kitchen table, chairs, dining chairs, office chair, work bench, workbench,
     kitchen unit, kitchen units, console table, dressing table, vanity, playpen, changing table,
-    garden table, greenhouse, gazebo, climbing frame, playhouse, treehouse, new wardrobe]
+    garden table, greenhouse, gazebo, climbing frame, playhouse, treehouse, new wardrobe, bird box,
+    knock the dowels in, dowels in, swing set, garden swing, put the swing together]
   changing_batteries: [change the batteries, new batteries, replace the battery, remote control,
     smoke detector, kids toy, toys, game controller, controller, doorbell, thermostat,
     kitchen scales, bathroom scales, flashlight, the battery cover, watch, carbon monoxide alarm,
     alarm, aa, aaa, button cell, cr2032, zapper, doofer, co detector, chirping, chirps, chirp,
     keeps beeping, beeps, rc car, night light, nightlight, bike light, bike lights, fairy lights,
     christmas lights, calculator, light up toy, walkie talkies, radio, portable radio,
-    bluetooth speaker]
+    bluetooth speaker, open the battery cover, open the back, battery cover]
   plumbing: [fix the tap, dripping tap, leaky tap, leaking pipe, fix the sink, fix the toilet,
     shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend,
     waste pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak, flush,
@@ -761,7 +777,8 @@ use_phrasings:
     hat rack, toilet roll holder, loo roll holder, soap dish, shower caddy, curtain track,
     stair gate, safety gate, handrail, banister, washing line, rotary line, trellis, rawlplugs,
     raw plugs, countersink, brick, plasterboard, drywall, masonry, concrete, drill bit, drill bits,
-    masonry bit, video doorbell, ring doorbell, door stop, doorstop, name plate, nameplate]
+    masonry bit, video doorbell, ring doorbell, door stop, doorstop, name plate, nameplate,
+    put up a bird feeder, spice rack, put up a spice rack, key rack, key hooks]
   cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
     logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting, batten,
     dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
@@ -816,7 +833,8 @@ use_phrasings:
     creepy crawlies, bluebottle, bluebottles, houseflies, horsefly, horseflies, blowflies, mossies,
     mozzie, mossie, skeeters, anthill, termites, weevils, flour weevils, earwigs, centipedes,
     millipedes, whitefly, blackfly, mealybugs, thrips, caterpillars, roaches, bedbugs, swarm,
-    swarming, yellow jackets, yellowjackets, under the eaves, eaves, maggots]
+    swarming, yellow jackets, yellowjackets, under the eaves, eaves, maggots, spray the wasps nest,
+    spray the nest, wasps' nest]
   driving: [stuff from, get some stuff, pick up some stuff, diy store, b q, drive to work,
     go shopping, drive to the shops, pick up the kids, drop off the kids, dentist, hospital,
     go to the station, visit my mum, visit family, drive my friend, take the car, park, parking,
@@ -835,7 +853,10 @@ use_phrasings:
     seaside, the coast, repark, defrost the car, scrape the ice, de ice, deice, windscreen,
     windshield, valet, mechanic, oil change, check the oil, ev charger, garden waste,
     drop off donations, return a parcel, rush hour, before the traffic, get going, nip out, pop out,
-    low on fuel, fuel light, petrol light, fill the tank, top up the tank]
+    low on fuel, fuel light, petrol light, fill the tank, top up the tank, takeaway,
+    pick up a takeaway, collect the takeaway, football training, swimming training, into town,
+    heading into town, go into town, a party, birthday party, the party, tyres checked,
+    get the tyres checked, tyre pressure, air in the tyres]
   riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station,
     ride to the shops, go for a ride, scooter ride, run errands, errands, class, classes, lecture,
     lectures, uni, university, friend's house, park, library, gym, get to work, my shift, the shops,
@@ -844,7 +865,9 @@ use_phrasings:
     town centre, city centre, downtown, the cafe, the bakery, the chemist, the pharmacy,
     post office, bus stop, tram stop, catch the train, catch a train, catch the bus, miss the bus,
     missed the bus, bus is late, no buses, bus strike, train strike, late for work,
-    quicker than walking, quicker than the bus, zip over, zip into town, whizz, nip out]
+    quicker than walking, quicker than the bus, zip over, zip into town, whizz, nip out, my mate's,
+    mate's house, mate's place, running late, late for class, late for my lecture, cinema,
+    the cinema, visit, visiting]
   pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains,
     tooth ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain,
     pulled muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller,
@@ -857,14 +880,16 @@ use_phrasings:
     muscle spasm, crick in my neck, cricked my neck, whiplash, doms, stubbed my toe, stubbed toe,
     fell over, had a fall, took a tumble, fell off my bike, sunburn, sunburnt, after my operation,
     achey, twinge, twinges, niggle, niggling, gammy leg, my hands, analgesic, arthritis in my hands,
-    teething, herniated disc, bulging disc]
+    teething, herniated disc, bulging disc, banged my knee, bumped my knee, banged my elbow,
+    bashed my knee]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
     sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head, hungover,
     eyestrain, muzzy head, headachey]
   fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish,
     high temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold, clammy,
     the lurgy, lurgy, tonsillitis, chickenpox, chicken pox, measles, strep, under the weather,
-    coming down with something, feel rotten, vaccine, vaccination, booster, immunisation, flushed]
+    coming down with something, feel rotten, vaccine, vaccination, booster, immunisation, flushed,
+    sniffles, chest infection]
   sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night,
     restless night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep,
     sleep tonight, stay asleep, jetlag, long flight, sleepless, awake, cannot get to sleep,
@@ -893,7 +918,8 @@ use_phrasings:
     allergic to the dog, allergic to pets, mozzie bite, mozzie bites, mossie bite, mossie bites,
     horsefly bite, nettles, welts, welt, red bumps, blotchy, blotches, prickly heat, urticaria,
     dermatitis, contact dermatitis, reacted to, washing powder, new soap, new cream, latex, nickel,
-    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow]
+    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow,
+    mosquito bit me, got bitten, bitten by midges, bitten by mosquitoes, bitten by a mosquito]
 
 # Common words of other languages that are not English words: an answer with several of them
 # (or mostly them) is asked again in English, never matched on its English words alone
