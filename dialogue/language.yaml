@@ -587,7 +587,10 @@ use_phrasings:
     goulash, paella, ratatouille, meatballs, get the tea on, make a sauce, salsa, home ec, marinate,
     thanksgiving, mise en place, sous chef, spag bol, spaghetti bolognese, guacamole, coleslaw,
     lasagna, tagine, bruschetta, homemade chips, chips, potato wedges, wedges, burger buns,
-    cheeseboard, cheese board, lunchboxes, lunch boxes]
+    cheeseboard, cheese board, lunchboxes, lunch boxes, dinner party, starter, starters,
+    the starter, main course, tapas, mezze, from scratch, cook from scratch, sunday lunch,
+    christmas dinner, roast dinner, potluck, bring and share, barbecue salad, hosting dinner,
+    hosting, family dinner, cooking class, food tech, food technology]
   cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
     slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
     pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
@@ -605,12 +608,15 @@ use_phrasings:
     focaccia, challah, naan, pita, english muffin, muffins, teacake, teacakes, panettone, stollen,
     croissant, baps, bap, barm cake, stottie, cut the crusts off, croutons, breadcrumbs, bruschetta,
     crostini, packed lunch, victoria sponge, making sandwiches, make sandwiches, make a sandwich,
-    make a sarnie, make toast, bread and butter pudding, bread and butter]
+    make a sarnie, make toast, bread and butter pudding, bread and butter, toast and jam,
+    bread and jam, jam sandwich, jam sandwiches, fresh bread, freshly baked, homemade bread,
+    warm bread, fresh loaf, bread maker, breadmaker, brekkie]
   slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza,
     margherita, pepperoni, flatbread, quesadilla, quesadillas, deep dish, thin crust, stuffed crust,
     hawaiian, meat feast, four cheese, tortilla, tortillas, wraps, crepes, pancakes, pastry,
     puff pastry, cut the dough, dough, pasta dough, brownies, traybake, pizzeria, fudge,
-    cookie dough]
+    cookie dough, dominos, domino's, pizza hut, papa johns, papa john's, uncut,
+    homemade pizzas, our own pizzas, make pizzas, make pizza, pizza dough, movie night, film night]
   opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel,
     open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
     delivery box, cut the tape, open a box, online order, my order, order arrived, letter, letters,
@@ -638,7 +644,9 @@ use_phrasings:
     peach fuzz, scruff, five o'clock shadow, goatee, tache, bristly, aftershave, look smart,
     look presentable, look tidy, look respectable, smarten up, sort out my beard,
     sort out my stubble, underarms, bikini line, shave my chin, neckline, tidy my neckline,
-    tidy up my neckline]
+    tidy up my neckline, a date, hot date, first date, date tonight, look my best,
+    job interview, interview, wedding, scruffy, look scruffy, scruffy beard, passport photo,
+    photo shoot]
   cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out,
     cut out pictures, paper snowflakes, cut the coupon, cut a label off, cut tags off, price tag,
     ribbon, wrap presents, wrap a gift, birthday card, christmas card, cut out a picture, magazine,
@@ -659,7 +667,8 @@ use_phrasings:
     easter bonnet, halloween costume, advent calendar, snowflakes, stencil, stencils, template,
     templates, glue stick, pva, lolly sticks, popsicle sticks, craft sticks, egg box, egg boxes,
     toilet roll tubes, cereal box, weaving, mosaic, noticeboard, science fair, fabric, cut fabric,
-    cut the fabric, cut some string, string]
+    cut the fabric, cut some string, string, banner, birthday banner, make a banner, paper chains,
+    paper chain]
   sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a dress,
     sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross stitch,
     embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting, patchwork,
@@ -680,7 +689,8 @@ use_phrasings:
     wore through, snag, snagged, ladder in my tights, the zip, zip came out, knee patch,
     knee patches, ripped at the knee, hole in the knee, restitch, resew, teddy's arm, teddy's leg,
     teddy's ear, arm is coming off, arm came off, arm has come off, stuffing,
-    stuffing is coming out, doll, dolly, dolls, rag doll]
+    stuffing is coming out, doll, dolly, dolls, rag doll, backpack, rucksack, school bag, satchel,
+    handbag strap, bag handle]
   lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
     menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy,
     incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat,
@@ -691,7 +701,7 @@ use_phrasings:
     atmosphere, mood lighting, the lights went out, lights went out, the power is out, power is out,
     power outage, outage, the lights are out, storm, smell lovely, scented, power has gone out,
     power's gone out, power's gone, the power is off, power's out, power went out,
-    the electric went off]
+    the electric went off, knocked the power out, storm knocked the power out]
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
     boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker,
     the gas, ring on the hob, make dinner, heat up soup, cook some food, the pilot, pilot went out,
@@ -716,7 +726,7 @@ use_phrasings:
     wooden sign, wreath, christmas wreath, bunting, fairy lights, string lights, noticeboard,
     notice board, cork board, corkboard, pinboard, whiteboard, chalkboard, blackboard, portrait,
     decorate, decorating, redecorating, bang a nail in, hammer a nail in, hammer in a nail,
-    go up on the wall, goes up on the wall]
+    go up on the wall, goes up on the wall, nail sticking out, sticking out of the wall]
   repairs: [fix the chair, fix the table, fix something, knock a nail in, nail down, loose nail,
     loose board, fix the fence, fix the gate, gate, shed, birdhouse, loose handle, broken chair,
     odd jobs, fix the hinge, tighten a screw, loose screw, door, cupboard door, cupboard, handle,
@@ -738,7 +748,8 @@ use_phrasings:
     home improvement, fixer upper, doing up the house, renovation, renovating, reno, spruce up,
     pottering, tinkering, tinker, tap it back in, tap it in, nuts and bolts, window will not shut,
     skirting board, skirting, carpet gripper, gripper rods, tap the tiles, tiles in place,
-    change a tyre, change the tyre, flat tyre, tyre, tyres, tire, tires]
+    change a tyre, change the tyre, flat tyre, tyre, tyres, tire, tires,
+    nail sticking out, screw sticking out]
   assembling_furniture: [build a shelf, build furniture, put up a shelf, put furniture together,
     bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack,
     put together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
@@ -757,7 +768,8 @@ use_phrasings:
     alarm, aa, aaa, button cell, cr2032, zapper, doofer, co detector, chirping, chirps, chirp,
     keeps beeping, beeps, rc car, night light, nightlight, bike light, bike lights, fairy lights,
     christmas lights, calculator, light up toy, walkie talkies, radio, portable radio,
-    bluetooth speaker, open the battery cover, open the back, battery cover]
+    bluetooth speaker, open the battery cover, open the back, battery cover, battery door,
+    battery flap, battery compartment]
   plumbing: [fix the tap, dripping tap, leaky tap, leaking pipe, fix the sink, fix the toilet,
     shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend,
     waste pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak, flush,
@@ -911,7 +923,8 @@ use_phrasings:
     freshly cut grass, the grass got cut, mown grass, blossom, blossoms, the trees are out,
     scratchy eyes, red eyes, puffy eyes, eyes are streaming, eyes are watering, watering eyes,
     nose is running, nose is streaming, nose will not stop running, snotty, snot, snotty nose,
-    bunged up nose, congested nose, stuffed up nose, post nasal drip, flowers are out]
+    bunged up nose, congested nose, stuffed up nose, post nasal drip, flowers are out,
+    nose is blocked, my nose is blocked, blocked up nose]
   allergy: [bites, bug bite, bee sting, wasp sting, nettle sting, nettle rash, mosquito bite,
     midge bites, dog allergy, dust allergy, swollen, eczema, skin rash, itchy skin, reaction,
     stings, itch, hay fever, allergic to the cat, allergic to cats, dander, allergic to dogs,
