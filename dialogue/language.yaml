@@ -749,7 +749,7 @@ use_phrasings:
     pottering, tinkering, tinker, tap it back in, tap it in, nuts and bolts, window will not shut,
     skirting board, skirting, carpet gripper, gripper rods, tap the tiles, tiles in place,
     change a tyre, change the tyre, flat tyre, tyre, tyres, tire, tires,
-    nail sticking out, screw sticking out]
+    nail sticking out, screw sticking out, side panel, the pc, computer case, pc case]
   assembling_furniture: [build a shelf, build furniture, put up a shelf, put furniture together,
     bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack,
     put together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
@@ -799,7 +799,8 @@ use_phrasings:
     laminate flooring, laminate, floorboards, flooring, stakes, planter, planters, make a planter,
     build a planter, compost bin, compost bay, bird table, bug hotel, woodworking, carpentry,
     joinery, design technology, shop class, workbench, sawhorse, trestle, mop handle, pvc,
-    threaded rod, offcuts, offcut, ply, chipboard, osb, hardboard, halve the logs, kindling]
+    threaded rod, offcuts, offcut, ply, chipboard, osb, hardboard, halve the logs, kindling,
+    treehouse, tree house, trim the door, trim the bottom of the door, door so it closes]
   pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree,
     cut back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch,
     fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
@@ -832,7 +833,8 @@ use_phrasings:
     standing water, smells, smelly drain, blocked toilet, blockage, clogged sink, backed up,
     water sits, water just sits, basin, wash basin, washbasin, tub drain, shower tray, plunger,
     the plunger, plunging, tried plunging, sludge, grease, fatberg, soap scum, gully, glugging,
-    water will not go down, water is not going down, water not going down]
+    water will not go down, water is not going down, water not going down, takes ages,
+    takes ages to drain, slow to drain, drains slowly, draining slowly]
   cleaning_oven: [clean the oven, oven racks, greasy oven, burnt food, grill pan, baking trays,
     roasting pan, extractor hood, range hood, bbq grill, stove top, oven shelves, oven glass,
     baking sheet, cookie sheet, sheet pan, broiler, broiler pan, bbq grates, grates, stovetop,
@@ -868,7 +870,11 @@ use_phrasings:
     low on fuel, fuel light, petrol light, fill the tank, top up the tank, takeaway,
     pick up a takeaway, collect the takeaway, football training, swimming training, into town,
     heading into town, go into town, a party, birthday party, the party, tyres checked,
-    get the tyres checked, tyre pressure, air in the tyres]
+    get the tyres checked, tyre pressure, air in the tyres, chucking it down, pouring down,
+    pouring with rain, raining, too far to walk, not walking, take the rubbish to the tip,
+    taking the rubbish to the tip, take it to the tip, catch my train, catch a train,
+    catch the train, catch my flight, catch a flight, christmas tree, ikea, dentist appointment,
+    appointment]
   riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station,
     ride to the shops, go for a ride, scooter ride, run errands, errands, class, classes, lecture,
     lectures, uni, university, friend's house, park, library, gym, get to work, my shift, the shops,
@@ -879,7 +885,9 @@ use_phrasings:
     missed the bus, bus is late, no buses, bus strike, train strike, late for work,
     quicker than walking, quicker than the bus, zip over, zip into town, whizz, nip out, my mate's,
     mate's house, mate's place, running late, late for class, late for my lecture, cinema,
-    the cinema, visit, visiting]
+    the cinema, visit, visiting, the bus is always late, buses are late, buses are rubbish,
+    my train, train leaves, gig, a gig, dentist appointment, appointment, the dentist,
+    doctor's appointment]
   pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains,
     tooth ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain,
     pulled muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller,
@@ -893,7 +901,9 @@ use_phrasings:
     fell over, had a fall, took a tumble, fell off my bike, sunburn, sunburnt, after my operation,
     achey, twinge, twinges, niggle, niggling, gammy leg, my hands, analgesic, arthritis in my hands,
     teething, herniated disc, bulging disc, banged my knee, bumped my knee, banged my elbow,
-    bashed my knee]
+    bashed my knee, overdid it, overdone it, overdid it at the gym, marathon, ran a marathon,
+    after a run, long run, pulled something, giving me grief, playing up, flaring up, flared up,
+    flare up, throat, my throat, sore throat, throat is sore, jaw, my jaw, jaw ache]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
     sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head, hungover,
     eyestrain, muzzy head, headachey]
@@ -901,7 +911,8 @@ use_phrasings:
     high temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold, clammy,
     the lurgy, lurgy, tonsillitis, chickenpox, chicken pox, measles, strep, under the weather,
     coming down with something, feel rotten, vaccine, vaccination, booster, immunisation, flushed,
-    sniffles, chest infection]
+    sniffles, chest infection, run down, feel run down, feeling run down, really run down,
+    sore throat, throat]
   sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night,
     restless night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep,
     sleep tonight, stay asleep, jetlag, long flight, sleepless, awake, cannot get to sleep,
@@ -911,7 +922,9 @@ use_phrasings:
     early waking, staring at the ceiling, shift work, jetlagged, time difference, time zone,
     long haul flight, overnight flight, insomniac, shattered, settle down, wind down, unwind,
     drift off, doze off, early start, early flight, up early, need to be up early, big day tomorrow,
-    exam tomorrow, dozing, doze]
+    exam tomorrow, dozing, doze, body clock, reset my body clock, wired, too wired, tired but wired,
+    all over the place, sleep is all over the place, sleep pattern, sleep schedule, night shifts,
+    nights, lie awake, lying awake, lie there for hours]
   cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing,
     coughing fit, tickle in my throat, hacking cough, a cough, hacking away, hacking my lungs up,
     barky cough, croupy, tickly, hoarse, hoarse voice, lost my voice, losing my voice, croaky,
@@ -924,7 +937,9 @@ use_phrasings:
     scratchy eyes, red eyes, puffy eyes, eyes are streaming, eyes are watering, watering eyes,
     nose is running, nose is streaming, nose will not stop running, snotty, snot, snotty nose,
     bunged up nose, congested nose, stuffed up nose, post nasal drip, flowers are out,
-    nose is blocked, my nose is blocked, blocked up nose]
+    nose is blocked, my nose is blocked, blocked up nose, stop watering,
+    eyes will not stop watering, eyes keep watering, making me sneeze, keeps making me sneeze,
+    sneeze, sneezy]
   allergy: [bites, bug bite, bee sting, wasp sting, nettle sting, nettle rash, mosquito bite,
     midge bites, dog allergy, dust allergy, swollen, eczema, skin rash, itchy skin, reaction,
     stings, itch, hay fever, allergic to the cat, allergic to cats, dander, allergic to dogs,
