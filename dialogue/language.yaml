@@ -624,21 +624,24 @@ use_phrasings:
     hermes, evri, fedex, usps, dhl, online shopping, jiffy bag, bubble wrap, bubble mailer,
     mailer, shrink wrap, plastic wrap, sellotape, sealed box, hard plastic, subscription box,
     hamper, blister pack, blister packs, clamshell, clamshell packaging, open the letters,
-    open my letters, open a letter]
+    open my letters, open a letter, sachet, sachets, open a sachet]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
     fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing trip,
     survival, glamping, caravan, caravanning, campervan, motorhome, duke of edinburgh, dofe, d of e,
     girl guides, jamboree, expedition, backpacking, trek, trekking, hillwalking, bushwalk,
     bushwalking, the bush, outback, tramping, nature walk, the countryside, bait, groundsheet,
     marshmallows, toasting marshmallows, glastonbury, sailing, canoeing, kayaking, geocaching,
-    orienteering, firewood, kindling, feather sticks]
+    orienteering, firewood, kindling, feather sticks, lake district, peak district, the lakes,
+    snowdonia, the highlands, the moors, the hills, on our walk, on the walk, country walk,
+    long walk, a walk, bag of charcoal, charcoal, walking stick, make a walking stick]
   whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a figure,
     woodcarving, carve, spoon, figurine, whistle, toy boat, toggle, toasting fork, basswood, balsa,
-    driftwood]
+    driftwood, initials, carve my initials, walking stick]
   opening_boxes: [flatten boxes, flatten the boxes, break down the boxes, cut cardboard,
     moving boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house,
     packing, blue bin, removals, shelf stacking, stacking shelves, stockroom, pallet wrap,
-    shrink wrap, unboxing, unboxed]
+    shrink wrap, unboxing, unboxed, warehouse, stock, the stock, open the stock, new stock,
+    deliveries at work, cardboard den, den, build a den]
   shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head,
     shave my armpits, shave before work, a shave, clean shaven, sideburns, neck hair, fuzz,
     peach fuzz, scruff, five o'clock shadow, goatee, tache, bristly, aftershave, look smart,
@@ -646,7 +649,9 @@ use_phrasings:
     sort out my stubble, underarms, bikini line, shave my chin, neckline, tidy my neckline,
     tidy up my neckline, a date, hot date, first date, date tonight, look my best,
     job interview, interview, wedding, scruffy, look scruffy, scruffy beard, passport photo,
-    photo shoot]
+    photo shoot, edges, tidy the edges, family photos, family photo, a party, party tonight,
+    night out, a night out, look decent, decent, back to work, school photo, photo day, freshen up,
+    swim meet]
   cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out,
     cut out pictures, paper snowflakes, cut the coupon, cut a label off, cut tags off, price tag,
     ribbon, wrap presents, wrap a gift, birthday card, christmas card, cut out a picture, magazine,
@@ -656,7 +661,7 @@ use_phrasings:
     crepe paper, worksheet, worksheets, flashcards, template, templates, stencil, stencils,
     snowflakes, receipts, vouchers, voucher, clippings, invitations, invites, party invites,
     bookmarks, bookmark, cover my books, cover my school books, sticky back plastic, laminate,
-    laminating]
+    laminating, recipes, recipe cards, cut out recipes]
   crafts: [art and craft, arts and crafts, craft project, school project, science project, poster,
     paper dolls, paper plane, bunting, felt, make a mask, mask, puppet, model,
     christmas decorations, make decorations, kids craft, homework project, diorama, mood board,
@@ -668,7 +673,8 @@ use_phrasings:
     templates, glue stick, pva, lolly sticks, popsicle sticks, craft sticks, egg box, egg boxes,
     toilet roll tubes, cereal box, weaving, mosaic, noticeboard, science fair, fabric, cut fabric,
     cut the fabric, cut some string, string, banner, birthday banner, make a banner, paper chains,
-    paper chain]
+    paper chain, world book day, book day, costume, display, nursery display, classroom,
+    decorating the classroom, classroom display, school fair, summer fair, thread, cut some thread]
   sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a dress,
     sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross stitch,
     embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting, patchwork,
@@ -678,7 +684,8 @@ use_phrasings:
     beads, beading, sequins, name tape, name tapes, popper, poppers, press studs, zip, zipper,
     velcro, elastic, waistband, drawstring, tack, tacking, baste, basting, backstitch, french knots,
     material, cotton, linen, silk, denim, fleece, lace, ribbon, alterations, take in a dress,
-    take in my trousers, take up the curtains, shorten, scrunchie, scrunchies]
+    take in my trousers, take up the curtains, shorten, scrunchie, scrunchies, nametape, nametapes,
+    name label]
   mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
     sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a rip,
     seam, split seam, fix my trousers, skirt, sleeve, pocket, holey socks, jumper, sweater,
@@ -690,7 +697,7 @@ use_phrasings:
     knee patches, ripped at the knee, hole in the knee, restitch, resew, teddy's arm, teddy's leg,
     teddy's ear, arm is coming off, arm came off, arm has come off, stuffing,
     stuffing is coming out, doll, dolly, dolls, rag doll, backpack, rucksack, school bag, satchel,
-    handbag strap, bag handle]
+    handbag strap, bag handle, break time, breaktime, playtime, at playtime, at break, lunch break]
   lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
     menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy,
     incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat,
@@ -903,7 +910,8 @@ use_phrasings:
     teething, herniated disc, bulging disc, banged my knee, bumped my knee, banged my elbow,
     bashed my knee, overdid it, overdone it, overdid it at the gym, marathon, ran a marathon,
     after a run, long run, pulled something, giving me grief, playing up, flaring up, flared up,
-    flare up, throat, my throat, sore throat, throat is sore, jaw, my jaw, jaw ache]
+    flare up, throat, my throat, sore throat, throat is sore, jaw, my jaw, jaw ache, owie, owies,
+    ouchie, ouchies, boo boo, booboo, got a bump, has a bump, a bump]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
     sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head, hungover,
     eyestrain, muzzy head, headachey]
