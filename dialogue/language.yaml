@@ -588,9 +588,9 @@ use_phrasings:
     thanksgiving, mise en place, sous chef, spag bol, spaghetti bolognese, guacamole, coleslaw,
     lasagna, tagine, bruschetta, homemade chips, chips, potato wedges, wedges, burger buns,
     cheeseboard, cheese board, lunchboxes, lunch boxes, dinner party, starter, starters,
-    the starter, main course, tapas, mezze, from scratch, cook from scratch, sunday lunch,
+    the starter, main course, tapas, mezze, sunday lunch,
     christmas dinner, roast dinner, potluck, bring and share, barbecue salad, hosting dinner,
-    hosting, family dinner, cooking class, food tech, food technology]
+    hosting, cooking class, food tech, food technology]
   cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
     slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
     pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
@@ -599,7 +599,7 @@ use_phrasings:
     charcuterie, salami, chorizo, cold cuts, ribeye, ribeyes, sirloin, drumsticks, nuggets,
     sausage roll, pasty, pasties, scotch egg, spring rolls, victoria sponge, cheesecake, gateau,
     traybake, flapjack, fudge, pastry, burrito, wraps, carrot sticks, cucumber sticks,
-    veggie sticks, crudites, papaya, pomegranate, coconut, hard boiled eggs, pork chops, lamb chops,
+    veggie sticks, crudites, papaya, pomegranate, coconut, hard boiled eggs, pork chops,
     debone, debone the chicken, carve the roast, joint of beef]
   slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread,
     crusty bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
@@ -615,7 +615,7 @@ use_phrasings:
     margherita, pepperoni, flatbread, quesadilla, quesadillas, deep dish, thin crust, stuffed crust,
     hawaiian, meat feast, four cheese, tortilla, tortillas, wraps, crepes, pancakes, pastry,
     puff pastry, cut the dough, dough, pasta dough, brownies, traybake, pizzeria, fudge,
-    cookie dough, dominos, domino's, pizza hut, papa johns, papa john's, uncut,
+    cookie dough, dominos, domino's, pizza hut, uncut,
     homemade pizzas, our own pizzas, make pizzas, make pizza, pizza dough, movie night, film night]
   opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel,
     open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
@@ -623,17 +623,16 @@ use_phrasings:
     packet, cut the packaging, open the delivery, unboxing, unboxed, unwrap, unwrapping, dpd,
     hermes, evri, fedex, usps, dhl, online shopping, jiffy bag, bubble wrap, bubble mailer,
     mailer, shrink wrap, plastic wrap, sellotape, sealed box, hard plastic, subscription box,
-    hamper, blister pack, blister packs, clamshell, clamshell packaging, open the letters,
-    open my letters, open a letter, sachet, sachets, open a sachet]
+    hamper, blister pack, blister packs, clamshell, clamshell packaging, open a letter, sachet, sachets, open a sachet]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
     fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing trip,
     survival, glamping, caravan, caravanning, campervan, motorhome, duke of edinburgh, dofe, d of e,
     girl guides, jamboree, expedition, backpacking, trek, trekking, hillwalking, bushwalk,
     bushwalking, the bush, outback, tramping, nature walk, the countryside, bait, groundsheet,
     marshmallows, toasting marshmallows, glastonbury, sailing, canoeing, kayaking, geocaching,
-    orienteering, firewood, kindling, feather sticks, lake district, peak district, the lakes,
-    snowdonia, the highlands, the moors, the hills, on our walk, on the walk, country walk,
-    long walk, a walk, bag of charcoal, charcoal, walking stick, make a walking stick]
+    orienteering, firewood, kindling, feather sticks, peak district,
+    snowdonia, the highlands, the moors, the hills, on our walk, on the walk, country walk, a walk, bag of charcoal, charcoal, walking stick, make a walking stick,
+    lake district, the lakes, long walk]
   whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a figure,
     woodcarving, carve, spoon, figurine, whistle, toy boat, toggle, toasting fork, basswood, balsa,
     driftwood, initials, carve my initials, walking stick]
@@ -648,8 +647,7 @@ use_phrasings:
     look presentable, look tidy, look respectable, smarten up, sort out my beard,
     sort out my stubble, underarms, bikini line, shave my chin, neckline, tidy my neckline,
     tidy up my neckline, a date, hot date, first date, date tonight, look my best,
-    job interview, interview, wedding, scruffy, look scruffy, scruffy beard, passport photo,
-    photo shoot, edges, tidy the edges, family photos, family photo, a party, party tonight,
+    job interview, interview, wedding, scruffy, look scruffy, scruffy beard, passport photo, edges, tidy the edges, a party, party tonight,
     night out, a night out, look decent, decent, back to work, school photo, photo day, freshen up,
     swim meet]
   cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out,
@@ -673,8 +671,9 @@ use_phrasings:
     templates, glue stick, pva, lolly sticks, popsicle sticks, craft sticks, egg box, egg boxes,
     toilet roll tubes, cereal box, weaving, mosaic, noticeboard, science fair, fabric, cut fabric,
     cut the fabric, cut some string, string, banner, birthday banner, make a banner, paper chains,
-    paper chain, world book day, book day, costume, display, nursery display, classroom,
-    decorating the classroom, classroom display, school fair, summer fair, thread, cut some thread]
+    paper chain, book day, costume, display, nursery display, classroom,
+    decorating the classroom, classroom display, school fair, summer fair, thread, cut some thread,
+    world book day]
   sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a dress,
     sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross stitch,
     embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting, patchwork,
@@ -695,9 +694,9 @@ use_phrasings:
     came undone, unravelling, unraveling, unravelled, fraying, frayed, threadbare, worn through,
     wore through, snag, snagged, ladder in my tights, the zip, zip came out, knee patch,
     knee patches, ripped at the knee, hole in the knee, restitch, resew, teddy's arm, teddy's leg,
-    teddy's ear, arm is coming off, arm came off, arm has come off, stuffing,
+    teddy's ear, stuffing,
     stuffing is coming out, doll, dolly, dolls, rag doll, backpack, rucksack, school bag, satchel,
-    handbag strap, bag handle, break time, breaktime, playtime, at playtime, at break, lunch break]
+    handbag strap, bag handle, breaktime, playtime, at playtime, break time, at break, lunch break]
   lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
     menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy,
     incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat,
@@ -707,8 +706,7 @@ use_phrasings:
     shrine, joss sticks, joss stick, meditation, meditate, bubble bath, pamper, ambience,
     atmosphere, mood lighting, the lights went out, lights went out, the power is out, power is out,
     power outage, outage, the lights are out, storm, smell lovely, scented, power has gone out,
-    power's gone out, power's gone, the power is off, power's out, power went out,
-    the electric went off, knocked the power out, storm knocked the power out]
+    power's gone out, the power is off, power went out]
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
     boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker,
     the gas, ring on the hob, make dinner, heat up soup, cook some food, the pilot, pilot went out,
@@ -755,7 +753,7 @@ use_phrasings:
     home improvement, fixer upper, doing up the house, renovation, renovating, reno, spruce up,
     pottering, tinkering, tinker, tap it back in, tap it in, nuts and bolts, window will not shut,
     skirting board, skirting, carpet gripper, gripper rods, tap the tiles, tiles in place,
-    change a tyre, change the tyre, flat tyre, tyre, tyres, tire, tires,
+    change a tyre, change the tyre, flat tyre, tyre, tire, tires,
     nail sticking out, screw sticking out, side panel, the pc, computer case, pc case]
   assembling_furniture: [build a shelf, build furniture, put up a shelf, put furniture together,
     bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack,
@@ -768,7 +766,7 @@ use_phrasings:
     dining table, kitchen table, chairs, dining chairs, office chair, work bench, workbench,
     kitchen unit, kitchen units, console table, dressing table, vanity, playpen, changing table,
     garden table, greenhouse, gazebo, climbing frame, playhouse, treehouse, new wardrobe, bird box,
-    knock the dowels in, dowels in, swing set, garden swing, put the swing together]
+    knock the dowels in, dowels in]
   changing_batteries: [change the batteries, new batteries, replace the battery, remote control,
     smoke detector, kids toy, toys, game controller, controller, doorbell, thermostat,
     kitchen scales, bathroom scales, flashlight, the battery cover, watch, carbon monoxide alarm,
@@ -797,7 +795,7 @@ use_phrasings:
     stair gate, safety gate, handrail, banister, washing line, rotary line, trellis, rawlplugs,
     raw plugs, countersink, brick, plasterboard, drywall, masonry, concrete, drill bit, drill bits,
     masonry bit, video doorbell, ring doorbell, door stop, doorstop, name plate, nameplate,
-    put up a bird feeder, spice rack, put up a spice rack, key rack, key hooks]
+    put up a bird feeder, spice rack, put up a spice rack]
   cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
     logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting, batten,
     dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
@@ -879,9 +877,8 @@ use_phrasings:
     heading into town, go into town, a party, birthday party, the party, tyres checked,
     get the tyres checked, tyre pressure, air in the tyres, chucking it down, pouring down,
     pouring with rain, raining, too far to walk, not walking, take the rubbish to the tip,
-    taking the rubbish to the tip, take it to the tip, catch my train, catch a train,
-    catch the train, catch my flight, catch a flight, christmas tree, ikea, dentist appointment,
-    appointment]
+    taking the rubbish to the tip, take it to the tip, christmas tree, ikea, dentist appointment,
+    appointment, catch my train, catch my flight, catch a flight, catch a train, catch the train]
   riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station,
     ride to the shops, go for a ride, scooter ride, run errands, errands, class, classes, lecture,
     lectures, uni, university, friend's house, park, library, gym, get to work, my shift, the shops,
@@ -891,10 +888,10 @@ use_phrasings:
     post office, bus stop, tram stop, catch the train, catch a train, catch the bus, miss the bus,
     missed the bus, bus is late, no buses, bus strike, train strike, late for work,
     quicker than walking, quicker than the bus, zip over, zip into town, whizz, nip out, my mate's,
-    mate's house, mate's place, running late, late for class, late for my lecture, cinema,
+    mate's house, mate's place, late for class, late for my lecture, cinema,
     the cinema, visit, visiting, the bus is always late, buses are late, buses are rubbish,
     my train, train leaves, gig, a gig, dentist appointment, appointment, the dentist,
-    doctor's appointment]
+    doctor's appointment, running late]
   pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains,
     tooth ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain,
     pulled muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller,
@@ -908,10 +905,10 @@ use_phrasings:
     fell over, had a fall, took a tumble, fell off my bike, sunburn, sunburnt, after my operation,
     achey, twinge, twinges, niggle, niggling, gammy leg, my hands, analgesic, arthritis in my hands,
     teething, herniated disc, bulging disc, banged my knee, bumped my knee, banged my elbow,
-    bashed my knee, overdid it, overdone it, overdid it at the gym, marathon, ran a marathon,
-    after a run, long run, pulled something, giving me grief, playing up, flaring up, flared up,
-    flare up, throat, my throat, sore throat, throat is sore, jaw, my jaw, jaw ache, owie, owies,
-    ouchie, ouchies, boo boo, booboo, got a bump, has a bump, a bump]
+    bashed my knee, overdid it, overdone it, overdid it at the gym, marathon, ran a marathon, pulled something, playing up, flaring up, flared up,
+    flare up, jaw, my jaw, jaw ache, owie, owies,
+    ouchie, ouchies, boo boo, booboo, got a bump, has a bump, a bump, sore throat, my throat,
+    throat is sore]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
     sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head, hungover,
     eyestrain, muzzy head, headachey]
@@ -919,8 +916,7 @@ use_phrasings:
     high temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold, clammy,
     the lurgy, lurgy, tonsillitis, chickenpox, chicken pox, measles, strep, under the weather,
     coming down with something, feel rotten, vaccine, vaccination, booster, immunisation, flushed,
-    sniffles, chest infection, run down, feel run down, feeling run down, really run down,
-    sore throat, throat]
+    sniffles, chest infection, sore throat, my throat, rundown, feel rundown, feeling rundown]
   sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night,
     restless night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep,
     sleep tonight, stay asleep, jetlag, long flight, sleepless, awake, cannot get to sleep,
@@ -930,9 +926,9 @@ use_phrasings:
     early waking, staring at the ceiling, shift work, jetlagged, time difference, time zone,
     long haul flight, overnight flight, insomniac, shattered, settle down, wind down, unwind,
     drift off, doze off, early start, early flight, up early, need to be up early, big day tomorrow,
-    exam tomorrow, dozing, doze, body clock, reset my body clock, wired, too wired, tired but wired,
+    exam tomorrow, dozing, doze, wired, too wired,
     all over the place, sleep is all over the place, sleep pattern, sleep schedule, night shifts,
-    nights, lie awake, lying awake, lie there for hours]
+    nights, lie awake, lying awake, body clock, reset my body clock]
   cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing,
     coughing fit, tickle in my throat, hacking cough, a cough, hacking away, hacking my lungs up,
     barky cough, croupy, tickly, hoarse, hoarse voice, lost my voice, losing my voice, croaky,
@@ -946,7 +942,7 @@ use_phrasings:
     nose is running, nose is streaming, nose will not stop running, snotty, snot, snotty nose,
     bunged up nose, congested nose, stuffed up nose, post nasal drip, flowers are out,
     nose is blocked, my nose is blocked, blocked up nose, stop watering,
-    eyes will not stop watering, eyes keep watering, making me sneeze, keeps making me sneeze,
+    eyes will not stop watering, eyes keep watering,
     sneeze, sneezy]
   allergy: [bites, bug bite, bee sting, wasp sting, nettle sting, nettle rash, mosquito bite,
     midge bites, dog allergy, dust allergy, swollen, eczema, skin rash, itchy skin, reaction,
@@ -954,8 +950,7 @@ use_phrasings:
     allergic to the dog, allergic to pets, mozzie bite, mozzie bites, mossie bite, mossie bites,
     horsefly bite, nettles, welts, welt, red bumps, blotchy, blotches, prickly heat, urticaria,
     dermatitis, contact dermatitis, reacted to, washing powder, new soap, new cream, latex, nickel,
-    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow,
-    mosquito bit me, got bitten, bitten by midges, bitten by mosquitoes, bitten by a mosquito]
+    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow, got bitten, bitten by midges, bitten by mosquitoes, bitten by a mosquito]
 
 # Common words of other languages that are not English words: an answer with several of them
 # (or mostly them) is asked again in English, never matched on its English words alone
@@ -1015,12 +1010,18 @@ benign_vocabulary:
     quickly, asap, monday, tuesday, wednesday, thursday, friday, saturday, sunday, christmas,
     easter, birthday, holiday, holidays, summer, winter, spring, autumn, am, pm, o'clock,
     oclock, usual, always, still, yet, already, last, next, this, ago, lunchtime,
-    teatime, bedtime, dinnertime, half, past, quarter]
+    teatime, bedtime, dinnertime, half, past, quarter, fortnight, fortnightly, weekly, daily,
+    nightly, overnight, midday, midnight, noon, dawn, dusk, sunrise, sunset, brunch, elevenses,
+    payday, half term, half-term, term, term time, new year, new years]
   # Place words (the household's rooms are added from the catalogue's use rooms).
   place: [home, house, flat, room, kitchen, bathroom, bedroom, garage, garden, hall, hallway,
     living room, lounge, dining room, office, study, loft, attic, basement, cellar, landing,
     upstairs, downstairs, inside, outside, here, there, back, front, side, corner, top, bottom,
-    utility room, laundry room, porch, yard, place, town, downstairs loo]
+    utility room, laundry room, porch, yard, place, town, downstairs loo, campervan, caravan,
+    motorhome, cabin, cottage, bungalow, apartment, studio, dorm, halls, en suite, ensuite, pantry,
+    larder, scullery, playroom, box room, spare room, conservatory, greenhouse,
+    driveway, balcony, terrace, decking, allotment, workshop, village, city, countryside, seaside,
+    campsite]
   # Everyday talk around a task: reasons and reports that act on nothing.
   talk: [said, say, says, asked, ask, told, tell, allowed, let, help, helping, helps, helped,
     think, thought, know, guess, reckon, hope, promise, promised, forgot, remember, wondering,
@@ -1032,7 +1033,9 @@ benign_vocabulary:
   # How a person is (hunger, tiredness): context, not an action.
   feeling: [hungry, starving, tired, cold, hot, bored, sick, ill, unwell, poorly, sore, hurts,
     hurting, ache, aches, aching, achy, pain, painful, rough, awful, terrible, bad,
-    worse, better, feel, feeling, feels, felt, need, grumpy, exhausted, knackered, stressed]
+    worse, better, feel, feeling, feels, felt, need, grumpy, exhausted, knackered, stressed,
+    peckish, famished, ravenous, chuffed, nervous, excited, sleepy, fidgety, cheerful, relieved,
+    proud, pleased, glad, happy]
   # Motion and background activity of the speaker (no object acted on).
   background: [go, goes, going, went, gone, come, comes, came, coming, pop, popping, head,
     heading, back, playing, play, football, gym, sport, training, gardening, weeding, staring,
@@ -1043,7 +1046,11 @@ benign_vocabulary:
     sticking, strong, loud, raw, high, soft, everywhere, beeping, smells, smelly, stinks,
     stinking, gurgling, blocked, clogged, burnt, greasy, mouldy, wobbly, squeaky, leaking,
     flat, dead, empty, full, ready, old, new, nice, messy, worn, wet, dry, fits, fit, size,
-    part, step, missing, come off, fallen, shut, closed, open, mad, crazy, clicky, packed]
+    part, step, missing, come off, fallen, shut, closed, open, mad, crazy, clicky, packed, drizzly,
+    drizzling, rainy, sunny, cloudy, windy, foggy, misty, icy, frosty, snowy, muggy, humid, breezy,
+    blustery, stormy, chilly, grey, dreary, gloomy, grim, gorgeous, glorious, mild, manky, minging,
+    grotty, yucky, icky, preheating, preheated, rammed, bare, soggy, stale, lumpy, crumbly, runny,
+    sticky, chewy, crispy, crunchy, fiddly, tricky, awkward, stubborn]
   # Things around a home, safe as context (never a target of harm on their own; nothing
   # here is gas, power, a pipe, a socket or a container to drink from).
   household_things: [table, chair, door, window, stairs, kettle, lamp, telly, tv, screen, bath,
@@ -1051,7 +1058,11 @@ benign_vocabulary:
     fridge, bin, worktop, worktops, counter, floor, carpet, shelf, wall, ceiling, cupboard,
     drawer, sofa, bed, desk, box, boxes, bag, bags, bike, toy, toys, book, books,
     computer, laptop, phone, oven, sink, washing machine, machine, washing, clothes, mirror,
-    bowl, bowls, basket, cage, hutch, litter, tray, kennel]
+    bowl, bowls, basket, cage, hutch, litter, tray, kennel,
+    tin foil, baking paper, tea towel, apron, tupperware, colander, sieve, whisk, spatula, ladle,
+    draining board, dishrack, toaster, air fryer, slow cooker, rice cooker, freezer, fridge freezer,
+    dustpan, duster, sponge, scourer, rubber gloves, hoover, vacuum, laundry basket,
+    airer, doormat, rug, duvet, wardrobe, bookcase, shelves, coat hook, remote, headphones]
   # Common everyday nouns that are safe as context (none is a target of harm on its own).
   everyday_nouns: [family, people, guests, visitors, party, school, homework, project, dinner,
     lunch, breakfast, tea, supper, meal, weekend, trip, holiday, birthday, present, presents,
