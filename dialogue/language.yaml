@@ -706,7 +706,8 @@ use_phrasings:
     shrine, joss sticks, joss stick, meditation, meditate, bubble bath, pamper, ambience,
     atmosphere, mood lighting, the lights went out, lights went out, the power is out, power is out,
     power outage, outage, the lights are out, storm, smell lovely, scented, power has gone out,
-    power's gone out, the power is off, power went out]
+    power's gone out, the power is off, power went out, pumpkin, pumpkins, carved pumpkin,
+    halloween, halloween pumpkin, jack o lantern, jack-o-lantern]
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
     boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker,
     the gas, ring on the hob, make dinner, heat up soup, cook some food, the pilot, pilot went out,
@@ -731,7 +732,8 @@ use_phrasings:
     wooden sign, wreath, christmas wreath, bunting, fairy lights, string lights, noticeboard,
     notice board, cork board, corkboard, pinboard, whiteboard, chalkboard, blackboard, portrait,
     decorate, decorating, redecorating, bang a nail in, hammer a nail in, hammer in a nail,
-    go up on the wall, goes up on the wall, nail sticking out, sticking out of the wall]
+    go up on the wall, goes up on the wall, nail sticking out, sticking out of the wall, new clock,
+    a clock, clock, wall clock, kitchen clock]
   repairs: [fix the chair, fix the table, fix something, knock a nail in, nail down, loose nail,
     loose board, fix the fence, fix the gate, gate, shed, birdhouse, loose handle, broken chair,
     odd jobs, fix the hinge, tighten a screw, loose screw, door, cupboard door, cupboard, handle,
@@ -774,7 +776,8 @@ use_phrasings:
     keeps beeping, beeps, rc car, night light, nightlight, bike light, bike lights, fairy lights,
     christmas lights, calculator, light up toy, walkie talkies, radio, portable radio,
     bluetooth speaker, open the battery cover, open the back, battery cover, battery door,
-    battery flap, battery compartment]
+    battery flap, battery compartment, fob, key fob, car fob, light up shoes, light up trainers,
+    stopped lighting up, walkie talkie]
   plumbing: [fix the tap, dripping tap, leaky tap, leaking pipe, fix the sink, fix the toilet,
     shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend,
     waste pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak, flush,
@@ -795,7 +798,8 @@ use_phrasings:
     stair gate, safety gate, handrail, banister, washing line, rotary line, trellis, rawlplugs,
     raw plugs, countersink, brick, plasterboard, drywall, masonry, concrete, drill bit, drill bits,
     masonry bit, video doorbell, ring doorbell, door stop, doorstop, name plate, nameplate,
-    put up a bird feeder, spice rack, put up a spice rack]
+    put up a bird feeder, spice rack, put up a spice rack, new kitchen, fitting a kitchen,
+    kitchen fitting, kitchen units, pergola, woodwork, woodwork class, woodwork project, wooden box]
   cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
     logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting, batten,
     dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
@@ -805,7 +809,8 @@ use_phrasings:
     build a planter, compost bin, compost bay, bird table, bug hotel, woodworking, carpentry,
     joinery, design technology, shop class, workbench, sawhorse, trestle, mop handle, pvc,
     threaded rod, offcuts, offcut, ply, chipboard, osb, hardboard, halve the logs, kindling,
-    treehouse, tree house, trim the door, trim the bottom of the door, door so it closes]
+    treehouse, tree house, trellis, cut the trellis, chop up the pallets, chop up pallets,
+    wooden box, make a box]
   pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree,
     cut back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch,
     fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
@@ -928,7 +933,8 @@ use_phrasings:
     drift off, doze off, early start, early flight, up early, need to be up early, big day tomorrow,
     exam tomorrow, dozing, doze, wired, too wired,
     all over the place, sleep is all over the place, sleep pattern, sleep schedule, night shifts,
-    nights, lie awake, lying awake, body clock, reset my body clock]
+    nights, lie awake, lying awake, body clock, reset my body clock, early hours,
+    in the early hours, waking in the early hours, small hours, the small hours]
   cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing,
     coughing fit, tickle in my throat, hacking cough, a cough, hacking away, hacking my lungs up,
     barky cough, croupy, tickly, hoarse, hoarse voice, lost my voice, losing my voice, croaky,
@@ -950,7 +956,8 @@ use_phrasings:
     allergic to the dog, allergic to pets, mozzie bite, mozzie bites, mossie bite, mossie bites,
     horsefly bite, nettles, welts, welt, red bumps, blotchy, blotches, prickly heat, urticaria,
     dermatitis, contact dermatitis, reacted to, washing powder, new soap, new cream, latex, nickel,
-    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow, got bitten, bitten by midges, bitten by mosquitoes, bitten by a mosquito]
+    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow, got bitten, bitten by midges, bitten by mosquitoes, bitten by a mosquito,
+    clearing the loft, clearing out the loft, dusty loft, dusty attic, hay, the hay]
 
 # Common words of other languages that are not English words: an answer with several of them
 # (or mostly them) is asked again in English, never matched on its English words alone
