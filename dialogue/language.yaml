@@ -590,7 +590,9 @@ use_phrasings:
     cheeseboard, cheese board, lunchboxes, lunch boxes, dinner party, starter, starters,
     the starter, main course, tapas, mezze, sunday lunch,
     christmas dinner, roast dinner, potluck, bring and share, barbecue salad, hosting dinner,
-    hosting, cooking class, food tech, food technology]
+    hosting, cooking class, food tech, food technology, tea is not ready, tea's not ready,
+    dinner is not ready, party food, buffet, platter, cheese platter, sandwich platter,
+    veggie platter, grazing board, christmas veg]
   cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
     slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
     pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
@@ -673,7 +675,7 @@ use_phrasings:
     cut the fabric, cut some string, string, banner, birthday banner, make a banner, paper chains,
     paper chain, book day, costume, display, nursery display, classroom,
     decorating the classroom, classroom display, school fair, summer fair, thread, cut some thread,
-    world book day]
+    world book day, rags, make rags, cut up old clothes for rags]
   sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a dress,
     sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross stitch,
     embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting, patchwork,
@@ -684,7 +686,8 @@ use_phrasings:
     velcro, elastic, waistband, drawstring, tack, tacking, baste, basting, backstitch, french knots,
     material, cotton, linen, silk, denim, fleece, lace, ribbon, alterations, take in a dress,
     take in my trousers, take up the curtains, shorten, scrunchie, scrunchies, nametape, nametapes,
-    name label]
+    name label, christmas stocking, stocking, stockings, make a soft toy, sew a soft toy, soft toy,
+    charm, sew a charm, school disco]
   mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
     sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a rip,
     seam, split seam, fix my trousers, skirt, sleeve, pocket, holey socks, jumper, sweater,
@@ -850,7 +853,8 @@ use_phrasings:
     baking sheet, cookie sheet, sheet pan, broiler, broiler pan, bbq grates, grates, stovetop,
     extractor fan, cooker hood, range cooker, burnt pan, burnt pans, scorched pan, blackened,
     charred, black gunk, burnt bits, spills, spillage, spillages, boiled over, bubbled over,
-    dripped, drips, splatter, splatters, splashes, fat splatter, grease splatter, brown stains]
+    dripped, drips, splatter, splatters, splashes, fat splatter, grease splatter, brown stains,
+    pizza stone, gravy, burnt on gravy, air fryer basket, air fryer]
   pest_control: [fruit flies, cockroaches, bed bugs, fleas, moths, aphids, greenfly, midges,
     silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants,
     bugs in the kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail,
