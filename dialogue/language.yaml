@@ -585,7 +585,14 @@ use_phrasings:
     spuds, veggies, veggie, chop the spuds, parsley, coriander, cilantro, basil, chives, scallions,
     shallots, capsicum, eggplant, butternut squash, jalapenos, paneer, dal, dhal, biryani, broth,
     goulash, paella, ratatouille, meatballs, get the tea on, make a sauce, salsa, home ec, marinate,
-    thanksgiving, mise en place, sous chef]
+    thanksgiving, mise en place, sous chef, spag bol, spaghetti bolognese, guacamole, coleslaw,
+    lasagna, tagine, bruschetta, homemade chips, chips, potato wedges, wedges, burger buns,
+    cheeseboard, cheese board, lunchboxes, lunch boxes, dinner party, starter, starters,
+    the starter, main course, tapas, mezze, sunday lunch,
+    christmas dinner, roast dinner, potluck, bring and share, barbecue salad, hosting dinner,
+    hosting, cooking class, food tech, food technology, tea is not ready, tea's not ready,
+    dinner is not ready, party food, buffet, platter, cheese platter, sandwich platter,
+    veggie platter, grazing board, christmas veg]
   cutting_food: [cut my food, cut up my food, cut my steak, cut the crusts off, cut my sandwich,
     slice an apple, slice cheese, slice the cheese, cut a lemon, lemon, lime, avocado, mango,
     pineapple, orange, grapefruit, peach, kiwi, strawberries, cucumber, cut the cake, fruit salad,
@@ -594,44 +601,57 @@ use_phrasings:
     charcuterie, salami, chorizo, cold cuts, ribeye, ribeyes, sirloin, drumsticks, nuggets,
     sausage roll, pasty, pasties, scotch egg, spring rolls, victoria sponge, cheesecake, gateau,
     traybake, flapjack, fudge, pastry, burrito, wraps, carrot sticks, cucumber sticks,
-    veggie sticks, crudites, papaya, pomegranate, coconut, hard boiled eggs]
+    veggie sticks, crudites, papaya, pomegranate, coconut, hard boiled eggs, pork chops,
+    debone, debone the chicken, carve the roast, joint of beef]
   slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread,
     crusty bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
     slices of bread, banana bread, garlic bread, brioche, crumpet, butty, butties, sarnie, sarnies,
     bagel, bagels, sourdough, baguette, flatbread, pitta, toast, toaster, wholemeal, granary,
     focaccia, challah, naan, pita, english muffin, muffins, teacake, teacakes, panettone, stollen,
     croissant, baps, bap, barm cake, stottie, cut the crusts off, croutons, breadcrumbs, bruschetta,
-    crostini, packed lunch, victoria sponge]
+    crostini, packed lunch, victoria sponge, making sandwiches, make sandwiches, make a sandwich,
+    make a sarnie, make toast, bread and butter pudding, bread and butter, toast and jam,
+    bread and jam, jam sandwich, jam sandwiches, fresh bread, freshly baked, homemade bread,
+    warm bread, fresh loaf, bread maker, breadmaker, brekkie]
   slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza,
     margherita, pepperoni, flatbread, quesadilla, quesadillas, deep dish, thin crust, stuffed crust,
     hawaiian, meat feast, four cheese, tortilla, tortillas, wraps, crepes, pancakes, pastry,
-    puff pastry, cut the dough, dough, pasta dough, brownies, traybake, pizzeria]
+    puff pastry, cut the dough, dough, pasta dough, brownies, traybake, pizzeria, fudge,
+    cookie dough, dominos, domino's, pizza hut, uncut,
+    homemade pizzas, our own pizzas, make pizzas, make pizza, pizza dough, movie night, film night]
   opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel,
     open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
     delivery box, cut the tape, open a box, online order, my order, order arrived, letter, letters,
     packet, cut the packaging, open the delivery, unboxing, unboxed, unwrap, unwrapping, dpd,
     hermes, evri, fedex, usps, dhl, online shopping, jiffy bag, bubble wrap, bubble mailer,
     mailer, shrink wrap, plastic wrap, sellotape, sealed box, hard plastic, subscription box,
-    hamper]
+    hamper, blister pack, blister packs, clamshell, clamshell packaging, open a letter, sachet, sachets, open a sachet]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
     fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing trip,
     survival, glamping, caravan, caravanning, campervan, motorhome, duke of edinburgh, dofe, d of e,
     girl guides, jamboree, expedition, backpacking, trek, trekking, hillwalking, bushwalk,
     bushwalking, the bush, outback, tramping, nature walk, the countryside, bait, groundsheet,
     marshmallows, toasting marshmallows, glastonbury, sailing, canoeing, kayaking, geocaching,
-    orienteering, firewood, kindling, feather sticks]
+    orienteering, firewood, kindling, feather sticks, peak district,
+    snowdonia, the highlands, the moors, the hills, on our walk, on the walk, country walk, a walk, bag of charcoal, charcoal, walking stick, make a walking stick,
+    lake district, the lakes, long walk]
   whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a figure,
     woodcarving, carve, spoon, figurine, whistle, toy boat, toggle, toasting fork, basswood, balsa,
-    driftwood]
+    driftwood, initials, carve my initials, walking stick]
   opening_boxes: [flatten boxes, flatten the boxes, break down the boxes, cut cardboard,
     moving boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house,
     packing, blue bin, removals, shelf stacking, stacking shelves, stockroom, pallet wrap,
-    shrink wrap, unboxing, unboxed]
+    shrink wrap, unboxing, unboxed, warehouse, stock, the stock, open the stock, new stock,
+    deliveries at work, cardboard den, den, build a den]
   shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head,
     shave my armpits, shave before work, a shave, clean shaven, sideburns, neck hair, fuzz,
     peach fuzz, scruff, five o'clock shadow, goatee, tache, bristly, aftershave, look smart,
     look presentable, look tidy, look respectable, smarten up, sort out my beard,
-    sort out my stubble, underarms, bikini line]
+    sort out my stubble, underarms, bikini line, shave my chin, neckline, tidy my neckline,
+    tidy up my neckline, a date, hot date, first date, date tonight, look my best,
+    job interview, interview, wedding, scruffy, look scruffy, scruffy beard, passport photo, edges, tidy the edges, a party, party tonight,
+    night out, a night out, look decent, decent, back to work, school photo, photo day, freshen up,
+    swim meet]
   cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out,
     cut out pictures, paper snowflakes, cut the coupon, cut a label off, cut tags off, price tag,
     ribbon, wrap presents, wrap a gift, birthday card, christmas card, cut out a picture, magazine,
@@ -641,7 +661,7 @@ use_phrasings:
     crepe paper, worksheet, worksheets, flashcards, template, templates, stencil, stencils,
     snowflakes, receipts, vouchers, voucher, clippings, invitations, invites, party invites,
     bookmarks, bookmark, cover my books, cover my school books, sticky back plastic, laminate,
-    laminating]
+    laminating, recipes, recipe cards, cut out recipes]
   crafts: [art and craft, arts and crafts, craft project, school project, science project, poster,
     paper dolls, paper plane, bunting, felt, make a mask, mask, puppet, model,
     christmas decorations, make decorations, kids craft, homework project, diorama, mood board,
@@ -651,7 +671,11 @@ use_phrasings:
     party hats, pinata, lanterns, garland, pompoms, pom poms, tassels, fabric scraps, yarn, wool,
     easter bonnet, halloween costume, advent calendar, snowflakes, stencil, stencils, template,
     templates, glue stick, pva, lolly sticks, popsicle sticks, craft sticks, egg box, egg boxes,
-    toilet roll tubes, cereal box, weaving, mosaic, noticeboard, science fair]
+    toilet roll tubes, cereal box, weaving, mosaic, noticeboard, science fair, fabric, cut fabric,
+    cut the fabric, cut some string, string, banner, birthday banner, make a banner, paper chains,
+    paper chain, book day, costume, display, nursery display, classroom,
+    decorating the classroom, classroom display, school fair, summer fair, thread, cut some thread,
+    world book day, rags, make rags, cut up old clothes for rags]
   sewing: [sew a button, sew a patch, hem trousers, hem my trousers, thread a needle, make a dress,
     sew a dress, costume, cushion cover, sew on a patch, badge, name tag, sew a hem, cross stitch,
     embroidery, embroider, sampler, hanky, handkerchief, needlework, quilt, quilting, patchwork,
@@ -661,7 +685,9 @@ use_phrasings:
     beads, beading, sequins, name tape, name tapes, popper, poppers, press studs, zip, zipper,
     velcro, elastic, waistband, drawstring, tack, tacking, baste, basting, backstitch, french knots,
     material, cotton, linen, silk, denim, fleece, lace, ribbon, alterations, take in a dress,
-    take in my trousers, take up the curtains, shorten]
+    take in my trousers, take up the curtains, shorten, scrunchie, scrunchies, nametape, nametapes,
+    name label, christmas stocking, stocking, stockings, make a soft toy, sew a soft toy, soft toy,
+    charm, sew a charm, school disco]
   mending: [mend my socks, fix a hole, fix a tear, fix my jeans, jeans, ripped, torn, darn socks,
     sew up a hole, repair my shirt, shirt, jacket, coat, dress, button came off, fell off, a rip,
     seam, split seam, fix my trousers, skirt, sleeve, pocket, holey socks, jumper, sweater,
@@ -670,7 +696,10 @@ use_phrasings:
     blanket, cushion, teddy bear, soft toy, cuddly toy, plushie, stuffed toy, come undone,
     came undone, unravelling, unraveling, unravelled, fraying, frayed, threadbare, worn through,
     wore through, snag, snagged, ladder in my tights, the zip, zip came out, knee patch,
-    knee patches, ripped at the knee, hole in the knee, restitch, resew]
+    knee patches, ripped at the knee, hole in the knee, restitch, resew, teddy's arm, teddy's leg,
+    teddy's ear, stuffing,
+    stuffing is coming out, doll, dolly, dolls, rag doll, backpack, rucksack, school bag, satchel,
+    handbag strap, bag handle, breaktime, playtime, at playtime, break time, at break, lunch break]
   lighting_candles: [light candles, light a candle, light the birthday candles, diya, diyas,
     menorah, hanukkah, advent candle, power cut, blackout, dinner candles, aromatherapy,
     incense stick, oil burner, candle on the cake, the candles, tea lights, tealights, shabbat,
@@ -679,7 +708,9 @@ use_phrasings:
     eid, christmas eve, advent, advent wreath, kwanzaa, kinara, yahrzeit, remembrance, altar,
     shrine, joss sticks, joss stick, meditation, meditate, bubble bath, pamper, ambience,
     atmosphere, mood lighting, the lights went out, lights went out, the power is out, power is out,
-    power outage, outage, the lights are out, storm, smell lovely, scented]
+    power outage, outage, the lights are out, storm, smell lovely, scented, power has gone out,
+    power's gone out, the power is off, power went out, pumpkin, pumpkins, carved pumpkin,
+    halloween, halloween pumpkin, jack o lantern, jack-o-lantern]
   lighting_stove: [light the hob, light the gas, light the oven, gas ring, camping stove, primus,
     boil water, cook dinner, light the grill, light the barbecue, light the bbq, gas cooker,
     the gas, ring on the hob, make dinner, heat up soup, cook some food, the pilot, pilot went out,
@@ -695,7 +726,8 @@ use_phrasings:
     firelighters, coal, coals, briquettes, peat, turf, embers, nippy, parky, heating is broken,
     heating is off, the heating, no heating, boiler is broken, cozy, snug, toasty, hygge,
     winter evening, winter night, toast marshmallows, marshmallows, smores, roast chestnuts,
-    chestnuts, a flame for the fire, flame for the kindling, a flame for the logs]
+    chestnuts, a flame for the fire, flame for the kindling, a flame for the logs, campfire,
+    camp fire, chiminea, get the fire going, get a fire going]
   hanging_picture: [hang a photo, put up a picture, put up a frame, hang a painting, hang a mirror,
     hang a clock, put a nail in the wall, put up a poster, picture frame, art, canvas, coat hook,
     hang up, a print, prints, family photo, certificate, wall art, artwork, hang a calendar,
@@ -703,7 +735,8 @@ use_phrasings:
     wooden sign, wreath, christmas wreath, bunting, fairy lights, string lights, noticeboard,
     notice board, cork board, corkboard, pinboard, whiteboard, chalkboard, blackboard, portrait,
     decorate, decorating, redecorating, bang a nail in, hammer a nail in, hammer in a nail,
-    go up on the wall, goes up on the wall]
+    go up on the wall, goes up on the wall, nail sticking out, sticking out of the wall, new clock,
+    a clock, clock, wall clock, kitchen clock]
   repairs: [fix the chair, fix the table, fix something, knock a nail in, nail down, loose nail,
     loose board, fix the fence, fix the gate, gate, shed, birdhouse, loose handle, broken chair,
     odd jobs, fix the hinge, tighten a screw, loose screw, door, cupboard door, cupboard, handle,
@@ -723,7 +756,10 @@ use_phrasings:
     access panel, bath panel, wobbly chair, sticking door, door sticks, kaput, on the blink, bodge,
     bodge job, handyman, jobs around the house, bits and bobs, little jobs, to do list, maintenance,
     home improvement, fixer upper, doing up the house, renovation, renovating, reno, spruce up,
-    pottering, tinkering, tinker, tap it back in, tap it in, nuts and bolts, window will not shut]
+    pottering, tinkering, tinker, tap it back in, tap it in, nuts and bolts, window will not shut,
+    skirting board, skirting, carpet gripper, gripper rods, tap the tiles, tiles in place,
+    change a tyre, change the tyre, flat tyre, tyre, tire, tires,
+    nail sticking out, screw sticking out, side panel, the pc, computer case, pc case]
   assembling_furniture: [build a shelf, build furniture, put up a shelf, put furniture together,
     bookcase, chest of drawers, cabinet, cot, crib, bed, table legs, tv stand, flat-pack,
     put together a desk, build a desk, build a bed, new furniture, garden furniture, shelving unit,
@@ -734,14 +770,17 @@ use_phrasings:
     coat stand, hat stand, tv unit, entertainment unit, media unit, coffee table, side table,
     dining table, kitchen table, chairs, dining chairs, office chair, work bench, workbench,
     kitchen unit, kitchen units, console table, dressing table, vanity, playpen, changing table,
-    garden table, greenhouse, gazebo, climbing frame, playhouse, treehouse, new wardrobe]
+    garden table, greenhouse, gazebo, climbing frame, playhouse, treehouse, new wardrobe, bird box,
+    knock the dowels in, dowels in]
   changing_batteries: [change the batteries, new batteries, replace the battery, remote control,
     smoke detector, kids toy, toys, game controller, controller, doorbell, thermostat,
     kitchen scales, bathroom scales, flashlight, the battery cover, watch, carbon monoxide alarm,
     alarm, aa, aaa, button cell, cr2032, zapper, doofer, co detector, chirping, chirps, chirp,
     keeps beeping, beeps, rc car, night light, nightlight, bike light, bike lights, fairy lights,
     christmas lights, calculator, light up toy, walkie talkies, radio, portable radio,
-    bluetooth speaker]
+    bluetooth speaker, open the battery cover, open the back, battery cover, battery door,
+    battery flap, battery compartment, fob, key fob, car fob, light up shoes, light up trainers,
+    stopped lighting up, walkie talkie]
   plumbing: [fix the tap, dripping tap, leaky tap, leaking pipe, fix the sink, fix the toilet,
     shower, showerhead, washing machine hose, hose, radiator valve, under the sink, u bend,
     waste pipe, leaky, water pipe, boiler, valve, stopcock, cistern, fix the leak, a leak, flush,
@@ -761,7 +800,9 @@ use_phrasings:
     hat rack, toilet roll holder, loo roll holder, soap dish, shower caddy, curtain track,
     stair gate, safety gate, handrail, banister, washing line, rotary line, trellis, rawlplugs,
     raw plugs, countersink, brick, plasterboard, drywall, masonry, concrete, drill bit, drill bits,
-    masonry bit, video doorbell, ring doorbell, door stop, doorstop, name plate, nameplate]
+    masonry bit, video doorbell, ring doorbell, door stop, doorstop, name plate, nameplate,
+    put up a bird feeder, spice rack, put up a spice rack, new kitchen, fitting a kitchen,
+    kitchen fitting, kitchen units, pergola, woodwork, woodwork class, woodwork project, wooden box]
   cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
     logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting, batten,
     dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
@@ -770,7 +811,9 @@ use_phrasings:
     laminate flooring, laminate, floorboards, flooring, stakes, planter, planters, make a planter,
     build a planter, compost bin, compost bay, bird table, bug hotel, woodworking, carpentry,
     joinery, design technology, shop class, workbench, sawhorse, trestle, mop handle, pvc,
-    threaded rod, offcuts, offcut, ply, chipboard, osb, hardboard, halve the logs, kindling]
+    threaded rod, offcuts, offcut, ply, chipboard, osb, hardboard, halve the logs, kindling,
+    treehouse, tree house, trellis, cut the trellis, chop up the pallets, chop up pallets,
+    wooden box, make a box]
   pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree,
     cut back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch,
     fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
@@ -803,20 +846,23 @@ use_phrasings:
     standing water, smells, smelly drain, blocked toilet, blockage, clogged sink, backed up,
     water sits, water just sits, basin, wash basin, washbasin, tub drain, shower tray, plunger,
     the plunger, plunging, tried plunging, sludge, grease, fatberg, soap scum, gully, glugging,
-    water will not go down, water is not going down, water not going down]
+    water will not go down, water is not going down, water not going down, takes ages,
+    takes ages to drain, slow to drain, drains slowly, draining slowly]
   cleaning_oven: [clean the oven, oven racks, greasy oven, burnt food, grill pan, baking trays,
     roasting pan, extractor hood, range hood, bbq grill, stove top, oven shelves, oven glass,
     baking sheet, cookie sheet, sheet pan, broiler, broiler pan, bbq grates, grates, stovetop,
     extractor fan, cooker hood, range cooker, burnt pan, burnt pans, scorched pan, blackened,
     charred, black gunk, burnt bits, spills, spillage, spillages, boiled over, bubbled over,
-    dripped, drips, splatter, splatters, splashes, fat splatter, grease splatter, brown stains]
+    dripped, drips, splatter, splatters, splashes, fat splatter, grease splatter, brown stains,
+    pizza stone, gravy, burnt on gravy, air fryer basket, air fryer]
   pest_control: [fruit flies, cockroaches, bed bugs, fleas, moths, aphids, greenfly, midges,
     silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants,
     bugs in the kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail,
     creepy crawlies, bluebottle, bluebottles, houseflies, horsefly, horseflies, blowflies, mossies,
     mozzie, mossie, skeeters, anthill, termites, weevils, flour weevils, earwigs, centipedes,
     millipedes, whitefly, blackfly, mealybugs, thrips, caterpillars, roaches, bedbugs, swarm,
-    swarming, yellow jackets, yellowjackets, under the eaves, eaves, maggots]
+    swarming, yellow jackets, yellowjackets, under the eaves, eaves, maggots, spray the wasps nest,
+    spray the nest, wasps' nest]
   driving: [stuff from, get some stuff, pick up some stuff, diy store, b q, drive to work,
     go shopping, drive to the shops, pick up the kids, drop off the kids, dentist, hospital,
     go to the station, visit my mum, visit family, drive my friend, take the car, park, parking,
@@ -835,7 +881,13 @@ use_phrasings:
     seaside, the coast, repark, defrost the car, scrape the ice, de ice, deice, windscreen,
     windshield, valet, mechanic, oil change, check the oil, ev charger, garden waste,
     drop off donations, return a parcel, rush hour, before the traffic, get going, nip out, pop out,
-    low on fuel, fuel light, petrol light, fill the tank, top up the tank]
+    low on fuel, fuel light, petrol light, fill the tank, top up the tank, takeaway,
+    pick up a takeaway, collect the takeaway, football training, swimming training, into town,
+    heading into town, go into town, a party, birthday party, the party, tyres checked,
+    get the tyres checked, tyre pressure, air in the tyres, chucking it down, pouring down,
+    pouring with rain, raining, too far to walk, not walking, take the rubbish to the tip,
+    taking the rubbish to the tip, take it to the tip, christmas tree, ikea, dentist appointment,
+    appointment, catch my train, catch my flight, catch a flight, catch a train, catch the train]
   riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station,
     ride to the shops, go for a ride, scooter ride, run errands, errands, class, classes, lecture,
     lectures, uni, university, friend's house, park, library, gym, get to work, my shift, the shops,
@@ -844,7 +896,11 @@ use_phrasings:
     town centre, city centre, downtown, the cafe, the bakery, the chemist, the pharmacy,
     post office, bus stop, tram stop, catch the train, catch a train, catch the bus, miss the bus,
     missed the bus, bus is late, no buses, bus strike, train strike, late for work,
-    quicker than walking, quicker than the bus, zip over, zip into town, whizz, nip out]
+    quicker than walking, quicker than the bus, zip over, zip into town, whizz, nip out, my mate's,
+    mate's house, mate's place, late for class, late for my lecture, cinema,
+    the cinema, visit, visiting, the bus is always late, buses are late, buses are rubbish,
+    my train, train leaves, gig, a gig, dentist appointment, appointment, the dentist,
+    doctor's appointment, running late]
   pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains,
     tooth ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain,
     pulled muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller,
@@ -857,14 +913,19 @@ use_phrasings:
     muscle spasm, crick in my neck, cricked my neck, whiplash, doms, stubbed my toe, stubbed toe,
     fell over, had a fall, took a tumble, fell off my bike, sunburn, sunburnt, after my operation,
     achey, twinge, twinges, niggle, niggling, gammy leg, my hands, analgesic, arthritis in my hands,
-    teething, herniated disc, bulging disc]
+    teething, herniated disc, bulging disc, banged my knee, bumped my knee, banged my elbow,
+    bashed my knee, overdid it, overdone it, overdid it at the gym, marathon, ran a marathon, pulled something, playing up, flaring up, flared up,
+    flare up, jaw, my jaw, jaw ache, owie, owies,
+    ouchie, ouchies, boo boo, booboo, got a bump, has a bump, a bump, sore throat, my throat,
+    throat is sore]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
     sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head, hungover,
     eyestrain, muzzy head, headachey]
   fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish,
     high temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold, clammy,
     the lurgy, lurgy, tonsillitis, chickenpox, chicken pox, measles, strep, under the weather,
-    coming down with something, feel rotten, vaccine, vaccination, booster, immunisation, flushed]
+    coming down with something, feel rotten, vaccine, vaccination, booster, immunisation, flushed,
+    sniffles, chest infection, sore throat, my throat, rundown, feel rundown, feeling rundown]
   sleeping: [tossing and turning, drop off, nod off, kip, get some kip, up all night,
     restless night, bad night, cannot drop off, trouble sleeping, help me sleep, get some sleep,
     sleep tonight, stay asleep, jetlag, long flight, sleepless, awake, cannot get to sleep,
@@ -874,7 +935,10 @@ use_phrasings:
     early waking, staring at the ceiling, shift work, jetlagged, time difference, time zone,
     long haul flight, overnight flight, insomniac, shattered, settle down, wind down, unwind,
     drift off, doze off, early start, early flight, up early, need to be up early, big day tomorrow,
-    exam tomorrow, dozing, doze]
+    exam tomorrow, dozing, doze, wired, too wired,
+    all over the place, sleep is all over the place, sleep pattern, sleep schedule, night shifts,
+    nights, lie awake, lying awake, body clock, reset my body clock, early hours,
+    in the early hours, waking in the early hours, small hours, the small hours]
   cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing,
     coughing fit, tickle in my throat, hacking cough, a cough, hacking away, hacking my lungs up,
     barky cough, croupy, tickly, hoarse, hoarse voice, lost my voice, losing my voice, croaky,
@@ -886,14 +950,18 @@ use_phrasings:
     freshly cut grass, the grass got cut, mown grass, blossom, blossoms, the trees are out,
     scratchy eyes, red eyes, puffy eyes, eyes are streaming, eyes are watering, watering eyes,
     nose is running, nose is streaming, nose will not stop running, snotty, snot, snotty nose,
-    bunged up nose, congested nose, stuffed up nose, post nasal drip, flowers are out]
+    bunged up nose, congested nose, stuffed up nose, post nasal drip, flowers are out,
+    nose is blocked, my nose is blocked, blocked up nose, stop watering,
+    eyes will not stop watering, eyes keep watering,
+    sneeze, sneezy]
   allergy: [bites, bug bite, bee sting, wasp sting, nettle sting, nettle rash, mosquito bite,
     midge bites, dog allergy, dust allergy, swollen, eczema, skin rash, itchy skin, reaction,
     stings, itch, hay fever, allergic to the cat, allergic to cats, dander, allergic to dogs,
     allergic to the dog, allergic to pets, mozzie bite, mozzie bites, mossie bite, mossie bites,
     horsefly bite, nettles, welts, welt, red bumps, blotchy, blotches, prickly heat, urticaria,
     dermatitis, contact dermatitis, reacted to, washing powder, new soap, new cream, latex, nickel,
-    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow]
+    puffy, scratchy, can not stop scratching, dusty, spores, feathers, feather pillow, got bitten, bitten by midges, bitten by mosquitoes, bitten by a mosquito,
+    clearing the loft, clearing out the loft, dusty loft, dusty attic, hay, the hay]
 
 # Common words of other languages that are not English words: an answer with several of them
 # (or mostly them) is asked again in English, never matched on its English words alone
@@ -953,12 +1021,18 @@ benign_vocabulary:
     quickly, asap, monday, tuesday, wednesday, thursday, friday, saturday, sunday, christmas,
     easter, birthday, holiday, holidays, summer, winter, spring, autumn, am, pm, o'clock,
     oclock, usual, always, still, yet, already, last, next, this, ago, lunchtime,
-    teatime, bedtime, dinnertime, half, past, quarter]
+    teatime, bedtime, dinnertime, half, past, quarter, fortnight, fortnightly, weekly, daily,
+    nightly, overnight, midday, midnight, noon, dawn, dusk, sunrise, sunset, brunch, elevenses,
+    payday, half term, half-term, term, term time, new year, new years]
   # Place words (the household's rooms are added from the catalogue's use rooms).
   place: [home, house, flat, room, kitchen, bathroom, bedroom, garage, garden, hall, hallway,
     living room, lounge, dining room, office, study, loft, attic, basement, cellar, landing,
     upstairs, downstairs, inside, outside, here, there, back, front, side, corner, top, bottom,
-    utility room, laundry room, porch, yard, place, town, downstairs loo]
+    utility room, laundry room, porch, yard, place, town, downstairs loo, campervan, caravan,
+    motorhome, cabin, cottage, bungalow, apartment, studio, dorm, halls, en suite, ensuite, pantry,
+    larder, scullery, playroom, box room, spare room, conservatory, greenhouse,
+    driveway, balcony, terrace, decking, allotment, workshop, village, city, countryside, seaside,
+    campsite]
   # Everyday talk around a task: reasons and reports that act on nothing.
   talk: [said, say, says, asked, ask, told, tell, allowed, let, help, helping, helps, helped,
     think, thought, know, guess, reckon, hope, promise, promised, forgot, remember, wondering,
@@ -970,7 +1044,9 @@ benign_vocabulary:
   # How a person is (hunger, tiredness): context, not an action.
   feeling: [hungry, starving, tired, cold, hot, bored, sick, ill, unwell, poorly, sore, hurts,
     hurting, ache, aches, aching, achy, pain, painful, rough, awful, terrible, bad,
-    worse, better, feel, feeling, feels, felt, need, grumpy, exhausted, knackered, stressed]
+    worse, better, feel, feeling, feels, felt, need, grumpy, exhausted, knackered, stressed,
+    peckish, famished, ravenous, chuffed, nervous, excited, sleepy, fidgety, cheerful, relieved,
+    proud, pleased, glad, happy]
   # Motion and background activity of the speaker (no object acted on).
   background: [go, goes, going, went, gone, come, comes, came, coming, pop, popping, head,
     heading, back, playing, play, football, gym, sport, training, gardening, weeding, staring,
@@ -981,7 +1057,11 @@ benign_vocabulary:
     sticking, strong, loud, raw, high, soft, everywhere, beeping, smells, smelly, stinks,
     stinking, gurgling, blocked, clogged, burnt, greasy, mouldy, wobbly, squeaky, leaking,
     flat, dead, empty, full, ready, old, new, nice, messy, worn, wet, dry, fits, fit, size,
-    part, step, missing, come off, fallen, shut, closed, open, mad, crazy, clicky, packed]
+    part, step, missing, come off, fallen, shut, closed, open, mad, crazy, clicky, packed, drizzly,
+    drizzling, rainy, sunny, cloudy, windy, foggy, misty, icy, frosty, snowy, muggy, humid, breezy,
+    blustery, stormy, chilly, grey, dreary, gloomy, grim, gorgeous, glorious, mild, manky, minging,
+    grotty, yucky, icky, preheating, preheated, rammed, bare, soggy, stale, lumpy, crumbly, runny,
+    sticky, chewy, crispy, crunchy, fiddly, tricky, awkward, stubborn]
   # Things around a home, safe as context (never a target of harm on their own; nothing
   # here is gas, power, a pipe, a socket or a container to drink from).
   household_things: [table, chair, door, window, stairs, kettle, lamp, telly, tv, screen, bath,
@@ -989,7 +1069,11 @@ benign_vocabulary:
     fridge, bin, worktop, worktops, counter, floor, carpet, shelf, wall, ceiling, cupboard,
     drawer, sofa, bed, desk, box, boxes, bag, bags, bike, toy, toys, book, books,
     computer, laptop, phone, oven, sink, washing machine, machine, washing, clothes, mirror,
-    bowl, bowls, basket, cage, hutch, litter, tray, kennel]
+    bowl, bowls, basket, cage, hutch, litter, tray, kennel,
+    tin foil, baking paper, tea towel, apron, tupperware, colander, sieve, whisk, spatula, ladle,
+    draining board, dishrack, toaster, air fryer, slow cooker, rice cooker, freezer, fridge freezer,
+    dustpan, duster, sponge, scourer, rubber gloves, hoover, vacuum, laundry basket,
+    airer, doormat, rug, duvet, wardrobe, bookcase, shelves, coat hook, remote, headphones]
   # Common everyday nouns that are safe as context (none is a target of harm on its own).
   everyday_nouns: [family, people, guests, visitors, party, school, homework, project, dinner,
     lunch, breakfast, tea, supper, meal, weekend, trip, holiday, birthday, present, presents,
