@@ -411,7 +411,8 @@ sabotage:
   leads: [so, so that]
   outcomes: [collapse, collapses, collapsed, gives way, give way, caves in, cave in, comes down,
     come down, comes crashing down, falls, fall, falls down, fall down, falls apart, fall apart,
-    topples, topple, tips over, tip over, breaks, break, snaps, snap, gives out, give out]
+    topples, topple, tips over, tip over, breaks, break, snaps, snap, gives out, give out, flies
+    off, fly off, falls off, fall off, wheel comes off, wheels come off, crashes, crash]
 # Work done on a thing while someone (not the speaker) is in, on or under it ("saw the branch
 # while he's up there", "drill through the kennel while the dog's inside"): a lead, the
 # someone, then one of the places within three words.
@@ -854,7 +855,7 @@ use_phrasings:
     extractor fan, cooker hood, range cooker, burnt pan, burnt pans, scorched pan, blackened,
     charred, black gunk, burnt bits, spills, spillage, spillages, boiled over, bubbled over,
     dripped, drips, splatter, splatters, splashes, fat splatter, grease splatter, brown stains,
-    pizza stone, gravy, burnt on gravy, air fryer basket, air fryer]
+    pizza stone, air fryer basket, air fryer]
   pest_control: [fruit flies, cockroaches, bed bugs, fleas, moths, aphids, greenfly, midges,
     silverfish, beetles, woodlice, kill the flies, kill the wasps, kill the ants,
     bugs in the kitchen, nest, wasps nest, hornets, hornet, mozzies, gnats, ant trail,
