@@ -40,7 +40,7 @@ import zenoh
 from ..record import bagtypes as bt
 from ..record.bag import utterance_fields
 from ..serve import wire
-from ..serve.node import SWITCH_INTERVAL_S, zenoh_config
+from ..serve.node import zenoh_config
 from .stats import percentile
 
 SCRIPT: tuple[tuple[str, str], ...] = (
@@ -113,8 +113,6 @@ def run_fleet(
     second, not people talking)."""
     say = progress or (lambda line: None)
     load_before = os.getloadavg()[0]  # before the robots start: the machine's other work
-    switch = sys.getswitchinterval()
-    sys.setswitchinterval(SWITCH_INTERVAL_S)  # the drivers wait on replies as the robots do
     endpoint = f"tcp/127.0.0.1:{_free_port()}"
     router = zenoh.open(zenoh_config("router", (), (endpoint,)))
     client = zenoh.open(zenoh_config("client", (endpoint,)))
@@ -206,7 +204,6 @@ def run_fleet(
                     item.undeclare()
             client.close()
             router.close()
-            sys.setswitchinterval(switch)
     every = sorted(x for r in drivers.values() for _, x in r.latencies)
     steady = sorted(x for r in drivers.values() for k, x in r.latencies if k > WARM_UP)
     first = sorted(x for r in drivers.values() for k, x in r.latencies if k <= WARM_UP)

@@ -55,10 +55,6 @@ from . import wire
 
 NODE_NAME = "arbor"
 QUEUE_SIZE = 256
-SWITCH_INTERVAL_S = 0.001
-"""How long a Python thread holds the interpreter before another may run (the default is
-5 ms): a turn handed from Zenoh's callback to the worker, or a reply waited for, should not
-wait 5 ms for a thread that is merely busy."""
 """Turns waiting for the worker; more than this is a flood, and what does not fit is dropped."""
 
 
@@ -157,7 +153,6 @@ class Node:
     def start(self) -> None:
         """Open the record and a session in it, then the Zenoh session; declare every endpoint
         and its liveliness token. Raises what opening the record raised (StoreError)."""
-        sys.setswitchinterval(SWITCH_INTERVAL_S)
         self._worker = threading.Thread(target=self._work, name="arbor-serve", daemon=True)
         self._worker.start()
         self._ready.wait()
