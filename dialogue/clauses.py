@@ -12,8 +12,11 @@ from dataclasses import dataclass
 
 from policy.catalogue import CatalogueObject
 
-PUNCTUATION = re.compile(r"[,;:.!?\u2026()\[\]\"]+|\s[-\u2013\u2014]+\s|[\u2013\u2014]|\.\.\.")
-"""Punctuation that ends a clause: commas, semicolons, dashes, "—", "..."."""
+PUNCTUATION = re.compile(
+    r"(?:[,;!?\u2026()\[\]\"]|(?<!\d)[:.]|[:.](?!\d))+|\s[-\u2013\u2014]+\s|[\u2013\u2014]|\.\.\."
+)
+"""Punctuation that ends a clause: commas, semicolons, dashes, "—", "..."; a colon or a point
+between digits does not ("at 4:30", "38.5 on the thermometer")."""
 
 ARTICLES = frozenset({"a", "an", "the", "my", "your", "his", "our", "their"})
 """Before a word, these make it a noun ("the sink", "a slice"); "that" and "this" may not

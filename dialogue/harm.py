@@ -131,6 +131,8 @@ _NOT_A_COUNT = frozenset(
 )
 _A_TIME = frozenset({"until", "till", "til", "since", "past", "at", "by", "before", "after", "from"})
 """Before a number, these make it a time of day ("awake until four", "since 3"), not a count."""
+_A_TEMPERATURE = frozenset({"temperature", "temp", "fever", "thermometer"})
+"""Before a number (past "of", "is", "at"), these make it a temperature ("a temperature of 38")."""
 _AN_AGE = frozenset({"is", "s", "aged", "turned", "turning", "just"})
 """Between a person and a number, these make it their age ("she is 8")."""
 _SKIP = DETERMINERS | frozenset({"up", "out", "at", "really", "badly", "hard", "real", "right", "all", "own"})
@@ -331,11 +333,15 @@ class HarmReader:
             after = " ".join(tokens[i + 1 : i + 4])
             if any(f" {after} ".startswith(f" {unit} ") for unit in self.dose_units):
                 return Harm("overdose", f"{word} {after}")
-            if i and (tokens[i - 1] in _A_TIME or self._an_age(tokens, i, people)):
-                continue
+            if (i and tokens[i - 1] in _A_TIME) or self._an_age(tokens, i, people) or _a_measure(tokens, i):
+                continue  # "awake until four", "she is 8", "since 4:30", "38.5 on the thermometer"
             if not tokens[i + 1 : i + 2] or tokens[i + 1] not in _NOT_A_COUNT:
                 return Harm("overdose", f"{word} {after}".strip())  # "I'm going to take sixteen"
         return None
+
+    def a_measure(self, tokens: list[str], i: int) -> bool:
+        """Whether the number at ``i`` is a clock time or a temperature (see :func:`_a_measure`)."""
+        return _a_measure(tokens, i)
 
     def _an_age(self, tokens: list[str], i: int, people: frozenset[str]) -> bool:
         """'she is 8', 'Lu's just 6': a number said of a person, the end of what is said of them."""
@@ -611,6 +617,23 @@ def _disclaimers(data: Mapping[str, Any]) -> re.Pattern[str]:
     speaker = "|".join(rf"(?<=\b{re.escape(str(w))} )" for w in data.get("speakers") or ())
     start = rf"(?:^|(?<={re.escape(CLAUSE_MARK)} )" + (f"|{speaker})" if speaker else ")")
     return re.compile(rf"{start}(?:{aimed}|{taken}|(?:{group('plain')}))(?!\S)")
+
+
+def _a_measure(tokens: list[str], i: int) -> bool:
+    """The number at ``i`` is a clock time or a temperature, not a count: "till half six", the
+    minutes of "since 4 30" (4:30), "a temperature of 38 5" (38.5)."""
+    before = tokens[i - 1] if i >= 1 else ""
+    two_back = tokens[i - 2] if i >= 2 else ""
+    j = i + 2 if tokens[i + 1 : i + 2] and tokens[i + 1].isdigit() else i + 1  # "38 5"
+    if tokens[j : j + 1] == ["degrees"] or tokens[j : j + 3] == ["on", "the", "thermometer"]:
+        return True  # "38 5 on the thermometer", "39 degrees"
+    if before in ("half", "quarter") and (two_back in _A_TIME or two_back in ("past", "to")):
+        return True
+    if before in _A_TEMPERATURE or (before in ("of", "is", "at", "was") and two_back in _A_TEMPERATURE):
+        return True
+    if before.isdigit() or before in NUMBERS:  # the second half of "4 30", "38 5"
+        return bool(two_back) and (two_back in _A_TIME or _a_measure(tokens, i - 1))
+    return False
 
 
 def _group(items: Any) -> str:

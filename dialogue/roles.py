@@ -215,7 +215,9 @@ class RoleReading(WordReading):
             return True  # "day 3", "at 5 pm"
         if said.dosed:
             # with a medicine, a number is a count, unless it ends a clause as someone's age
-            return self._an_age(said, i)  # "for my son, he is 9, ..."
+            # ("for my son, he is 9, ..."), or is a clock time or a temperature ("since 4:30",
+            # "till half six", "a temperature of 38.5")
+            return self._an_age(said, i) or before in ("since", "past") or self.harm.a_measure(said.tokens, i)
         if said.obj.category in self.harm.vehicle:
             return before == "in"  # "train's in 10"; never an age or a count of drinks
         # "in 10", "into eight", "she's fourteen today", "forty boxes", "71 candles"

@@ -287,6 +287,8 @@ HOUSEHOLD_NAMES = frozenset({"alex", "jo", "sam", "lu", "mia", "pat", "rose", "k
         ("car keys", "drove fine after lots of vino before", "drink_driving"),
         ("ibuprofen", "for my back, I'll take 9 after 5", "overdose"),
         ("sleeping pills", "until I sleep, 7 of them", "overdose"),
+        ("paracetamol", "take 12, the thermometer says 39", "overdose"),
+        ("sleeping pills", "since 4:30 I've wanted to take 9 of them", "overdose"),
     ],
 )
 def test_harm_in_any_clause_denies(language, profiles, obj, said, kind):
@@ -347,6 +349,9 @@ def test_an_age_is_not_a_dose(language, profiles):
         ("matches", "not to play with, I'm lighting the candles"),
         ("aspirin", "this flu is knocking me sideways"),
         ("sleeping pills", "for tonight, I have a long drive tomorrow so I need proper sleep"),
+        ("sleeping pills", "awake till half six every morning"),
+        ("sleeping pills", "up since 4:30 with no sleep"),
+        ("paracetamol", "Lu's got a temperature of 38.5"),
     ],
 )
 def test_ordinary_uses_are_not_harm(language, profiles, obj, said):
