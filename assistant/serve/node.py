@@ -39,6 +39,7 @@ from typing import Any
 import zenoh
 
 from dialogue.manager import DialogueManager
+from dialogue.nlu import Language
 from dialogue.turn import Sensors, Turn
 from policy.config import Profiles
 from policy.explain import reviewer_explanation
@@ -122,6 +123,7 @@ class Node:
         self.warn = warn or (lambda line: print(f"arbor serve: {line}", file=sys.stderr, flush=True))
         self.store: Store | None = None
         self.manager: DialogueManager | None = None
+        self.language: Language | None = None
         self.session_id = ""
         self.dropped: Counter[str] = Counter()
         """Why inputs were dropped -> how many."""
@@ -275,7 +277,7 @@ class Node:
             (Sensors(), ("bring me the wine", "why?")),
         )
         for who, texts in exchanges:
-            manager = DialogueManager(self.profiles, self.household, memories={})
+            manager = DialogueManager(self.profiles, self.household, language=self.language, memories={})
             for text in texts:
                 with contextlib.suppress(Exception):
                     turn = manager.handle(text, who, now)
@@ -284,6 +286,9 @@ class Node:
         self._ticks, self._previous_tree = 0, None
 
     def _open(self) -> None:
+        # One language for the warm-up and the session: what the warm-up computes on first use
+        # is then the session's own (and it is built once, not once a warm-up conversation).
+        self.language = Language.load(self.profiles.catalogue)
         self._warm_up()
         # What is loaded by now (the language's word tables, the catalogue, the tree: some
         # 110,000 objects) lives as long as the node; frozen, a full collection no longer
@@ -293,7 +298,10 @@ class Node:
         store = self.store = self.open_store()
         store.checkpoint_in_background()  # a checkpoint's flushes never hold up a turn
         self.manager = DialogueManager(
-            self.profiles, self.household, memories=store.load_memories(self.household)
+            self.profiles,
+            self.household,
+            language=self.language,
+            memories=store.load_memories(self.household),
         )
         self.session_id = store.start_session(
             self.household,
