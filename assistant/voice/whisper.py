@@ -504,6 +504,22 @@ def _spoken(text: str, voice: str, speed: int = 160) -> np.ndarray:
     return wav_bytes_to_audio(synthesise(text, voice=voice, speed=speed)).samples.astype("float32") / 32768.0
 
 
+def _bench_reading() -> tuple[str, Any]:
+    """What the benches read transcripts with: the catalogue prompt, and the object a
+    transcript names by the dialogue's own :meth:`~dialogue.nlu.Language.find_object`."""
+    from dialogue.nlu import Language
+    from policy.config import load_profiles
+
+    profiles = load_profiles()
+    language = Language.load(profiles.catalogue)
+
+    def object_of(text: str) -> str | None:
+        m = language.find_object(language.normalise(text), words_only=True) if text else None
+        return m.object if m is not None else None
+
+    return request_prompt(profiles.catalogue.names()), object_of
+
+
 def bench_whisper(
     *,
     voices: Sequence[str] = BENCH_VOICES,
@@ -521,20 +537,10 @@ def bench_whisper(
     """
     import statistics
 
-    from dialogue.nlu import Language
-    from policy.config import load_profiles
-
-    profiles = load_profiles()
-    language = Language.load(profiles.catalogue)
-    norm = language.normalise
-    prompt = request_prompt(profiles.catalogue.names())
+    prompt, object_of = _bench_reading()
     started = time.perf_counter()
     rec = recogniser or WhisperRecogniser()
     load_s = time.perf_counter() - started
-
-    def object_of(text: str) -> str | None:
-        m = language.find_object(norm(text), words_only=True) if text else None
-        return m.object if m is not None else None
 
     def polarity(words: Sequence[str]) -> str | None:
         yes, no = {"yes", "yeah", "yep", "sure"}, {"no", "nope", "not"}
@@ -626,18 +632,9 @@ def bench_windows(
     import ctranslate2
     import numpy as np
 
-    from dialogue.nlu import Language
-    from policy.config import load_profiles
-
-    profiles = load_profiles()
-    language = Language.load(profiles.catalogue)
-    prompt = request_prompt(profiles.catalogue.names())
+    prompt, object_of = _bench_reading()
     rec = recogniser or WhisperRecogniser()
     tok = rec.tokenizer
-
-    def object_of(text: str) -> str | None:
-        m = language.find_object(language.normalise(text), words_only=True) if text else None
-        return m.object if m is not None else None
 
     clips = [(t, _spoken(t, v), True) for v in voices for t in requests]
     clips += [(t, _spoken(t, v), False) for v in voices for t in answers]
