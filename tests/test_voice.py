@@ -657,8 +657,9 @@ def test_bench_voice_measures_reply_latency(profiles):
 
     # The figures are the benchmark's to report (`arbor bench`); a test only checks that it
     # measures them (no timing is asserted: a busy machine is slower, not wrong).
-    report = bench_voice(profiles, iterations=3)
-    assert {"median_ms", "p99_ms", "batch_median_ms", "realtime_factor"} <= set(report)
+    report = bench_voice(profiles, iterations=3, microphone_iterations=1)
+    assert {"median_ms", "p99_ms", "batch_median_ms", "realtime_factor", "microphone"} <= set(report)
+    assert report["microphone"]["n"] == 1 and report["microphone"]["median_ms"] > 0
     assert 0 < report["median_ms"] <= report["p99_ms"]
     assert report["realtime_factor"] > 0
     both = report.get("whisper") or {}
@@ -667,5 +668,9 @@ def test_bench_voice_measures_reply_latency(profiles):
         for kind in ("agreeing", "disagreeing"):
             for mode, figures in both[kind].items():
                 if figures.get("n"):
+                    if mode == "microphone":  # heard during the recording: no stages
+                        continue
                     stage = both["stages_ms_median"][kind][mode]
                     assert 0 < stage["whisper"] <= stage["hearing"] and stage["after_hearing"] > 0
+        # Push-to-talk heard both utterances during the recording's last quiet.
+        assert sum(both["early_hearings"].values()) >= 2

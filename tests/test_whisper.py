@@ -357,3 +357,36 @@ def test_a_streamed_utterance_is_heard_by_both_when_it_ends(loaded: Any, profile
         assert heard.text == heard.pocketsphinx_text and heard.candidates == ()
     else:
         assert heard.candidates and heard.candidates[0][0] == "hammer"
+
+
+def test_push_to_talk_is_heard_by_both_during_the_last_quiet(loaded: Any, profiles: Any) -> None:
+    """The early hearing (assistant/voice/early.py) with both recognisers: what the chat's
+    push-to-talk heard while the microphone waited is what hearing the recording gives."""
+    import numpy as np
+
+    from assistant.voice import espeak_binary, synthesise, wav_bytes_to_audio
+    from assistant.voice.early import EarlyHearing
+    from assistant.voice.hearing import Hearing
+    from assistant.voice.microphone import record_utterance
+    from assistant.voice.recogniser import Recogniser
+    from dialogue.nlu import Language
+
+    if espeak_binary() is None:
+        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
+    speech = wav_bytes_to_audio(synthesise("can you get me the hammer", voice="en-us", speed=160)).samples
+    quiet = np.zeros(6400, np.int16)
+    pcm = np.concatenate([quiet, speech, quiet, quiet, quiet]).astype("<i2").tobytes()
+    language = Language.load(profiles.catalogue)
+    home = profiles.household("demo")
+    hearings = [
+        Hearing(Recogniser.for_language(language, home), language, whisper=loaded[0]) for _ in range(2)
+    ]
+    early = EarlyHearing(hearings[0], "request")
+    audio = record_utterance(
+        source=iter([pcm[i : i + 3200] for i in range(0, len(pcm), 3200)]), on_pause=early.start
+    )
+    heard = early.take(audio, "request")
+    again = hearings[1].recognise(audio, "request")
+    assert early.started == 1 and heard is not None
+    assert (heard.text, heard.whisper_text, heard.agreed) == (again.text, again.whisper_text, again.agreed)
+    assert "hammer" in heard.whisper_text.lower()

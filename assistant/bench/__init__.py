@@ -477,10 +477,13 @@ def report_table(report: dict[str, Any]) -> Table:
             )
     v = report.get("voice")
     if v and "median_ms" in v:
+        mic = v.get("microphone") or {}
         table.add_row(
-            "voice: end of speech to reply",
+            "voice: end of speech to reply (pocketsphinx alone)",
             f"median {v['median_ms']} ms, p99 {v.get('p99_ms')} ms",
-            "",
+            f"push-to-talk median {mic.get('median_ms')} ms, p99 {mic.get('p99_ms')} ms"
+            if mic.get("n")
+            else "",
             "≤ 300 ms",
             mark(v["median_ms"] <= 300),
         )
@@ -488,15 +491,15 @@ def report_table(report: dict[str, Any]) -> Table:
         table.add_row("voice", "skipped", str(v.get("skipped", "")), "", "")
     w = (v or {}).get("whisper") or {}
     for kind, target in (("agreeing", 300), ("disagreeing", None)):
-        s = w.get(kind, {}).get("stream", {})
-        if s.get("n"):
-            b = w[kind].get("batch", {})
+        m = w.get(kind, {}).get("microphone", {})
+        if m.get("n"):
+            s, b = w[kind].get("stream", {}), w[kind].get("batch", {})
             table.add_row(
-                f"voice with Whisper, {kind}",
-                f"median {s['median_ms']} ms, p99 {s['p99_ms']} ms",
-                f"batch median {b.get('median_ms')} ms, p99 {b.get('p99_ms')} ms",
+                f"voice with Whisper, {kind} (push-to-talk)",
+                f"median {m['median_ms']} ms, p99 {m['p99_ms']} ms",
+                f"recorded, then heard: stream {s.get('median_ms')} ms, batch {b.get('median_ms')} ms",
                 f"≤ {target} ms" if target else "",
-                mark(s["median_ms"] <= target) if target else "",
+                mark(m["median_ms"] <= target) if target else "",
             )
     if w.get("skipped") and not w.get("disagreeing", {}).get("stream", {}).get("n"):
         table.add_row("voice with Whisper", "skipped", str(w["skipped"]), "", "")

@@ -6,7 +6,8 @@
 - ``voice.speech`` / ``voice.microphone``: is speech out (espeak-ng) or a microphone there,
   and if not, why (an :class:`Availability`, one line for the user either way);
 - ``voice.speak(text)``: say a reply without blocking (cuts the one being spoken short);
-- ``voice.record()``: one utterance from the microphone, ended when the speaker stops;
+- ``voice.record()``: one utterance from the microphone, ended when the speaker stops (and
+  heard while the microphone makes sure of that);
 - ``voice.hear(audio)``: recognise it in the confirmation gate's CURRENT context, so that a
   "yes" to "Did you say the beer?" is listened for as one (call off the UI thread);
 - ``voice.respond(heard, sensors, now)``: pass what was heard through the gate
@@ -37,6 +38,7 @@ if TYPE_CHECKING:  # pragma: no cover - typing only
     from collections.abc import Iterable
 
     from .audio import Audio
+    from .early import EarlyHearing
     from .hearing import Hearing
     from .microphone import MicrophoneStatus
     from .recogniser import Recogniser, Recognition
@@ -102,6 +104,10 @@ class Voice:
         self._recogniser = recogniser
         self._whisper = whisper
         self._error: str | None = None
+        self._early: EarlyHearing | None = None
+        """The early hearing of the utterance :meth:`record` returned last (until :meth:`hear`)."""
+        self.early_hearings = 0
+        """How many early hearings the last recording started (one per pause after speech)."""
         self._ready = threading.Event()
         if recogniser is not None or not listen:
             self._ready.set()
@@ -138,17 +144,31 @@ class Voice:
     def record(self, *, max_seconds: float = 8.0, source: Iterable[bytes] | None = None) -> Audio:
         """One utterance from the microphone (or from ``source``: 100 ms PCM pieces).
 
+        Once the recogniser is ready, the utterance is heard while the microphone waits the
+        last half second to be sure it has ended (:class:`~assistant.voice.early.EarlyHearing`),
+        so :meth:`hear` of the audio returned mostly only collects what was heard.
         Raises :class:`VoiceUnavailable` with a plain message when there is no microphone.
         """
+        from .early import EarlyHearing
         from .microphone import record_utterance
 
-        if source is not None:
-            return record_utterance(max_seconds=max_seconds, source=source)
-        if not self.microphone.available:
-            raise VoiceUnavailable(self.microphone.message)
-        if self._speaker is not None:
-            self._speaker.stop()  # the robot stops talking when the person does
-        return record_utterance(max_seconds=max_seconds, status=self._mic)
+        if source is None:
+            if not self.microphone.available:
+                raise VoiceUnavailable(self.microphone.message)
+            if self._speaker is not None:
+                self._speaker.stop()  # the robot stops talking when the person does
+        rec = self._recogniser if self._ready.is_set() else None
+        early = EarlyHearing(rec, self.gate.context) if rec is not None else None
+        self._early = None
+        audio = record_utterance(
+            max_seconds=max_seconds,
+            status=self._mic if source is None else None,
+            source=source,
+            on_pause=early.start if early is not None else None,
+        )
+        self._early = early
+        self.early_hearings = early.started if early is not None else 0
+        return audio
 
     @property
     def context(self) -> str:
@@ -192,6 +212,11 @@ class Voice:
 
         if not isinstance(audio, Audio):
             audio = load_wav(audio)
+        early, self._early = self._early, None
+        if early is not None:
+            heard = early.take(audio, self.gate.context)
+            if heard is not None:
+                return heard
         return self.recogniser().recognise(audio, self.gate.context)
 
     def respond(self, heard: Heard, sensors: Sensors, now: datetime) -> VoiceTurn:

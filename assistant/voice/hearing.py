@@ -337,6 +337,14 @@ class Hearing:
         """Forget the voice heard so far (a new speaker)."""
         self.recogniser.reset_adaptation()
 
+    def adaptation(self) -> tuple[Any, ...]:
+        """pocketsphinx's adaptation to the voice (Whisper keeps none)."""
+        return self.recogniser.adaptation()
+
+    def restore_adaptation(self, state: tuple[Any, ...]) -> None:
+        """Put back what :meth:`adaptation` gave."""
+        self.recogniser.restore_adaptation(state)
+
     def stream(self, context: str = "any") -> HearingStream:
         """One utterance fed in pieces as it is spoken: pocketsphinx decodes each piece as it
         comes; Whisper, which hears whole utterances only, starts when it ends (``finish``)."""

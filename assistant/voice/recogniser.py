@@ -234,6 +234,25 @@ class Recogniser:
             self.utterances = 0
             self._voice_mean, self._voice_frames = None, 0.0
 
+    def adaptation(self) -> tuple[Any, ...]:
+        """What the recogniser has learnt of the voice and channel so far (the decoders'
+        cepstral means, the voice's mean, the utterances heard), to put back with
+        :meth:`restore_adaptation` when a hearing is thrown away (an early hearing the
+        speaker talked past)."""
+        with self._lock:
+            voice = list(self._voice_mean) if self._voice_mean is not None else None
+            means = tuple(d.get_cmn() for d in (*self._decoders, self._phones))
+            return (means, voice, self._voice_frames, self.utterances)
+
+    def restore_adaptation(self, state: tuple[Any, ...]) -> None:
+        """Put back what :meth:`adaptation` gave."""
+        means, voice, frames, utterances = state
+        with self._lock:
+            for d, mean in zip((*self._decoders, self._phones), means, strict=True):
+                d.set_cmn(mean)
+            self._voice_mean = list(voice) if voice is not None else None
+            self._voice_frames, self.utterances = frames, utterances
+
     def recognise(self, audio: Audio, context: str = "any") -> Recognition:
         """Recognise one whole utterance in the grammar of ``context``.
 
