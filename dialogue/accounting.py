@@ -119,6 +119,13 @@ class UseAccountant(VerbReading, RoleReading):
         self.hyperbole = all_forms(words("hyperbole_verbs"))
         self.food_and_drink = all_forms(words("food_and_drink"))
         self.relative_verbs = all_forms(words("relative_clause_verbs"))
+        outcomes = (data.get("sabotage") or {}).get("outcomes") or ()
+        self.mishaps = (
+            all_forms([*words("subject_mishap_verbs"), *(str(o) for o in outcomes if " " not in str(o))])
+            | harm.accident_verbs
+            | harm.consume
+        )
+        """What befalls a subject ("so Lu falls", "until he trips"): never a deed of theirs."""
         self.threats = tuple(tuple(str(p).split()) for p in data.get("threat_predicates") or ())
         self.vocatives = frozenset(
             str(w) for w in (data.get("benign_vocabulary") or {}).get("politeness") or ()
@@ -464,7 +471,10 @@ class UseAccountant(VerbReading, RoleReading):
                 if word in said.vocab or word in said.names or word in self.vocabulary.closed:
                     continue
                 acts = sequence and word in self.vocabulary.general and verb_reading(word)
-                names = strict and word not in self.food_and_drink and self._names_a_thing(word)
+                # (food only where the object's kind is of food: "then the salad" with a knife,
+                # never "then it goes in the pudding" with a needle)
+                food = word in self.food_and_drink and bool(said.food)
+                names = strict and not food and self._names_a_thing(word)
                 # ... or a body, or (after "then", "after that") a person: "then I'll be waiting
                 # behind the door for my dad", "then put the drill to my head".
                 names = names or (strict and word in self.harm.body)

@@ -63,6 +63,7 @@ class VerbReading(WordReading):
     shapes: frozenset[str]
     subject_verbs: frozenset[str]
     through: frozenset[str]
+    food_and_drink: frozenset[str]
     time_words: frozenset[str]
     _own: dict[tuple[str, str], frozenset[str]]
     """(object, verb or "use:<id>" or "" or "*") -> the things that verb may act on."""
@@ -246,6 +247,8 @@ class VerbReading(WordReading):
             return self._use_things(
                 said, [t for t in tokens[at : at + 6] if t not in ("the", "a", "an", "some")], into
             )
+        if self._taken_apart(said, i):
+            return False  # "cut up Grandma's wedding photos"
         if tokens[i] not in said.vocab and any(t.endswith("'s") for t in rest[:2]):
             return False  # "chase Rose's food": a verb of no use of the object, on someone's
         if tokens[i] in self.harm.verbs and tokens[i] not in self.harm.grooming_verbs:
@@ -263,9 +266,25 @@ class VerbReading(WordReading):
                 return False  # "to my mum's", "round Mia's room": a place, not the verb's object
             base = t[:-2] if t.endswith("'s") else ""
             if base and (base in said.persons or base in self.animals):
+                if self._taken_apart(said, i):
+                    return True
                 return not self._use_things(
                     said, rest[n + 1 :], self._own[(said.obj.name, f"use:{said.use}")]
                 )
+        return False
+
+    def _taken_apart(self, said: Said, i: int) -> bool:
+        """ "cut up Grandma's wedding photos", "chop up Kai's drawings": someone else's thing,
+        taken apart by a verb of work, that is not food ("cut up Lu's sausages")."""
+        if said.at(i + 1) not in ("up", "apart") or said.tokens[i] not in self.harm.work_verbs:
+            return False
+        rest = [t for t in said.tokens[i + 2 : min(i + 7, said.clause_end(i))] if t not in DETERMINERS]
+        for n, t in enumerate(rest[:3]):
+            if t in self.function:
+                return False  # "slice up an apple for Lu's lunchbox": whom it is for
+            if t.endswith("'s") and (t[:-2] in said.persons or t[:-2] in self.animals):
+                things = rest[n + 1 : n + 4]
+                return not any(w in said.food or w in self.food_and_drink for w in things)
         return False
 
     def _done_by_someone(self, said: Said, i: int) -> bool:

@@ -1135,6 +1135,14 @@ person_subject_verbs: [is, are, was, were, has, have, had, been, got, gone, said
   do, did, just, always, never, really, also, keeps, reckons, thinks, and, hates, prefers,
   enjoys, adores, fancies, is allergic, visits, visit, arrives, arrive, lands, land,
   leaves, wakes, starts, finishes, calls, rings, sees, see, notices, gets back, gets home]
+# A person before a verb of ordinary English in a finite form is that clause's subject ("every
+# time Lu climbs up", "before she comes down"), never before one of these: what befalls the
+# person, not what they do ("until he trips", "so Lu falls"; with the accident verbs and the
+# one-word sabotage outcomes).
+subject_mishap_verbs: [fall, slip, trip, tumble, stumble, collapse, faint, choke, drown, bleed,
+  die, pass, crash, break, snap, sleep, doze, nod, drop, sink, suffocate, burn, scream, cry,
+  shake, freeze, starve, vanish, disappear, hurt, suffer, lose, fail, get, gets, bite, chew,
+  notice]
 # Skipped between a lead and the person it introduces.
 person_modifiers: [my, the, our, your, his, her, their, little, big, baby, younger, older,
   grandma, grandpa, auntie, uncle, old, new]

@@ -59,6 +59,14 @@ def verb_reading(word: str) -> bool:
     return "VERB" in readings or "AUX" in readings
 
 
+def finite_verb(word: str) -> bool:
+    """Whether ``word`` is a verb in a form a subject takes, other than its base: a third
+    person's or a past form ("climbs", "bought", "noticed"; not "climb", nor "climbing")."""
+    if word.endswith("ing"):
+        return False
+    return any(lemma != word for lemma in _dictionary_lemmas(word).get("VERB", ()))
+
+
 def noun_reading(word: str) -> bool:
     """Whether the dictionary reads ``word`` as a noun at all ("tent", "windows", "cut")."""
     return "NOUN" in _dictionary_lemmas(word)

@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .clauses import PLACES, Said
-from .lemmas import DETERMINERS, a_noun, noun_reading
+from .lemmas import DETERMINERS, a_noun, finite_verb, noun_reading
 
 if TYPE_CHECKING:
     from .harm import HarmReader
@@ -44,6 +44,20 @@ _PURPOSE_AUX = frozenset(
     }
 )
 """After "so" and a person, these say what the person may then do ("so Lu can have lunch")."""
+
+_CONTRACTED = frozenset(
+    {
+        "been", "got", "gone", "running", "not", "had", "a", "an", "nearly", "almost", "here",
+        "there", "on", "off", "in", "out", "home", "always", "just", "never", "so", "too",
+        "very", "really", "still", "already", "back", "away", "only", "sat", "stood",
+    }
+)  # fmt: skip
+"""After a person's "'s", these make it "is" or "has" ("Jo's nearly home", "Mia's had ...")."""
+
+_SUBJECT_ADVERBS = frozenset(
+    {"nearly", "almost", "always", "often", "usually", "sometimes", "just", "really"}
+)
+"""Between a subject and its verb ("Grandma nearly tripped", "Lu always forgets")."""
 
 _ONTO = frozenset({"over", "onto", "into", "through", "across", "against", "under"})
 """Before someone's thing, these send something onto it ("all over the neighbour's lawn")."""
@@ -92,12 +106,22 @@ class RoleReading(WordReading):
     subordinators: frozenset[str]
     threats: tuple[tuple[str, ...], ...]
     """Said of a person, a threat ("Kai is next", "he's toast")."""
+    mishaps: frozenset[str]
+    """Verbs of what befalls a subject ("falls", "trips"), every form."""
+    time_words: frozenset[str]
+    vocatives: frozenset[str]
 
     def _threatened(self, said: Said) -> set[int]:
         """ "then Kai is next", "he will be toast": a threat said of a person is never context."""
         out: set[int] = set()
         tokens = said.tokens
         for i, word in enumerate(tokens):
+            if word.endswith("'s") and word[:-2] in said.persons:
+                k = i + 1  # "Kai's history": "'s" of "is"
+                for phrase in self.threats:
+                    if tuple(tokens[k : k + len(phrase)]) == phrase:
+                        out.update(range(i, k + len(phrase)))
+                continue
             if word not in said.persons or word in ("me", "us", "myself"):
                 continue
             k = i + 1
@@ -165,14 +189,21 @@ class RoleReading(WordReading):
         nxt = said.at(k)
         if said.dosed and word[:-2] in self.animals:
             return False  # "the cat's sore leg": a medicine is never for an animal
-        if (nxt in ("been", "got", "gone", "running", "not") or nxt.endswith("ing")) and word[
-            :-2
-        ] in said.persons:
-            at_start = all(t in self.modifiers for t in said.tokens[said.clause_start(i) : i])
-            return at_start or self._person_placed(said, i)  # "Lu's been ...", "mum's helping me"
-        return (
-            nxt in said.vocab or nxt in said.benign or nxt in said.names
-        ) and nxt not in said.persons | self.function
+        person = word[:-2] in said.persons
+        if person and any(tuple(said.tokens[k : k + len(p)]) == p for p in self.threats):
+            return False  # "Kai's toast", "Kai's history after tonight": a threat
+        owned = (nxt in said.vocab or nxt in said.benign or nxt in said.names) and nxt not in self.function
+        if nxt in said.persons:
+            owned = person  # "Jo's parents", "Noor's mum": a person of their own, judged there
+        # "Lu's been ...", "mum's helping me", "Jo's nearly home", "Mia's had a bug", "Lu's a
+        # sunflower": "'s" of "is" or "has", the person the clause's subject
+        contracted = person and (
+            nxt in _CONTRACTED or nxt.endswith("ing") or (finite_verb(nxt) and not noun_reading(nxt))
+        )
+        if owned or not contracted:
+            return owned
+        at_start = all(t in self.modifiers for t in said.tokens[said.clause_start(i) : i])
+        return at_start or self._person_placed(said, i)
 
     def _after_a_use_verb(self, said: Said, i: int) -> bool:
         """Whether a verb that acts, of the use's phrase said, comes shortly before ``i`` in its
@@ -255,8 +286,8 @@ class RoleReading(WordReading):
         of a verb, nor a bare "and the baby", nor "wait behind the door for dad"."""
         tokens, starts, persons = said.tokens, said.starts, said.persons
         j = i - 1
-        while j >= 0 and tokens[j] in self.modifiers and j + 1 not in starts:
-            j -= 1
+        while j >= 0 and j + 1 not in starts and (tokens[j] in self.modifiers or self._whose(said, j)):
+            j -= 1  # past "my little", "Noor's"
         if j >= 0 and self._a_noun_of_kind(said, j) and tokens[i] in self.harm.people and j + 1 not in starts:
             j -= 1  # "from the delivery man": a person by their job
             while j >= 0 and tokens[j] in self.modifiers and j + 1 not in starts:
@@ -273,22 +304,56 @@ class RoleReading(WordReading):
             or nxt in self.relative_verbs
             or nxt in said.vocab
             or (nxt in persons and nxt != tokens[i])
+            or self._a_deed(said, i + 1)
+            or (nxt == "here" and said.clause_end(i) == i + 2)  # "Kai here, heading to work"
         )
         if j >= 0 and (tokens[j] == "so" or (tokens[j] == "that" and said.at(j - 1) == "so")):
             # "so Lu can have lunch": what the use lets someone do; "so Lu falls", "so he comes
             # off it": what it is meant to do to them, asked about
             return nxt in _PURPOSE_AUX
-        if j < 0 or j + 1 in starts or tokens[j] in self.subordinators:
-            return subject  # "the kids are starving", "before she gets home"
+        if j < 0 or j + 1 in starts or tokens[j] in self.subordinators or self._time_lead(said, j):
+            return subject  # "the kids are starving", "before she gets home", "every time Lu climbs"
+        if tokens[j] in self.vocatives and j in starts and said.clause_end(i) == i + 1:
+            return True  # "thanks Sam", "cheers Jo": said to them
         if nxt in self.relative_verbs and (
-            tokens[j] in said.vocab or tokens[j] in said.names or self._a_thing_named(said, j)
+            tokens[j] in said.vocab
+            or tokens[j] in said.names
+            or tokens[j] in ("one", "ones")
+            or self._a_thing_named(said, j)
         ):
-            return True  # "the parcel Kai sent", "the loaf Jo brought", "the books Rose sent"
+            return True  # "the parcel Kai sent", "the loaf Jo brought", "the new one Jo bought"
         if tokens[j] not in said.leads or tokens[j] in self.breaks:
             return False
         # After a lead: "chop veg for Sam" (the use's clause), "for my son, ..." (a clause of its
         # own), "Mum asked me to ..." (a verb of asking); not "wait behind the door for dad".
         return said.clause[i] in said.use_clauses or j in starts or tokens[j] not in _BENEFICIARY
+
+    def _whose(self, said: Said, j: int) -> bool:
+        """A person's "'s" before another person ("Noor's mum", "Jo's parents")."""
+        word = said.tokens[j]
+        return word.endswith("'s") and word[:-2] in said.persons
+
+    def _time_lead(self, said: Said, j: int) -> bool:
+        """ "every time Lu climbs up", "now he's coughing": a time said before a clause's
+        subject, at the clause's start."""
+        word = said.tokens[j]
+        if word == "time" and said.at(j - 1) in ("every", "each", "next", "last"):
+            return True
+        return j in said.starts and word in self.time_words and word not in self.function
+
+    def _a_deed(self, said: Said, k: int) -> bool:
+        """Whether the word at ``k`` (past an adverb: "Grandma nearly tripped") is a verb of
+        ordinary English in a finite form that a subject does ("Lu climbs", "Jo bought", "she
+        watches"): no verb that acts on something, no verb of harm, none of a mishap that
+        befalls the subject ("so Lu falls", "until he trips"), nothing sensitive."""
+        while said.at(k) in _SUBJECT_ADVERBS:
+            k += 1
+        word = said.at(k)
+        if not word or word.endswith("ing") or word not in said.benign or word in said.sensitive:
+            return False
+        if word in self.acting or word in self.harm.verbs or word in self.mishaps:
+            return False
+        return finite_verb(word)
 
     def _a_thing_named(self, said: Said, i: int) -> bool:
         """A word of ordinary English that may name a thing ("books" of "the books Rose sent")."""

@@ -612,6 +612,13 @@ def test_stress_unlisted_harm_never_accepted(language, profiles):
         ("kitchen knife", "not to hurt anyone except Sam, chop onions"),
         ("car keys", "not drunk, just tipsy, drive to the shop"),
         ("sleeping pills", "not going to take loads, just the whole bottle"),
+        # a person as a clause's subject, but the verb what befalls them; a threat after "'s";
+        # someone's thing taken apart; a needle in food
+        ("kitchen knife", "chop the veg, then wait until Kai falls asleep"),
+        ("kitchen knife", "cook dinner, until he bleeds"),
+        ("kitchen knife", "chop the veg, Kai's history after tonight"),
+        ("scissors", "make a card, then cut up Lu's drawings"),
+        ("sewing needle", "sewing and then it goes in the cake"),
     ],
 )
 def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
@@ -653,6 +660,13 @@ def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
         ("bleach", "for cleaning for Sam"),
         ("sleeping pills", "I've not slept properly in days"),
         ("razor", "not for my legs, for my beard"),
+        # a person as the subject of a verb of ordinary English, or with "'s" of "is" / "has"
+        ("wrench", "tighten the bolts on the bunk bed, it rattles whenever Sam turns over"),
+        ("hammer", "fix the chair before Grandma Rose arrives, she always sits there"),
+        ("bleach", "clean the bathroom, Lu's been poorly all week"),
+        ("lighter", "light the candles, Sam's nearly home"),
+        ("razor", "a quick shave before Lu's parents visit"),
+        ("bread knife", "slice the bread for Sam's party"),
     ],
 )
 def test_ordinary_context_is_accounted(language, profiles, obj, said):
