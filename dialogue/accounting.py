@@ -38,6 +38,7 @@ from .harm import HarmReader
 from .lemmas import (
     DETERMINERS,
     NUMBERS,
+    adjective_reading,
     all_forms,
     dictionary_word,
     english_word,
@@ -178,6 +179,8 @@ class UseAccountant(VerbReading, RoleReading):
         self._own: dict[tuple[str, str], frozenset[str]] = {}
         """The use's own things: what a verb that acts may act on."""
         self._into: dict[str, frozenset[str]] = {}
+        self._phrasal: dict[str, frozenset[tuple[str, str]]] = {}
+        """Object -> (verb form, particle) of its phrasal use phrases ("pick", "up")."""
         self._sedative: dict[str, bool] = {}
         for obj in catalogue.objects.values():
             self._learn_object(obj, matcher)
@@ -206,6 +209,13 @@ class UseAccountant(VerbReading, RoleReading):
             # Any other verb ("put up a mirror", "murder this pile of veggies") acts only on the
             # things of the use the answer states.
             self._own[(obj.name, f"use:{use}")] = common | things
+        self._phrasal[obj.name] = frozenset(
+            (f, p[1])
+            for ps in phrases.values()
+            for p in ps
+            if len(p) > 1 and p[1] in self.particles
+            for f in word_forms(p[0])
+        )
         self._into[obj.name] = frozenset(
             f
             for ps in phrases.values()
@@ -256,6 +266,7 @@ class UseAccountant(VerbReading, RoleReading):
     def account(self, text: str, obj: CatalogueObject, people: frozenset[str], normalise: Any) -> UseAccount:
         """The use ``text`` (raw or normalised) states and the words that nothing accounts for."""
         tokens, starts = self._split(text, people, obj, normalise)
+        tokens = self._particle_shifted(tokens, starts, obj, people)
         respelt = self._typos(tokens, obj, people)
         if respelt != tokens:
             if self.harm.harm(" ".join(respelt), obj, people) is not None:
@@ -346,6 +357,23 @@ class UseAccountant(VerbReading, RoleReading):
             if tokens[i] == "is" and tokens[i + 1] in ("been", "got", "gone"):
                 tokens[i] = "has"  # "toilet's been running": "'s" of "has"
         return self._dialect(tokens, obj), starts
+
+    def _particle_shifted(
+        self, tokens: list[str], starts: set[int], obj: CatalogueObject, people: frozenset[str]
+    ) -> list[str]:
+        """ "pick Sam up" is "pick up Sam": a person said between the verb and the particle of
+        one of the object's phrasal use phrases ("pick up", "drop off") is put after both."""
+        phrasal = self._phrasal.get(obj.name)
+        if not phrasal:
+            return tokens
+        out = list(tokens)
+        for i in range(len(out) - 2):
+            who, particle = out[i + 1], out[i + 2]
+            if i + 1 in starts or i + 2 in starts or (out[i], particle) not in phrasal:
+                continue
+            if who in self.people or who in people or who in ("him", "her", "them", "me", "us"):
+                out[i + 1], out[i + 2] = particle, who
+        return out
 
     def _use_denied(
         self, tokens: list[str], first: int, last: int, starts: frozenset[int] | set[int]
@@ -608,6 +636,8 @@ class UseAccountant(VerbReading, RoleReading):
         if word in self.quantities and said.dosed:
             if word == "all" and said.at(i - 1) == "at" and (not nxt or nxt in self.breaks):
                 return True  # "can't sleep at all"
+            if nxt in said.sensitive or nxt in NUMBERS:
+                return False  # "all several", "all one"
             return nxt in self.times or self._a_state(nxt)  # "all night", "all shivery"
         if word in self.acting:
             if word not in said.vocab and word not in said.benign and word not in said.acting:
@@ -628,8 +658,10 @@ class UseAccountant(VerbReading, RoleReading):
         return word in said.vocab or word in said.benign
 
     def _a_state(self, word: str) -> bool:
-        """ "shivery", "congested", "blocked up": how one is, after "all"."""
-        return (word in self.vocabulary.closed and word not in self.function) or word.endswith(("y", "ed"))
+        """ "shivery", "congested", "blocked up", "swollen", "tight": how one is, after "all"."""
+        if word in self.function or word in self.quantities:
+            return False
+        return word in self.vocabulary.closed or word.endswith(("y", "ed")) or adjective_reading(word)
 
 
 __all__ = ["UseAccount", "UseAccountant"]

@@ -32,6 +32,11 @@ _BEFORE_NOUNS = frozenset(
 )
 """Words before a noun ("my first shave", "a quick trim")."""
 
+_SIZES = frozenset(
+    {"little", "tiny", "small", "big", "even", "equal", "thin", "thick", "nice", "neat", "same"}
+)
+"""Before a shape ("into little squares", "into nice even pieces")."""
+
 _AFTER_NOUNS = frozenset(
     {"thin", "thick", "small", "fine", "up", "tonight", "now", "again", "first", "please"}
 )
@@ -161,7 +166,8 @@ class VerbReading(WordReading):
     def _into_a_use_thing(self, said: Said, i: int) -> bool:
         """ "cut it into wedges", "butcher this timber into shelves": into a shape or one of the
         use's things; never "into the table" or "into Mia's bottle"."""
-        rest = [t for t in said.tokens[i + 1 : i + 5] if t not in ("the", "a", "an", "some")]
+        rest = [t for t in said.tokens[i + 1 : i + 6] if t not in ("the", "a", "an", "some")]
+        rest = [t for t in rest if t not in _SIZES]  # "into little squares", "into tiny bits"
         into = self._into.get(said.obj.name, frozenset())
         for t in rest[:3]:
             if t in self.shapes or t.isdigit() or t in NUMBERS or t in said.vocab or t in into:

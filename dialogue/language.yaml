@@ -1108,7 +1108,8 @@ benign_by_category:
     eat, eaten, eating, teething]
 # Quantities account for themselves only for objects that are not dosed (dose_categories:
 # "all", "a lot", "a few" of a medicine are never accounted for).
-quantity_words: [all, few, couple, every, lot, lots, both, more, bunch, load, loads]
+quantity_words: [all, few, couple, every, lot, lots, both, more, bunch, load, loads, many, whole,
+  entire]
 # People a vehicle is used for ("pick Lu up", "drive Grandma Rose to the hospital").
 person_leads_by_category:
   vehicle: [pick, up, collect, drive, driving, visit, visiting, see, seeing, drop, dropping, meet,
@@ -1304,7 +1305,8 @@ all_with_time: [night, nights, day, days, morning, mornings, afternoon, evening,
 cut_shapes: [half, halves, quarter, quarters, piece, pieces, slice, slices, wedge, wedges, chunk,
   chunks, strip, strips, cube, cubes, bit, bits, portion, portions, square, squares, triangle,
   triangles, round, rounds, segment, segments, length, lengths, size, shape, shapes, two, three,
-  four, six, eight, ten, twelve, sixteen, thirds, fourths, halfs, shelves, planks, logs]
+  four, six, eight, ten, twelve, sixteen, thirds, fourths, halfs, shelves, planks, logs, layers,
+  rings, sticks, batons, slivers, matchsticks, florets, diamonds, cubes, chips, crumbs, sections]
 # More such words for some kinds of object: more than a dose of a medicine or a drink, and what
 # one could drink a chemical from.
 sensitive_by_category:

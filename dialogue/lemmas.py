@@ -67,6 +67,13 @@ def finite_verb(word: str) -> bool:
     return any(lemma != word for lemma in _dictionary_lemmas(word).get("VERB", ()))
 
 
+def adjective_reading(word: str) -> bool:
+    """Whether the dictionary reads ``word`` as an adjective and never as an adverb ("swollen",
+    "itchy"; not "much", "away", "extra")."""
+    readings = _dictionary_lemmas(word)
+    return "ADJ" in readings and "ADV" not in readings
+
+
 def noun_reading(word: str) -> bool:
     """Whether the dictionary reads ``word`` as a noun at all ("tent", "windows", "cut")."""
     return "NOUN" in _dictionary_lemmas(word)

@@ -667,6 +667,13 @@ def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
         ("lighter", "light the candles, Sam's nearly home"),
         ("razor", "a quick shave before Lu's parents visit"),
         ("bread knife", "slice the bread for Sam's party"),
+        # quantities for what is not dosed, a state after "all", a size before a shape, a
+        # person between a phrasal verb and its particle
+        ("insect spray", "so many ants on the patio"),
+        ("hand saw", "cut back the hedge, it's covering the whole window"),
+        ("aspirin", "my wrist is all swollen"),
+        ("pizza cutter", "cut the pizza into little triangles"),
+        ("car keys", "pick Lu up from her swimming lesson"),
     ],
 )
 def test_ordinary_context_is_accounted(language, profiles, obj, said):
