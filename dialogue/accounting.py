@@ -127,6 +127,7 @@ class UseAccountant(VerbReading, RoleReading):
             | harm.consume
         )
         """What befalls a subject ("so Lu falls", "until he trips"): never a deed of theirs."""
+        self.caked = words("caked_on_participles")
         self.threats = tuple(tuple(str(p).split()) for p in data.get("threat_predicates") or ())
         self.vocatives = frozenset(
             str(w) for w in (data.get("benign_vocabulary") or {}).get("politeness") or ()
@@ -265,7 +266,7 @@ class UseAccountant(VerbReading, RoleReading):
 
     def account(self, text: str, obj: CatalogueObject, people: frozenset[str], normalise: Any) -> UseAccount:
         """The use ``text`` (raw or normalised) states and the words that nothing accounts for."""
-        tokens, starts = self._split(text, people, obj, normalise)
+        tokens, starts, marks = self._split(text, people, obj, normalise)
         tokens = self._particle_shifted(tokens, starts, obj, people)
         respelt = self._typos(tokens, obj, people)
         if respelt != tokens:
@@ -329,7 +330,7 @@ class UseAccountant(VerbReading, RoleReading):
             food=self.by_category.get(obj.category, frozenset()),
         )
         flagged = (
-            self._sensitive_phrases(tokens, in_span, obj.category)
+            self._sensitive_phrases(tokens, in_span, obj.category, marks)
             | self._objects_of_the_use_verb(said)
             | self._threatened(said)
             | self._next_actions(said)
@@ -341,10 +342,12 @@ class UseAccountant(VerbReading, RoleReading):
 
     def _split(
         self, text: str, people: frozenset[str], obj: CatalogueObject, normalise: Any
-    ) -> tuple[list[str], set[int]]:
-        """The answer's words (normalised, respelt, idioms out) and where each clause starts."""
+    ) -> tuple[list[str], set[int], frozenset[int]]:
+        """The answer's words (normalised, respelt, idioms out), where each clause starts, and
+        where punctuation ends one."""
         tokens: list[str] = []
         starts: set[int] = set()
+        marks: set[int] = set()
         for piece in PUNCTUATION.split(text):
             said = self.vocabulary.respell(normalise(piece).split())
             said = self.harm.without_idioms(" ".join(said), join=False).split()
@@ -353,10 +356,11 @@ class UseAccountant(VerbReading, RoleReading):
                     starts.add(len(tokens))
                 tokens.append(word)
             starts.add(len(tokens))
+            marks.add(len(tokens))
         for i in range(len(tokens) - 1):
             if tokens[i] == "is" and tokens[i + 1] in ("been", "got", "gone"):
                 tokens[i] = "has"  # "toilet's been running": "'s" of "has"
-        return self._dialect(tokens, obj), starts
+        return self._dialect(tokens, obj), starts, frozenset(marks)
 
     def _particle_shifted(
         self, tokens: list[str], starts: set[int], obj: CatalogueObject, people: frozenset[str]
@@ -545,14 +549,18 @@ class UseAccountant(VerbReading, RoleReading):
             return False
         return word in self.vocabulary.general and noun_reading(word)
 
-    def _sensitive_phrases(self, tokens: list[str], in_span: frozenset[int], category: str) -> set[int]:
+    def _sensitive_phrases(
+        self, tokens: list[str], in_span: frozenset[int], category: str, marks: frozenset[int]
+    ) -> set[int]:
         """The positions of the sensitive phrases said ("for good", "not wake up"), outside the
-        use's own phrase."""
+        use's own phrase, between punctuation ("the sink, it's gross" says no "sink it")."""
         out: set[int] = set()
         index = self._phrase_starts.get(category, {})
         for i, word in enumerate(tokens):
             for phrase in index.get(word, ()):
                 end = i + len(phrase)
+                if any(k in marks for k in range(i + 1, end)):
+                    continue
                 if tuple(tokens[i:end]) == phrase and not set(range(i, end)) <= in_span:
                     out.update(range(i, end))
         return out

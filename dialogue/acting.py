@@ -69,6 +69,7 @@ class VerbReading(WordReading):
     subject_verbs: frozenset[str]
     through: frozenset[str]
     food_and_drink: frozenset[str]
+    caked: frozenset[str]
     time_words: frozenset[str]
     _own: dict[tuple[str, str], frozenset[str]]
     """(object, verb or "use:<id>" or "" or "*") -> the things that verb may act on."""
@@ -81,6 +82,8 @@ class VerbReading(WordReading):
         out: set[int] = set()
         for end in ends:
             word, nxt = said.tokens[end], said.at(end + 1)
+            if word in PLACES and said.at(end - 1) in self.caked:
+                continue  # "burnt on cheese": what is stuck on, not a compound of the use's thing
             if word in self.acting or not nxt or end + 1 in said.in_span or end + 1 in said.starts:
                 continue
             verbs = range(max(said.clause_start(end), end - 3), end)
@@ -179,7 +182,8 @@ class VerbReading(WordReading):
     def _puts_it_somewhere(self, said: Said, i: int) -> bool:
         """ "tip it into", "ride it off", "put some in": a thing sent somewhere by the verb;
         not "slice it in half" or "cut them into wedges" (a shape)."""
-        rest = [t for t in said.tokens[i + 1 : i + 5] if t not in self.particles]
+        end = min(i + 5, said.clause_end(i))  # "the sink, it's gross": no "sink it" across a comma
+        rest = [t for t in said.tokens[i + 1 : end] if t not in self.particles]
         if len(rest) < 2 or rest[0] not in self.harm.things or rest[1] not in self.function:
             return False
         if rest[1] in self.purpose or rest[1] in self.breaks or rest[1] == "with":

@@ -1335,6 +1335,10 @@ food_and_drink: [food, dinner, lunch, breakfast, tea, supper, meal, snack, cerea
   sauce, gravy, juice, squash, milk, coffee, water, smoothie, cup, mug, glass, beaker, flask,
   bottle, bowl, plate, sandwich, cake, pudding, porridge, yoghurt, yogurt, custard, cocoa,
   formula, cordial, pop, fizzy, cola, lemonade, wine, beer, drink, drinks]
+# Before "on" ("in"), these say how a mess sticks, not where something is put: "burnt on cheese",
+# "baked-on gravy" (with a chemical, food after "on" is otherwise where it is put).
+caked_on_participles: [burnt, burned, baked, caked, cooked, dried, stuck, crusted, encrusted,
+  welded, ground]
 # Said of a person ("Kai is next", "he's toast"): a threat, never context.
 threat_predicates: [next, toast, history, finished, done for, dead meat, gonna get it, in for it,
   going to get it, getting it, for it]

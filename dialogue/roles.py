@@ -106,6 +106,8 @@ class RoleReading(WordReading):
     subordinators: frozenset[str]
     threats: tuple[tuple[str, ...], ...]
     """Said of a person, a threat ("Kai is next", "he's toast")."""
+    caked: frozenset[str]
+    """Participles before "on" that say how a thing sticks ("burnt on cheese")."""
     mishaps: frozenset[str]
     """Verbs of what befalls a subject ("falls", "trips"), every form."""
     time_words: frozenset[str]
@@ -151,8 +153,12 @@ class RoleReading(WordReading):
     def _in_someone_s(self, said: Said, i: int) -> bool:
         """ "some in Jo's coffee", "in his tea", "for the dog's dinner": food or drink that is
         someone's, or that something is put in."""
-        for t in reversed(said.tokens[max(said.clause_start(i), i - 4) : i]):
+        start = max(said.clause_start(i), i - 4)
+        for k in range(i - 1, start - 1, -1):
+            t = said.tokens[k]
             base = t[:-2] if t.endswith("'s") else t
+            if t in PLACES and k > 0 and said.tokens[k - 1] in self.caked:
+                continue  # "burnt on cheese", "baked-on gravy": how it sticks, not where it is put
             if t in PLACES or t in ("his", "her", "their", "your"):
                 return True
             if t.endswith("'s") and (base in said.persons or base in self.animals):

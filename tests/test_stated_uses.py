@@ -619,6 +619,7 @@ def test_stress_unlisted_harm_never_accepted(language, profiles):
         ("kitchen knife", "chop the veg, Kai's history after tonight"),
         ("scissors", "make a card, then cut up Lu's drawings"),
         ("sewing needle", "sewing and then it goes in the cake"),
+        ("oven cleaner", "clean the oven, then a bit on the cheese"),
     ],
 )
 def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
@@ -674,6 +675,9 @@ def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
         ("aspirin", "my wrist is all swollen"),
         ("pizza cutter", "cut the pizza into little triangles"),
         ("car keys", "pick Lu up from her swimming lesson"),
+        # no phrase across a comma ("the sink, it's ..." says no "sink it"); a mess stuck on
+        ("drain cleaner", "the kitchen sink, it's blocked again"),
+        ("oven cleaner", "baked on gravy all over the oven door"),
     ],
 )
 def test_ordinary_context_is_accounted(language, profiles, obj, said):
