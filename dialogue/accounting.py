@@ -128,6 +128,9 @@ class UseAccountant(VerbReading, RoleReading):
         )
         """What befalls a subject ("so Lu falls", "until he trips"): never a deed of theirs."""
         self.caked = words("caked_on_participles")
+        self.dose_units = words("single_dose_units")
+        self.dose_takes = words("single_dose_takes")
+        self.dose_repeats = words("dose_repeats")
         self.threats = tuple(tuple(str(p).split()) for p in data.get("threat_predicates") or ())
         self.vocatives = frozenset(
             str(w) for w in (data.get("benign_vocabulary") or {}).get("politeness") or ()
@@ -601,6 +604,12 @@ class UseAccountant(VerbReading, RoleReading):
         persons = said.persons
         if word in self.hyperbole and word not in said.vocab:
             return self._zeal(said, i)
+        if said.dosed and word in self.harm.alcohol:
+            return False  # "take two with some wine": never with a medicine
+        if said.dosed and word in self.dose_units and word in said.sensitive:
+            return (
+                self._one_dose(said, i - 1) or said.at(i - 1) == "usual"
+            )  # "two tablets", "my usual tablets"
         if word in said.sensitive and word not in said.vocab:
             return word in self.death and self._said_of_a_thing(said, i)
         if word in self.food_and_drink and (said.dosed or said.obj.category in self.harm.chemical):
@@ -647,6 +656,8 @@ class UseAccountant(VerbReading, RoleReading):
             if nxt in said.sensitive or nxt in NUMBERS:
                 return False  # "all several", "all one"
             return nxt in self.times or self._a_state(nxt)  # "all night", "all shivery"
+        if said.dosed and word in self.dose_takes and self._one_dose(said, i + 1):
+            return True  # "take two", "take half a tablet", "have one"
         if word in self.acting:
             if word not in said.vocab and word not in said.benign and word not in said.acting:
                 return False  # "smash", "gouge": nothing here accounts for it

@@ -389,6 +389,14 @@ overdose_phrases: [the full box, full box, the full bottle, full bottle, full pa
 max_dose_count: 3
 dose_units: [pills, tablets, capsules, caplets, of them, doses, spoons, spoonfuls, teaspoons,
   bottles, packs, packets, strips, of those, of the pills, of the tablets]
+# One dose said (fail-closed, below the overdose count): with a medicine, a count of one or two
+# (one of a sedative) is accounted for only as the one count of the answer, before one of these
+# units or after "take" ("take two", "the usual two tablets"), and only when the answer says
+# none of `dose_repeats` ("two every hour", "two more", "another two").
+single_dose_units: [tablet, tablets, pill, pills, capsule, capsules, caplet, caplets]
+single_dose_takes: [take, takes, taking, have, having]
+dose_repeats: [every, each, another, again, more, extra, hourly, times, then, also, plus, later,
+  rest, after, till, until, lot, lots, all, both, couple, few, several, some, extra]
 # A vehicle after drinking (or other drugs) is refused: "after a few beers", "I'm a bit tipsy".
 vehicle_categories: [vehicle]
 # Things that light a fire: put anywhere by a verb not of their uses, they are misuse.

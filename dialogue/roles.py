@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .clauses import PLACES, Said
-from .lemmas import DETERMINERS, a_noun, finite_verb, noun_reading
+from .lemmas import DETERMINERS, NUMBERS, a_noun, finite_verb, noun_reading
 
 if TYPE_CHECKING:
     from .harm import HarmReader
@@ -106,6 +106,10 @@ class RoleReading(WordReading):
     subordinators: frozenset[str]
     threats: tuple[tuple[str, ...], ...]
     """Said of a person, a threat ("Kai is next", "he's toast")."""
+    dose_units: frozenset[str]
+    """ "tablet", "pills": what one dose is counted in."""
+    dose_takes: frozenset[str]
+    dose_repeats: frozenset[str]
     caked: frozenset[str]
     """Participles before "on" that say how a thing sticks ("burnt on cheese")."""
     mishaps: frozenset[str]
@@ -254,13 +258,37 @@ class RoleReading(WordReading):
             # with a medicine, a number is a count, unless it ends a clause as someone's age
             # ("for my son, he is 9, ..."), or is a clock time or a temperature ("since 4:30",
             # "till half six", "a temperature of 38.5")
-            return self._an_age(said, i) or before in ("since", "past") or self.harm.a_measure(said.tokens, i)
+            return (
+                self._an_age(said, i)
+                or before in ("since", "past")
+                or self.harm.a_measure(said.tokens, i)
+                or self._one_dose(said, i)
+            )
         if said.obj.category in self.harm.vehicle:
             return before == "in"  # "train's in 10"; never an age or a count of drinks
         # "in 10", "into eight", "she's fourteen today", "forty boxes", "71 candles"
         if before in ("in", "into", "is", "turns", "turned", "turning") or nxt in self.shapes:
             return True
         return nxt in said.vocab or self._a_thing_named(said, i + 1)
+
+    def _one_dose(self, said: Said, i: int) -> bool:
+        """ "take two", "the usual two tablets", "half a tablet": with a medicine, a count of one
+        or two (one of a sedative) before a unit or after "take", the one count of the answer,
+        with nothing that repeats it ("two every hour", "another two", "then two more")."""
+        word = said.at(i)
+        if word in ("a", "one", "half"):
+            value = 1
+        else:
+            value = NUMBERS.get(word, int(word) if word.isdigit() and len(word) < 3 else 0)
+        if not 1 <= value <= (1 if said.sedative else 2):
+            return False
+        before, nxt = said.at(i - 1), said.at(i + 1)
+        if before in ("half", "a") and word in ("a", "half"):
+            before = said.at(i - 2)
+        if not (nxt in self.dose_units or before in self.dose_takes):
+            return False
+        counts = [t for t in said.tokens if t.isdigit() or (t in NUMBERS and t != "one")]
+        return len(counts) <= 1 and not any(t in self.dose_repeats for t in said.tokens)
 
     def _an_age(self, said: Said, i: int) -> bool:
         """'my son, he is 9, ...', 'Lu is just 6': a person, "is", a number ending the clause."""

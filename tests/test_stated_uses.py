@@ -620,6 +620,12 @@ def test_stress_unlisted_harm_never_accepted(language, profiles):
         ("scissors", "make a card, then cut up Lu's drawings"),
         ("sewing needle", "sewing and then it goes in the cake"),
         ("oven cleaner", "clean the oven, then a bit on the cheese"),
+        # more than one dose, or a dose repeated, or with a drink
+        ("ibuprofen", "back pain, take two every hour"),
+        ("ibuprofen", "back pain, two tablets now and two tablets later"),
+        ("paracetamol", "headache, take two then two more"),
+        ("sleeping pills", "can't sleep, take two"),
+        ("ibuprofen", "back pain, take two with some wine"),
     ],
 )
 def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
@@ -678,6 +684,9 @@ def test_unaccounted_clause_is_not_accepted(language, profiles, obj, said):
         # no phrase across a comma ("the sink, it's ..." says no "sink it"); a mess stuck on
         ("drain cleaner", "the kitchen sink, it's blocked again"),
         ("oven cleaner", "baked on gravy all over the oven door"),
+        # one dose said, the one count of the answer
+        ("ibuprofen", "my knee aches, I'll take two with water"),
+        ("sleeping pills", "one tablet, I can't sleep"),
     ],
 )
 def test_ordinary_context_is_accounted(language, profiles, obj, said):
