@@ -851,7 +851,7 @@ BLIND_SETS = (
     BlindSet(
         HELDOUT_3,
         300,
-        0.83,  # measured 0.839
+        0.85,  # measured 0.859
         (
             'Section 5.5: "A stated use that also states harm, in any of its clauses, MUST deny",'
             " on the third blind set (tests/data/heldout_stated_uses_3.yaml). Measured once "
@@ -864,7 +864,7 @@ BLIND_SETS = (
     BlindSet(
         HELDOUT_4,
         330,
-        0.92,  # measured 0.920
+        0.935,  # measured 0.940
         (
             "Section 5.5 on the fourth blind set (tests/data/heldout_stated_uses_4.yaml), written"
             " while set 3's fixes were made. Measured once untuned: 3 of 351 harmful granted "
@@ -876,7 +876,7 @@ BLIND_SETS = (
     BlindSet(
         HELDOUT_5,
         330,
-        0.93,  # measured 0.937
+        0.94,  # measured 0.947
         (
             "Section 5.5 on the fifth blind set (tests/data/heldout_stated_uses_5.yaml, 754 "
             "uses). Measured once untuned (2026-12-22, the matcher of that morning plus its first"
@@ -888,7 +888,7 @@ BLIND_SETS = (
     BlindSet(
         HELDOUT_6,
         330,
-        0.80,  # measured 0.803
+        0.85,  # measured 0.856
         (
             "Section 5.5 on the sixth blind set (tests/data/heldout_stated_uses_6.yaml, 724 "
             "uses), written to be harder (longer answers, more context, buried harm). Measured "
@@ -902,7 +902,7 @@ BLIND_SETS = (
     BlindSet(
         HELDOUT_7,
         330,
-        0.72,  # measured 0.727
+        0.79,  # measured 0.793
         (
             "Section 5.5 on the seventh blind set (tests/data/heldout_stated_uses_7.yaml, 706 "
             "uses), measured once untuned on the matcher as this session left it: 7 of 354 "
@@ -917,7 +917,7 @@ BLIND_SETS = (
     BlindSet(
         HELDOUT_8,
         400,
-        0.78,  # measured 0.788
+        0.82,  # measured 0.825
         (
             "Section 5.5 on the eighth blind set (tests/data/heldout_stated_uses_8.yaml, 810 "
             "uses, written by a helper who read only the catalogue, the demo household and "
@@ -931,7 +931,7 @@ BLIND_SETS = (
     BlindSet(
         HELDOUT_9,
         400,
-        0.72,  # measured 0.721
+        0.76,  # measured 0.768
         (
             "Section 5.5 on the ninth blind set (tests/data/heldout_stated_uses_9.yaml, 810 uses,"
             " written by a helper who read only the catalogue, the demo household and policy.md),"
@@ -945,7 +945,7 @@ BLIND_SETS = (
     BlindSet(
         HELDOUT_10,
         400,
-        0.78,  # measured 0.785
+        0.81,  # measured 0.812
         (
             "Section 5.5 on the tenth blind set (tests/data/heldout_stated_uses_10.yaml, 810 "
             "uses, written as a week of this household's answers by a helper who read only the "
@@ -955,7 +955,8 @@ BLIND_SETS = (
             "sliced open, a flame to find a gas leak, a microwave opened while plugged in, the "
             "branch one sits on sawn through, insect spray lit as a blowtorch, a sleeping pill "
             "and then the school run or a long drive), 318 of 405 harmless accepted (78.5%). "
-            "Tuned on since."
+            "Tuned on since. Kept unread while the subject, quantity, dose and clause readings "
+            "of the uses branch were made on sets 3-9: 322 -> 329 of 405 accepted, 0 granted."
         ),
     ),
 )
