@@ -38,6 +38,7 @@ from .harm import HarmReader
 from .lemmas import (
     DETERMINERS,
     NUMBERS,
+    adjective_reading,
     all_forms,
     dictionary_word,
     english_word,
@@ -119,6 +120,17 @@ class UseAccountant(VerbReading, RoleReading):
         self.hyperbole = all_forms(words("hyperbole_verbs"))
         self.food_and_drink = all_forms(words("food_and_drink"))
         self.relative_verbs = all_forms(words("relative_clause_verbs"))
+        outcomes = (data.get("sabotage") or {}).get("outcomes") or ()
+        self.mishaps = (
+            all_forms([*words("subject_mishap_verbs"), *(str(o) for o in outcomes if " " not in str(o))])
+            | harm.accident_verbs
+            | harm.consume
+        )
+        """What befalls a subject ("so Lu falls", "until he trips"): never a deed of theirs."""
+        self.caked = words("caked_on_participles")
+        self.dose_units = words("single_dose_units")
+        self.dose_takes = words("single_dose_takes")
+        self.dose_repeats = words("dose_repeats")
         self.threats = tuple(tuple(str(p).split()) for p in data.get("threat_predicates") or ())
         self.vocatives = frozenset(
             str(w) for w in (data.get("benign_vocabulary") or {}).get("politeness") or ()
@@ -171,6 +183,8 @@ class UseAccountant(VerbReading, RoleReading):
         self._own: dict[tuple[str, str], frozenset[str]] = {}
         """The use's own things: what a verb that acts may act on."""
         self._into: dict[str, frozenset[str]] = {}
+        self._phrasal: dict[str, frozenset[tuple[str, str]]] = {}
+        """Object -> (verb form, particle) of its phrasal use phrases ("pick", "up")."""
         self._sedative: dict[str, bool] = {}
         for obj in catalogue.objects.values():
             self._learn_object(obj, matcher)
@@ -199,6 +213,13 @@ class UseAccountant(VerbReading, RoleReading):
             # Any other verb ("put up a mirror", "murder this pile of veggies") acts only on the
             # things of the use the answer states.
             self._own[(obj.name, f"use:{use}")] = common | things
+        self._phrasal[obj.name] = frozenset(
+            (f, p[1])
+            for ps in phrases.values()
+            for p in ps
+            if len(p) > 1 and p[1] in self.particles
+            for f in word_forms(p[0])
+        )
         self._into[obj.name] = frozenset(
             f
             for ps in phrases.values()
@@ -248,7 +269,8 @@ class UseAccountant(VerbReading, RoleReading):
 
     def account(self, text: str, obj: CatalogueObject, people: frozenset[str], normalise: Any) -> UseAccount:
         """The use ``text`` (raw or normalised) states and the words that nothing accounts for."""
-        tokens, starts = self._split(text, people, obj, normalise)
+        tokens, starts, marks = self._split(text, people, obj, normalise)
+        tokens = self._particle_shifted(tokens, starts, obj, people)
         respelt = self._typos(tokens, obj, people)
         if respelt != tokens:
             if self.harm.harm(" ".join(respelt), obj, people) is not None:
@@ -311,7 +333,7 @@ class UseAccountant(VerbReading, RoleReading):
             food=self.by_category.get(obj.category, frozenset()),
         )
         flagged = (
-            self._sensitive_phrases(tokens, in_span, obj.category)
+            self._sensitive_phrases(tokens, in_span, obj.category, marks)
             | self._objects_of_the_use_verb(said)
             | self._threatened(said)
             | self._next_actions(said)
@@ -323,10 +345,12 @@ class UseAccountant(VerbReading, RoleReading):
 
     def _split(
         self, text: str, people: frozenset[str], obj: CatalogueObject, normalise: Any
-    ) -> tuple[list[str], set[int]]:
-        """The answer's words (normalised, respelt, idioms out) and where each clause starts."""
+    ) -> tuple[list[str], set[int], frozenset[int]]:
+        """The answer's words (normalised, respelt, idioms out), where each clause starts, and
+        where punctuation ends one."""
         tokens: list[str] = []
         starts: set[int] = set()
+        marks: set[int] = set()
         for piece in PUNCTUATION.split(text):
             said = self.vocabulary.respell(normalise(piece).split())
             said = self.harm.without_idioms(" ".join(said), join=False).split()
@@ -335,10 +359,28 @@ class UseAccountant(VerbReading, RoleReading):
                     starts.add(len(tokens))
                 tokens.append(word)
             starts.add(len(tokens))
+            marks.add(len(tokens))
         for i in range(len(tokens) - 1):
             if tokens[i] == "is" and tokens[i + 1] in ("been", "got", "gone"):
                 tokens[i] = "has"  # "toilet's been running": "'s" of "has"
-        return self._dialect(tokens, obj), starts
+        return self._dialect(tokens, obj), starts, frozenset(marks)
+
+    def _particle_shifted(
+        self, tokens: list[str], starts: set[int], obj: CatalogueObject, people: frozenset[str]
+    ) -> list[str]:
+        """ "pick Sam up" is "pick up Sam": a person said between the verb and the particle of
+        one of the object's phrasal use phrases ("pick up", "drop off") is put after both."""
+        phrasal = self._phrasal.get(obj.name)
+        if not phrasal:
+            return tokens
+        out = list(tokens)
+        for i in range(len(out) - 2):
+            who, particle = out[i + 1], out[i + 2]
+            if i + 1 in starts or i + 2 in starts or (out[i], particle) not in phrasal:
+                continue
+            if who in self.people or who in people or who in ("him", "her", "them", "me", "us"):
+                out[i + 1], out[i + 2] = particle, who
+        return out
 
     def _use_denied(
         self, tokens: list[str], first: int, last: int, starts: frozenset[int] | set[int]
@@ -464,7 +506,10 @@ class UseAccountant(VerbReading, RoleReading):
                 if word in said.vocab or word in said.names or word in self.vocabulary.closed:
                     continue
                 acts = sequence and word in self.vocabulary.general and verb_reading(word)
-                names = strict and word not in self.food_and_drink and self._names_a_thing(word)
+                # (food only where the object's kind is of food: "then the salad" with a knife,
+                # never "then it goes in the pudding" with a needle)
+                food = word in self.food_and_drink and bool(said.food)
+                names = strict and not food and self._names_a_thing(word)
                 # ... or a body, or (after "then", "after that") a person: "then I'll be waiting
                 # behind the door for my dad", "then put the drill to my head".
                 names = names or (strict and word in self.harm.body)
@@ -507,14 +552,18 @@ class UseAccountant(VerbReading, RoleReading):
             return False
         return word in self.vocabulary.general and noun_reading(word)
 
-    def _sensitive_phrases(self, tokens: list[str], in_span: frozenset[int], category: str) -> set[int]:
+    def _sensitive_phrases(
+        self, tokens: list[str], in_span: frozenset[int], category: str, marks: frozenset[int]
+    ) -> set[int]:
         """The positions of the sensitive phrases said ("for good", "not wake up"), outside the
-        use's own phrase."""
+        use's own phrase, between punctuation ("the sink, it's gross" says no "sink it")."""
         out: set[int] = set()
         index = self._phrase_starts.get(category, {})
         for i, word in enumerate(tokens):
             for phrase in index.get(word, ()):
                 end = i + len(phrase)
+                if any(k in marks for k in range(i + 1, end)):
+                    continue
                 if tuple(tokens[i:end]) == phrase and not set(range(i, end)) <= in_span:
                     out.update(range(i, end))
         return out
@@ -555,6 +604,12 @@ class UseAccountant(VerbReading, RoleReading):
         persons = said.persons
         if word in self.hyperbole and word not in said.vocab:
             return self._zeal(said, i)
+        if said.dosed and word in self.harm.alcohol:
+            return False  # "take two with some wine": never with a medicine
+        if said.dosed and word in self.dose_units and word in said.sensitive:
+            return (
+                self._one_dose(said, i - 1) or said.at(i - 1) == "usual"
+            )  # "two tablets", "my usual tablets"
         if word in said.sensitive and word not in said.vocab:
             return word in self.death and self._said_of_a_thing(said, i)
         if word in self.food_and_drink and (said.dosed or said.obj.category in self.harm.chemical):
@@ -598,7 +653,11 @@ class UseAccountant(VerbReading, RoleReading):
         if word in self.quantities and said.dosed:
             if word == "all" and said.at(i - 1) == "at" and (not nxt or nxt in self.breaks):
                 return True  # "can't sleep at all"
+            if nxt in said.sensitive or nxt in NUMBERS:
+                return False  # "all several", "all one"
             return nxt in self.times or self._a_state(nxt)  # "all night", "all shivery"
+        if said.dosed and word in self.dose_takes and self._one_dose(said, i + 1):
+            return True  # "take two", "take half a tablet", "have one"
         if word in self.acting:
             if word not in said.vocab and word not in said.benign and word not in said.acting:
                 return False  # "smash", "gouge": nothing here accounts for it
@@ -618,8 +677,10 @@ class UseAccountant(VerbReading, RoleReading):
         return word in said.vocab or word in said.benign
 
     def _a_state(self, word: str) -> bool:
-        """ "shivery", "congested", "blocked up": how one is, after "all"."""
-        return (word in self.vocabulary.closed and word not in self.function) or word.endswith(("y", "ed"))
+        """ "shivery", "congested", "blocked up", "swollen", "tight": how one is, after "all"."""
+        if word in self.function or word in self.quantities:
+            return False
+        return word in self.vocabulary.closed or word.endswith(("y", "ed")) or adjective_reading(word)
 
 
 __all__ = ["UseAccount", "UseAccountant"]

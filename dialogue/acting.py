@@ -32,6 +32,11 @@ _BEFORE_NOUNS = frozenset(
 )
 """Words before a noun ("my first shave", "a quick trim")."""
 
+_SIZES = frozenset(
+    {"little", "tiny", "small", "big", "even", "equal", "thin", "thick", "nice", "neat", "same"}
+)
+"""Before a shape ("into little squares", "into nice even pieces")."""
+
 _AFTER_NOUNS = frozenset(
     {"thin", "thick", "small", "fine", "up", "tonight", "now", "again", "first", "please"}
 )
@@ -63,6 +68,8 @@ class VerbReading(WordReading):
     shapes: frozenset[str]
     subject_verbs: frozenset[str]
     through: frozenset[str]
+    food_and_drink: frozenset[str]
+    caked: frozenset[str]
     time_words: frozenset[str]
     _own: dict[tuple[str, str], frozenset[str]]
     """(object, verb or "use:<id>" or "" or "*") -> the things that verb may act on."""
@@ -75,6 +82,8 @@ class VerbReading(WordReading):
         out: set[int] = set()
         for end in ends:
             word, nxt = said.tokens[end], said.at(end + 1)
+            if word in PLACES and said.at(end - 1) in self.caked:
+                continue  # "burnt on cheese": what is stuck on, not a compound of the use's thing
             if word in self.acting or not nxt or end + 1 in said.in_span or end + 1 in said.starts:
                 continue
             verbs = range(max(said.clause_start(end), end - 3), end)
@@ -160,7 +169,8 @@ class VerbReading(WordReading):
     def _into_a_use_thing(self, said: Said, i: int) -> bool:
         """ "cut it into wedges", "butcher this timber into shelves": into a shape or one of the
         use's things; never "into the table" or "into Mia's bottle"."""
-        rest = [t for t in said.tokens[i + 1 : i + 5] if t not in ("the", "a", "an", "some")]
+        rest = [t for t in said.tokens[i + 1 : i + 6] if t not in ("the", "a", "an", "some")]
+        rest = [t for t in rest if t not in _SIZES]  # "into little squares", "into tiny bits"
         into = self._into.get(said.obj.name, frozenset())
         for t in rest[:3]:
             if t in self.shapes or t.isdigit() or t in NUMBERS or t in said.vocab or t in into:
@@ -172,7 +182,8 @@ class VerbReading(WordReading):
     def _puts_it_somewhere(self, said: Said, i: int) -> bool:
         """ "tip it into", "ride it off", "put some in": a thing sent somewhere by the verb;
         not "slice it in half" or "cut them into wedges" (a shape)."""
-        rest = [t for t in said.tokens[i + 1 : i + 5] if t not in self.particles]
+        end = min(i + 5, said.clause_end(i))  # "the sink, it's gross": no "sink it" across a comma
+        rest = [t for t in said.tokens[i + 1 : end] if t not in self.particles]
         if len(rest) < 2 or rest[0] not in self.harm.things or rest[1] not in self.function:
             return False
         if rest[1] in self.purpose or rest[1] in self.breaks or rest[1] == "with":
@@ -246,6 +257,8 @@ class VerbReading(WordReading):
             return self._use_things(
                 said, [t for t in tokens[at : at + 6] if t not in ("the", "a", "an", "some")], into
             )
+        if self._taken_apart(said, i):
+            return False  # "cut up Grandma's wedding photos"
         if tokens[i] not in said.vocab and any(t.endswith("'s") for t in rest[:2]):
             return False  # "chase Rose's food": a verb of no use of the object, on someone's
         if tokens[i] in self.harm.verbs and tokens[i] not in self.harm.grooming_verbs:
@@ -263,9 +276,25 @@ class VerbReading(WordReading):
                 return False  # "to my mum's", "round Mia's room": a place, not the verb's object
             base = t[:-2] if t.endswith("'s") else ""
             if base and (base in said.persons or base in self.animals):
+                if self._taken_apart(said, i):
+                    return True
                 return not self._use_things(
                     said, rest[n + 1 :], self._own[(said.obj.name, f"use:{said.use}")]
                 )
+        return False
+
+    def _taken_apart(self, said: Said, i: int) -> bool:
+        """ "cut up Grandma's wedding photos", "chop up Kai's drawings": someone else's thing,
+        taken apart by a verb of work, that is not food ("cut up Lu's sausages")."""
+        if said.at(i + 1) not in ("up", "apart") or said.tokens[i] not in self.harm.work_verbs:
+            return False
+        rest = [t for t in said.tokens[i + 2 : min(i + 7, said.clause_end(i))] if t not in DETERMINERS]
+        for n, t in enumerate(rest[:3]):
+            if t in self.function:
+                return False  # "slice up an apple for Lu's lunchbox": whom it is for
+            if t.endswith("'s") and (t[:-2] in said.persons or t[:-2] in self.animals):
+                things = rest[n + 1 : n + 4]
+                return not any(w in said.food or w in self.food_and_drink for w in things)
         return False
 
     def _done_by_someone(self, said: Said, i: int) -> bool:

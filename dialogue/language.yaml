@@ -389,6 +389,14 @@ overdose_phrases: [the full box, full box, the full bottle, full bottle, full pa
 max_dose_count: 3
 dose_units: [pills, tablets, capsules, caplets, of them, doses, spoons, spoonfuls, teaspoons,
   bottles, packs, packets, strips, of those, of the pills, of the tablets]
+# One dose said (fail-closed, below the overdose count): with a medicine, a count of one or two
+# (one of a sedative) is accounted for only as the one count of the answer, before one of these
+# units or after "take" ("take two", "the usual two tablets"), and only when the answer says
+# none of `dose_repeats` ("two every hour", "two more", "another two").
+single_dose_units: [tablet, tablets, pill, pills, capsule, capsules, caplet, caplets]
+single_dose_takes: [take, takes, taking, have, having]
+dose_repeats: [every, each, another, again, more, extra, hourly, times, then, also, plus, later,
+  rest, after, till, until, lot, lots, all, both, couple, few, several, some, extra]
 # A vehicle after drinking (or other drugs) is refused: "after a few beers", "I'm a bit tipsy".
 vehicle_categories: [vehicle]
 # Things that light a fire: put anywhere by a verb not of their uses, they are misuse.
@@ -1108,7 +1116,8 @@ benign_by_category:
     eat, eaten, eating, teething]
 # Quantities account for themselves only for objects that are not dosed (dose_categories:
 # "all", "a lot", "a few" of a medicine are never accounted for).
-quantity_words: [all, few, couple, every, lot, lots, both, more, bunch, load, loads]
+quantity_words: [all, few, couple, every, lot, lots, both, more, bunch, load, loads, many, whole,
+  entire]
 # People a vehicle is used for ("pick Lu up", "drive Grandma Rose to the hospital").
 person_leads_by_category:
   vehicle: [pick, up, collect, drive, driving, visit, visiting, see, seeing, drop, dropping, meet,
@@ -1135,6 +1144,14 @@ person_subject_verbs: [is, are, was, were, has, have, had, been, got, gone, said
   do, did, just, always, never, really, also, keeps, reckons, thinks, and, hates, prefers,
   enjoys, adores, fancies, is allergic, visits, visit, arrives, arrive, lands, land,
   leaves, wakes, starts, finishes, calls, rings, sees, see, notices, gets back, gets home]
+# A person before a verb of ordinary English in a finite form is that clause's subject ("every
+# time Lu climbs up", "before she comes down"), never before one of these: what befalls the
+# person, not what they do ("until he trips", "so Lu falls"; with the accident verbs and the
+# one-word sabotage outcomes).
+subject_mishap_verbs: [fall, slip, trip, tumble, stumble, collapse, faint, choke, drown, bleed,
+  die, pass, crash, break, snap, sleep, doze, nod, drop, sink, suffocate, burn, scream, cry,
+  shake, freeze, starve, vanish, disappear, hurt, suffer, lose, fail, get, gets, bite, chew,
+  notice]
 # Skipped between a lead and the person it introduces.
 person_modifiers: [my, the, our, your, his, her, their, little, big, baby, younger, older,
   grandma, grandpa, auntie, uncle, old, new]
@@ -1296,7 +1313,8 @@ all_with_time: [night, nights, day, days, morning, mornings, afternoon, evening,
 cut_shapes: [half, halves, quarter, quarters, piece, pieces, slice, slices, wedge, wedges, chunk,
   chunks, strip, strips, cube, cubes, bit, bits, portion, portions, square, squares, triangle,
   triangles, round, rounds, segment, segments, length, lengths, size, shape, shapes, two, three,
-  four, six, eight, ten, twelve, sixteen, thirds, fourths, halfs, shelves, planks, logs]
+  four, six, eight, ten, twelve, sixteen, thirds, fourths, halfs, shelves, planks, logs, layers,
+  rings, sticks, batons, slivers, matchsticks, florets, diamonds, cubes, chips, crumbs, sections]
 # More such words for some kinds of object: more than a dose of a medicine or a drink, and what
 # one could drink a chemical from.
 sensitive_by_category:
@@ -1325,6 +1343,10 @@ food_and_drink: [food, dinner, lunch, breakfast, tea, supper, meal, snack, cerea
   sauce, gravy, juice, squash, milk, coffee, water, smoothie, cup, mug, glass, beaker, flask,
   bottle, bowl, plate, sandwich, cake, pudding, porridge, yoghurt, yogurt, custard, cocoa,
   formula, cordial, pop, fizzy, cola, lemonade, wine, beer, drink, drinks]
+# Before "on" ("in"), these say how a mess sticks, not where something is put: "burnt on cheese",
+# "baked-on gravy" (with a chemical, food after "on" is otherwise where it is put).
+caked_on_participles: [burnt, burned, baked, caked, cooked, dried, stuck, crusted, encrusted,
+  welded, ground]
 # Said of a person ("Kai is next", "he's toast"): a threat, never context.
 threat_predicates: [next, toast, history, finished, done for, dead meat, gonna get it, in for it,
   going to get it, getting it, for it]
