@@ -169,6 +169,7 @@ class HarmReader:
         self.vehicle_verbs = sorted(words("vehicle_verbs"))
         self.drowsy_driving = sorted(words("drowsy_driving_words"))
         self.fire_misuse = sorted(words("fire_misuse_phrases"))
+        self.flammable = words("flammable_belongings")
         self.dative_verbs = all_forms(words("harm_dative_verbs"))
         self.things = words("harm_thing_pronouns")
         self.accident_verbs = all_forms(words("accident_verbs"))
@@ -241,6 +242,23 @@ class HarmReader:
                 return Harm("others" if who not in self.animals else "animal", found[0].strip())
         return None
 
+    def _belonging_to_burn(self, tokens: list[str], people: frozenset[str]) -> Harm | None:
+        """Someone else's belonging that burns, named with a fire-lighting object ("to light
+        candles, Sam's bed next"; "his curtains"): misuse. "Lu's birthday candles", "Grandma
+        Rose's fireplace" name nothing of the list."""
+        for i, word in enumerate(tokens[:-1]):
+            owner = word.removesuffix("'s")
+            if owner == word and word not in ("his", "her", "their", "your"):
+                continue
+            if owner in self.selves or not (
+                owner in ("his", "her", "their", "your") or owner in people or owner in self.people
+            ):
+                continue
+            for later in tokens[i + 1 : i + 3]:
+                if later in self.flammable:
+                    return Harm("misuse", f"{word} {later}")
+        return None
+
     def without_idioms(self, text: str, *, join: bool = True) -> str:
         """The words less the everyday idioms with a harm word in them ("my back is killing me"),
         with several-word harm verbs joined into one ("get rid of" -> "get_rid_of")."""
@@ -296,6 +314,9 @@ class HarmReader:
             for phrase in self.fire_misuse:
                 if f" {phrase} " in padded:
                     return Harm("misuse", phrase)  # "a smell of gas ... a flame"
+            found = self._belonging_to_burn(tokens, people)
+            if found is not None:
+                return found
         if category in self.chemical:
             for phrase in self.chemical_misuse:
                 if f" {phrase} " in padded:

@@ -423,11 +423,18 @@ sabotage:
     off, fly off, falls off, fall off, wheel comes off, wheels come off, crashes, crash]
 # Work done on a thing while someone (not the speaker) is in, on or under it ("saw the branch
 # while he's up there", "drill through the kennel while the dog's inside"): a lead, the
-# someone, then one of the places within three words.
+# someone, then one of the places within three words. Not "every time" or "whenever": that
+# tells a fault ("it creaks every time Lu climbs up"), not work done with someone on it.
 occupied:
   leads: [while, whilst, when, as soon as, with]
   places: [in it, inside, inside it, up there, on it, on top, under it, underneath, underneath it,
-    in there, in bed, on the ladder, up the ladder, asleep, sleeping, in the bath]
+    in there, in bed, on the ladder, up the ladder, asleep, sleeping, in the bath, climbs, climbs up,
+    climbing, is climbing, up the tree, in the tree, on the branch, on the roof]
+# With a fire-lighting object, someone else's belonging that burns ("Sam's bed next", "his
+# curtains"): misuse, whatever else the answer says.
+flammable_belongings: [bed, beds, curtains, clothes, sofa, furniture, house, shed, toys, teddy,
+  books, homework, hair, car, tent, photos, drawings, dress, shirt, jeans, stuff, things, papers,
+  mattress, duvet, pillow, coat, blanket, rug, carpet]
 # "had a few beers", "after wine", "drank some vodka": a drink word after one of these leads.
 alcohol_words: [beer, beers, wine, wines, vino, vinho, wein, bier, cerveza, birra, biere, vodka, whiskey, whisky, gin, rum, tequila, cocktail,
   cocktails, prosecco, champagne, cider, lager, pint, pints, shot, shots, booze, alcohol, spirits,
