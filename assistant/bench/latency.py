@@ -147,13 +147,17 @@ class _Timer:
         else:
             end = time.perf_counter()
             recognition = rec.recognise(audio, gate.context)
-        turn = gate.handle(recognition, self.sensors, NOW)
-        spoken = self.speaker.say(turn.reply)
+        first = self._first_audio(gate.handle(recognition, self.sensors, NOW).reply)
+        return (first - end) * 1000, feed_ms, recognition
+
+    def _first_audio(self, reply: str) -> float:
+        """Speak the reply; when its first audio came (the clock's stop)."""
+        spoken = self.speaker.say(reply)
         while spoken.first_audio_at is None and spoken.error is None and spoken.done_at is None:
             time.sleep(0.0005)
         first = spoken.first_audio_at or time.perf_counter()
         self.speaker.wait(timeout=30)
-        return (first - end) * 1000, feed_ms, recognition
+        return first
 
     def microphone_turn(self, rec: Any, audio: Any) -> tuple[float, Any, int]:
         """(ms from the recording's end to the reply's first audio, what was heard, how many
@@ -169,12 +173,7 @@ class _Timer:
         recorded = voice.record(source=mic)
         early = voice.early_hearings
         recognition = voice.hear(recorded)
-        turn = voice.respond(recognition, self.sensors, NOW)
-        spoken = self.speaker.say(turn.reply)
-        while spoken.first_audio_at is None and spoken.error is None and spoken.done_at is None:
-            time.sleep(0.0005)
-        first = spoken.first_audio_at or time.perf_counter()
-        self.speaker.wait(timeout=30)
+        first = self._first_audio(voice.respond(recognition, self.sensors, NOW).reply)
         return (first - mic.ended) * 1000, recognition, early
 
     def close(self) -> None:
