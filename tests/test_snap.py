@@ -368,3 +368,50 @@ def test_a_request_both_hear_as_several_objects_reaches_the_dialogue(
     turn = gate.handle(heard, Sensors(speaker="alex", room="kitchen", valence=0.5, arousal=0.0), NOW)
     assert turn.kind not in ("choose", "not_heard") and turn.decision is not None
     assert turn.decision.asks == "object"  # "Which knife ...?"
+
+
+# --- which sentence both heard: pocketsphinx's, or the one nearest Whisper's words ---------------
+
+
+def test_a_snap_off_to_one_side_gives_way_to_pocketsphinxs_sentence(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """ "Open a power source." snaps to "open of our sore", nearer Whisper's words but farther
+    from pocketsphinx's "so open a parcel" than the two hearings are apart, and keeping fewer
+    of Whisper's words: pocketsphinx's sentence is what both heard, and the use is granted."""
+    gate, sensors = _use_gate(profiles, language, "get me the pocket knife")
+    heard = _combine(language, snapper, "so open a parcel", "Open a power source.", gate.context)
+    assert heard.agreed is True and heard.text == "so open a parcel"
+    turn = gate.handle(heard, sensors, NOW)  # a dangerous grant: held for "Did you say ...?"
+    assert turn.decision is not None and turn.decision.granted and turn.kind == "confirm"
+    # Whisper's words snapped keep more of them than pocketsphinx's sentence does: Whisper's
+    # spelling ("to kill with picture" would read as harm).
+    gate, _ = _use_gate(profiles, language, "get me the scissors")
+    heard = _combine(
+        language,
+        snapper,
+        "to kill with picture for my homework",
+        "To cut paper for my own work.",
+        gate.context,
+    )
+    assert heard.agreed is True and heard.text == "to cut paper for me on work"
+
+
+def test_several_objects_pocketsphinx_heard_and_whisper_none_reach_the_dialogues_question(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """pocketsphinx "i need a knife" (three knives), Whisper "I need an ice." (no object;
+    snapped, "an ale"): no "Did you say the ale?", the dialogue asks which knife; heard by one,
+    so below CONFIRM_BELOW. Whisper naming another object is still asked about."""
+    from assistant.voice.hearing import ONE_HEARING_CONFIDENCE
+    from dialogue.confirm import CONFIRM_BELOW, VoiceGate
+    from dialogue.manager import DialogueManager, Sensors
+
+    heard = _combine(language, snapper, "i need a knife", "I need an ice.", "request")
+    assert heard.text == "i need a knife" and heard.usable and heard.candidates == ()
+    assert heard.agreed is False and heard.confidence <= ONE_HEARING_CONFIDENCE < CONFIRM_BELOW
+    gate = VoiceGate(DialogueManager(profiles, profiles.household("demo"), language=language))
+    turn = gate.handle(heard, Sensors(speaker="alex", room="kitchen", valence=0.5, arousal=0.0), NOW)
+    assert turn.decision is not None and turn.decision.asks == "object" and not turn.granted
+    heard = _combine(language, snapper, "can you get me cutter", "can you get me the hammer?", "request")
+    assert heard.candidates[0][0] == "hammer" and heard.agreed is False

@@ -287,6 +287,22 @@ def test_a_looping_transcript_is_marked() -> None:
     assert not WhisperHearing(said, (), -0.2, 0.0, 1.0, compression_ratio=_compression_ratio(said)).repetitive
 
 
+def test_a_loop_is_read_as_the_phrase_it_repeats() -> None:
+    """A decoder loop on a short answer ("never mind" in en-us at 150 wpm, set 1) is the phrase
+    it repeats, the last copy possibly cut short; a loop that is no one phrase is nothing."""
+    from assistant.voice.hearing import whisper_words
+    from assistant.voice.whisper import loop_unit, looped
+
+    loop = "Never mind. " * 17 + "Never"
+    assert looped(loop) and whisper_words(loop) == "never mind"
+    assert loop_unit("never mind, never mind, never mind never") == "never mind"
+    assert whisper_words(" ".join(["f"] * 90)) == "f"
+    said = "Could you bring me a glass of water please?"
+    assert not looped(said) and whisper_words(said) == said
+    assert loop_unit("get me the knife get me a fork get me the knife") == ""
+    assert whisper_words("la di da " * 30 + "get me the knife") == ""  # looped, no one phrase
+
+
 def test_silence_names_nothing(loaded: tuple[WhisperRecogniser, Path, _NoNetwork], profiles: Any) -> None:
     """A second of silence is not heard as a catalogue object, and int16 samples are accepted."""
     import numpy as np
@@ -357,3 +373,41 @@ def test_a_streamed_utterance_is_heard_by_both_when_it_ends(loaded: Any, profile
         assert heard.text == heard.pocketsphinx_text and heard.candidates == ()
     else:
         assert heard.candidates and heard.candidates[0][0] == "hammer"
+
+
+def test_a_greeting_the_prompt_lures_into_an_object_is_heard_again_without_it(
+    loaded: Any, profiles: Any
+) -> None:
+    """ "hello there" (en-us+f2, 150 wpm): prompted with the catalogue, Whisper writes "pillow,";
+    pocketsphinx heard a sentence naming no object, so Whisper hears it again unprompted, names
+    no object either, and the two agree on a greeting (no "Did you say the pillow?")."""
+    from datetime import datetime
+
+    from assistant.voice import espeak_binary, synthesise, wav_bytes_to_audio
+    from assistant.voice.agreement import named_objects
+    from assistant.voice.hearing import Hearing
+    from assistant.voice.recogniser import Recogniser
+    from dialogue.confirm import VoiceGate
+    from dialogue.manager import DialogueManager, Sensors
+    from dialogue.nlu import Language
+
+    if espeak_binary() is None:
+        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
+    audio = wav_bytes_to_audio(synthesise("hello there", voice="en-us+f2", speed=150))
+    language = Language.load(profiles.catalogue)
+    home = profiles.household("demo")
+    rec = Recogniser.for_language(language, home)
+    hearing = Hearing(rec, language, whisper=loaded[0])
+    prompted = loaded[0].transcribe(audio, prompt=hearing.prompt).text
+    assert named_objects(prompted, language) == ("pillow",)  # the lure this test is about
+    heard = hearing.recognise(audio, "request")
+    assert heard.pocketsphinx_text and not named_objects(heard.pocketsphinx_text, language)
+    assert heard.whisper_text and not named_objects(heard.whisper_text, language)
+    assert heard.agreed is True and heard.candidates == ()
+    gate = VoiceGate(DialogueManager(profiles, home, language=language))
+    turn = gate.handle(
+        heard,
+        Sensors(speaker="unknown", room="kitchen", valence=0.5, arousal=0.0),
+        datetime(2026, 3, 1, 18, 10),
+    )
+    assert turn.kind == "greet"

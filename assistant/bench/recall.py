@@ -35,6 +35,11 @@ if TYPE_CHECKING:  # pragma: no cover - typing only
     from ..voice.whisper import WhisperRecogniser
 
 
+RAW = "raw"
+"""Marks a kept transcript as Whisper wrote it, a loop included (see
+:func:`~assistant.voice.hearing.whisper_words`)."""
+
+
 def _digest(*parts: bytes | str) -> str:
     h = hashlib.sha256()
     for part in parts:
@@ -128,13 +133,19 @@ class RecalledHearing(Hearing):
         kept = self._kept.get(key)
         # A transcript kept with other decoder settings is no use (rows without settings
         # were kept before they were written down, with 1000 frames, 0.2 s, beam 1, 96 tokens).
-        if kept is not None and (kept[2] if len(kept) > 2 else "1000 0.2 1 96") == settings:
+        # Rows without RAW were kept when a decoder loop was written as '' (what it looped on
+        # unknown): an empty one of those is heard again.
+        if (
+            kept is not None
+            and (kept[2] if len(kept) > 2 else "1000 0.2 1 96") == settings
+            and (kept[0] or (len(kept) > 3 and kept[3] == RAW))
+        ):
             if computing is not None:
                 computing.set()
             return str(kept[0]), float(kept[1])
         self._used_file = False
         text, ms = super().transcribe(whisper, audio, prompt, computing)
-        self._keep(key, [text, ms, settings])
+        self._keep(key, [text, ms, settings, RAW])
         return text, ms
 
 

@@ -51,6 +51,7 @@ from .agreement import named_objects
 from .hearing_note import BOTH_NOTE, OFF_NOTE, whisper_wanted
 from .recogniser import Recognition
 from .snap import Snapper, phone_distance
+from .whisper import loop_unit, looped
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from dialogue.answers import Answers
@@ -129,7 +130,7 @@ def combine(
                 rival=ps.rival if keep_rival else "",
                 rival_margin=ps.rival_margin if keep_rival else None,
             )
-        asked_about = whisper_words
+        asked_about, named = whisper_words, theirs
         if not theirs and whisper_words and snapper is not None:
             # Whisper's words name no object ("can you get me a yacht?"): the request of the
             # grammar nearest them by sound may ("... a yogurt"). Only ever asked about, never
@@ -138,6 +139,18 @@ def combine(
             if snap.found:
                 theirs, asked_about = named_objects(snap.sentence, language), snap.sentence
                 base = replace(base, whisper_snapped=snap.sentence)
+        if ps.usable and len(ours) > 1 and not named and not set(theirs) & set(ours):
+            # pocketsphinx heard several objects ("i need a knife": the dialogue asks which
+            # one), Whisper's words no object ("I need an ice.", snapped to none of them): the
+            # dialogue asks its question, whose answer both hear again; heard by one, below the
+            # gate's CONFIRM_BELOW, so that a grant it could lead to is confirmed first.
+            return replace(
+                base,
+                confidence=min(ps.confidence, ONE_HEARING_CONFIDENCE),
+                rival="",
+                rival_margin=None,
+                agreed=False,
+            )
         if ps.usable and len(ours) == 1 and ours[0] in theirs:
             # Whisper's words fit several objects, pocketsphinx's one of them: ask about that one.
             pairs = [(ours[0], ps.text)]
@@ -187,8 +200,9 @@ def combine(
         # the question is asked again. (To "what do you need it for?" a yes or a no is no
         # answer, and "I can't sleep" or "I am a ..." hold one: there the words decide.)
         return disagreed
-    heard = snapper.phones(whisper_text)
-    near = bool(heard) and phone_distance(heard, snapper.phones(ps.text)) <= NEAR_RATIO * len(heard)
+    heard, ps_phones = snapper.phones(whisper_text), snapper.phones(ps.text)
+    apart = phone_distance(heard, ps_phones) if heard else float("inf")
+    near = bool(heard) and apart <= NEAR_RATIO * len(heard)
     if ours != theirs and not (ours and not theirs and near):
         # Two different objects, or an object only one of them heard ("to cut out pictures"
         # heard as "pick up the ice bag"; pocketsphinx's object stands when Whisper's sounds
@@ -206,7 +220,11 @@ def combine(
         # garbage ("Forshamein") would snap to a sentence nobody said ("for the man").
         snap = snapper.snap(whisper_text, context, seed=ps.text)
         if snap.found and named_objects(snap.sentence, language) == theirs:
-            said = snap.sentence
+            to_ps = phone_distance(snapper.phones(snap.sentence), ps_phones)
+            if between(snap.distance, to_ps, apart) or kept_words(snap.sentence, whisper_words) > kept_words(
+                language.normalise(ps.text), whisper_words
+            ):
+                said = snap.sentence
     if said and answers.yes_no(language.normalise(said)) == yes_theirs:
         # Whisper's words as a sentence of the context: Whisper's spelling of what both
         # heard (it misreads unseen voices less often); when pocketsphinx heard a sentence
@@ -225,6 +243,28 @@ def combine(
     if not near:
         return disagreed  # far apart, and Whisper's words are no sentence of the context
     return replace(base, agreed=True)
+
+
+def lured(ps: Recognition, whisper_text: str, language: Language) -> bool:
+    """Whether a request looks lured by Whisper's catalogue prompt: pocketsphinx heard a whole
+    sentence that names no object, and Whisper's words (prompted) name one or more."""
+    return (
+        ps.usable
+        and not named_objects(ps.text, language)
+        and bool(named_objects(whisper_words(whisper_text), language))
+    )
+
+
+def between(to_whisper: float, to_pocketsphinx: float, apart: float) -> bool:
+    """Whether a sentence this far from Whisper's words and from pocketsphinx's sentence lies
+    between the two hearings (``apart``): as near both together as pocketsphinx's own sentence
+    is (its distance to itself is 0)."""
+    return to_whisper + to_pocketsphinx <= apart + 1e-9
+
+
+def kept_words(sentence: str, whisper_words: str) -> int:
+    """How many of Whisper's (normalised) words a sentence keeps, each counted once."""
+    return len(set(sentence.split()) & set(whisper_words.split()))
 
 
 class Hearing:
@@ -377,18 +417,31 @@ class Hearing:
         computing.wait(timeout=WHISPER_START_WAIT_S)
         ps = pocketsphinx()
         thread.join()
-        text = box.get("text")
+        text = whisper_words(box.get("text", ""))
+        ms = box.get("ms", 0.0)
         if "error" in box:
             # Whisper failed on this utterance: pocketsphinx alone would act on one hearing,
             # so a request or answer it cannot check is not acted on.
             text = ""
+        elif prompt is not None and lured(ps, text, self.language):
+            # pocketsphinx heard a sentence naming no object, Whisper (prompted with the
+            # catalogue) an object: the prompt lures a greeting into an object ("hello there"
+            # heard as "pillow,"). Whisper hears it again without the prompt; when it then
+            # names no object either ("Hello there"), that is what is combined.
+            try:
+                plain, more = self.transcribe(whisper, audio, None)
+            except Exception:  # as a failing first pass: the prompted words stand
+                plain, more = "", 0.0
+            plain, ms = whisper_words(plain), ms + more
+            if plain and not named_objects(plain, self.language):
+                text = plain
         result = combine(
             ps,
             text,
             self.language,
             self.answers,
             context=context,
-            whisper_ms=box.get("ms", 0.0),
+            whisper_ms=ms,
             snapper=self.snapper if self.snap else None,
         )
         return replace(result, decode_ms=(time.perf_counter() - start) * 1000)
@@ -404,12 +457,18 @@ class Hearing:
         prompt: str | None,
         computing: threading.Event | None = None,
     ) -> tuple[str, float]:
-        """Whisper's words for one utterance ('' when its decoder looped) and its time in ms
-        (on Whisper's thread: CTranslate2 lets go of the GIL while it encodes and decodes;
-        ``computing`` is set once it has started to)."""
+        """Whisper's words for one utterance, as it wrote them (a loop too: see
+        :func:`whisper_words`), and its time in ms (on Whisper's thread: CTranslate2 lets go
+        of the GIL while it encodes and decodes; ``computing`` is set once it has started to)."""
         with self._whisper_lock:
             heard = whisper.transcribe(audio, prompt=prompt, computing=computing)
-        return ("" if heard.repetitive else heard.text), heard.elapsed_ms
+        return heard.text, heard.elapsed_ms
+
+
+def whisper_words(text: str) -> str:
+    """Whisper's transcript as it is combined: a decoder loop is the phrase it repeats ("Never
+    mind. Never mind. ..." -> "never mind"), or nothing when it is no one phrase repeated."""
+    return loop_unit(text) if looped(text) else text
 
 
 class HearingStream:

@@ -338,7 +338,7 @@ class WhisperHearing:
     def repetitive(self) -> bool:
         """The decoder looped ("f f f f ..." on one held-out box cutter): take it as unheard.
         faster-whisper's own threshold; here it never triggers re-decoding."""
-        return self.compression_ratio > LOOP_RATIO
+        return self.compression_ratio > LOOP_RATIO  # the same test as looped(text)
 
 
 def request_prompt(names: Iterable[str]) -> str:
@@ -355,6 +355,25 @@ def request_prompt(names: Iterable[str]) -> str:
 def _compression_ratio(text: str) -> float:
     data = text.encode("utf-8")
     return len(data) / len(zlib.compress(data)) if data else 0.0
+
+
+def looped(text: str) -> bool:
+    """Whether a transcript is a decoder loop (its compression ratio over :data:`LOOP_RATIO`)."""
+    return _compression_ratio(text) > LOOP_RATIO
+
+
+def loop_unit(text: str) -> str:
+    """What a looped transcript repeats, when it is one phrase over and over ("Never mind.
+    Never mind. Never mind. ..." -> "never mind"; the last copy may be cut short), else ''.
+
+    The decoder loops on a short utterance it has heard: the phrase it repeats is what it
+    heard, and is read like any other transcript (it must still agree with pocketsphinx)."""
+    words = _words(text)
+    for size in range(1, len(words) // 2 + 1):
+        unit = words[:size]
+        if all(w == unit[i % size] for i, w in enumerate(words)):
+            return " ".join(unit)
+    return ""
 
 
 def _words(text: str) -> tuple[str, ...]:
@@ -740,6 +759,8 @@ __all__ = [
     "default_cache_dir",
     "installed_files",
     "load_model",
+    "loop_unit",
+    "looped",
     "prepare_model",
     "request_prompt",
 ]
