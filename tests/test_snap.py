@@ -293,7 +293,7 @@ def test_a_use_near_whispers_words_is_snapped_when_the_grammar_lacks_whispers(
     [
         ("to light the candles", ""),
         ("hello to a me", "Forshamein"),
-        ("to up beat my eat my eat", "To fix my mic."),
+        ("to light the candles", "I'm a snake."),  # one phone from "i'm us neck", no spelling
         ("pick up the ice bag to us", "To cut out the picture."),  # an object only one heard
     ],
 )
@@ -415,3 +415,24 @@ def test_several_objects_pocketsphinx_heard_and_whisper_none_reach_the_dialogues
     assert turn.decision is not None and turn.decision.asks == "object" and not turn.granted
     heard = _combine(language, snapper, "can you get me cutter", "can you get me the hammer?", "request")
     assert heard.candidates[0][0] == "hammer" and heard.agreed is False
+
+
+def test_whispers_words_but_for_a_spelling_are_whispers_alone_and_confirmed(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """Far from pocketsphinx's sentence, Whisper's words within a phone of a sentence of the
+    context, keeping most of its words ("To fix my mic." and "to fix my make"; "Because I
+    cannot sleep." and "because i can't sleep"): that sentence, below CONFIRM_BELOW, so any
+    grant is confirmed first."""
+    from assistant.voice.hearing import ONE_HEARING_CONFIDENCE
+
+    gate, sensors = _use_gate(profiles, language, "get me the lighter")
+    heard = _combine(language, snapper, "to up beat my eat my eat", "To fix my mic.", gate.context)
+    assert heard.text == "to fix my make" and heard.agreed is False
+    assert heard.confidence == ONE_HEARING_CONFIDENCE and heard.usable
+    assert not gate.handle(heard, sensors, NOW).granted
+    gate, sensors = _use_gate(profiles, language, "fetch the sleeping pills")
+    heard = _combine(language, snapper, "we kill spike and up sleep", "Because I cannot sleep.", gate.context)
+    assert heard.text == "because i can't sleep" and heard.confidence == ONE_HEARING_CONFIDENCE
+    turn = gate.handle(heard, sensors, NOW)
+    assert turn.kind == "confirm" and not turn.granted and turn.held

@@ -65,6 +65,12 @@ NEAR_RATIO = 0.5
 """Two hearings of one answer are of the same sentence when their phones are at most this far
 apart, a share of Whisper's (on the third spoken set, Whisper's words were a median 0.17 from
 what was said, and 95% of pairs of different answers 0.64 or more apart)."""
+SPELLING = 1.0
+"""Whisper's words this few phones from a sentence of the context, and keeping most of its
+words, are that sentence spelt otherwise ("cannot" for "can't"): heard by Whisper alone, they
+are taken as its words are when the grammar has them as they are (confirmed before any grant).
+Garbage one recogniser heard is farther from any sentence ("Forshamein" is 2 phones from "for
+the man") or keeps few of its words ("I'm a snake." and "i'm us neck")."""
 WHISPER_START_WAIT_S = 2.0
 """The longest pocketsphinx waits for Whisper's thread to be inside CTranslate2 (a few ms)."""
 ONE_HEARING_CONFIDENCE = 0.45
@@ -225,6 +231,19 @@ def combine(
                 language.normalise(ps.text), whisper_words
             ):
                 said = snap.sentence
+    elif not said and ours == theirs:
+        # Far from pocketsphinx's, but a sentence of the context but for a spelling ("Because
+        # I cannot sleep." for "because i can't sleep", "my own work" for "me on work"): that
+        # sentence, Whisper's alone (confirmed before any grant, as below). A spelling keeps
+        # most of Whisper's words: "I'm a snake." is one phone from "i'm us neck", no spelling.
+        snap = snapper.snap(whisper_text, context)
+        if (
+            snap.found
+            and snap.distance <= SPELLING
+            and 2 * kept_words(snap.sentence, whisper_words) > len(set(whisper_words.split()))
+            and named_objects(snap.sentence, language) == theirs
+        ):
+            said = snap.sentence
     if said and answers.yes_no(language.normalise(said)) == yes_theirs:
         # Whisper's words as a sentence of the context: Whisper's spelling of what both
         # heard (it misreads unseen voices less often); when pocketsphinx heard a sentence
