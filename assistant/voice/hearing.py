@@ -13,7 +13,12 @@ combined by :func:`combine` (plain data, no audio: tested with fixed words):
   often), and asks "I heard the X or the Y. Did you say the X?"; a no moves to the other. When
   pocketsphinx heard nothing usable but Whisper named one object, the gate asks about that one
   ("Did you say the X?"). Whisper's words that name no object are snapped to the grammar's
-  nearest request by sound, and its object asked about first (never agreement).
+  nearest request by sound, and its object asked about first (never agreement). When
+  pocketsphinx named several objects ("i need a knife") and Whisper's words none of them, the
+  dialogue gets pocketsphinx's words below ``CONFIRM_BELOW`` (it asks which one). When
+  pocketsphinx heard a sentence naming no object and prompted Whisper an object (the prompt
+  lures "hello there" into "pillow,"), :meth:`Hearing.hear` has Whisper hear it again without
+  the prompt (:func:`lured`), and those words are combined when they name no object either.
 - an **answer** (every other context: yes/no, uses, allergies, which one; Whisper without a
   prompt) is passed on only when both hear the same yes or no (or neither) and name the same
   objects; a yes or no only one of them heard, an object only one of them named, or two
@@ -26,13 +31,17 @@ combined by :func:`combine` (plain data, no audio: tested with fixed words):
   An answer with no yes or no in it (a use: "to break down boxes") is read by the dialogue word
   for word, so its words must be ones both heard: pocketsphinx's sentence when it is near
   Whisper's words by sound (:data:`NEAR_RATIO`), in Whisper's spelling when the grammar has it
-  as it is, or else the sentence nearest it (Whisper misreads unseen voices less often); when
-  the two are far apart but Whisper's words are a sentence of the context, Whisper's, below
+  as it is, or else the sentence nearest it (Whisper misreads unseen voices less often) when
+  that lies :func:`between` the two or keeps more of Whisper's words (:func:`kept_words`) than
+  pocketsphinx's sentence; when the two are far apart but Whisper's words are a sentence of the
+  context (or one but for a spelling: :data:`SPELLING`), Whisper's, below
   the gate's ``CONFIRM_BELOW`` (any grant is confirmed first: "Did you say the box cutter, 'to
   break down boxes'?"); otherwise not heard. To "what do you need it for?" a yes or no is no
   answer (and "I can't sleep" holds one), so there the words alone decide.
 
-Dangerous and mind-altering grants are still confirmed by the gate, whatever was agreed.
+A decoder loop ("Never mind. Never mind. ...") is read as the phrase it repeats
+(:func:`whisper_words`). Dangerous and mind-altering grants are still confirmed by the gate,
+whatever was agreed.
 Without Whisper (the ``whisper`` extra not installed, the model refused, or ``ARBOR_WHISPER=0``),
 pocketsphinx is heard alone and :attr:`Hearing.note` says so in one line.
 """
@@ -150,13 +159,9 @@ def combine(
             # one), Whisper's words no object ("I need an ice.", snapped to none of them): the
             # dialogue asks its question, whose answer both hear again; heard by one, below the
             # gate's CONFIRM_BELOW, so that a grant it could lead to is confirmed first.
-            return replace(
-                base,
-                confidence=min(ps.confidence, ONE_HEARING_CONFIDENCE),
-                rival="",
-                rival_margin=None,
-                agreed=False,
-            )
+            # pocketsphinx's rival sentence stands: one of the other kind nearly as good
+            # is still asked about ("I heard the X or the Y").
+            return replace(base, confidence=min(ps.confidence, ONE_HEARING_CONFIDENCE), agreed=False)
         if ps.usable and len(ours) == 1 and ours[0] in theirs:
             # Whisper's words fit several objects, pocketsphinx's one of them: ask about that one.
             pairs = [(ours[0], ps.text)]
@@ -535,4 +540,15 @@ def load_whisper() -> tuple[WhisperRecogniser | None, str]:
         return None, f"Whisper is off: {exc}. Voice uses pocketsphinx alone."
 
 
-__all__ = ["REQUEST_CONTEXT", "HeardTwice", "Hearing", "HearingStream", "combine", "load_whisper"]
+__all__ = [
+    "REQUEST_CONTEXT",
+    "HeardTwice",
+    "Hearing",
+    "HearingStream",
+    "between",
+    "combine",
+    "kept_words",
+    "load_whisper",
+    "lured",
+    "whisper_words",
+]
