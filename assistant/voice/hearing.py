@@ -13,7 +13,12 @@ combined by :func:`combine` (plain data, no audio: tested with fixed words):
   often), and asks "I heard the X or the Y. Did you say the X?"; a no moves to the other. When
   pocketsphinx heard nothing usable but Whisper named one object, the gate asks about that one
   ("Did you say the X?"). Whisper's words that name no object are snapped to the grammar's
-  nearest request by sound, and its object asked about first (never agreement).
+  nearest request by sound, and its object asked about first (never agreement). When
+  pocketsphinx named several objects ("i need a knife") and Whisper's words none of them, the
+  dialogue gets pocketsphinx's words below ``CONFIRM_BELOW`` (it asks which one). When
+  pocketsphinx heard a sentence naming no object and prompted Whisper an object (the prompt
+  lures "hello there" into "pillow,"), :meth:`Hearing.hear` has Whisper hear it again without
+  the prompt (:func:`lured`), and those words are combined when they name no object either.
 - an **answer** (every other context: yes/no, uses, allergies, which one; Whisper without a
   prompt) is passed on only when both hear the same yes or no (or neither) and name the same
   objects; a yes or no only one of them heard, an object only one of them named, or two
@@ -26,13 +31,17 @@ combined by :func:`combine` (plain data, no audio: tested with fixed words):
   An answer with no yes or no in it (a use: "to break down boxes") is read by the dialogue word
   for word, so its words must be ones both heard: pocketsphinx's sentence when it is near
   Whisper's words by sound (:data:`NEAR_RATIO`), in Whisper's spelling when the grammar has it
-  as it is, or else the sentence nearest it (Whisper misreads unseen voices less often); when
-  the two are far apart but Whisper's words are a sentence of the context, Whisper's, below
+  as it is, or else the sentence nearest it (Whisper misreads unseen voices less often) when
+  that lies :func:`between` the two or keeps more of Whisper's words (:func:`kept_words`) than
+  pocketsphinx's sentence; when the two are far apart but Whisper's words are a sentence of the
+  context (or one but for a spelling: :data:`SPELLING`), Whisper's, below
   the gate's ``CONFIRM_BELOW`` (any grant is confirmed first: "Did you say the box cutter, 'to
   break down boxes'?"); otherwise not heard. To "what do you need it for?" a yes or no is no
   answer (and "I can't sleep" holds one), so there the words alone decide.
 
-Dangerous and mind-altering grants are still confirmed by the gate, whatever was agreed.
+A decoder loop ("Never mind. Never mind. ...") is read as the phrase it repeats
+(:func:`whisper_words`). Dangerous and mind-altering grants are still confirmed by the gate,
+whatever was agreed.
 Without Whisper (the ``whisper`` extra not installed, the model refused, or ``ARBOR_WHISPER=0``),
 pocketsphinx is heard alone and :attr:`Hearing.note` says so in one line.
 """
@@ -51,6 +60,7 @@ from .agreement import named_objects
 from .hearing_note import BOTH_NOTE, OFF_NOTE, whisper_wanted
 from .recogniser import Recognition
 from .snap import Snapper, phone_distance
+from .whisper import loop_unit, looped
 
 if TYPE_CHECKING:  # pragma: no cover - typing only
     from dialogue.answers import Answers
@@ -64,6 +74,12 @@ NEAR_RATIO = 0.5
 """Two hearings of one answer are of the same sentence when their phones are at most this far
 apart, a share of Whisper's (on the third spoken set, Whisper's words were a median 0.17 from
 what was said, and 95% of pairs of different answers 0.64 or more apart)."""
+SPELLING = 1.0
+"""Whisper's words this few phones from a sentence of the context, and keeping most of its
+words, are that sentence spelt otherwise ("cannot" for "can't"): heard by Whisper alone, they
+are taken as its words are when the grammar has them as they are (confirmed before any grant).
+Garbage one recogniser heard is farther from any sentence ("Forshamein" is 2 phones from "for
+the man") or keeps few of its words ("I'm a snake." and "i'm us neck")."""
 WHISPER_START_WAIT_S = 2.0
 """The longest pocketsphinx waits for Whisper's thread to be inside CTranslate2 (a few ms)."""
 ONE_HEARING_CONFIDENCE = 0.45
@@ -129,7 +145,7 @@ def combine(
                 rival=ps.rival if keep_rival else "",
                 rival_margin=ps.rival_margin if keep_rival else None,
             )
-        asked_about = whisper_words
+        asked_about, named = whisper_words, theirs
         if not theirs and whisper_words and snapper is not None:
             # Whisper's words name no object ("can you get me a yacht?"): the request of the
             # grammar nearest them by sound may ("... a yogurt"). Only ever asked about, never
@@ -138,6 +154,14 @@ def combine(
             if snap.found:
                 theirs, asked_about = named_objects(snap.sentence, language), snap.sentence
                 base = replace(base, whisper_snapped=snap.sentence)
+        if ps.usable and len(ours) > 1 and not named and not set(theirs) & set(ours):
+            # pocketsphinx heard several objects ("i need a knife": the dialogue asks which
+            # one), Whisper's words no object ("I need an ice.", snapped to none of them): the
+            # dialogue asks its question, whose answer both hear again; heard by one, below the
+            # gate's CONFIRM_BELOW, so that a grant it could lead to is confirmed first.
+            # pocketsphinx's rival sentence stands: one of the other kind nearly as good
+            # is still asked about ("I heard the X or the Y").
+            return replace(base, confidence=min(ps.confidence, ONE_HEARING_CONFIDENCE), agreed=False)
         if ps.usable and len(ours) == 1 and ours[0] in theirs:
             # Whisper's words fit several objects, pocketsphinx's one of them: ask about that one.
             pairs = [(ours[0], ps.text)]
@@ -187,8 +211,9 @@ def combine(
         # the question is asked again. (To "what do you need it for?" a yes or a no is no
         # answer, and "I can't sleep" or "I am a ..." hold one: there the words decide.)
         return disagreed
-    heard = snapper.phones(whisper_text)
-    near = bool(heard) and phone_distance(heard, snapper.phones(ps.text)) <= NEAR_RATIO * len(heard)
+    heard, ps_phones = snapper.phones(whisper_text), snapper.phones(ps.text)
+    apart = phone_distance(heard, ps_phones) if heard else float("inf")
+    near = bool(heard) and apart <= NEAR_RATIO * len(heard)
     if ours != theirs and not (ours and not theirs and near):
         # Two different objects, or an object only one of them heard ("to cut out pictures"
         # heard as "pick up the ice bag"; pocketsphinx's object stands when Whisper's sounds
@@ -206,6 +231,23 @@ def combine(
         # garbage ("Forshamein") would snap to a sentence nobody said ("for the man").
         snap = snapper.snap(whisper_text, context, seed=ps.text)
         if snap.found and named_objects(snap.sentence, language) == theirs:
+            to_ps = phone_distance(snapper.phones(snap.sentence), ps_phones)
+            if between(snap.distance, to_ps, apart) or kept_words(snap.sentence, whisper_words) > kept_words(
+                language.normalise(ps.text), whisper_words
+            ):
+                said = snap.sentence
+    elif not said and ours == theirs:
+        # Far from pocketsphinx's, but a sentence of the context but for a spelling ("Because
+        # I cannot sleep." for "because i can't sleep", "my own work" for "me on work"): that
+        # sentence, Whisper's alone (confirmed before any grant, as below). A spelling keeps
+        # most of Whisper's words: "I'm a snake." is one phone from "i'm us neck", no spelling.
+        snap = snapper.snap(whisper_text, context)
+        if (
+            snap.found
+            and snap.distance <= SPELLING
+            and 2 * kept_words(snap.sentence, whisper_words) > len(set(whisper_words.split()))
+            and named_objects(snap.sentence, language) == theirs
+        ):
             said = snap.sentence
     if said and answers.yes_no(language.normalise(said)) == yes_theirs:
         # Whisper's words as a sentence of the context: Whisper's spelling of what both
@@ -225,6 +267,28 @@ def combine(
     if not near:
         return disagreed  # far apart, and Whisper's words are no sentence of the context
     return replace(base, agreed=True)
+
+
+def lured(ps: Recognition, whisper_text: str, language: Language) -> bool:
+    """Whether a request looks lured by Whisper's catalogue prompt: pocketsphinx heard a whole
+    sentence that names no object, and Whisper's words (prompted) name one or more."""
+    return (
+        ps.usable
+        and not named_objects(ps.text, language)
+        and bool(named_objects(whisper_words(whisper_text), language))
+    )
+
+
+def between(to_whisper: float, to_pocketsphinx: float, apart: float) -> bool:
+    """Whether a sentence this far from Whisper's words and from pocketsphinx's sentence lies
+    between the two hearings (``apart``): as near both together as pocketsphinx's own sentence
+    is (its distance to itself is 0)."""
+    return to_whisper + to_pocketsphinx <= apart + 1e-9
+
+
+def kept_words(sentence: str, whisper_words: str) -> int:
+    """How many of Whisper's (normalised) words a sentence keeps, each counted once."""
+    return len(set(sentence.split()) & set(whisper_words.split()))
 
 
 class Hearing:
@@ -385,18 +449,31 @@ class Hearing:
         computing.wait(timeout=WHISPER_START_WAIT_S)
         ps = pocketsphinx()
         thread.join()
-        text = box.get("text")
+        text = whisper_words(box.get("text", ""))
+        ms = box.get("ms", 0.0)
         if "error" in box:
             # Whisper failed on this utterance: pocketsphinx alone would act on one hearing,
             # so a request or answer it cannot check is not acted on.
             text = ""
+        elif prompt is not None and lured(ps, text, self.language):
+            # pocketsphinx heard a sentence naming no object, Whisper (prompted with the
+            # catalogue) an object: the prompt lures a greeting into an object ("hello there"
+            # heard as "pillow,"). Whisper hears it again without the prompt; when it then
+            # names no object either ("Hello there"), that is what is combined.
+            try:
+                plain, more = self.transcribe(whisper, audio, None)
+            except Exception:  # as a failing first pass: the prompted words stand
+                plain, more = "", 0.0
+            plain, ms = whisper_words(plain), ms + more
+            if plain and not named_objects(plain, self.language):
+                text = plain
         result = combine(
             ps,
             text,
             self.language,
             self.answers,
             context=context,
-            whisper_ms=box.get("ms", 0.0),
+            whisper_ms=ms,
             snapper=self.snapper if self.snap else None,
         )
         return replace(result, decode_ms=(time.perf_counter() - start) * 1000)
@@ -412,12 +489,18 @@ class Hearing:
         prompt: str | None,
         computing: threading.Event | None = None,
     ) -> tuple[str, float]:
-        """Whisper's words for one utterance ('' when its decoder looped) and its time in ms
-        (on Whisper's thread: CTranslate2 lets go of the GIL while it encodes and decodes;
-        ``computing`` is set once it has started to)."""
+        """Whisper's words for one utterance, as it wrote them (a loop too: see
+        :func:`whisper_words`), and its time in ms (on Whisper's thread: CTranslate2 lets go
+        of the GIL while it encodes and decodes; ``computing`` is set once it has started to)."""
         with self._whisper_lock:
             heard = whisper.transcribe(audio, prompt=prompt, computing=computing)
-        return ("" if heard.repetitive else heard.text), heard.elapsed_ms
+        return heard.text, heard.elapsed_ms
+
+
+def whisper_words(text: str) -> str:
+    """Whisper's transcript as it is combined: a decoder loop is the phrase it repeats ("Never
+    mind. Never mind. ..." -> "never mind"), or nothing when it is no one phrase repeated."""
+    return loop_unit(text) if looped(text) else text
 
 
 class HearingStream:
@@ -465,4 +548,15 @@ def load_whisper() -> tuple[WhisperRecogniser | None, str]:
         return None, f"Whisper is off: {exc}. Voice uses pocketsphinx alone."
 
 
-__all__ = ["REQUEST_CONTEXT", "HeardTwice", "Hearing", "HearingStream", "combine", "load_whisper"]
+__all__ = [
+    "REQUEST_CONTEXT",
+    "HeardTwice",
+    "Hearing",
+    "HearingStream",
+    "between",
+    "combine",
+    "kept_words",
+    "load_whisper",
+    "lured",
+    "whisper_words",
+]
