@@ -511,8 +511,14 @@ def measure_recognition(
                     record(voice, speed, role, text, heard, expected)
                 if heard.kind == "confirm":
                     # "Did you say ...?": the speaker answers truthfully, with the script's
-                    # words when it heard right and a "no" when it did not.
-                    right = heard.object == said_object or said_object is None
+                    # words when it heard right and a "no" when it did not. Right is the object
+                    # they named; for words that name none (an answer, a greeting), the grant
+                    # held back is the one their own words make when typed (the robot's
+                    # reading means what they said), never just any grant.
+                    if said_object is not None:
+                        right = heard.object == said_object
+                    else:
+                        right = heard.decision is not None and _outcome(t.kind, heard.decision) == expected
                     reply = script.confirm if right else "no"
                     yes = right and answers.yes_no(language.normalise(reply)) is True
                     answer = spoken(gate, reply, voice, speed, sensors)
