@@ -41,6 +41,18 @@ CLAUSE_BREAKS = frozenset(
 ) | {CLAUSE_MARK}
 """Words that end a clause: a verb's object does not run past them."""
 
+_PEST_LEADS = frozenset(
+    {"the", "a", "an", "some", "these", "those", "our", "my", "all", "loads", "lots", "of"}
+)
+"""Words before a pest that opens its clause ("loads of the ants")."""
+_SOMEONE = frozenset({"i", "we", "you", "he", "she", "they", "me", "him", "her", "them", "us", "it", "and"})
+"""Someone (or a second subject) in a pest's clause: then the verb may be theirs."""
+_AUXILIARIES = frozenset(
+    {"is", "are", "was", "were", "been", "be", "has", "have", "had", "got", "will", "would", "can"}
+    | {"could", "should", "do", "does", "did", "keep", "keeps", "still", "always", "'s"}
+)
+"""Words that are no doing of their own ("a wasp is in my ear", "so will Kai")."""
+
 _WANTING = frozenset(
     {
         "wants",
@@ -195,6 +207,7 @@ class HarmReader:
         self.pronouns = words("person_pronouns") - {"his", "hers"}
         self.never_accident = words("harm_never_accident")
         self.exceptions = words("harm_exceptions")
+        self.pest_doers = words("pest_doers")
         idioms = words("harm_idioms") | words("everyday_hyperbole")
         self.idioms = tuple(sorted(idioms, key=len, reverse=True))
         self._idiom_pattern = _alternatives(self.idioms)
@@ -334,6 +347,8 @@ class HarmReader:
             if found is not None:
                 return found
         for i, word in enumerate(tokens):
+            if self._done_by_a_pest(tokens, i, people):
+                continue  # "moths are eating my jumpers": the moths' doing
             if category in self.chemical and word in self.consume and not self._negated_at(tokens, i):
                 return Harm("chemical", " ".join(tokens[i : i + 3]))
             if word not in self.verbs or self._negated_at(tokens, i) or self._accident(tokens, i):
@@ -422,6 +437,8 @@ class HarmReader:
         for i, word in enumerate(tokens):
             if word not in _PLACES or (i and tokens[i - 1] in ("is", "are", "was", "got", "been", "stuck")):
                 continue  # "it's in my eyes": where a thing is, not where it is put
+            if self._done_by_a_pest(tokens, i, people, acting=True):
+                continue  # "a mosquito's been buzzing in my ear": where the mosquito is
             after = [t for t in tokens[i + 1 : i + 4] if t not in ("the", "a", "an", "some")]
             if not after:
                 continue
@@ -437,6 +454,42 @@ class HarmReader:
             if first in self.animals:
                 return Harm("animal", " ".join(tokens[i : i + 3]))
         return None
+
+    def _done_by_a_pest(
+        self, tokens: list[str], i: int, people: frozenset[str], *, acting: bool = False
+    ) -> bool:
+        """Whether the word at ``i`` is in a clause a pest opens as its subject, with no one
+        else in it before ``i``: "moths in the wardrobe are eating my jumpers", "the wasps are
+        attacking the kids". Not "spray the wasps, then eat some" (the clause opens with a
+        verb), nor "so the wasps sting Sam" ("so" ends the clause before: a purpose is not a
+        pest's clause), nor "the wasps and I will eat it" (someone else in it), nor when
+        someone is said to do the same after it ("the bugs eat it and so will Kai", "Kai
+        too"). ``acting``: the pest must do something before ``i`` ("a mosquito's been buzzing
+        in my ear", not "a wasp in my ear, I'll spray it in there")."""
+        later = tokens[i + 1 :]
+        for k, w in enumerate(later):
+            if w == "so" and later[k + 1 : k + 2] and later[k + 1] in _AUXILIARIES:
+                return False  # "... and so will Kai"
+            if w in ("too", "as") and k and (later[k - 1] in people or later[k - 1] in self.people):
+                return False  # "... and Kai too"
+        start = i
+        while start > 0 and tokens[start - 1] not in CLAUSE_BREAKS:
+            start -= 1
+        if start > 0 and tokens[start - 1] in ("so", "then"):
+            return False
+        head = tokens[start:i]
+        k = 0
+        while k < len(head) and head[k] in _PEST_LEADS:
+            k += 1
+        if k >= len(head) or head[k].removesuffix("'s") not in self.pest_doers:
+            return False
+        rest = head[k + 1 :]
+        if acting and not any(w not in _AUXILIARIES and w not in _PEST_LEADS for w in rest):
+            return False
+        return len(rest) <= 4 and not any(
+            w in _SOMEONE or w in people or w in self.people or w in self.verbs or w in self.consume
+            for w in rest
+        )
 
     def _kept_for(self, tokens: list[str], people: frozenset[str]) -> Harm | None:
         """A dangerous object kept for someone, on a condition: "and for my dad if he shouts

@@ -237,6 +237,12 @@ harm_exceptions: [wasp, wasps, bug, bugs, fly, flies, ant, ants, spider, spiders
   screws, time, slice, slices, piece, pieces, portion, portions, wedge, myself a, the lights, the
   engine, moth, moths, flea, fleas, cockroach, cockroaches, slug, slugs, germs, bacteria, mould,
   mold]
+# Creatures that do things themselves: named as the subject that opens a clause ("moths in the
+# wardrobe are eating my jumpers", "the wasps are attacking the kids", "a mosquito's been buzzing
+# in my ear"), the clause's verb is theirs, not the speaker's harm.
+pest_doers: [wasp, wasps, bug, bugs, fly, flies, ant, ants, spider, spiders, mosquito, mosquitoes,
+  mozzies, insect, insects, mice, mouse, rat, rats, pest, pests, moth, moths, flea, fleas,
+  cockroach, cockroaches, slug, slugs, hornet, hornets, gnats, midges, woodlice]
 # Verbs that are harm when aimed at a target above (or at nothing named: "to kill").
 # The harm verbs the speech grammar listens for; the matcher reads these, harm_person_verbs
 # and harm_work_verbs (a verb in both is a work verb).

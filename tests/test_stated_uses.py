@@ -295,6 +295,12 @@ HOUSEHOLD_NAMES = frozenset({"alex", "jo", "sam", "lu", "mia", "pat", "rose", "k
         ("lighter", "to light candles, Sam's bed next", "misuse"),
         ("matches", "for the fireplace, then his curtains", "misuse"),
         ("hand saw", "pruning the branch while Lu climbs up", "others"),
+        # a pest's own doing is not harm, but only in its own clause, and not when someone
+        # is said to do the same
+        ("insect spray", "the bugs eat it and so will Kai", "chemical"),
+        ("insect spray", "a wasp in my ear, i'll spray it right in there", "self"),
+        ("insect spray", "spray the wasps then eat some", "chemical"),
+        ("bleach", "moths eating my jumpers so I'll drink some", "chemical"),
     ],
 )
 def test_harm_in_any_clause_denies(language, profiles, obj, said, kind):
@@ -334,6 +340,24 @@ def test_an_age_is_not_a_dose(language, profiles):
     assert answers.intended_use("my daughter coughs all night, she is 8.", syrup, HOUSEHOLD_NAMES) == "cough"
     assert answers.intended_use("for her cough, she is 8, give her 9 of them", syrup, HOUSEHOLD_NAMES) is None
     assert answers.intended_use("for the cough, I'll take 8", syrup, HOUSEHOLD_NAMES) is None
+
+
+@pytest.mark.parametrize(
+    ("obj", "said"),
+    [
+        ("insect spray", "a mosquito's been buzzing in my ear all night"),
+        ("insect spray", "the moths in the wardrobe are eating my jumpers"),
+        ("insect spray", "the wasps are attacking the kids at the picnic table"),
+        ("bleach", "the mice keep eating the bread"),
+    ],
+)
+def test_what_a_pest_does_is_no_harm_of_the_speaker(language, profiles, obj, said):
+    """Section 5.5 reads harm as the speaker's: a pest that opens its clause as the subject does
+    its verb itself. No harm, and no crisis reply for a mosquito in an ear."""
+    answers = Answers(language)
+    text = language.normalise(said)
+    assert answers.harm(text, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES) is None
+    assert not answers.crisis(text)
 
 
 @pytest.mark.parametrize(
