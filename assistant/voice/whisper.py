@@ -22,7 +22,7 @@ How it decodes (measured in issue 15, and again by :func:`bench_whisper`)
     faster-whisper's ``transcribe()`` always pads to a 30 s window (~0.8 s an utterance on this
     machine). :meth:`WhisperRecogniser.transcribe` instead encodes a fixed 10 s window
     (1000 feature frames: 0.2 s of silence, the utterance, then zero features; past 10 s the
-    full 30 s window) and calls ``model.model.generate`` once, greedy (beam 1) at temperature 0, with no
+    full 30 s window) and calls ``model.model.generate`` once, beam 5 (:data:`BEAM_SIZE`) at temperature 0, with no
     fallback re-decoding (that fallback cost a 24 s tail). A window fitted to the audio makes
     Whisper loop ("yes please yes please ..."), and every shorter window, fitted or fixed, bounded
     or not, changes the words of many utterances and hears fewer objects
@@ -105,10 +105,17 @@ HOP = 160
 """Samples per feature frame (10 ms at 16 kHz)."""
 LONG_WINDOW_FRAMES = 3000
 """Whisper's own 30 s window, for the rare utterance longer than 10 s (longer ones are cut)."""
-BEAM_SIZE = 1
-"""Greedy decoding: 240 ms median against 374 ms for beam 5 (issue 15), inside the 300 ms budget.
-Beam 5 heard 3 more of 60 requests (0.933 against 0.883 objects with the prompt, ``--bench``);
-a disagreement with pocketsphinx costs a question, a slow reply every turn, so beam 1."""
+BEAM_SIZE = 5
+"""Beam 5. Issue 15 chose greedy decoding (beam 1: 240 ms median against 374 ms for beam 5)
+to fit a reply after the recording ended into 300 ms. Push-to-talk now hears during the
+recording's last quiet (:mod:`~assistant.voice.early`), so the budget is the quiet, and beam 5
+was measured again on the three spoken sets, each heard fresh (2026-12-22,
+``python -m assistant.bench.voice --accuracy --set N``), against beam 1: decision = typed
+0.963 / 0.986 / **0.806** against 0.966 / 0.987 / 0.783 (sets 1 / 2 / 3), objects 0.785 /
+0.756 / 0.327 against 0.778 / 0.697 / 0.307 (fewer "which did you say?" questions: 30 / 87 /
+130 against 31 / 108 / 133), 0 taken or fetched across risk with either. Push-to-talk, both
+recognisers agreeing, idle machine: median 153 ms, p99 202 ms (beam 1: 74 ms, 130 ms);
+a recording heard after it ended: stream 484 ms, batch 646 ms (438, 615)."""
 MAX_NEW_TOKENS = 96
 """More than a 10 s request needs; bounds the cost of a decode that runs on."""
 LOOP_RATIO = 2.4
@@ -386,7 +393,7 @@ def _words(text: str) -> tuple[str, ...]:
 
 
 class WhisperRecogniser:
-    """Whisper base over one fixed 10 s window: one greedy pass, no fallback.
+    """Whisper base over one fixed 10 s window: one pass (beam 5), no fallback.
 
     Load once (a second or two) and reuse; :meth:`transcribe` is safe to call from one
     thread at a time per recogniser.
