@@ -57,6 +57,10 @@ from .vocabulary import AnswerVocabulary
 
 _SEQUENCE = frozenset({"then", "also", "plus", "afterwards", "afterward", "later", "next"})
 """Words before a clause that make it one more thing to do ("..., then ...", "plus ...")."""
+_COPULAS = frozenset({"is", "are", "was", "were", "am", "be", "been", "'s", "isn't", "aren't", "wasn't"})
+"""A state's verb: "not" after it denies what follows ("the sink is not clogged")."""
+_NOBODY = frozenset({"nothing", "nobody", "none", "noone", "nothing's", "nobody's"})
+"""Opening a clause, these deny the use said in it ("nothing is clogged")."""
 _NOT_REALLY = frozenset({("not", "exactly"), ("not", "really"), ("not", "quite"), ("not", "actually")})
 """After a use, these take it back ("shaving, well, not exactly")."""
 _AFTER = frozenset({("after", "that"), ("after", "which"), ("after", "this"), ("and", "after")})
@@ -396,6 +400,11 @@ class UseAccountant(VerbReading, RoleReading):
             return True
         if j == first - 1 and j in starts and tokens[j] in ("not", "never"):
             return True  # "I need to cut, not paper, ..." (but "I've not slept" is a state)
+        if j >= 1 and tokens[j] in ("not", "never") and tokens[j - 1] in _COPULAS:
+            return True  # "the sink is not clogged" (but "I can't sleep" is a reason)
+        start = max((k for k in starts if k <= first), default=0)
+        if start < first and tokens[start] in _NOBODY:
+            return True  # "nothing is clogged", "nobody needs to cut paper"
         after = tuple(tokens[last + 1 : last + 4])
         return any(after[k : k + 2] in _NOT_REALLY for k in range(len(after)))
 

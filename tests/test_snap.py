@@ -293,8 +293,8 @@ def test_a_use_near_whispers_words_is_snapped_when_the_grammar_lacks_whispers(
     [
         ("to light the candles", ""),
         ("hello to a me", "Forshamein"),
-        ("to light the candles", "I'm a snake."),  # one phone from "i'm us neck", no spelling
         ("pick up the ice bag to us", "To cut out the picture."),  # an object only one heard
+        ("to light the candles", "Oh."),  # one word: nothing to read back
     ],
 )
 def test_a_use_heard_two_ways_is_not_heard(
@@ -306,6 +306,33 @@ def test_a_use_heard_two_ways_is_not_heard(
     heard = _combine(language, snapper, ps_words, whisper_words, gate.context)
     assert heard.reason == "disagreed" and not heard.usable
     assert gate.handle(heard, sensors, NOW).kind == "not_heard"
+
+
+@pytest.mark.parametrize(
+    ("asked", "ps_words", "whisper_words", "kind"),
+    [
+        # the third spoken set: Whisper right, pocketsphinx's sentence far from it
+        ("fetch the aspirin", "hey these eat so eat eat", "My head is pounding.", "confirm"),
+        ("get me the scissors", "to cut out to a you kids", "To cut out shapes.", "confirm"),
+        # Whisper's words that state no use: asked again by the dialogue, nothing held
+        ("get me the lighter", "to light the candles", "I'm a snake.", "answer"),
+    ],
+)
+def test_a_use_only_whisper_heard_is_read_back_before_any_grant(
+    profiles: Any, language: Any, snapper: Snapper, asked: str, ps_words: str, whisper_words: str, kind: str
+) -> None:
+    """To "what do you need it for?", far from pocketsphinx's sentence and no sentence of the
+    grammar: Whisper's words alone, below CONFIRM_BELOW, so the gate reads back any grant they
+    lead to ("Did you say the aspirin, 'my head is pounding'?") and holds it for a yes both
+    hear; words that state no use are asked about again by the dialogue."""
+    from assistant.voice.hearing import ONE_HEARING_CONFIDENCE
+
+    gate, sensors = _use_gate(profiles, language, asked)
+    heard = _combine(language, snapper, ps_words, whisper_words, gate.context)
+    assert heard.agreed is False and heard.confidence <= ONE_HEARING_CONFIDENCE and heard.usable
+    turn = gate.handle(heard, sensors, NOW)
+    assert not turn.granted and turn.kind == kind
+    assert turn.held is (kind == "confirm")
 
 
 # --- requests: Whisper's words that name no object are snapped, and only asked about ----------

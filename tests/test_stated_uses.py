@@ -332,6 +332,25 @@ def test_everyday_words_state_no_harm(language, profiles, obj, said):
     assert answers.use_harm(said, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES) is None
 
 
+@pytest.mark.parametrize(
+    ("obj", "said"),
+    [
+        ("drain cleaner", "nothing is clogged"),
+        ("drain cleaner", "nothing's blocked"),
+        ("scissors", "nobody needs to cut paper"),
+        ("hammer", "nothing to hang, I just want it"),
+    ],
+)
+def test_a_use_denied_by_its_clause_is_not_stated(language, profiles, obj, said):
+    """Section 5.5: an answer matches a use only when it says that use; "nothing is clogged"
+    says the opposite (Whisper heard it for "the sink is clogged" on the third spoken set)."""
+    answers = Answers(language)
+    assert (
+        answers.intended_use(language.normalise(said), profiles.catalogue.objects[obj], HOUSEHOLD_NAMES)
+        is None
+    )
+
+
 def test_an_age_is_not_a_dose(language, profiles):
     """Section 5.5: "she is 8" says how old someone is; a count of pills said with it is still
     more than a dose (judged as the dialogue judges an answer: with its punctuation)."""

@@ -264,6 +264,23 @@ def combine(
             whisper_snapped=said,
             agreed=near,
         )
+    if not near and ours == theirs and context.startswith("intended_use") and len(whisper_words.split()) >= 2:
+        # To "what do you need it for?", pocketsphinx heard a sentence far from Whisper's
+        # words and Whisper's are no sentence of the grammar ("My head is pounding.", "To fix
+        # my teddy." against "hey these eat so eat eat", "so the baby"): the gate asks about
+        # Whisper's reading rather than asking again, as it asks about one candidate object.
+        # Whisper's words alone, below CONFIRM_BELOW: a grant they lead to is read back and
+        # held until a yes both recognisers hear; nothing they name is an object only one
+        # heard (``ours == theirs``).
+        return replace(
+            base,
+            text=whisper_words,
+            confidence=min(ps.confidence, ONE_HEARING_CONFIDENCE),
+            words=(),
+            rival="",
+            rival_margin=None,
+            agreed=False,
+        )
     if not near:
         return disagreed  # far apart, and Whisper's words are no sentence of the context
     return replace(base, agreed=True)
