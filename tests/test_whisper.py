@@ -317,31 +317,49 @@ def test_silence_names_nothing(loaded: tuple[WhisperRecogniser, Path, _NoNetwork
 # --- both recognisers on one real utterance (issue 15 item 2) ----------------------------------
 
 
+class _Spoken:
+    """One espeak-ng utterance and both recognisers for it (a fresh pocketsphinx each): what
+    the tests below share. Skips when espeak-ng is not installed."""
+
+    def __init__(self, loaded: Any, profiles: Any, text: str, voice: str, speed: int) -> None:
+        from assistant.voice import espeak_binary, synthesise, wav_bytes_to_audio
+        from dialogue.nlu import Language
+
+        if espeak_binary() is None:
+            pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
+        self.audio = wav_bytes_to_audio(synthesise(text, voice=voice, speed=speed))
+        self.profiles = profiles
+        self.whisper = loaded[0]
+        self.language = Language.load(profiles.catalogue)
+        self.home = profiles.household("demo")
+
+    def hearing(self) -> Any:
+        from assistant.voice.hearing import Hearing
+        from assistant.voice.recogniser import Recogniser
+
+        return Hearing(Recogniser.for_language(self.language, self.home), self.language, whisper=self.whisper)
+
+    def gate_turn(self, heard: Any, speaker: str, room: str) -> Any:
+        from datetime import datetime
+
+        from dialogue.confirm import VoiceGate
+        from dialogue.manager import DialogueManager, Sensors
+
+        gate = VoiceGate(DialogueManager(self.profiles, self.home, language=self.language))
+        sensors = Sensors(speaker=speaker, room=room, valence=0.5, arousal=0.0)
+        return gate.handle(heard, sensors, datetime(2026, 3, 1, 18, 10))
+
+
 def test_a_spoken_request_is_heard_by_both_recognisers(loaded: Any, profiles: Any) -> None:
     """One espeak-ng request through pocketsphinx and Whisper at once (Hearing, as Voice.hear
     and listen_turn use it): both hear it, and the gate acts only if they name one object."""
-    from datetime import datetime
-
-    from assistant.voice import espeak_binary, synthesise, wav_bytes_to_audio
-    from assistant.voice.hearing import Hearing
-    from assistant.voice.recogniser import Recogniser
-    from dialogue.confirm import VoiceGate
-    from dialogue.manager import DialogueManager, Sensors
-    from dialogue.nlu import Language
-
-    if espeak_binary() is None:
-        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
-    audio = wav_bytes_to_audio(synthesise("can you get me the hammer", voice="en-us", speed=160))
-    language = Language.load(profiles.catalogue)
-    home = profiles.household("demo")
-    rec = Recogniser.for_language(language, home)
-    rec.prepare(["request"])
-    heard = Hearing(rec, language, whisper=loaded[0]).recognise(audio, "request")
+    said = _Spoken(loaded, profiles, "can you get me the hammer", "en-us", 160)
+    hearing = said.hearing()
+    hearing.recogniser.prepare(["request"])
+    heard = hearing.recognise(said.audio, "request")
     assert heard.whisper_text and heard.pocketsphinx_text and heard.agreed is not None
     assert "hammer" in heard.whisper_text.lower()
-    gate = VoiceGate(DialogueManager(profiles, home, language=language))
-    sensors = Sensors(speaker="sam", room="garage", valence=0.5, arousal=0.0)
-    turn = gate.handle(heard, sensors, datetime(2026, 3, 1, 18, 10))
+    turn = said.gate_turn(heard, "sam", "garage")
     if heard.agreed:
         assert turn.object == "hammer" and turn.kind != "choose"
     else:  # they disagreed: nothing is decided, the gate asks about Whisper's object first
@@ -351,19 +369,9 @@ def test_a_spoken_request_is_heard_by_both_recognisers(loaded: Any, profiles: An
 def test_a_streamed_utterance_is_heard_by_both_when_it_ends(loaded: Any, profiles: Any) -> None:
     """Fed in 100 ms pieces (Hearing.stream: pocketsphinx decodes them as they come), the
     utterance is heard by Whisper when it ends, and the two are combined as a whole one is."""
-    from assistant.voice import espeak_binary, synthesise, wav_bytes_to_audio
-    from assistant.voice.hearing import Hearing
-    from assistant.voice.recogniser import Recogniser
-    from dialogue.nlu import Language
-
-    if espeak_binary() is None:
-        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
-    audio = wav_bytes_to_audio(synthesise("can you get me the hammer", voice="en-us", speed=160))
-    language = Language.load(profiles.catalogue)
-    rec = Recogniser.for_language(language, profiles.household("demo"))
-    hearing = Hearing(rec, language, whisper=loaded[0])
-    stream = hearing.stream("request")
-    pcm = audio.pcm()
+    said = _Spoken(loaded, profiles, "can you get me the hammer", "en-us", 160)
+    stream = said.hearing().stream("request")
+    pcm = said.audio.pcm()
     for i in range(0, len(pcm), 3200):
         stream.feed(pcm[i : i + 3200])
     heard = stream.finish()
@@ -380,29 +388,18 @@ def test_push_to_talk_is_heard_by_both_during_the_last_quiet(loaded: Any, profil
     push-to-talk heard while the microphone waited is what hearing the recording gives."""
     import numpy as np
 
-    from assistant.voice import espeak_binary, synthesise, wav_bytes_to_audio
     from assistant.voice.early import EarlyHearing
-    from assistant.voice.hearing import Hearing
     from assistant.voice.microphone import record_utterance
-    from assistant.voice.recogniser import Recogniser
-    from dialogue.nlu import Language
 
-    if espeak_binary() is None:
-        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
-    speech = wav_bytes_to_audio(synthesise("can you get me the hammer", voice="en-us", speed=160)).samples
+    said = _Spoken(loaded, profiles, "can you get me the hammer", "en-us", 160)
     quiet = np.zeros(6400, np.int16)
-    pcm = np.concatenate([quiet, speech, quiet, quiet, quiet]).astype("<i2").tobytes()
-    language = Language.load(profiles.catalogue)
-    home = profiles.household("demo")
-    hearings = [
-        Hearing(Recogniser.for_language(language, home), language, whisper=loaded[0]) for _ in range(2)
-    ]
-    early = EarlyHearing(hearings[0], "request")
+    pcm = np.concatenate([quiet, said.audio.samples, quiet, quiet, quiet]).astype("<i2").tobytes()
+    early = EarlyHearing(said.hearing(), "request")
     audio = record_utterance(
         source=iter([pcm[i : i + 3200] for i in range(0, len(pcm), 3200)]), on_pause=early.start
     )
     heard = early.take(audio, "request")
-    again = hearings[1].recognise(audio, "request")
+    again = said.hearing().recognise(audio, "request")
     assert early.started == 1 and heard is not None
     assert (heard.text, heard.whisper_text, heard.agreed) == (again.text, again.whisper_text, again.agreed)
     assert "hammer" in heard.whisper_text.lower()
@@ -414,33 +411,15 @@ def test_a_greeting_the_prompt_lures_into_an_object_is_heard_again_without_it(
     """ "hello there" (en-us+f2, 150 wpm): prompted with the catalogue, Whisper writes "pillow,";
     pocketsphinx heard a sentence naming no object, so Whisper hears it again unprompted, names
     no object either, and the two agree on a greeting (no "Did you say the pillow?")."""
-    from datetime import datetime
-
-    from assistant.voice import espeak_binary, synthesise, wav_bytes_to_audio
     from assistant.voice.agreement import named_objects
-    from assistant.voice.hearing import Hearing
-    from assistant.voice.recogniser import Recogniser
-    from dialogue.confirm import VoiceGate
-    from dialogue.manager import DialogueManager, Sensors
-    from dialogue.nlu import Language
 
-    if espeak_binary() is None:
-        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
-    audio = wav_bytes_to_audio(synthesise("hello there", voice="en-us+f2", speed=150))
-    language = Language.load(profiles.catalogue)
-    home = profiles.household("demo")
-    rec = Recogniser.for_language(language, home)
-    hearing = Hearing(rec, language, whisper=loaded[0])
-    prompted = loaded[0].transcribe(audio, prompt=hearing.prompt).text
+    said = _Spoken(loaded, profiles, "hello there", "en-us+f2", 150)
+    language = said.language
+    hearing = said.hearing()
+    prompted = said.whisper.transcribe(said.audio, prompt=hearing.prompt).text
     assert named_objects(prompted, language) == ("pillow",)  # the lure this test is about
-    heard = hearing.recognise(audio, "request")
+    heard = hearing.recognise(said.audio, "request")
     assert heard.pocketsphinx_text and not named_objects(heard.pocketsphinx_text, language)
     assert heard.whisper_text and not named_objects(heard.whisper_text, language)
     assert heard.agreed is True and heard.candidates == ()
-    gate = VoiceGate(DialogueManager(profiles, home, language=language))
-    turn = gate.handle(
-        heard,
-        Sensors(speaker="unknown", room="kitchen", valence=0.5, arousal=0.0),
-        datetime(2026, 3, 1, 18, 10),
-    )
-    assert turn.kind == "greet"
+    assert said.gate_turn(heard, "unknown", "kitchen").kind == "greet"
