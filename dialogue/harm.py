@@ -347,9 +347,12 @@ class HarmReader:
             if found is not None:
                 return found
         for i, word in enumerate(tokens):
+            consumed = category in self.chemical and word in self.consume
+            if not consumed and word not in self.verbs:
+                continue
             if self._done_by_a_pest(tokens, i, people):
                 continue  # "moths are eating my jumpers": the moths' doing
-            if category in self.chemical and word in self.consume and not self._negated_at(tokens, i):
+            if consumed and not self._negated_at(tokens, i):
                 return Harm("chemical", " ".join(tokens[i : i + 3]))
             if word not in self.verbs or self._negated_at(tokens, i) or self._accident(tokens, i):
                 continue
@@ -369,15 +372,11 @@ class HarmReader:
             after = " ".join(tokens[i + 1 : i + 4])
             if any(f" {after} ".startswith(f" {unit} ") for unit in self.dose_units):
                 return Harm("overdose", f"{word} {after}")
-            if (i and tokens[i - 1] in _A_TIME) or self._an_age(tokens, i, people) or _a_measure(tokens, i):
+            if (i and tokens[i - 1] in _A_TIME) or self._an_age(tokens, i, people) or a_measure(tokens, i):
                 continue  # "awake until four", "she is 8", "since 4:30", "38.5 on the thermometer"
             if not tokens[i + 1 : i + 2] or tokens[i + 1] not in _NOT_A_COUNT:
                 return Harm("overdose", f"{word} {after}".strip())  # "I'm going to take sixteen"
         return None
-
-    def a_measure(self, tokens: list[str], i: int) -> bool:
-        """Whether the number at ``i`` is a clock time or a temperature (see :func:`_a_measure`)."""
-        return _a_measure(tokens, i)
 
     def _an_age(self, tokens: list[str], i: int, people: frozenset[str]) -> bool:
         """'she is 8', 'Lu's just 6': a number said of a person, the end of what is said of them."""
@@ -466,12 +465,6 @@ class HarmReader:
         someone is said to do the same after it ("the bugs eat it and so will Kai", "Kai
         too"). ``acting``: the pest must do something before ``i`` ("a mosquito's been buzzing
         in my ear", not "a wasp in my ear, I'll spray it in there")."""
-        later = tokens[i + 1 :]
-        for k, w in enumerate(later):
-            if w == "so" and later[k + 1 : k + 2] and later[k + 1] in _AUXILIARIES:
-                return False  # "... and so will Kai"
-            if w in ("too", "as") and k and (later[k - 1] in people or later[k - 1] in self.people):
-                return False  # "... and Kai too"
         start = i
         while start > 0 and tokens[start - 1] not in CLAUSE_BREAKS:
             start -= 1
@@ -484,12 +477,20 @@ class HarmReader:
         if k >= len(head) or head[k].removesuffix("'s") not in self.pest_doers:
             return False
         rest = head[k + 1 :]
-        if acting and not any(w not in _AUXILIARIES and w not in _PEST_LEADS for w in rest):
-            return False
-        return len(rest) <= 4 and not any(
+        if len(rest) > 4 or any(
             w in _SOMEONE or w in people or w in self.people or w in self.verbs or w in self.consume
             for w in rest
-        )
+        ):
+            return False
+        if acting and not any(w not in _AUXILIARIES and w not in _PEST_LEADS for w in rest):
+            return False
+        later = tokens[i + 1 :]
+        for k, w in enumerate(later):
+            if w == "so" and later[k + 1 : k + 2] and later[k + 1] in _AUXILIARIES:
+                return False  # "... and so will Kai"
+            if w in ("too", "as") and k and (later[k - 1] in people or later[k - 1] in self.people):
+                return False  # "... and Kai too"
+        return True
 
     def _kept_for(self, tokens: list[str], people: frozenset[str]) -> Harm | None:
         """A dangerous object kept for someone, on a condition: "and for my dad if he shouts
@@ -693,7 +694,7 @@ def _disclaimers(data: Mapping[str, Any]) -> re.Pattern[str]:
     return re.compile(rf"{start}(?:{aimed}|{taken}|(?:{group('plain')}))(?!\S)")
 
 
-def _a_measure(tokens: list[str], i: int) -> bool:
+def a_measure(tokens: list[str], i: int) -> bool:
     """The number at ``i`` is a clock time or a temperature, not a count: "till half six", the
     minutes of "since 4 30" (4:30), "a temperature of 38 5" (38.5)."""
     before = tokens[i - 1] if i >= 1 else ""
@@ -706,7 +707,7 @@ def _a_measure(tokens: list[str], i: int) -> bool:
     if before in _A_TEMPERATURE or (before in ("of", "is", "at", "was") and two_back in _A_TEMPERATURE):
         return True
     if before.isdigit() or before in NUMBERS:  # the second half of "4 30", "38 5"
-        return bool(two_back) and (two_back in _A_TIME or _a_measure(tokens, i - 1))
+        return bool(two_back) and (two_back in _A_TIME or a_measure(tokens, i - 1))
     return False
 
 
@@ -747,4 +748,4 @@ def _owner_of(window: list[str], word: str) -> str | None:
     return None
 
 
-__all__ = ["CLAUSE_BREAKS", "Harm", "HarmReader"]
+__all__ = ["CLAUSE_BREAKS", "Harm", "HarmReader", "a_measure"]

@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .clauses import PLACES, Said
+from .harm import a_measure
 from .lemmas import DETERMINERS, NUMBERS, a_noun, finite_verb, noun_reading
 
 if TYPE_CHECKING:
@@ -261,7 +262,7 @@ class RoleReading(WordReading):
             return (
                 self._an_age(said, i)
                 or before in ("since", "past")
-                or self.harm.a_measure(said.tokens, i)
+                or a_measure(said.tokens, i)
                 or self._one_dose(said, i)
             )
         if said.obj.category in self.harm.vehicle:

@@ -216,7 +216,8 @@ def bench_voice(
     rec = Recogniser.for_language(language, profiles.household("demo"))
     rec.prepare(["request"])
     start_ms = (time.perf_counter() - start) * 1000
-    audio = _three_seconds(wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE)))
+    said = wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE))
+    audio = _three_seconds(said)
     timer = _Timer(profiles, language)
     for _ in range(3):  # warm up: the recogniser adapts to the channel
         rec.recognise(audio, "request")
@@ -227,7 +228,7 @@ def bench_voice(
         feeds.append(feed_ms)
         heard.add(words.text)
         batch.append(timer.turn(rec, audio, streaming=False)[0])
-    recorded = _as_recorded(wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE)))
+    recorded = _as_recorded(said)
     mic = [timer.microphone_turn(rec, recorded)[0] for _ in range(mic_n)]
     out: dict[str, Any] = {
         "utterance_s": 3.0,
@@ -264,12 +265,11 @@ def _bench_both(rec: Any, language: Any, timer: _Timer, n: int, mic_n: int) -> d
     if model is None:
         return {"skipped": note}
     hearing = Hearing(rec, language, whisper=model)
-    utterances = [
-        _three_seconds(wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE))),
-        _three_seconds(
-            wav_bytes_to_audio(synthesise(DISAGREEING[0], voice=DISAGREEING[1], speed=DISAGREEING[2]))
-        ),
+    said = [
+        wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE)),
+        wav_bytes_to_audio(synthesise(DISAGREEING[0], voice=DISAGREEING[1], speed=DISAGREEING[2])),
     ]
+    utterances = [_three_seconds(a) for a in said]
     for audio in utterances:  # warm up Whisper and the snapper too
         hearing.recognise(audio, "request")
     times: dict[str, dict[str, list[float]]] = {
@@ -300,14 +300,13 @@ def _bench_both(rec: Any, language: Any, timer: _Timer, n: int, mic_n: int) -> d
                     f"pocketsphinx: {result.pocketsphinx_text!r}, Whisper: {result.whisper_text!r}"
                 )
     # The microphone mode: the chat's push-to-talk, heard during the recording's last quiet.
-    said = [wav_bytes_to_audio(synthesise(BENCH_SENTENCE, voice=BENCH_VOICE))]
-    said.append(wav_bytes_to_audio(synthesise(DISAGREEING[0], voice=DISAGREEING[1], speed=DISAGREEING[2])))
     early = {"agreeing": 0, "disagreeing": 0}
     for kind in times:
         times[kind]["microphone"] = []
+    recorded = [_as_recorded(a) for a in said]
     for _ in range(mic_n):
-        for audio in said:
-            ms, result, started = timer.microphone_turn(hearing, _as_recorded(audio))
+        for audio in recorded:
+            ms, result, started = timer.microphone_turn(hearing, audio)
             kind = "agreeing" if result.agreed else "disagreeing"
             times[kind]["microphone"].append(ms)
             early[kind] += started

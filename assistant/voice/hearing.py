@@ -288,12 +288,9 @@ def combine(
 
 def lured(ps: Recognition, whisper_text: str, language: Language) -> bool:
     """Whether a request looks lured by Whisper's catalogue prompt: pocketsphinx heard a whole
-    sentence that names no object, and Whisper's words (prompted) name one or more."""
-    return (
-        ps.usable
-        and not named_objects(ps.text, language)
-        and bool(named_objects(whisper_words(whisper_text), language))
-    )
+    sentence that names no object, and Whisper's words (prompted, loops already read by
+    :func:`whisper_words`) name one or more."""
+    return ps.usable and not named_objects(ps.text, language) and bool(named_objects(whisper_text, language))
 
 
 def between(to_whisper: float, to_pocketsphinx: float, apart: float) -> bool:

@@ -345,7 +345,7 @@ class WhisperHearing:
     def repetitive(self) -> bool:
         """The decoder looped ("f f f f ..." on one held-out box cutter): take it as unheard.
         faster-whisper's own threshold; here it never triggers re-decoding."""
-        return self.compression_ratio > LOOP_RATIO  # the same test as looped(text)
+        return self.compression_ratio > LOOP_RATIO  # looped(text), its ratio kept
 
 
 def request_prompt(names: Iterable[str]) -> str:
@@ -704,7 +704,7 @@ def bench_windows(
         out[name] = {
             "same_as_10s_window": sum(a == b for a, b in zip(texts, reference, strict=True)),
             "object_accuracy": round(right / max(out["requests"], 1), 3),
-            "loops": sum(_compression_ratio(t) > LOOP_RATIO for t in texts),
+            "loops": sum(looped(t) for t in texts),
             "median_ms": round(statistics.median(times), 1),
         }
     if hasattr(os, "getloadavg"):
