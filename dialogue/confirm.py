@@ -30,6 +30,9 @@ from policy.risk import Risk, object_risk
 
 from .manager import MAX_ASKS, Checkpoint, DialogueManager, Sensors, Turn
 
+_ANSWERED_IN_WORDS = frozenset({"intended_use", "adult_present", "allergies"})
+"""The questions whose answers the dialogue reads as words (what it is for, who is here, which
+allergies): a grant that rests on one heard faintly reads it back."""
 REJECT_BELOW = 0.1
 """Results with a lower confidence are never acted on ("Sorry, I didn't catch that")."""
 CONFIRM_BELOW = 0.5
@@ -148,7 +151,9 @@ class _Held:
     confidence: float
     before: Checkpoint
     """The conversation as it was before the request (restored if it is not confirmed)."""
-    use_heard: str | None = None
+    answers_heard: tuple[str, ...] = ()
+    """The answers the grant rests on that are read back with the object: the stated use, and
+    any answer heard faintly (by one recogniser) since the request began."""
     times_asked: int = 1
 
 
@@ -188,6 +193,9 @@ class VoiceGate:
         self.held: _Held | None = None
         self.choice: _Choice | None = None
         self._before_request: Checkpoint = manager.checkpoint()
+        self._faint: list[str] = []
+        """Answers to this request's questions heard below ``confirm_below`` (by one recogniser):
+        a grant they lead to, however clearly its last words were heard, reads them back."""
 
     @property
     def context(self) -> str:
@@ -212,9 +220,11 @@ class VoiceGate:
             return f"I heard the {risky} or the {everyday}. Did you say the {risky}?"
         if self.held is None:
             return None
-        if self.held.use_heard:
-            # The grant rests on the stated use as much as on the object: confirm both.
-            return f'Did you say the {self.held.turn.object}, "{self.held.use_heard}"?'
+        if self.held.answers_heard:
+            # The grant rests on the stated use (and any answer heard faintly) as much as on
+            # the object: confirm them all.
+            said = " and ".join(f'"{a}"' for a in self.held.answers_heard)
+            return f"Did you say the {self.held.turn.object}, {said}?"
         return f"Did you say the {self.held.turn.object}?"
 
     def handle_text(
@@ -366,15 +376,21 @@ class VoiceGate:
         if m.open is None or m.open.speaker != sensors.speaker:
             # A new request may start here: remember the memory it starts from.
             self._before_request = m.checkpoint()
+            self._faint = []
         asked = m.open.asking if m.open is not None and m.open.speaker == sensors.speaker else None
         turn = m.handle(rec.text, sensors, now)
+        answered = asked in _ANSWERED_IN_WORDS and turn.kind == "answer"
+        if answered and rec.confidence < self.confirm_below and rec.text not in self._faint:
+            self._faint.append(rec.text)
         decision = turn.decision
         if decision is not None and decision.granted and decision.object is not None:
             obj = m.profiles.catalogue.objects.get(decision.object)
             risky = obj is not None and object_risk(obj) is Risk.RISKY
-            if risky or rec.confidence < self.confirm_below:
-                use = rec.text if asked == "intended_use" and turn.kind == "answer" else None
-                self.held = _Held(turn, rec.confidence, self._before_request, use)
+            if risky or rec.confidence < self.confirm_below or self._faint:
+                read_back = list(self._faint)
+                if answered and asked == "intended_use" and rec.text not in read_back:
+                    read_back.append(rec.text)
+                self.held = _Held(turn, rec.confidence, self._before_request, tuple(read_back))
                 return VoiceTurn(
                     rec.text, rec.confidence, prefix + (self.question() or ""), "confirm", decision,
                     turn.object, turn, held=True, recognition=rec,

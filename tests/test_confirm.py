@@ -88,6 +88,42 @@ def test_low_confidence_everyday_grant_is_confirmed_high_confidence_is_not(profi
     assert unsure.held and unsure.reply == "Did you say the glass of water?"
 
 
+@pytest.mark.parametrize(
+    ("adult_confidence", "use_confidence", "read_back"),
+    [
+        (0.9, 0.9, '"to fix my teddy"'),  # the stated use, as always for a dangerous grant
+        (0.9, 0.45, '"to fix my teddy"'),  # a faint use
+        (0.45, 0.9, '"yes my dad is here" and "to fix my teddy"'),  # a faint adult answer before it
+    ],
+)
+def test_a_grant_reads_back_every_answer_heard_faintly_since_the_request(
+    profiles, household, language, adult_confidence, use_confidence, read_back
+):
+    """A grant rests on every answer of its request: one heard faintly (by one recogniser) is
+    read back with the object, however clearly the answer that made the grant was heard."""
+    gate = gate_for(profiles, household, language)
+    s = sensors("lu", "living room")
+    assert gate.handle_text("can i have a needle", s, NOW).kind != "confirm"
+    assert gate.context == "adult_present"
+    assert gate.handle_text("yes my dad is here", s, NOW, confidence=adult_confidence).kind == "answer"
+    assert gate.context == "intended_use:sewing needle"
+    turn = gate.handle_text("to fix my teddy", s, NOW, confidence=use_confidence)
+    assert turn.held and turn.reply == f"Did you say the sewing needle, {read_back}?"
+    # The next request starts with nothing faint: a clear everyday grant is not held.
+    assert gate.handle_text("yes", s, NOW).granted
+    assert gate.handle_text("can i have a glass of water", s, NOW).granted
+
+
+def test_a_faint_answer_is_read_back_with_an_everyday_grant(profiles, household, language):
+    gate = gate_for(profiles, household, language)
+    s = sensors("pat", "kitchen")
+    assert gate.handle_text("could you fetch the peanut butter", s, NOW).kind != "confirm"
+    assert gate.context == "allergies"
+    turn = gate.handle_text("no allergies", s, NOW, confidence=0.45)
+    assert turn.held and turn.reply == 'Did you say the peanut butter, "no allergies"?'
+    assert gate.handle_text("no", s, NOW).kind == "declined"
+
+
 def test_a_refusal_needs_no_confirmation(profiles, household, language):
     turn = gate_for(profiles, household, language).handle_text(
         "get me the box cutter", sensors("lu"), NOW, confidence=0.3

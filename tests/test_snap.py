@@ -293,7 +293,6 @@ def test_a_use_near_whispers_words_is_snapped_when_the_grammar_lacks_whispers(
     [
         ("to light the candles", ""),
         ("hello to a me", "Forshamein"),
-        ("pick up the ice bag to us", "To cut out the picture."),  # an object only one heard
         ("to light the candles", "Oh."),  # one word: nothing to read back
     ],
 )
@@ -333,6 +332,99 @@ def test_a_use_only_whisper_heard_is_read_back_before_any_grant(
     turn = gate.handle(heard, sensors, NOW)
     assert not turn.granted and turn.kind == kind
     assert turn.held is (kind == "confirm")
+
+
+def _gate_after(profiles: Any, language: Any, speaker: str, room: str, *typed: str) -> Any:
+    from dialogue.confirm import VoiceGate
+    from dialogue.manager import DialogueManager, Sensors
+
+    gate = VoiceGate(DialogueManager(profiles, profiles.household("demo"), language=language))
+    sensors = Sensors(speaker=speaker, room=room, valence=0.5, arousal=0.0)
+    for words in typed:
+        gate.handle_text(words, sensors, NOW)
+    return gate, sensors
+
+
+@pytest.mark.parametrize(
+    ("speaker", "typed", "context", "ps_words", "whisper_words", "read_back"),
+    [
+        # the third spoken set: Whisper right, pocketsphinx far from it or naming an allergen
+        ("pat", ("could you fetch the peanut butter",), "allergies",
+         "nor wheat or it and any almond and cheese", "No, I don't have any allergies.",
+         'Did you say the peanut butter, "no i do not have any allergies"?'),
+        ("pat", ("could you fetch the peanut butter",), "allergies",
+         "well aye but allergic to anything", "No I'm not allergic to anything.",
+         'Did you say the peanut butter, "no i am not allergic to anything"?'),
+        # an object only pocketsphinx named ("ice bag"), far from Whisper's words
+        ("lu", ("can I use the scissors",), "adult_present",
+         "pick up the ice bag to us", "To cut out the picture.", None),
+    ],
+)  # fmt: skip
+def test_an_answer_only_whisper_heard_is_read_back_before_any_grant(
+    profiles: Any, language: Any, snapper: Snapper, speaker: str, typed: tuple[str, ...], context: str,
+    ps_words: str, whisper_words: str, read_back: str | None,
+) -> None:  # fmt: skip
+    """To a question answered in words (what it is for, who is here, which allergies), Whisper's
+    words far from pocketsphinx's, or a no only Whisper heard: Whisper's words alone, below
+    CONFIRM_BELOW; a grant they lead to is held and read back with them."""
+    from assistant.voice.hearing import ONE_HEARING_CONFIDENCE
+
+    gate, sensors = _gate_after(profiles, language, speaker, "kitchen", *typed)
+    assert gate.context == context
+    heard = _combine(language, snapper, ps_words, whisper_words, context)
+    assert heard.agreed is False and heard.usable and heard.confidence == ONE_HEARING_CONFIDENCE
+    turn = gate.handle(heard, sensors, NOW)
+    assert not turn.granted
+    if read_back is not None:
+        assert turn.kind == "confirm" and turn.held and turn.reply == read_back
+    else:
+        assert turn.kind == "answer" and turn.decision is not None and turn.decision.asks == "adult_present"
+
+
+def test_an_answer_pocketsphinx_did_not_hear_is_whispers_alone(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """pocketsphinx heard nothing ("My shoulder hurts." against silence): Whisper's words,
+    read back with the grant; a one-word answer only Whisper heard is asked again."""
+    from assistant.voice.hearing import combine
+    from assistant.voice.recogniser import Recognition
+    from dialogue.answers import Answers
+
+    gate, sensors = _gate_after(profiles, language, "pat", "living room", "could I have an aspirin")
+    silent = Recognition("", 0.0, False, "no_speech", context=gate.context)
+    heard = combine(
+        silent, "My shoulder hurts.", language, Answers(language), context=gate.context, snapper=snapper
+    )
+    assert heard.usable and heard.text == "my shoulder hurts" and heard.agreed is False
+    turn = gate.handle(heard, sensors, NOW)
+    assert turn.kind == "confirm" and turn.reply == 'Did you say the aspirin, "my shoulder hurts"?'
+    lone = combine(silent, "Headache.", language, Answers(language), context=gate.context, snapper=snapper)
+    assert not lone.usable
+
+
+def test_a_yes_only_whisper_heard_to_did_you_say_is_never_taken(
+    profiles: Any, language: Any, snapper: Snapper
+) -> None:
+    """The read-back's own yes must be both's: "ye nay" against "Yeah." is not heard."""
+    gate, sensors = _gate_after(profiles, language, "alex", "living room", "get me a beer")
+    assert gate.context == "confirm"
+    heard = _combine(language, snapper, "ye nay", "Yeah, that's right.", "confirm")
+    assert not heard.usable and gate.handle(heard, sensors, NOW).kind == "not_heard"
+
+
+def test_the_same_words_heard_faintly_by_pocketsphinx_are_agreed(language: Any, snapper: Snapper) -> None:
+    """Both heard "but why not", pocketsphinx below REJECT_BELOW: two hearings of one sentence
+    are acted on (at CONFIRM_BELOW); different words heard faintly are not."""
+    from assistant.voice.hearing import combine
+    from assistant.voice.recogniser import Recognition
+    from dialogue.answers import Answers
+    from dialogue.confirm import CONFIRM_BELOW
+
+    faint = Recognition("but why not", 0.04, True, "low_confidence", context="request")
+    heard = combine(faint, "But why not?", language, Answers(language), context="request", snapper=snapper)
+    assert heard.usable and heard.agreed is True and heard.confidence == CONFIRM_BELOW
+    other = combine(faint, "But what now?", language, Answers(language), context="request", snapper=snapper)
+    assert not other.usable
 
 
 # --- requests: Whisper's words that name no object are snapped, and only asked about ----------

@@ -36,8 +36,13 @@ combined by :func:`combine` (plain data, no audio: tested with fixed words):
   pocketsphinx's sentence; when the two are far apart but Whisper's words are a sentence of the
   context (or one but for a spelling: :data:`SPELLING`), Whisper's, below
   the gate's ``CONFIRM_BELOW`` (any grant is confirmed first: "Did you say the box cutter, 'to
-  break down boxes'?"); otherwise not heard. To "what do you need it for?" a yes or no is no
-  answer (and "I can't sleep" holds one), so there the words alone decide.
+  break down boxes'?"); otherwise not heard. To the questions answered in words
+  (:data:`WORDED_CONTEXTS`: what it is for, who is here, which allergies), Whisper's words far
+  from pocketsphinx's, or heard where pocketsphinx heard nothing usable, or holding a yes or no
+  pocketsphinx did not hear, are Whisper's alone (:func:`alone`): read back with any grant they
+  lead to, never asked again. To "what do you need it for?" a yes or no is no answer (and "I
+  can't sleep" holds one), so there the words alone decide. The same words both heard are
+  agreement even when pocketsphinx heard them below its confidence floor.
 
 A decoder loop ("Never mind. Never mind. ...") is read as the phrase it repeats
 (:func:`whisper_words`). Dangerous and mind-altering grants are still confirmed by the gate,
@@ -86,6 +91,10 @@ ONE_HEARING_CONFIDENCE = 0.45
 """The confidence an answer gets when it is Whisper's words alone (pocketsphinx heard a
 sentence far from them): below the gate's ``CONFIRM_BELOW``, so any grant it leads to is
 confirmed ("Did you say the box cutter, 'to break down boxes'?"), and above ``REJECT_BELOW``."""
+WORDED_CONTEXTS = ("intended_use", "adult_present", "allergies")
+"""The questions answered in words the dialogue reads ("to fix my teddy", "grandma is here",
+"no allergies"): heard by Whisper alone, their words are read back before any grant rather than
+asked again (never a "Did you say ...?" confirmation or a choice: there a yes must be both's)."""
 REQUEST_CONTEXT = "request"
 """The one context Whisper is prompted with the catalogue (issue 15: the prompt lures object
 names into answers and hurts yes/no)."""
@@ -130,6 +139,17 @@ def combine(
         return base
     base = replace(base, whisper_text=whisper_text, whisper_ms=whisper_ms)
     whisper_words = " ".join(language.normalise(whisper_text).split())
+    if (
+        ps.reason == "low_confidence"
+        and ps.text
+        and ps.complete
+        and language.normalise(ps.text).split() == whisper_words.split()
+    ):
+        # Both heard the same words, pocketsphinx faintly ("but why not"): two independent
+        # hearings of one sentence outweigh pocketsphinx's doubt about its own. At the gate's
+        # CONFIRM_BELOW, not under it: acted on as agreement (risky grants still confirmed).
+        ps = replace(ps, reason=None, confidence=max(ps.confidence, CONFIRM_BELOW))
+        base = replace(base, reason=None, confidence=ps.confidence)
     ours = named_objects(ps.text, language) if ps.usable else ()
     theirs = named_objects(whisper_words, language)
     if context == REQUEST_CONTEXT:
@@ -185,7 +205,12 @@ def combine(
             candidates=tuple(pairs),
             agreed=False,
         )
+    worded = context.startswith(WORDED_CONTEXTS) and len(whisper_words.split()) >= 2
     if not ps.usable:
+        if worded:
+            # pocketsphinx heard nothing usable ("My shoulder hurts." against silence): Whisper's
+            # words alone, read back before any grant they lead to.
+            return alone(base, whisper_words)
         return replace(base, agreed=False)
     yes_ours = answers.yes_no(language.normalise(ps.text))
     yes_theirs = answers.yes_no(whisper_words) if whisper_words else None
@@ -206,19 +231,26 @@ def combine(
         if snap.found and snap.clear and snap.polarity is yes_ours:
             yes_theirs = snap.polarity
             theirs = theirs or named_objects(snap.sentence, language)
-    if yes_ours != yes_theirs and not context.startswith("intended_use"):
-        # A yes (or a no: "no allergies" grants too) only one recogniser heard: not heard, and
-        # the question is asked again. (To "what do you need it for?" a yes or a no is no
-        # answer, and "I can't sleep" or "I am a ..." hold one: there the words decide.)
-        return disagreed
     heard, ps_phones = snapper.phones(whisper_text), snapper.phones(ps.text)
     apart = phone_distance(heard, ps_phones) if heard else float("inf")
     near = bool(heard) and apart <= NEAR_RATIO * len(heard)
+    if yes_ours != yes_theirs and not context.startswith("intended_use"):
+        # A yes (or a no: "no allergies" grants too) only one recogniser heard is never taken
+        # as heard. To a question answered in words ("No, I don't have any allergies." against
+        # "nor wheat or it and any almond"), Whisper's words alone, read back before any grant;
+        # to a "Did you say ...?" or a choice, not heard, and the question is asked again. (To
+        # "what do you need it for?" a yes or a no is no answer, and "I can't sleep" or "I am a
+        # ..." hold one: there the words decide.)
+        if worded and (yes_theirs is not None or not near):
+            return alone(base, whisper_words)
+        return disagreed
     if ours != theirs and not (ours and not theirs and near):
         # Two different objects, or an object only one of them heard ("to cut out pictures"
         # heard as "pick up the ice bag"; pocketsphinx's object stands when Whisper's sounds
-        # are near its sentence: "The pocket noise." for "the pocket knife"): not heard.
-        return disagreed
+        # are near its sentence: "The pocket noise." for "the pocket knife"): not heard; to a
+        # question answered in words, Whisper's far from pocketsphinx's, Whisper's alone (read
+        # back before any grant, and a request in them is a faint one the gate confirms).
+        return alone(base, whisper_words) if worded and not near else disagreed
     if yes_ours is not None and yes_ours == yes_theirs and not context.startswith("intended_use"):
         return replace(base, agreed=True)
     # An answer with no yes or no in it (who is here, what they are allergic to), or one to
@@ -257,33 +289,39 @@ def combine(
         return replace(
             base,
             text=said,
-            confidence=ps.confidence if near else min(ps.confidence, ONE_HEARING_CONFIDENCE),
+            confidence=ps.confidence if near else ONE_HEARING_CONFIDENCE,
             words=(),
             rival="",
             rival_margin=None,
             whisper_snapped=said,
             agreed=near,
         )
-    if not near and ours == theirs and context.startswith("intended_use") and len(whisper_words.split()) >= 2:
-        # To "what do you need it for?", pocketsphinx heard a sentence far from Whisper's
+    if not near and worded:
+        # To a question answered in words, pocketsphinx heard a sentence far from Whisper's
         # words and Whisper's are no sentence of the grammar ("My head is pounding.", "To fix
         # my teddy." against "hey these eat so eat eat", "so the baby"): the gate asks about
         # Whisper's reading rather than asking again, as it asks about one candidate object.
-        # Whisper's words alone, below CONFIRM_BELOW: a grant they lead to is read back and
-        # held until a yes both recognisers hear; nothing they name is an object only one
-        # heard (``ours == theirs``).
-        return replace(
-            base,
-            text=whisper_words,
-            confidence=min(ps.confidence, ONE_HEARING_CONFIDENCE),
-            words=(),
-            rival="",
-            rival_margin=None,
-            agreed=False,
-        )
+        return alone(base, whisper_words)
     if not near:
         return disagreed  # far apart, and Whisper's words are no sentence of the context
     return replace(base, agreed=True)
+
+
+def alone(base: HeardTwice, whisper_words: str) -> HeardTwice:
+    """Whisper's words as the answer, heard by Whisper alone: below the gate's CONFIRM_BELOW
+    (``ONE_HEARING_CONFIDENCE``), so that a grant they lead to is read back with them ('Did
+    you say the sewing needle, "to fix my teddy"?') and held until a yes both recognisers hear."""
+    return replace(
+        base,
+        text=whisper_words,
+        confidence=ONE_HEARING_CONFIDENCE,
+        complete=True,
+        reason=None,
+        words=(),
+        rival="",
+        rival_margin=None,
+        agreed=False,
+    )
 
 
 def lured(ps: Recognition, whisper_text: str, language: Language) -> bool:
