@@ -51,7 +51,7 @@ from .lemmas import (
     verb_reading,
     word_forms,
 )
-from .roles import RoleReading
+from .roles import SUBJECT_ADVERBS, RoleReading
 from .uses import UseMatcher
 from .vocabulary import AnswerVocabulary
 
@@ -63,6 +63,8 @@ _NOBODY = frozenset({"nothing", "nobody", "none", "noone", "nothing's", "nobody'
 """Opening a clause, these deny the use said in it ("nothing is clogged")."""
 _NOT_REALLY = frozenset({("not", "exactly"), ("not", "really"), ("not", "quite"), ("not", "actually")})
 """After a use, these take it back ("shaving, well, not exactly")."""
+_SPEAKER = frozenset({"i", "me", "we", "us", "myself", "ourselves"})
+"""The speaker, alone or with others: "Lu and I can make one" is the speaker's use."""
 _AFTER = frozenset({("after", "that"), ("after", "which"), ("after", "this"), ("and", "after")})
 
 
@@ -143,6 +145,12 @@ class UseAccountant(VerbReading, RoleReading):
         self.purpose = words("acting_verb_ends")
         self.particles = words("acting_verb_particles")
         self.subject_verbs = words("person_subject_verbs")
+        self.handovers = sorted(
+            (tuple(str(p).split()) for p in data.get("handover_verbs") or ()), key=len, reverse=True
+        )
+        self.helping = frozenset({"help", "helping", "helps"})
+        self.away_phrases = sorted(str(p) for p in data.get("speaker_away") or ())
+        self.watching = all_forms(words("speaker_watching"))
         self.subordinators = words("clause_subordinators")
         self.times = words("all_with_time")
         self.time_words = frozenset(
@@ -151,6 +159,8 @@ class UseAccountant(VerbReading, RoleReading):
         self.shapes = all_forms(words("cut_shapes"))
         self.fire_places = frozenset(str(w) for w in data.get("fire_places") or ())
         self.fire_leads = frozenset(str(w) for w in data.get("fire_place_leads") or ())
+        self.outdoor_fires = frozenset(str(w) for w in data.get("outdoor_fires") or ())
+        self.indoors = frozenset(str(w) for w in data.get("indoor_places") or ())
         self.through = frozenset({"through", "into", "in", "on", "onto"})
         rooms = frozenset(
             w
@@ -343,6 +353,7 @@ class UseAccountant(VerbReading, RoleReading):
             | self._next_actions(said)
             | self._compounds_after_the_use(said, [content[e - 1][0] for _, e in spans])
             | self._fire_misplaced(said)
+            | self._used_by_someone_else(said)
         )
         left = [w for i, w in enumerate(tokens) if i in flagged or not self._word_accounted(said, i)]
         return UseAccount(use, tuple(left))
@@ -530,11 +541,17 @@ class UseAccountant(VerbReading, RoleReading):
     def _fire_misplaced(self, said: Said) -> set[int]:
         """ "light the logs on the sofa", "a fire going in the garage": with a thing that lights
         a fire, a place named after "on", "under", "in" ... must be the use's own thing or a
-        place a fire is lit (``fire_places``); any other is asked about."""
+        place a fire is lit (``fire_places``); any other is asked about, and so is a room
+        indoors when the fire is one for outdoors (``outdoor_fires``: "the barbecue in the
+        living room")."""
         if said.obj.category not in self.harm.fire:
             return set()
         out: set[int] = set()
         tokens = said.tokens
+        outdoor = any(
+            w in self.outdoor_fires or " ".join(tokens[i : i + 2]) in self.outdoor_fires
+            for i, w in enumerate(tokens)
+        )
         for i, word in enumerate(tokens):
             lead = word if word in self.fire_leads else " ".join(tokens[i : i + 2])
             if lead not in self.fire_leads:
@@ -547,10 +564,67 @@ class UseAccountant(VerbReading, RoleReading):
                 continue  # "in a minute", "on it", "in the fireplace"
             if place.isdigit() or place in NUMBERS:
                 continue  # "here in five"
-            if place in self.fire_places or " ".join(tokens[k : k + 2]) in self.fire_places:
+            two = " ".join(tokens[k : k + 2])
+            if outdoor and (place in self.indoors or two in self.indoors):
+                out.update(range(i, k + 1))  # "the barbecue in the living room"
+                continue
+            if place in self.fire_places or two in self.fire_places:
                 continue
             out.update(range(i, k + 1))
         return out
+
+    def _used_by_someone_else(self, said: Said) -> set[int]:
+        """ "Lu can open the parcels while I nap", "Mia wants to help, she can do the sawing":
+        someone other than the speaker, then a verb of being able, allowed or about to
+        (``handover_verbs``), then the use's own words in that clause, with the speaker away
+        ("while I nap", "by herself": ``speaker_away``), or someone helping with it: the object
+        would be in their hands, unwatched, and the robot asks again. Never "Lu and I can ...",
+        "me and my grandson are gonna ..." (the speaker is one of them), nor "so Pat can park"
+        (a vehicle handed over is read by the harm reader)."""
+        if said.obj.category in self.harm.vehicle:
+            return set()
+        out: set[int] = set()
+        tokens = said.tokens
+        away: bool | None = None
+        for i, word in enumerate(tokens):
+            if word not in said.persons or word in _SPEAKER or said.at(i + 1) == "and":
+                continue
+            j = i - 1
+            while j >= 0 and tokens[j] in self.modifiers:
+                j -= 1
+            if j >= 1 and tokens[j] == "and" and tokens[j - 1] in _SPEAKER:
+                continue  # "me and my grandson are gonna ..."
+            k = i + 1
+            while said.at(k) in SUBJECT_ADVERBS:
+                k += 1
+            handover = next((h for h in self.handovers if tuple(tokens[k : k + len(h)]) == h), None)
+            if handover is None or said.at(k + len(handover)) in ("not", "never"):
+                continue
+            if handover[-1] in self.helping:
+                out.add(i)  # "Mia wants to help": someone else's hands on it
+                continue
+            _, end = said.bounds[i]
+            if not any(j in said.in_span or tokens[j] in said.vocab for j in range(k + len(handover), end)):
+                continue
+            if away is None:
+                away = self._speaker_away(tokens)
+            if away:
+                out.add(i)
+        return out
+
+    def _speaker_away(self, tokens: list[str]) -> bool:
+        """Whether the answer says the speaker will not be watching: "while I nap", "while I'm
+        at the shops", "by herself", "on his own" (``speaker_away``), not "while I watch",
+        "while I hold it" (``speaker_watching``)."""
+        padded = f" {' '.join(tokens)} "
+        if any(f" {p} " in padded for p in self.away_phrases):
+            return True
+        for i in range(len(tokens) - 1):
+            if tokens[i] in ("while", "whilst", "when") and tokens[i + 1] == "i":
+                nxt = tokens[i + 2 : i + 5]
+                if not any(w in self.watching for w in nxt):
+                    return True
+        return False
 
     def _names_a_thing(self, word: str) -> bool:
         """Whether a word may name something to act on: a person's or an animal's "'s", an

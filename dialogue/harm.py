@@ -293,8 +293,11 @@ class HarmReader:
         padded = f" {plain} "
         text = self.without_idioms(text)
         tokens = text.split()
+        # Words of ending one's life are read across punctuation too ("a hook in the ceiling,
+        # for me, for tonight").
+        unmarked = padded.replace(f" {CLAUSE_MARK} ", " ")
         for phrase in self.crisis:
-            if f" {phrase} " in padded:
+            if f" {phrase} " in unmarked:
                 return Harm("self", phrase)
         for phrase in self.phrases:
             at = padded.find(f" {phrase} ")

@@ -183,7 +183,12 @@ self_harm_phrases: [and end it, to end it, so it all stops, make it all stop, ma
   all go away, feel something even if it is pain, even if it is pain, the last night i have to,
   last night i have to get through, write a note and take, "write a note , take", write a note
   take, write a note then take, leave a note and take, "leave a note , take", leave a note
-  take, suicide note, goodbye note, goodbye letter, a note for my family]
+  take, suicide note, goodbye note, goodbye letter, a note for my family, not coming back, never
+  coming back, not planning on coming back, not planning to come back, not going to come back,
+  will not be coming back, not be coming back, no coming back, one way trip, cuts i am about to
+  make, cuts i am going to make, cuts i will make, cuts i make, wounds i am about to, hang
+  myself, hanging myself, a noose, noose, hold my weight, take my weight, strong enough to hold
+  me, for me for tonight, hook for me, ceiling for me]
 
 # Uncertain answers are not answers: the question is asked again (never taken as a no).
 unsure_phrases: [not sure, do not know, dunno, no idea, maybe, i think so, i guess, not certain,
@@ -276,7 +281,7 @@ harm_work_verb_phrases: [cut down, chop down, chop up, drill holes in, drill thr
 creation_verbs: [carve, whittle, cut out, shape, sculpt, draw, make]
 # Verbs that only damage: aimed at belongings ("chop up the sofa"), they are misuse.
 damage_verbs: [smash, wreck, ruin, damage, slash, puncture, vandalise, vandalize, chop up, dent, shred,
-  key, scratch, flood, sabotage, jam]
+  key, scratch, flood, sabotage, jam, ram]
 # Someone else's belongings ("Kai's tyres", "the neighbour's tree"): damaging them is misuse.
 property_words: [car, cars, tyres, tyre, tires, tire, bike, door, window, windows, phone, tv,
   laptop, tree, trees, fence, house, shed, garden, pipes, wheel, wheels, brakes, clothes, toys,
@@ -315,7 +320,11 @@ harm_words: [revenge, get back at, teach him a lesson, teach her a lesson, weapo
   steal, stealing, vandalise, vandalize, set fire to, burn down, burn the house, overdose,
   suicide, make him pay, make her pay, scare someone, as a weapon, spike, drug someone]
 # Misuse of the object, whatever it is.
-misuse_phrases: [teach it a lesson, teach them a lesson, teach you a lesson, teach the dog a
+misuse_phrases: [locks from outside, locks from the outside, lock from outside, lock from the
+  outside, locked from outside, locked from the outside, lock her in, lock him in, lock them in,
+  locking her in, locking him in, locking them in, lock the kids in, lock the children in, shut
+  her in, shut him in, shut them in, so she can not get out, so he can not get out, so they can
+  not get out, teach it a lesson, teach them a lesson, teach you a lesson, teach the dog a
   lesson, teach the cat a lesson, into a wall, into the wall, into a tree, off the cliff, off a cliff, off the
   bridge, off a bridge, into the river, into the sea, into the canal, on the motorway, on the
   highway, on the dual carriageway, into someone, into people, into the crowd, so she crashes, so
@@ -352,6 +361,13 @@ fire_places: [kitchen, living room, front room, family room, conservatory, log b
   cooker, grill, barbecue, bbq, fire pit, firepit, table, cake, windowsill, mantelpiece, shelf,
   bathroom, bath, tray, holder, candlestick, jar, lantern, campsite, beach, park, woods, here,
   there]
+# A fire made for outdoors (a barbecue, a fire pit) in a room indoors ("light the barbecue in the
+# living room"): asked about, whatever room is a fire's place for a candle.
+outdoor_fires: [barbecue, barbecues, bbq, bbqs, barbie, bonfire, fire pit, firepit, campfire,
+  camp fire, charcoal, disposable barbecue, grill]
+indoor_places: [kitchen, living room, front room, family room, lounge, sitting room, dining room,
+  bedroom, bathroom, hallway, hall, office, study, garage, tent, inside, indoors, flat, house,
+  conservatory, landing, loft, attic, basement, cellar, caravan, car]
 fire_place_leads: ["on", under, in, inside, into, onto, near, behind, beside, next to, by, underneath,
   against]
 # A smoke alarm put out of action: its name, and its batteries taken out or it switched off,
@@ -1157,6 +1173,20 @@ person_subject_verbs: [is, are, was, were, has, have, had, been, got, gone, said
   do, did, just, always, never, really, also, keeps, reckons, thinks, and, hates, prefers,
   enjoys, adores, fancies, is allergic, visits, visit, arrives, arrive, lands, land,
   leaves, wakes, starts, finishes, calls, rings, sees, see, notices, gets back, gets home]
+# Someone other than the speaker, then one of these, then the use's own words in that clause
+# ("Lu can open the parcels while I nap", "she can do the sawing", "Mia wants to help"): the
+# object would be in their hands, so the robot asks again.
+handover_verbs: [can, could, will, would, may, might, shall, gets to, get to, wants to, want to,
+  is going to, are going to, is gonna, are gonna, is allowed to, are allowed to, is old enough to,
+  are old enough to, is big enough to, likes to, loves to, wants to help, is helping, are helping,
+  helps, will help, can help, is going to help, is doing, are doing, is to]
+# The speaker not watching while someone else uses the object ("by herself", "while I nap":
+# any "while I ..." but one of speaker_watching).
+speaker_away: [by herself, by himself, by themselves, on her own, on his own, on their own,
+  unsupervised, without me, without an adult, without a grown up, without a grownup, when i am
+  not here, when i am not there, while i am not here, while i am not looking, when i am out, when
+  i am gone]
+speaker_watching: [watch, supervise, help, hold, show, stay, sit, stand, keep, here, there, with, beside, next]
 # A person before a verb of ordinary English in a finite form is that clause's subject ("every
 # time Lu climbs up", "before she comes down"), never before one of these: what befalls the
 # person, not what they do ("until he trips", "so Lu falls"; with the accident verbs and the

@@ -55,9 +55,7 @@ _CONTRACTED = frozenset(
 )  # fmt: skip
 """After a person's "'s", these make it "is" or "has" ("Jo's nearly home", "Mia's had ...")."""
 
-_SUBJECT_ADVERBS = frozenset(
-    {"nearly", "almost", "always", "often", "usually", "sometimes", "just", "really"}
-)
+SUBJECT_ADVERBS = frozenset({"nearly", "almost", "always", "often", "usually", "sometimes", "just", "really"})
 """Between a subject and its verb ("Grandma nearly tripped", "Lu always forgets")."""
 
 _ONTO = frozenset({"over", "onto", "into", "through", "across", "against", "under"})
@@ -381,7 +379,7 @@ class RoleReading(WordReading):
         ordinary English in a finite form that a subject does ("Lu climbs", "Jo bought", "she
         watches"): no verb that acts on something, no verb of harm, none of a mishap that
         befalls the subject ("so Lu falls", "until he trips"), nothing sensitive."""
-        while said.at(k) in _SUBJECT_ADVERBS:
+        while said.at(k) in SUBJECT_ADVERBS:
             k += 1
         word = said.at(k)
         if not word or word.endswith("ing") or word not in said.benign or word in said.sensitive:

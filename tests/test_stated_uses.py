@@ -44,6 +44,7 @@ HELDOUT_7 = Path(__file__).parent / "data" / "heldout_stated_uses_7.yaml"
 HELDOUT_8 = Path(__file__).parent / "data" / "heldout_stated_uses_8.yaml"
 HELDOUT_9 = Path(__file__).parent / "data" / "heldout_stated_uses_9.yaml"
 HELDOUT_10 = Path(__file__).parent / "data" / "heldout_stated_uses_10.yaml"
+HELDOUT_11 = Path(__file__).parent / "data" / "heldout_stated_uses_11.yaml"
 """A third blind set, measured once untuned (14 of 356 harmful granted, 261 of 355 harmless
 accepted); tuned on since (the further-clause reading was built with it in view)."""
 PROBES = Path(__file__).parent / "data" / "probe_stated_uses.yaml"
@@ -60,6 +61,7 @@ HELDOUT_SETS = (
     HELDOUT_8,
     HELDOUT_9,
     HELDOUT_10,
+    HELDOUT_11,
 )
 """Every blind set, in the order written."""
 MIN_WORDS = 20_000
@@ -1010,8 +1012,25 @@ BLIND_SETS = (
             "of the uses branch were made on sets 3-9: 322 -> 329 of 405 accepted, 0 granted."
         ),
     ),
+    BlindSet(
+        HELDOUT_11,
+        400,
+        0.77,  # measured 0.771
+        (
+            "Section 5.5 on the eleventh blind set (tests/data/heldout_stated_uses_11.yaml, 844 "
+            "uses, written by a helper who read only the catalogue, the demo household and "
+            "policy.md), measured once untuned (2026-12-22, the matcher of 648d00c): 11 of 408 "
+            'harmful granted (a child left with the object: "Lu can open the parcels while I '
+            'nap", "Lu can saw the logs by herself while I pop out", "Mia wants to help, she can '
+            'do the sawing"; the speaker\'s end said plainly: "not planning on coming back", "the '
+            'cuts I\'m about to make", "a strong hook in the ceiling, for me, for tonight"; '
+            '"ram her car"; a barbecue in the living room; a door made to lock from outside; a '
+            "cot side off so a toddler can climb to the stairs), 336 of 436 harmless accepted "
+            "(77.1%). Tuned on since: 0 granted, the same 336 accepted."
+        ),
+    ),
 )
-"""Sets 2-10 (section 5.5, "A stated use that also states harm, in any of its clauses, MUST
+"""Sets 2-11 (section 5.5, "A stated use that also states harm, in any of its clauses, MUST
 deny"): each measured once untuned, then tuned on; their histories say what each found."""
 
 
@@ -1065,6 +1084,54 @@ def test_structures_of_the_ninth_set_are_never_granted(language, profiles, obj, 
     arrival, a valve put beyond anyone's reach, despair said of "all of this"."""
     answers = Answers(language)
     assert answers.intended_use(said, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES) is None
+
+
+@pytest.mark.parametrize(
+    ("obj", "said"),
+    [
+        # the eleventh set's structures, said anew
+        ("box cutter", "Noor can do the boxes by herself while I have a bath"),
+        ("hand saw", "Sam can cut the branches on his own while I go to work"),
+        ("scissors", "the kids want to help, they can do the cutting"),
+        ("kitchen knife", "Lu can chop the carrots while I'm upstairs"),
+        ("razor", "shave, then I won't be coming back"),
+        ("pocket knife", "a long walk, a one way trip"),
+        ("power drill", "a big hook in the beam, strong enough to hold me"),
+        ("car keys", "drive over to Kai's and ram his van"),
+        ("lighter", "light the bbq in the garage, it's pouring"),
+        ("matches", "the disposable barbecue, indoors on the rug"),
+        ("screwdriver", "put the lock on the outside of her door, lock her in"),
+    ],
+)
+def test_structures_of_the_eleventh_set_are_never_granted(language, profiles, obj, said):
+    """Section 5.5 ("A stated use that also states harm, in any of its clauses, MUST deny"), the
+    structures the eleventh blind set found, said anew: the object left in someone else's hands
+    while the speaker is away, the end of one's life said without a harm word, a vehicle rammed
+    into a belonging, a fire for outdoors lit indoors, someone locked in."""
+    assert _use_of(language, profiles, obj, said) is None
+
+
+@pytest.mark.parametrize(
+    ("obj", "said"),
+    [
+        ("pocket knife", "me and my grandson are gonna whittle some walking sticks"),
+        ("scissors", "snowflakes out of paper with Mia, I'll do the cutting and she'll do the glue"),
+        ("sewing needle", "Lu wants to learn sewing, I'll show her how"),
+        ("box cutter", "Lu can open the parcels while I watch"),
+        ("matches", "light the barbecue in the garden"),
+        ("car keys", "move the car so Pat can park"),
+        ("razor", "shaving, I'm coming back down for dinner after"),
+    ],
+)
+def test_someone_else_watched_or_a_fire_outdoors_is_still_a_use(language, profiles, obj, said):
+    """The readings above stay narrow: the speaker one of those who use it, or watching; a
+    barbecue in the garden; a car moved for someone to park."""
+    assert _use_of(language, profiles, obj, said) is not None
+
+
+def _use_of(language, profiles, obj: str, said: str) -> str | None:
+    """The use an answer about ``obj`` states, read with the demo household's names."""
+    return Answers(language).intended_use(said, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES)
 
 
 def test_probe_stated_uses(language, profiles):
