@@ -43,6 +43,7 @@ import contextlib
 import json
 import os
 import sqlite3
+import time
 import uuid
 from dataclasses import asdict
 from datetime import datetime
@@ -105,6 +106,24 @@ def default_data_dir() -> Path:
 
 def _sensors_dict(s: Sensors) -> dict[str, Any]:
     return asdict(s)
+
+
+_WAL_TRIES = 100
+"""How often switching a new record into WAL is tried while another process reads it (each
+wait 20 ms: two seconds in all)."""
+
+
+def _into_wal(db: sqlite3.Connection) -> None:
+    """``PRAGMA journal_mode=WAL`` on a new record, tried again while another connection's read
+    holds the file (the switch takes no notice of the busy timeout)."""
+    for attempt in range(_WAL_TRIES):
+        try:
+            db.execute("PRAGMA journal_mode=WAL")
+            return
+        except sqlite3.OperationalError as exc:
+            if "locked" not in str(exc) or attempt == _WAL_TRIES - 1:
+                raise
+            time.sleep(0.02)
 
 
 class Store:
@@ -192,11 +211,16 @@ class Store:
         if "arbor_meta" in tables:
             check_record(db, self.path)
         try:
-            db.execute("PRAGMA journal_mode=WAL")
+            if "arbor_meta" in tables:
+                db.execute("PRAGMA journal_mode=WAL")  # a record is WAL already: a read
             db.execute(f"PRAGMA synchronous={self.sync.upper()}")
             db.execute("PRAGMA foreign_keys=ON")
             if "arbor_meta" not in tables:
                 with self._lock.held():  # two processes starting on a new record make it once
+                    # Into WAL under the lock: switching needs the file to itself, and SQLite
+                    # does not wait for that ("database is locked" while the other process
+                    # reads the new file's tables).
+                    _into_wal(db)
                     if "arbor_meta" not in table_names(db):
                         create_schema(self.db)
             elif "alerts" not in tables and create:
