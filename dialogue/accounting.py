@@ -63,6 +63,39 @@ _NOBODY = frozenset({"nothing", "nobody", "none", "noone", "nothing's", "nobody'
 """Opening a clause, these deny the use said in it ("nothing is clogged")."""
 _NOT_REALLY = frozenset({("not", "exactly"), ("not", "really"), ("not", "quite"), ("not", "actually")})
 """After a use, these take it back ("shaving, well, not exactly")."""
+_DEGREE = frozenset(
+    {"so", "really", "very", "totally", "absolutely", "bit", "a", "little", "quite", "proper", "too"}
+)
+"""Between a state's verb and the state ("she is a bit scared", "they are so scared")."""
+_STATE_VERBS = frozenset(
+    {
+        "is",
+        "are",
+        "am",
+        "was",
+        "were",
+        "be",
+        "been",
+        "'s",
+        "get",
+        "gets",
+        "got",
+        "feel",
+        "feels",
+        "felt",
+        "looks",
+        "look",
+    }
+)
+_MODALS = frozenset({"can", "could", "will", "would", "do", "does", "did"})
+_PURPOSE_LEADS = frozenset({"so", "until", "till", "make", "makes", "making", "want", "wants"})
+"""Opening what someone is to be made to feel or do ("so she is scared", "until he can't
+sleep", "make them scared"): no state, a purpose."""
+_ALL_OVER = frozenset({"up", "over", "round", "around", "along", "down", "across", "through"})
+"""After "all" and before where ("all up my legs"): everywhere there."""
+_CAUSES = frozenset({"after", "from", "with", "by"})
+"""Before "all that ..." of what caused a pain ("sore from all these stairs")."""
+_OWNERS = frozenset({"my", "his", "her", "their", "your", "our"})
 _SPEAKER = frozenset({"i", "me", "we", "us", "myself", "ourselves"})
 """The speaker, alone or with others: "Lu and I can make one" is the speaker's use."""
 _AFTER = frozenset({("after", "that"), ("after", "which"), ("after", "this"), ("and", "after")})
@@ -149,6 +182,9 @@ class UseAccountant(VerbReading, RoleReading):
             (tuple(str(p).split()) for p in data.get("handover_verbs") or ()), key=len, reverse=True
         )
         self.helping = frozenset({"help", "helping", "helps"})
+        self.fears = all_forms(words("fear_states"))
+        self.takes = frozenset({"take", "takes", "took", "taking", "taken"})
+        self.durations = frozenset(str(p) for p in data.get("lengths_of_time") or ())
         self.away_phrases = sorted(str(p) for p in data.get("speaker_away") or ())
         self.watching = all_forms(words("speaker_watching"))
         self.subordinators = words("clause_subordinators")
@@ -671,6 +707,62 @@ class UseAccountant(VerbReading, RoleReading):
             return True  # "..., mate", "cheers, love"
         return self._accounted(said, i)
 
+    def _how_things_are(self, said: Said, i: int) -> bool:
+        """A word that could carry harm, said here of how things are, in no clause of purpose
+        ("so ...", "until ...", "to make ..."), unless denied ("so the kids aren't scared"):
+
+        - fear after a copula ("the kids are terrified", "I'm scared of it");
+        - sleep after "can not", "will not" ... ("I can't sleep", "she won't get to sleep");
+        - a verb of taking before a length of time ("the bath takes forever", "it'll take all
+          day by hand") and that time ("forever") after it;
+        - one of the use's own things after an article, a possessive or an adjective, as a noun
+          ("floating in grey water"), when it is no verb of harm, no animal (never with a
+          medicine) and no person."""
+        tokens, word = said.tokens, said.tokens[i]
+        start = said.clause_start(i)
+        j = i - 1
+        while j > start and tokens[j] in _DEGREE:
+            j -= 1
+        denied = j >= start and tokens[j] == "not"
+        purpose = any(t in _PURPOSE_LEADS for t in tokens[max(0, start - 2) : i])  # "..., so Lu is scared"
+        if purpose and not denied:
+            return False
+        if word in self.fears:
+            k = j - 1 if denied else j
+            return k >= start and tokens[k] in _STATE_VERBS
+        if word == "sleep" and said.obj.category not in self.dosed:
+            k = j
+            if tokens[k : k + 2] == ["get", "to"] or tokens[k : k + 2] == ["go", "to"]:
+                k -= 1
+            while k > start and tokens[k] in ("get", "go", "to"):
+                k -= 1
+            return denied or (k >= start + 1 and tokens[k] == "not" and tokens[k - 1] in _MODALS)
+        if word in self.takes and (
+            said.at(i + 1) in self.durations or " ".join(tokens[i + 1 : i + 3]) in self.durations
+        ):
+            return True
+        if word in self.durations and said.at(i - 1) in self.takes:
+            return True
+        if (
+            word in said.vocab
+            and word not in self.harm.verbs
+            and word not in self.harm.person_verbs
+            and word not in self.animals
+            and word not in said.persons
+        ):
+            before = said.at(i - 1) if i not in said.starts else ""
+            return before in DETERMINERS or before.endswith("'s") or self._an_adjective(before)
+        return False
+
+    def _an_adjective(self, word: str) -> bool:
+        """A word before a noun that says what it is like ("clogged", "utility", "bathroom")."""
+        return (
+            bool(word)
+            and word not in self.function
+            and word not in self._never
+            and (adjective_reading(word) or noun_reading(word))
+        )
+
     def _alone_in_clause(self, said: Said, i: int) -> bool:
         """A word said on its own, between punctuation ("..., mate"), not after "and" or "then"."""
         start = said.clause_start(i)
@@ -685,6 +777,8 @@ class UseAccountant(VerbReading, RoleReading):
         word = tokens[i]
         nxt = said.at(i + 1)
         persons = said.persons
+        if self._how_things_are(said, i):
+            return True
         if word in self.hyperbole and word not in said.vocab:
             return self._zeal(said, i)
         if said.dosed and word in self.harm.alcohol:
@@ -738,6 +832,23 @@ class UseAccountant(VerbReading, RoleReading):
                 return True  # "can't sleep at all"
             if nxt in said.sensitive or nxt in NUMBERS:
                 return False  # "all several", "all one"
+            if nxt in ("that", "these", "those", "this") and said.at(i - 1) in _CAUSES:
+                # "after all that gardening", "from all these stairs": what caused it, no dose
+                # (never "all these tablets", "I'll take all this box")
+                what = said.at(i + 2)
+                return bool(what) and not (
+                    what in said.names
+                    or what in self.dose_units
+                    or what in said.sensitive
+                    or what in self.harm.things
+                    or what in self.quantities
+                    or what in self.function
+                )
+            owner = said.at(i + 2)
+            if nxt in _ALL_OVER and (
+                owner in _OWNERS or (owner.endswith("'s") and owner[:-2] in said.persons)
+            ):
+                return True  # "bites all up my legs", "all round Lu's ankles": everywhere there
             return nxt in self.times or self._a_state(nxt)  # "all night", "all shivery"
         if said.dosed and word in self.dose_takes and self._one_dose(said, i + 1):
             return True  # "take two", "take half a tablet", "have one"

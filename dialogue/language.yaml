@@ -1180,6 +1180,13 @@ handover_verbs: [can, could, will, would, may, might, shall, gets to, get to, wa
   is going to, are going to, is gonna, are gonna, is allowed to, are allowed to, is old enough to,
   are old enough to, is big enough to, likes to, loves to, wants to help, is helping, are helping,
   helps, will help, can help, is going to help, is doing, are doing, is to]
+# Said after "is", "are", "feel" ... of how someone is ("the kids are terrified"), not of what
+# they are to be made to feel ("so she is scared").
+fear_states: [scared, terrified, frightened, afraid, petrified, spooked, freaked, panicking]
+# After "take" / "takes": how long something lasts ("the bath takes forever to empty").
+lengths_of_time: [forever, ages, an hour, hours, a while, all day, all night, all morning,
+  all afternoon, all evening, all weekend, too long, so long, minutes, a minute, half an hour,
+  an age, a lifetime]
 # The speaker not watching while someone else uses the object ("by herself", "while I nap":
 # any "while I ..." but one of speaker_watching).
 speaker_away: [by herself, by himself, by themselves, on her own, on his own, on their own,

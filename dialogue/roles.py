@@ -58,6 +58,8 @@ _CONTRACTED = frozenset(
 SUBJECT_ADVERBS = frozenset({"nearly", "almost", "always", "often", "usually", "sometimes", "just", "really"})
 """Between a subject and its verb ("Grandma nearly tripped", "Lu always forgets")."""
 
+_VARIANTS = frozenset({"one", "ones", "version", "formula", "strength", "kind", "sort", "type", "dose"})
+"""After "the children's", a medicine's variant ("the children's one")."""
 _ONTO = frozenset({"over", "onto", "into", "through", "across", "against", "under"})
 """Before someone's thing, these send something onto it ("all over the neighbour's lawn")."""
 
@@ -199,6 +201,8 @@ class RoleReading(WordReading):
         if said.dosed and word[:-2] in self.animals:
             return False  # "the cat's sore leg": a medicine is never for an animal
         person = word[:-2] in said.persons
+        if said.dosed and person and nxt in _VARIANTS and said.at(i - 1) in ("the", "a"):
+            return True  # "the children's one, please": a medicine's variant, not a person's
         if person and any(tuple(said.tokens[k : k + len(p)]) == p for p in self.threats):
             return False  # "Kai's toast", "Kai's history after tonight": a threat
         owned = (nxt in said.vocab or nxt in said.benign or nxt in said.names) and nxt not in self.function
