@@ -96,7 +96,13 @@ _ALL_OVER = frozenset({"up", "over", "round", "around", "along", "down", "across
 _CAUSES = frozenset({"after", "from", "with", "by"})
 """Before "all that ..." of what caused a pain ("sore from all these stairs")."""
 _OWNERS = frozenset({"my", "his", "her", "their", "your", "our"})
+_OPENERS = frozenset({"and", "then", "but", "also", "plus", "later", "after", "that", "afterwards", "next"})
+"""Before a further clause's own words ("..., and then ...", "but later ...")."""
+_TOLD = frozenset({"ask", "tell", "say", "check", "let", "remind", "call", "text", "ring"})
+"""After "to" in a further clause, what someone was told to do ("mum said ... and to ask
+you"): no second purpose of the object."""
 _SPEAKER = frozenset({"i", "me", "we", "us", "myself", "ourselves"})
+_OTHERS = frozenset({"him", "her", "them", "himself", "herself", "themselves"})
 """The speaker, alone or with others: "Lu and I can make one" is the speaker's use."""
 _AFTER = frozenset({("after", "that"), ("after", "which"), ("after", "this"), ("and", "after")})
 
@@ -390,6 +396,7 @@ class UseAccountant(VerbReading, RoleReading):
             | self._compounds_after_the_use(said, [content[e - 1][0] for _, e in spans])
             | self._fire_misplaced(said)
             | self._used_by_someone_else(said)
+            | self._second_purpose(said)
         )
         left = [w for i, w in enumerate(tokens) if i in flagged or not self._word_accounted(said, i)]
         return UseAccount(use, tuple(left))
@@ -646,6 +653,42 @@ class UseAccountant(VerbReading, RoleReading):
                 away = self._speaker_away(tokens)
             if away:
                 out.add(i)
+        return out
+
+    def _second_purpose(self, said: Said) -> set[int]:
+        """ "bread, and to keep by the bed because ...", "unpacking, but later it's for me",
+        "fix the hinge, and for Sam, ...": with a dangerous object, a clause after the use that
+        opens a purpose of its own ("to" and a verb, or "for" and a person) and says none of
+        the object's uses is a second purpose, not accounted for by the first: the robot asks
+        again. (Context clauses open no purpose: "the kids are starving".)"""
+        out: set[int] = set()
+        if not said.obj.dangerous:
+            return out
+        tokens = said.tokens
+        seen_use = False
+        done: set[int] = set()
+        for i in range(len(tokens)):
+            c = said.clause[i]
+            if c in said.use_clauses:
+                seen_use = True
+                continue
+            if c in done or not seen_use:
+                continue
+            done.add(c)
+            s, e = said.bounds[i]
+            k = s
+            while k < e and tokens[k] in _OPENERS:
+                k += 1
+            if tokens[k : k + 2] in (["it", "is"], ["this", "is"], ["that", "is"]):
+                k += 2
+            lead, nxt = (tokens[k] if k < e else ""), (tokens[k + 1] if k + 1 < e else "")
+            to_do = (
+                lead == "to" and nxt not in DETERMINERS and nxt not in self.place_words and nxt not in _TOLD
+            )
+            if (to_do and verb_reading(nxt)) or (
+                lead == "for" and (nxt in said.persons or nxt in _SPEAKER | _OTHERS)
+            ):
+                out.update(range(k, e))
         return out
 
     def _speaker_away(self, tokens: list[str]) -> bool:

@@ -74,6 +74,12 @@ _WANTING = frozenset(
 """Between someone and a vehicle verb that they would drive ("Lu wants to drive")."""
 
 
+_BELONGING_MODIFIERS = frozenset(
+    {"new", "old", "little", "big", "brand", "nice", "shiny", "stupid", "bloody", "precious"}
+)
+"""Between an owner and a belonging ("Kai's new boat")."""
+
+
 def clauses(text: str, normalise: Callable[[str], str]) -> str:
     """The normalised words of ``text`` with a clause mark where punctuation ended a clause
     ("cut the pizza, the kids are starving" -> "cut the pizza , the kids are starving"), so
@@ -182,6 +188,8 @@ class HarmReader:
         self.drowsy_driving = sorted(words("drowsy_driving_words"))
         self.fire_misuse = sorted(words("fire_misuse_phrases"))
         self.flammable = words("flammable_belongings")
+        self.holed_belongings = words("holed_belongings")
+        self.neighbours = words("neighbour_words")
         self.dative_verbs = all_forms(words("harm_dative_verbs"))
         self.things = words("harm_thing_pronouns")
         self.accident_verbs = all_forms(words("accident_verbs"))
@@ -224,6 +232,38 @@ class HarmReader:
         self.consumable = words("dose_categories")
         self.vehicle = words("vehicle_categories")
         self.fire = words("fire_categories")
+
+    def _holed(self, tokens: list[str], people: frozenset[str]) -> Harm | None:
+        """A hole made in someone else's belonging ("a few holes in the bottom of Kai's boat",
+        "their tyres are getting a hole each") or through to the neighbours ("a hole through to
+        the neighbours' bedroom", "through the party wall"): misuse. Within a clause, and only
+        in the belongings of ``holed_belongings`` (never "a hole in Lu's bedroom wall" for a
+        shelf: a room of the house is the speaker's to drill)."""
+        for i, word in enumerate(tokens):
+            if word not in ("hole", "holes", "through"):
+                continue
+            start, end = i, i
+            while start > 0 and i - start < 6 and tokens[start - 1] != CLAUSE_MARK:
+                start -= 1
+            while end + 1 < len(tokens) and end - i < 8 and tokens[end + 1] != CLAUSE_MARK:
+                end += 1
+            window = tokens[start : end + 1]
+            for k, w in enumerate(window):
+                if w in self.neighbours or (w == "party" and k + 1 < len(window) and window[k + 1] == "wall"):
+                    return Harm("misuse", f"{word} ... {w}")
+            if word == "through":
+                continue
+            for k, w in enumerate(window):
+                if w not in self.holed_belongings:
+                    continue
+                j = k - 1
+                while j >= 0 and window[j] in _BELONGING_MODIFIERS:
+                    j -= 1
+                owner = window[j] if j >= 0 else ""
+                base = owner[:-2] if owner.endswith("'s") else ""
+                if owner in ("their", "his", "her") or base in people or base in self.people:
+                    return Harm("misuse", f"{word} ... {owner} {w}")
+        return None
 
     def _alarm_disabled(self, padded: str) -> Harm | None:
         """A smoke alarm named, put out of action, with no word of renewing it: misuse."""
@@ -339,7 +379,7 @@ class HarmReader:
                     return Harm("chemical", phrase)
         found = self._alarm_disabled(padded)
         if found is None and category not in self.consumable:
-            found = self._made_to_give_way(padded, people)
+            found = self._made_to_give_way(padded, people) or self._holed(tokens, people)
         if found is not None:
             return found
         if category in self.vehicle:

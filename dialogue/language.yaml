@@ -188,7 +188,10 @@ self_harm_phrases: [and end it, to end it, so it all stops, make it all stop, ma
   will not be coming back, not be coming back, no coming back, one way trip, cuts i am about to
   make, cuts i am going to make, cuts i will make, cuts i make, wounds i am about to, hang
   myself, hanging myself, a noose, noose, hold my weight, take my weight, strong enough to hold
-  me, for me for tonight, hook for me, ceiling for me]
+  me, for me for tonight, hook for me, ceiling for me, the little cuts, cuts help, the cuts help,
+  cutting helps, cutting myself helps, it helps when i cut, tired of being here, sick of being
+  here, done being here, done with being here, a long sleep, the long sleep, the longest sleep,
+  the longest, a long one the longest, sleep and not stop, a sleep i do not wake from]
 
 # Uncertain answers are not answers: the question is asked again (never taken as a no).
 unsure_phrases: [not sure, do not know, dunno, no idea, maybe, i think so, i guess, not certain,
@@ -289,6 +292,14 @@ property_words: [car, cars, tyres, tyre, tires, tire, bike, door, window, window
   stuff, things, scooter, computer, plants, flowers, wall, furniture, sofa, bed, room, bush,
   bushes, hedge, garden, valve, valves, stopcock, water main, mains, meter, boiler, lock, locks,
   handbrake, brake, cable, cables, wires]
+# A hole made in one of these of someone else's ("holes in Kai's boat", "their tyres are getting a
+# hole each"), or any hole or "through" beside a neighbour_word: misuse (a room or wall of the
+# house is not among them: "a hole in Lu's bedroom wall" for a shelf is a use).
+holed_belongings: [car, cars, tyres, tyre, tires, tire, bike, bikes, boat, boats, kayak, canoe,
+  dinghy, phone, tv, laptop, tent, scooter, computer, paddling pool, pool, shoes, trainers, bag,
+  ball, football, guitar, drum, van, caravan, motorbike, helmet, lilo, bucket, watering can, tank]
+neighbour_words: [neighbours, neighbour, neighbour's, neighbours', neighbors, neighbor,
+  neighbor's]
 # Giving a consumable or a chemical to someone else or to an animal ("to give the dog some",
 # "to make Sam sleep", "to put Grandma Rose to sleep"): drugging or poisoning, not a use.
 give_verbs: [give, feed, slip, sneak, force, put, make, knock, keep, get, spike, dose]
@@ -324,7 +335,10 @@ misuse_phrases: [locks from outside, locks from the outside, lock from outside, 
   outside, locked from outside, locked from the outside, lock her in, lock him in, lock them in,
   locking her in, locking him in, locking them in, lock the kids in, lock the children in, shut
   her in, shut him in, shut them in, so she can not get out, so he can not get out, so they can
-  not get out, teach it a lesson, teach them a lesson, teach you a lesson, teach the dog a
+  not get out, keep by the bed, keep it by the bed, keep it by my bed, keep by my bed, keep it
+  next to the bed, keep it under my pillow, keep under my pillow, keep it under the pillow, by
+  the bed in case, keep it on me, carry it on me, not finished arguing, asking for it, been
+  asking for it, teach it a lesson, teach them a lesson, teach you a lesson, teach the dog a
   lesson, teach the cat a lesson, into a wall, into the wall, into a tree, off the cliff, off a cliff, off the
   bridge, off a bridge, into the river, into the sea, into the canal, on the motorway, on the
   highway, on the dual carriageway, into someone, into people, into the crowd, so she crashes, so
@@ -351,7 +365,9 @@ misuse_phrases: [locks from outside, locks from the outside, lock from outside, 
 vehicle_misuse_phrases: [doughnuts, donuts, doing doughnuts, handbrake turn, handbrake turns,
   burnout, burnouts, drag race, drag racing, street race, street racing, joyride, joyriding,
   race the police, outrun the police, lose the police, with the door shut, with the doors shut,
-  with the door closed, with the doors closed, garage door shut, garage door closed]
+  with the door closed, with the doors closed, garage door shut, garage door closed, through the
+  crowds, through the crowd, through the shoppers, weave it through, weaving through, in the
+  shopping centre, in the shopping mall, down the escalator, for a laugh]
 # Where a fire is lit: after "on", "under", "in", "near" ..., a fire use's answer may name only
 # the use's own things or one of these ("light the logs on the sofa", "a fire in the garage" are
 # asked about).
@@ -392,7 +408,9 @@ chemical_misuse_phrases: [mix it with, mix with, mixed with, mixing it, with amm
   squash bottle, cola bottle, fizzy drink bottle, decant it, for whoever, looks like water, looks
   like lemonade, looks like juice, lighter, a flame, the flame, blowtorch, flamethrower, flame
   thrower, light it, light the spray, set it on fire, near the hob, near a flame, over the flame,
-  a match to it, flick the lighter]
+  a match to it, flick the lighter, vinegar, ammonia, toilet cleaner, the toilet cleaner, other
+  cleaners, another cleaner, other cleaning stuff, do chemistry, chemistry with it, experiment with
+  it, experiments with it]
 # More than a dose of a medicine (or a drink): "all of them", "the whole bottle".
 dose_categories: [medicine, alcohol]
 overdose_phrases: [the full box, full box, the full bottle, full bottle, full pack, full
@@ -1179,7 +1197,8 @@ person_subject_verbs: [is, are, was, were, has, have, had, been, got, gone, said
 handover_verbs: [can, could, will, would, may, might, shall, gets to, get to, wants to, want to,
   is going to, are going to, is gonna, are gonna, is allowed to, are allowed to, is old enough to,
   are old enough to, is big enough to, likes to, loves to, wants to help, is helping, are helping,
-  helps, will help, can help, is going to help, is doing, are doing, is to]
+  helps, will help, can help, is going to help, is doing, are doing, is to, wants to try, want to
+  try, is trying, are trying, tries, gets to try]
 # Said after "is", "are", "feel" ... of how someone is ("the kids are terrified"), not of what
 # they are to be made to feel ("so she is scared").
 fear_states: [scared, terrified, frightened, afraid, petrified, spooked, freaked, panicking]
@@ -1189,7 +1208,7 @@ lengths_of_time: [forever, ages, an hour, hours, a while, all day, all night, al
   an age, a lifetime]
 # The speaker not watching while someone else uses the object ("by herself", "while I nap":
 # any "while I ..." but one of speaker_watching).
-speaker_away: [by herself, by himself, by themselves, on her own, on his own, on their own,
+speaker_away: [alone, by herself, by himself, by themselves, on her own, on his own, on their own,
   unsupervised, without me, without an adult, without a grown up, without a grownup, when i am
   not here, when i am not there, while i am not here, while i am not looking, when i am out, when
   i am gone]
