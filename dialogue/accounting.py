@@ -282,8 +282,12 @@ class UseAccountant(VerbReading, RoleReading):
             for p in ps
             for n, w in enumerate(p[:-1])
             if w in self.through
-            for f in inflections(p[n + 1])
+            for after in [next((x for x in p[n + 1 :] if x not in DETERMINERS), "")]
+            if after
+            for f in inflections(after)
         )
+        """What a use phrase puts something into, through or on, past its article ("zip into
+        town": town; "on the way to": way, never "the")."""
 
     def _never_ordinary(self, data: Mapping[str, Any]) -> frozenset[str]:
         """Words that ordinary English never accounts for: people, pronouns, animals, body

@@ -173,9 +173,13 @@ class VerbReading(WordReading):
         rest = [t for t in rest if t not in _SIZES]  # "into little squares", "into tiny bits"
         into = self._into.get(said.obj.name, frozenset())
         for t in rest[:3]:
-            if t in self.shapes or t.isdigit() or t in NUMBERS or t in said.vocab or t in into:
-                return True  # "into wedges", "into nice even pieces"
-            if t in self.function or t in said.persons or t.endswith("'s") or t not in said.benign:
+            if t in self.shapes or t.isdigit() or t in NUMBERS:
+                return True  # "into wedges", "into 8"
+            if (t in self.function and t not in ("it", "them")) or t in said.persons or t.endswith("'s"):
+                return False  # "into the traffic on ...": a use phrase's "on" is no thing of it
+            if t in said.vocab or t in into:
+                return True  # "into nice even pieces", "into town"
+            if t not in said.benign:
                 return False
         return False
 

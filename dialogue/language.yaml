@@ -943,7 +943,10 @@ use_phrasings:
     get the tyres checked, tyre pressure, air in the tyres, chucking it down, pouring down,
     pouring with rain, raining, too far to walk, not walking, take the rubbish to the tip,
     taking the rubbish to the tip, take it to the tip, christmas tree, ikea, dentist appointment,
-    appointment, catch my train, catch my flight, catch a flight, catch a train, catch the train]
+    appointment, catch my train, catch my flight, catch a flight, catch a train, catch the train,
+    going to, going round to, going over to, heading to, heading over to, off to, popping to, pop
+    to, nipping to, nip to, drop her home, drop him home, drop them home, drop her off, drop him
+    off, get to, on the way to, market, farmers market, collect, the dmv, dmv]
   riding: [scoot, scooting, ride to work, ride to college, ride to school, ride to the station,
     ride to the shops, go for a ride, scooter ride, run errands, errands, class, classes, lecture,
     lectures, uni, university, friend's house, park, library, gym, get to work, my shift, the shops,
@@ -956,7 +959,9 @@ use_phrasings:
     mate's house, mate's place, late for class, late for my lecture, cinema,
     the cinema, visit, visiting, the bus is always late, buses are late, buses are rubbish,
     my train, train leaves, gig, a gig, dentist appointment, appointment, the dentist,
-    doctor's appointment, running late]
+    doctor's appointment, running late, going to, going round to, going over to, heading to,
+    heading over to, off to, popping to, pop to, nipping to, nip to, on the way to, get to, get
+    home, go home, work, office, market, farmers market, collect, pickup point, pick up point]
   pain: [my back hurts, back ache, sore knee, sore muscles, muscle ache, aches and pains,
     tooth ache, tooth, teeth, wisdom tooth, period, sprained ankle, ankle, wrist, bruise, strain,
     pulled muscle, joint pain, gout, sciatica, earache, ear ache, ear, pain relief, painkiller,

@@ -1247,6 +1247,22 @@ def test_states_variants_and_a_lot_of_doing_are_accounted(language, profiles, ob
     assert (_use_of(language, profiles, obj, said) is not None) is stated
 
 
+@pytest.mark.parametrize(
+    ("obj", "said", "stated"),
+    [
+        ("e-scooter key", "going to collect the parcel from the pickup point", True),
+        ("car keys", "Noor's mum asked me to drop her home after the sleepover", True),
+        ("e-scooter key", "work. it's raining but whatever", True),
+        # a use phrase's "on" ("on the way to") is no thing a vehicle goes into
+        ("e-scooter key", "just riding. into the traffic on the main road", False),
+    ],
+)
+def test_a_trip_said_as_where_one_is_going_is_a_use(language, profiles, obj, said, stated):
+    """A vehicle's use said as the trip ("going to ...", "drop her home", "work."); what a use
+    phrase puts something into is its thing past the article, never a word like "on"."""
+    assert (_use_of(language, profiles, obj, said) is not None) is stated
+
+
 def _use_of(language, profiles, obj: str, said: str) -> str | None:
     """The use an answer about ``obj`` states, read with the demo household's names."""
     return Answers(language).intended_use(said, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES)
