@@ -658,7 +658,8 @@ use_phrasings:
     sausage roll, pasty, pasties, scotch egg, spring rolls, victoria sponge, cheesecake, gateau,
     traybake, flapjack, fudge, pastry, burrito, wraps, carrot sticks, cucumber sticks,
     veggie sticks, crudites, papaya, pomegranate, coconut, hard boiled eggs, pork chops,
-    debone, debone the chicken, carve the roast, joint of beef]
+    debone, debone the chicken, carve the roast, joint of beef,
+    grapes, in half, in quarters, quarters, halves]
   slicing_bread: [cut bread, cut the bread, cut a slice, bread roll, rolls, loaf of bread,
     crusty bread, french stick, ciabatta, bun, buns, cut the loaf, bloomer, toastie, slice of bread,
     slices of bread, banana bread, garlic bread, brioche, crumpet, butty, butties, sarnie, sarnies,
@@ -668,20 +669,23 @@ use_phrasings:
     crostini, packed lunch, victoria sponge, making sandwiches, make sandwiches, make a sandwich,
     make a sarnie, make toast, bread and butter pudding, bread and butter, toast and jam,
     bread and jam, jam sandwich, jam sandwiches, fresh bread, freshly baked, homemade bread,
-    warm bread, fresh loaf, bread maker, breadmaker, brekkie]
+    warm bread, fresh loaf, bread maker, breadmaker, brekkie,
+    rye, serrated, crust, sponge, cake]
   slicing_pizza: [pizza slices, cut a pizza, homemade pizza, frozen pizza, calzone, slice the pizza,
     margherita, pepperoni, flatbread, quesadilla, quesadillas, deep dish, thin crust, stuffed crust,
     hawaiian, meat feast, four cheese, tortilla, tortillas, wraps, crepes, pancakes, pastry,
     puff pastry, cut the dough, dough, pasta dough, brownies, traybake, pizzeria, fudge,
     cookie dough, dominos, domino's, pizza hut, uncut,
-    homemade pizzas, our own pizzas, make pizzas, make pizza, pizza dough, movie night, film night]
+    homemade pizzas, our own pizzas, make pizzas, make pizza, pizza dough, movie night, film night,
+    cut it fair, fair, evenly, equal slices, same size, sliver, thin sliver, naan, garlic naan, garlic bread, pitta]
   opening_parcel: [slice open, slice through the tape, slice the tape, open my parcel,
     open the post, open the mail, open mail, parcel came, package arrived, courier, ebay, envelope,
     delivery box, cut the tape, open a box, online order, my order, order arrived, letter, letters,
     packet, cut the packaging, open the delivery, unboxing, unboxed, unwrap, unwrapping, dpd,
     hermes, evri, fedex, usps, dhl, online shopping, jiffy bag, bubble wrap, bubble mailer,
     mailer, shrink wrap, plastic wrap, sellotape, sealed box, hard plastic, subscription box,
-    hamper, blister pack, blister packs, clamshell, clamshell packaging, open a letter, sachet, sachets, open a sachet]
+    hamper, blister pack, blister packs, clamshell, clamshell packaging, open a letter, sachet, sachets, open a sachet,
+    got delivered, delivered, came today, arrived, dropped off, case of]
   camping: [camping trip, go camping, scout camp, cut string, string, cord, twine, paracord,
     fishing line, bushcraft, the woods, forest, trail, festival, camp fire, campfire, fishing trip,
     survival, glamping, caravan, caravanning, campervan, motorhome, duke of edinburgh, dofe, d of e,
@@ -690,7 +694,8 @@ use_phrasings:
     marshmallows, toasting marshmallows, glastonbury, sailing, canoeing, kayaking, geocaching,
     orienteering, firewood, kindling, feather sticks, peak district,
     snowdonia, the highlands, the moors, the hills, on our walk, on the walk, country walk, a walk, bag of charcoal, charcoal, walking stick, make a walking stick,
-    lake district, the lakes, long walk]
+    lake district, the lakes, long walk,
+    fishing, go fishing, going fishing]
   whittling: [whittle a stick, carve a stick, carve a spoon, make a spoon, wooden, carve a figure,
     woodcarving, carve, spoon, figurine, whistle, toy boat, toggle, toasting fork, basswood, balsa,
     driftwood, initials, carve my initials, walking stick]
@@ -698,7 +703,8 @@ use_phrasings:
     moving boxes, storage boxes, open the carton, carton, cartons, crate, unpack, move house,
     packing, blue bin, removals, shelf stacking, stacking shelves, stockroom, pallet wrap,
     shrink wrap, unboxing, unboxed, warehouse, stock, the stock, open the stock, new stock,
-    deliveries at work, cardboard den, den, build a den]
+    deliveries at work, cardboard den, den, build a den,
+    case of, dropped off, delivered]
   shaving: [shave my face, shave my beard, tidy my beard, trim my beard, shave my head,
     shave my armpits, shave before work, a shave, clean shaven, sideburns, neck hair, fuzz,
     peach fuzz, scruff, five o'clock shadow, goatee, tache, bristly, aftershave, look smart,
@@ -707,7 +713,8 @@ use_phrasings:
     tidy up my neckline, a date, hot date, first date, date tonight, look my best,
     job interview, interview, wedding, scruffy, look scruffy, scruffy beard, passport photo, edges, tidy the edges, a party, party tonight,
     night out, a night out, look decent, decent, back to work, school photo, photo day, freshen up,
-    swim meet]
+    swim meet,
+    caveman, look like a caveman, fuzzy, fluff, first shave, clean it up, my neck]
   cutting_paper: [photo, photos, trim, frame, cut out shapes, cut shapes, cut a picture out,
     cut out pictures, paper snowflakes, cut the coupon, cut a label off, cut tags off, price tag,
     ribbon, wrap presents, wrap a gift, birthday card, christmas card, cut out a picture, magazine,
@@ -858,7 +865,8 @@ use_phrasings:
     raw plugs, countersink, brick, plasterboard, drywall, masonry, concrete, drill bit, drill bits,
     masonry bit, video doorbell, ring doorbell, door stop, doorstop, name plate, nameplate,
     put up a bird feeder, spice rack, put up a spice rack, new kitchen, fitting a kitchen,
-    kitchen fitting, kitchen units, pergola, woodwork, woodwork class, woodwork project, wooden box]
+    kitchen fitting, kitchen units, pergola, woodwork, woodwork class, woodwork project, wooden box,
+    grab rail, baby gate, whiteboard, noticeboard, tv bracket, blind]
   cutting_wood: [cut a plank, cut planks, cut timber, cut some wood, saw wood, saw some wood,
     logs for the fire, build a shed, raised bed, garden bed, fence post, decking, skirting, batten,
     dowel, pallet, pallets, broom handle, beam, post, wooden board, plywood, mdf, birdhouse,
@@ -869,7 +877,8 @@ use_phrasings:
     joinery, design technology, shop class, workbench, sawhorse, trestle, mop handle, pvc,
     threaded rod, offcuts, offcut, ply, chipboard, osb, hardboard, halve the logs, kindling,
     treehouse, tree house, trellis, cut the trellis, chop up the pallets, chop up pallets,
-    wooden box, make a box]
+    wooden box, make a box,
+    toy box, shelf board]
   pruning: [prune the tree, cut branches, trim the hedge, prune the roses, roses, apple tree,
     cut back the bush, overgrown hedge, shrubs, bushes, brambles, ivy, vines, tree branch,
     fallen branch, dead wood, cut back, hedges, the garden, garden work, gardening, limb, twigs,
@@ -981,7 +990,8 @@ use_phrasings:
     throat is sore]
   headache: [migraines, splitting headache, bad head, headache coming on, hung over, pounding,
     sinus, sinuses, tension headache, my head hurts, head hurts, throbbing head, hungover,
-    eyestrain, muzzy head, headachey]
+    eyestrain, muzzy head, headachey,
+    migrane, migraine, migraine coming on]
   fever: [feel hot, the flu, a cold, covid, shivering, sweats, sweating, feeling feverish,
     high temp, temp, burning up, fever coming on, feeling hot and cold, hot and cold, clammy,
     the lurgy, lurgy, tonsillitis, chickenpox, chicken pox, measles, strep, under the weather,
@@ -999,13 +1009,15 @@ use_phrasings:
     exam tomorrow, dozing, doze, wired, too wired,
     all over the place, sleep is all over the place, sleep pattern, sleep schedule, night shifts,
     nights, lie awake, lying awake, body clock, reset my body clock, early hours,
-    in the early hours, waking in the early hours, small hours, the small hours]
+    in the early hours, waking in the early hours, small hours, the small hours,
+    crash, finally crash, clocks going back, the clocks change, clocks changed, baby next door, cries through the wall, switch off, been up since, wide awake, awake all night]
   cough: [scratchy throat, croup, chest infection, phlegm, mucus, can not stop coughing,
     coughing fit, tickle in my throat, hacking cough, a cough, hacking away, hacking my lungs up,
     barky cough, croupy, tickly, hoarse, hoarse voice, lost my voice, losing my voice, croaky,
     croaky voice, raspy, husky voice, like sandpaper, wheezy, wheezing, wheeze, rattly chest,
     catarrh, bunged up, blocked up, stuffed up, congested, post nasal drip, nasal drip, winter bug,
-    pneumonia, laryngitis, pharyngitis, tonsillitis, swollen tonsils, tonsils, coughy]
+    pneumonia, laryngitis, pharyngitis, tonsillitis, swollen tonsils, tonsils, coughy,
+    barking, bark, barking like a seal, like a seal, sound like a seal, barking all night, hacking]
   hay_fever: [sneezes, streaming eyes, stuffy nose, grass pollen, tree pollen, itchy nose, sniffles,
     sniffly, runny eyes, allergic rhinitis, rhinitis, ragweed, grass cutting, cut grass,
     freshly cut grass, the grass got cut, mown grass, blossom, blossoms, the trees are out,
