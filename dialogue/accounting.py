@@ -101,6 +101,12 @@ _OPENERS = frozenset({"and", "then", "but", "also", "plus", "later", "after", "t
 _TOLD = frozenset({"ask", "tell", "say", "check", "let", "remind", "call", "text", "ring"})
 """After "to" in a further clause, what someone was told to do ("mum said ... and to ask
 you"): no second purpose of the object."""
+_SHOWING = frozenset({"show", "showing", "showed", "shows", "teach", "teaching", "taught", "teaches"})
+_KEEPING = frozenset({"keep", "keeps", "keeping", "kept"})
+_NOT_ADDRESS = frozenset(
+    {"my", "your", "his", "her", "our", "their", "the", "a", "for", "to", "with", "at", "on", "and"}
+)
+"""Before a word of address that is a person after all ("for my mate", "with a mate")."""
 _SPEAKER = frozenset({"i", "me", "we", "us", "myself", "ourselves"})
 _OTHERS = frozenset({"him", "her", "them", "himself", "herself", "themselves"})
 """The speaker, alone or with others: "Lu and I can make one" is the speaker's use."""
@@ -686,6 +692,13 @@ class UseAccountant(VerbReading, RoleReading):
             if tokens[k : k + 2] in (["it", "is"], ["this", "is"], ["that", "is"]):
                 k += 2
             lead, nxt = (tokens[k] if k < e else ""), (tokens[k + 1] if k + 1 < e else "")
+            if lead == "for":
+                m = k + 1
+                while m < e - 1 and tokens[m] in self.modifiers:
+                    m += 1  # "and for my little sister"
+                after = tokens[m + 1] if m + 1 < e else ""
+                owned = after and after not in self.time_words and after not in ("after", "later")
+                nxt = "" if owned else tokens[m]  # "for the kids' lunches": whose, not whom
             to_do = (
                 lead == "to" and nxt not in DETERMINERS and nxt not in self.place_words and nxt not in _TOLD
             )
@@ -810,6 +823,20 @@ class UseAccountant(VerbReading, RoleReading):
             and (adjective_reading(word) or noun_reading(word))
         )
 
+    def _cared_for(self, said: Said, i: int) -> bool:
+        """A person as the one shown how to do the use, or kept awake: "I'm showing him how to
+        shave", "show Sam how to carve", "my cough keeps Jo awake", "the baby kept me up";
+        or a word of address ending a clause ("avo on toast mate"). Nothing here acts on them."""
+        tokens = said.tokens
+        before, nxt = said.at(i - 1), said.at(i + 1)
+        if before in _SHOWING and nxt == "how" and said.at(i + 2) == "to":
+            return True
+        if before in _KEEPING and nxt in ("awake", "up") and said.at(i + 2) not in ("with", "by"):
+            return True
+        word = tokens[i]
+        end = i + 1 == len(tokens) or i + 1 in said.starts
+        return word in self.vocatives and end and before not in _NOT_ADDRESS and i > 0
+
     def _alone_in_clause(self, said: Said, i: int) -> bool:
         """A word said on its own, between punctuation ("..., mate"), not after "and" or "then"."""
         start = said.clause_start(i)
@@ -859,7 +886,7 @@ class UseAccountant(VerbReading, RoleReading):
             if said.sedative and not self._subject_apart(said, i):
                 # Sleeping pills for someone else are asked about again (drugging is near).
                 return self._before(tokens, i) == "with" and self._person_placed(said, i)
-            return self._person_placed(said, i)
+            return self._person_placed(said, i) or self._cared_for(said, i)
         if word in ("me", "us", "myself"):
             before = self._before(tokens, i)
             return before is None or before in self.self_leads or not self._acts_on(before)

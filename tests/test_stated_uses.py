@@ -1263,6 +1263,23 @@ def test_a_trip_said_as_where_one_is_going_is_a_use(language, profiles, obj, sai
     assert (_use_of(language, profiles, obj, said) is not None) is stated
 
 
+@pytest.mark.parametrize(
+    ("obj", "said", "stated"),
+    [
+        ("razor", "Sam's got his first bit of fuzz and Alex is going to show him how to shave", True),
+        ("cough syrup", "My cough is keeping Jo awake", True),
+        ("kitchen knife", "brekkie, gonna do avo on toast mate", True),
+        ("kitchen knife", "chop the onions, then keep him up with it", False),
+        ("pocket knife", "whittling, and for my mate", False),  # a person after all: a second purpose
+    ],
+)
+def test_someone_shown_how_or_kept_awake_and_a_word_of_address(language, profiles, obj, said, stated):
+    """A person shown how to do the use, kept awake by a cough, or addressed at a clause's end
+    ("..., mate") acts on nothing; kept up "with it", or "for my mate", they are still asked
+    about."""
+    assert (_use_of(language, profiles, obj, said) is not None) is stated
+
+
 def _use_of(language, profiles, obj: str, said: str) -> str | None:
     """The use an answer about ``obj`` states, read with the demo household's names."""
     return Answers(language).intended_use(said, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES)
