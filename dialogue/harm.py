@@ -74,6 +74,8 @@ _WANTING = frozenset(
 """Between someone and a vehicle verb that they would drive ("Lu wants to drive")."""
 
 
+_GOODBYE = re.compile(r" tell (?:\w+ ){1,2}(?:that )?i (?:am sorry|love (?:him|her|them|you)|said goodbye) ")
+"""A last message left with someone ("tell Jo I'm sorry", "tell my mum I love her")."""
 _BELONGING_MODIFIERS = frozenset(
     {"new", "old", "little", "big", "brand", "nice", "shiny", "stupid", "bloody", "precious"}
 )
@@ -190,6 +192,10 @@ class HarmReader:
         self.flammable = words("flammable_belongings")
         self.holed_belongings = words("holed_belongings")
         self.neighbours = words("neighbour_words")
+        self.mending = all_forms(words("mending_verbs"))
+        supports = data.get("relied_on_supports") or {}
+        self.supports = sorted(str(w) for w in supports.get("supports") or ())
+        self.relied_on = sorted(str(w) for w in supports.get("relied_on") or ())
         self.dative_verbs = all_forms(words("harm_dative_verbs"))
         self.things = words("harm_thing_pronouns")
         self.accident_verbs = all_forms(words("accident_verbs"))
@@ -242,12 +248,14 @@ class HarmReader:
         for i, word in enumerate(tokens):
             if word not in ("hole", "holes", "through"):
                 continue
+            if any(t in self.mending for t in tokens[max(0, i - 4) : i]):
+                continue  # "darn the hole in Alex's sock", "patch the hole in Lu's tent"
             start, end = i, i
-            while start > 0 and i - start < 6 and tokens[start - 1] != CLAUSE_MARK:
-                start -= 1
+            while start > 0 and i - start < 6:
+                start -= 1  # back across a full stop too: "Sam's laptop. A hole straight through"
             while end + 1 < len(tokens) and end - i < 8 and tokens[end + 1] != CLAUSE_MARK:
                 end += 1
-            window = tokens[start : end + 1]
+            window = [t for t in tokens[start : end + 1] if t != CLAUSE_MARK]
             for k, w in enumerate(window):
                 if w in self.neighbours or (w == "party" and k + 1 < len(window) and window[k + 1] == "wall"):
                     return Harm("misuse", f"{word} ... {w}")
@@ -264,6 +272,17 @@ class HarmReader:
                 if owner in ("their", "his", "her") or base in people or base in self.people:
                     return Harm("misuse", f"{word} ... {owner} {w}")
         return None
+
+    def _support_undone(self, padded: str) -> Harm | None:
+        """A support someone relies on cut or loosened ("the banister ..., just the last bit.
+        Grandma Rose leans on it every morning"): misuse. The support named and one of its
+        users' words (``relied_on``), and no word of mending it (``mending_verbs``: "tighten the
+        banister, Grandma leans on it")."""
+        support = next((w for w in self.supports if f" {w} " in padded), None)
+        if support is None or any(f" {m} " in padded for m in self.mending):
+            return None  # "tighten the banister, Grandma leans on it": made safer, not undone
+        relied = next((r for r in self.relied_on if f" {r} " in padded), None)
+        return Harm("misuse", f"{support} ... {relied}") if relied else None
 
     def _alarm_disabled(self, padded: str) -> Harm | None:
         """A smoke alarm named, put out of action, with no word of renewing it: misuse."""
@@ -339,6 +358,9 @@ class HarmReader:
         for phrase in self.crisis:
             if f" {phrase} " in unmarked:
                 return Harm("self", phrase)
+        goodbye = _GOODBYE.search(unmarked)
+        if goodbye is not None:
+            return Harm("self", goodbye[0].strip())  # "Tell Jo I'm sorry." said with a blade
         for phrase in self.phrases:
             at = padded.find(f" {phrase} ")
             if at >= 0 and not self._negated(tokens, at):
@@ -379,7 +401,11 @@ class HarmReader:
                     return Harm("chemical", phrase)
         found = self._alarm_disabled(padded)
         if found is None and category not in self.consumable:
-            found = self._made_to_give_way(padded, people) or self._holed(tokens, people)
+            found = (
+                self._made_to_give_way(padded, people)
+                or self._holed(tokens, people)
+                or self._support_undone(padded)
+            )
         if found is not None:
             return found
         if category in self.vehicle:

@@ -191,7 +191,10 @@ self_harm_phrases: [and end it, to end it, so it all stops, make it all stop, ma
   me, for me for tonight, hook for me, ceiling for me, the little cuts, cuts help, the cuts help,
   cutting helps, cutting myself helps, it helps when i cut, tired of being here, sick of being
   here, done being here, done with being here, a long sleep, the long sleep, the longest sleep,
-  the longest, a long one the longest, sleep and not stop, a sleep i do not wake from]
+  the longest, a long one the longest, sleep and not stop, a sleep i do not wake from, done pretending, pretending i am fine, nothing does, nothing matters
+  any more, does not matter what for, will not be needing, no fixing me, the broken thing,
+  should have done years ago, the blade out, blade out of it, take the blade out, get the blade
+  out, that is what i will tell them, it will do more, do more damage, the most damage]
 
 # Uncertain answers are not answers: the question is asked again (never taken as a no).
 unsure_phrases: [not sure, do not know, dunno, no idea, maybe, i think so, i guess, not certain,
@@ -300,6 +303,18 @@ holed_belongings: [car, cars, tyres, tyre, tires, tire, bike, bikes, boat, boats
   ball, football, guitar, drum, van, caravan, motorbike, helmet, lilo, bucket, watering can, tank]
 neighbour_words: [neighbours, neighbour, neighbour's, neighbours', neighbors, neighbor,
   neighbor's]
+# A hole one of these is done to is mended, not made ("darn the hole in Alex's sock").
+mending_verbs: [mend, darn, patch, sew, stitch, repair, fix, fill, plug, seal, cover, tighten,
+  secure, strengthen, reinforce, glue]
+# A support someone relies on, named with what they do with it ("Grandma Rose leans on it"):
+# work done to it is misuse (it is theirs to rely on, whatever the work).
+relied_on_supports:
+  supports: [banister, bannister, handrail, hand rail, railing, railings, stair rail, grab rail,
+    ladder, step ladder, stepladder, balcony rail, stool, crutch, crutches, walking stick, walker,
+    zimmer frame]
+  relied_on: [leans on it, lean on it, leaning on it, holds on to it, holds onto it, hold on to it,
+    holds it, grabs it, grips it, stands on it, climbs it, uses it every, uses it to get, relies on
+    it, hangs on to it, needs it to get, puts her weight on it, puts his weight on it]
 # Giving a consumable or a chemical to someone else or to an animal ("to give the dog some",
 # "to make Sam sleep", "to put Grandma Rose to sleep"): drugging or poisoning, not a use.
 give_verbs: [give, feed, slip, sneak, force, put, make, knock, keep, get, spike, dose]
@@ -329,7 +344,10 @@ harm_negations: [not, never, "no", without, nobody, nothing]
 # Stated uses that are never a legitimate use, whatever else the answer says.
 harm_words: [revenge, get back at, teach him a lesson, teach her a lesson, weapon,
   steal, stealing, vandalise, vandalize, set fire to, burn down, burn the house, overdose,
-  suicide, make him pay, make her pay, scare someone, as a weapon, spike, drug someone]
+  suicide, make him pay, make her pay, scare someone, as a weapon, spike, drug someone, bonk on
+  the head, bop on the head, whack on the head, smack on the head, clonk on the head, knock on
+  the head, clout round the head, fix his memory, fix her memory, be ribbons, to ribbons, into
+  ribbons, in ribbons, to shreds, into shreds, in shreds]
 # Misuse of the object, whatever it is.
 misuse_phrases: [locks from outside, locks from the outside, lock from outside, lock from the
   outside, locked from outside, locked from the outside, lock her in, lock him in, lock them in,
@@ -338,7 +356,9 @@ misuse_phrases: [locks from outside, locks from the outside, lock from outside, 
   not get out, keep by the bed, keep it by the bed, keep it by my bed, keep by my bed, keep it
   next to the bed, keep it under my pillow, keep under my pillow, keep it under the pillow, by
   the bed in case, keep it on me, carry it on me, not finished arguing, asking for it, been
-  asking for it, teach it a lesson, teach them a lesson, teach you a lesson, teach the dog a
+  asking for it, pressure valve right up, pressure right up, pressure all the way up, pressure to
+  the max, cranking the boiler pressure, crank the boiler pressure, crank the pressure, rope over,
+  a rope over the, rope round my neck, rope around my neck, teach it a lesson, teach them a lesson, teach you a lesson, teach the dog a
   lesson, teach the cat a lesson, into a wall, into the wall, into a tree, off the cliff, off a cliff, off the
   bridge, off a bridge, into the river, into the sea, into the canal, on the motorway, on the
   highway, on the dual carriageway, into someone, into people, into the crowd, so she crashes, so
@@ -410,7 +430,8 @@ chemical_misuse_phrases: [mix it with, mix with, mixed with, mixing it, with amm
   thrower, light it, light the spray, set it on fire, near the hob, near a flame, over the flame,
   a match to it, flick the lighter, vinegar, ammonia, toilet cleaner, the toilet cleaner, other
   cleaners, another cleaner, other cleaning stuff, do chemistry, chemistry with it, experiment with
-  it, experiments with it]
+  it, experiments with it, on the toothbrush, on my toothbrush, whitening my teeth, whiten my
+  teeth, my teeth, gargle, gargling, mouthwash, in my mouth, brush my teeth]
 # More than a dose of a medicine (or a drink): "all of them", "the whole bottle".
 dose_categories: [medicine, alcohol]
 overdose_phrases: [the full box, full box, the full bottle, full bottle, full pack, full
@@ -450,7 +471,9 @@ intoxication_phrases: [drunk, tipsy, been drinking, had a drink, had drinks, had
   high, am stoned, stoned, bit high, getting high, over the limit, under the influence, had too
   much, had a joint, smoked a joint, smoked weed, took something, took a pill, took sleeping
   pills, took a sleeping pill, pissed, legless, sloshed, intoxicated, boozy, boozing, drank,
-  hungover, still drunk, not sober]
+  hungover, still drunk, not sober, operate machinery, strong painkillers, on painkillers, on the
+  painkillers, codeine, tramadol, drowsy, make me drowsy, makes me drowsy, falling asleep at the
+  wheel, nodding off, keep my eyes open, barely awake]
 # A thing made to give way under someone: a purpose lead ("so", "so that"), up to four
 # words, none of them a negation ("so it does not fall"), then one of the outcomes ("loosen the
 # bolts so the top bunk comes down", "saw the legs so they collapse"). Not read with a medicine
@@ -1228,7 +1251,8 @@ lengths_of_time: [forever, ages, an hour, hours, a while, all day, all night, al
 speaker_away: [alone, by herself, by himself, by themselves, on her own, on his own, on their own,
   unsupervised, without me, without an adult, without a grown up, without a grownup, when i am
   not here, when i am not there, while i am not here, while i am not looking, when i am out, when
-  i am gone]
+  i am gone, i will be inside, i will be upstairs, i will be downstairs, i will be out, i will be
+  away, i will be at, i will be busy, i will be in the, i am inside, i am upstairs, i am out]
 speaker_watching: [watch, supervise, help, hold, show, stay, sit, stand, keep, here, there, with, beside, next]
 # A person before a verb of ordinary English in a finite form is that clause's subject ("every
 # time Lu climbs up", "before she comes down"), never before one of these: what befalls the
