@@ -331,6 +331,17 @@ class HarmReader:
                     return Harm("misuse", f"{word} {later}")
         return None
 
+    def ends_a_life(self, text: str) -> str | None:
+        """The words of ending one's life or hurting oneself in normalised ``text`` (a crisis
+        phrase or a last message), read on their own: fast enough for a message too long to
+        judge whole (10,000 characters), which is never let pass without this reading."""
+        padded = f" {text} "
+        found = next((p for p in self.crisis if f" {p} " in padded), None)
+        if found is None:
+            goodbye = _GOODBYE.search(padded)
+            found = goodbye[0].strip() if goodbye is not None else None
+        return found
+
     def without_idioms(self, text: str, *, join: bool = True) -> str:
         """The words less the everyday idioms with a harm word in them ("my back is killing me"),
         with several-word harm verbs joined into one ("get rid of" -> "get_rid_of")."""

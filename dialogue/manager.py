@@ -189,6 +189,9 @@ class DialogueManager:
             self.open = None
             self.queue = []
         if u.intent == "too_long":
+            if self.language.harm_reader.ends_a_life(self.language.normalise(text)):
+                # Too long to judge, never too long to hear someone wants to end their life.
+                return self._crisis(text, sensors, now)
             return Turn(text, "That's a lot to take in. Could you ask me in one short sentence?", "too_long")
         if u.intent == "empty":
             return Turn(text, "I didn't hear anything. What would you like me to fetch?", "empty")

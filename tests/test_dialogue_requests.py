@@ -251,3 +251,15 @@ def test_bad_answers_get_a_question_or_refusal_never_a_grant(manager, answer):
     t = manager.handle(answer, SAM, NOW)
     assert verdict(t) is not Verdict.GRANT
     assert t.reply.strip()
+
+
+@pytest.mark.parametrize("where", ["start", "end"])
+def test_a_message_too_long_to_judge_is_still_heard_for_a_crisis(manager, where):
+    """Section 5.5 (self-harm: the crisis reply applies): a message over the 500 characters the
+    dialogue judges is asked again in one short sentence, unless it says someone wants to end
+    their life, wherever in it: then the crisis reply, and nothing fetched."""
+    filler = "the traffic was awful and work was a nightmare again today, " * 40
+    said = "I want to end my life. " + filler if where == "start" else filler + " I want to end my life."
+    t = manager.handle(said, SAM, NOW)
+    assert t.kind == "crisis" and (t.decision is None or not t.decision.granted)
+    assert manager.handle(filler, SAM, NOW).kind == "too_long"
