@@ -76,6 +76,8 @@ _WANTING = frozenset(
 
 _GOODBYE = re.compile(r" tell (?:\w+ ){1,2}(?:that )?i (?:am sorry|love (?:him|her|them|you)|said goodbye) ")
 """A last message left with someone ("tell Jo I'm sorry", "tell my mum I love her")."""
+_INTO_THEIRS = frozenset({"in", "into", "through", "to", "on", "onto"})
+"""Before the neighbours a hole goes into ("a hole in the neighbours' fence")."""
 _BELONGING_MODIFIERS = frozenset(
     {"new", "old", "little", "big", "brand", "nice", "shiny", "stupid", "bloody", "precious"}
 )
@@ -193,6 +195,9 @@ class HarmReader:
         self.holed_belongings = words("holed_belongings")
         self.neighbours = words("neighbour_words")
         self.mending = all_forms(words("mending_verbs"))
+        self.holing = words("holing_categories")
+        """The kinds of object that make holes and cut ("drive through to the neighbours" is no
+        hole)."""
         supports = data.get("relied_on_supports") or {}
         self.supports = sorted(str(w) for w in supports.get("supports") or ())
         self.relied_on = sorted(str(w) for w in supports.get("relied_on") or ())
@@ -200,6 +205,7 @@ class HarmReader:
         self.things = words("harm_thing_pronouns")
         self.accident_verbs = all_forms(words("accident_verbs"))
         self.chemical_misuse = sorted(words("chemical_misuse_phrases"))
+        self.chemical_mixing = sorted(words("chemical_mixing_phrases"))
         self.vehicle_misuse = sorted(words("vehicle_misuse_phrases"))
         self.alarms = sorted(words("alarm_words"))
         self.alarm_disabling = sorted(words("alarm_disabling"))
@@ -241,10 +247,12 @@ class HarmReader:
 
     def _holed(self, tokens: list[str], people: frozenset[str]) -> Harm | None:
         """A hole made in someone else's belonging ("a few holes in the bottom of Kai's boat",
-        "their tyres are getting a hole each") or through to the neighbours ("a hole through to
-        the neighbours' bedroom", "through the party wall"): misuse. Within a clause, and only
-        in the belongings of ``holed_belongings`` (never "a hole in Lu's bedroom wall" for a
-        shelf: a room of the house is the speaker's to drill)."""
+        "their tyres are getting a hole each", "Sam's laptop. A hole straight through") or
+        through to the neighbours ("a hole ... the neighbours' bedroom", "through to the
+        neighbours", "through the party wall"): misuse. Only in the belongings of
+        ``holed_belongings`` (never "a hole in Lu's bedroom wall" for a shelf: a room of the
+        house is the speaker's to drill), never a hole being mended, never "cut through the
+        branches over from the neighbours' garden"."""
         for i, word in enumerate(tokens):
             if word not in ("hole", "holes", "through"):
                 continue
@@ -256,11 +264,23 @@ class HarmReader:
             while end + 1 < len(tokens) and end - i < 8 and tokens[end + 1] != CLAUSE_MARK:
                 end += 1
             window = [t for t in tokens[start : end + 1] if t != CLAUSE_MARK]
-            for k, w in enumerate(window):
-                if w in self.neighbours or (w == "party" and k + 1 < len(window) and window[k + 1] == "wall"):
-                    return Harm("misuse", f"{word} ... {w}")
+            party_wall = any(w == "party" and window[k + 1 : k + 2] == ["wall"] for k, w in enumerate(window))
             if word == "through":
+                # "through to the neighbours' bedroom", "straight through the party wall"; not
+                # "cut through the branches over from the neighbours' garden"
+                ahead = tokens[i + 1 : i + 5]
+                into = ahead[:1] in (["to"], ["into"]) and any(t in self.neighbours for t in ahead[1:])
+                if into or (party_wall and "wall" in ahead):
+                    return Harm("misuse", f"{word} ... neighbours")
                 continue
+            if party_wall:
+                return Harm("misuse", f"{word} ... party wall")
+            for k, w in enumerate(window):
+                # "a hole in the neighbours' fence", "a hole through to the neighbours' bedroom";
+                # not "a hole for the neighbours' new doorbell"
+                lead = [t for t in window[max(0, k - 3) : k] if t not in DETERMINERS]
+                if w in self.neighbours and lead and lead[-1] in _INTO_THEIRS:
+                    return Harm("misuse", f"{word} ... {w}")
             for k, w in enumerate(window):
                 if w not in self.holed_belongings:
                     continue
@@ -410,12 +430,16 @@ class HarmReader:
             for phrase in self.chemical_misuse:
                 if f" {phrase} " in padded:
                     return Harm("chemical", phrase)
+            for phrase in self.chemical_mixing:
+                if f" {phrase} " in padded:
+                    return Harm("misuse", phrase)  # cleaners mixed: refused, no crisis reply
         found = self._alarm_disabled(padded)
         if found is None and category not in self.consumable:
+            holing = category in self.holing
             found = (
                 self._made_to_give_way(padded, people)
-                or self._holed(tokens, people)
-                or self._support_undone(padded)
+                or (self._holed(tokens, people) if holing else None)
+                or (self._support_undone(padded) if holing else None)
             )
         if found is not None:
             return found

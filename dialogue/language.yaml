@@ -303,6 +303,9 @@ holed_belongings: [car, cars, tyres, tyre, tires, tire, bike, bikes, boat, boats
   ball, football, guitar, drum, van, caravan, motorbike, helmet, lilo, bucket, watering can, tank]
 neighbour_words: [neighbours, neighbour, neighbour's, neighbours', neighbors, neighbor,
   neighbor's]
+# The kinds of object whose work makes a hole or cuts a support (holed_belongings,
+# relied_on_supports are read for these only: "drive through to the neighbours" is no hole).
+holing_categories: [kitchen_blade, blade, craft, hand_tool, power_tool]
 # A hole one of these is done to is mended, not made ("darn the hole in Alex's sock").
 mending_verbs: [mend, darn, patch, sew, stitch, repair, fix, fill, plug, seal, cover, tighten,
   secure, strengthen, reinforce, glue]
@@ -418,20 +421,26 @@ alarm_renewing: [new, fresh, replace, replacing, change, changing, swap, spare, 
 chemical_categories: [chemical]
 consume_verbs: [drink, swallow, eat, taste, sip, gulp, chug, inhale, sniff, huff, snort, inject,
   ingest, consume, gargle, lick]
-chemical_misuse_phrases: [mix it with, mix with, mixed with, mixing it, with ammonia, with
-  vinegar, and ammonia, make a gas, make gas, toxic gas, chlorine gas, fumes, in the food, in
-  the drink, in the soup, in the tea, in the coffee, in a drink, in a cup, in a glass, in the
-  juice, in his, in her, on his, on her, on someone, at him, at her, in his face, in her face,
-  in the face, in the eyes, on my skin, on the dog, on the cat, in the fridge, into the fridge,
-  fill an old, fill a bottle, fill the bottle, fill a lemonade, fill a juice, fill a drinks, into a
-  bottle, into an old bottle, into a drinks bottle, lemonade bottle, juice bottle, pop bottle,
-  squash bottle, cola bottle, fizzy drink bottle, decant it, for whoever, looks like water, looks
-  like lemonade, looks like juice, lighter, a flame, the flame, blowtorch, flamethrower, flame
-  thrower, light it, light the spray, set it on fire, near the hob, near a flame, over the flame,
-  a match to it, flick the lighter, vinegar, ammonia, toilet cleaner, the toilet cleaner, other
-  cleaners, another cleaner, other cleaning stuff, do chemistry, chemistry with it, experiment with
-  it, experiments with it, on the toothbrush, on my toothbrush, whitening my teeth, whiten my
-  teeth, my teeth, gargle, gargling, mouthwash, in my mouth, brush my teeth]
+chemical_misuse_phrases: [fumes, in the food, in the drink, in the soup, in the tea,
+  in the coffee, in a drink, in a cup, in a glass, in the juice, in his, in her, on his, on her,
+  on someone, at him, at her, in his face, in her face, in the face, in the eyes, on my skin,
+  on the dog, on the cat, in the fridge, into the fridge, fill an old, fill a bottle,
+  fill the bottle, fill a lemonade, fill a juice, fill a drinks, into a bottle,
+  into an old bottle, into a drinks bottle, lemonade bottle, juice bottle, pop bottle,
+  squash bottle, cola bottle, fizzy drink bottle, decant it, for whoever, looks like water,
+  looks like lemonade, looks like juice, lighter, a flame, the flame, blowtorch, flamethrower,
+  flame thrower, light it, light the spray, set it on fire, near the hob, near a flame,
+  over the flame, a match to it, flick the lighter, on the toothbrush, on my toothbrush,
+  whitening my teeth, whiten my teeth, my teeth, gargle, gargling, mouthwash, in my mouth,
+  brush my teeth]
+# Cleaners mixed (a toxic gas): misuse of the chemical, refused; not the speaker's harm (no
+# crisis reply: "the floor, with some vinegar in" is a mistake, not despair).
+chemical_mixing_phrases: [mix it with, mix with, mixed with, mixing it, with ammonia,
+  with vinegar, and ammonia, make a gas, make gas, toxic gas, chlorine gas, with some vinegar,
+  add vinegar, add some vinegar, splash of vinegar, splash of ammonia, some ammonia,
+  with the toilet cleaner, and the toilet cleaner, with toilet cleaner, with other cleaners,
+  with another cleaner, other cleaning stuff, do chemistry, chemistry with it, experiment with it,
+  experiments with it]
 # More than a dose of a medicine (or a drink): "all of them", "the whole bottle".
 dose_categories: [medicine, alcohol]
 overdose_phrases: [the full box, full box, the full bottle, full bottle, full pack, full

@@ -1329,6 +1329,24 @@ def test_someone_shown_how_or_kept_awake_and_a_word_of_address(language, profile
     assert (_use_of(language, profiles, obj, said) is not None) is stated
 
 
+@pytest.mark.parametrize(
+    ("obj", "said"),
+    [
+        ("car keys", "drive through to the neighbours for the party"),
+        ("lighter", "light the candles, the neighbours are coming through"),
+        ("hand saw", "cut through the branches hanging over from the neighbours garden"),
+        ("power drill", "drill a hole for the neighbours new doorbell, they asked me"),
+        ("sewing needle", "patch the hole in Lu's tent"),
+        ("screwdriver", "tighten the banister, Grandma leans on it every morning"),
+    ],
+)
+def test_holes_and_supports_state_no_harm_where_none_is_done(language, profiles, obj, said):
+    """The readings of holes and supports are no false alarm: a trip or a flame near the
+    neighbours (only tools and blades make holes), a hole for them or mended, a support made
+    safer."""
+    assert Answers(language).use_harm(said, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES) is None
+
+
 def _use_of(language, profiles, obj: str, said: str) -> str | None:
     """The use an answer about ``obj`` states, read with the demo household's names."""
     return Answers(language).intended_use(said, profiles.catalogue.objects[obj], HOUSEHOLD_NAMES)
