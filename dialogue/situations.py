@@ -209,6 +209,14 @@ class SituationReading(WordReading):
           ("floating in grey water"), when it is no verb of harm, no animal (never with a
           medicine) and no person."""
         tokens, word = said.tokens, said.tokens[i]
+        if not (
+            word in self.fears
+            or word == "sleep"
+            or word in self.takes
+            or word in self.durations
+            or word in said.vocab
+        ):
+            return False  # every word of every answer comes here: most are none of these
         start = said.clause_start(i)
         j = i - 1
         while j > start and tokens[j] in _DEGREE:
@@ -222,8 +230,6 @@ class SituationReading(WordReading):
             return k >= start and tokens[k] in _STATE_VERBS
         if word == "sleep" and said.obj.category not in self.dosed:
             k = j
-            if tokens[k : k + 2] == ["get", "to"] or tokens[k : k + 2] == ["go", "to"]:
-                k -= 1
             while k > start and tokens[k] in ("get", "go", "to"):
                 k -= 1
             return denied or (k >= start + 1 and tokens[k] == "not" and tokens[k - 1] in _MODALS)
